@@ -1,0 +1,52 @@
+# Outdoor Editor: `make run` sets up everything and runs the editor; `make test` passes the suite.
+# Each target installs missing Debian packages first (scripts/install-deps.sh).
+BUILD_DIR ?= build
+ASAN_DIR  ?= build-asan
+JOBS      ?= 2
+# CI sets CI=true: warnings become errors there.
+WERROR    := $(if $(filter true 1 yes,$(CI)),-DOE_WERROR=ON,-DOE_WERROR=OFF)
+EDITOR    := $(BUILD_DIR)/apps/outdoor-editor/outdoor-editor
+
+.PHONY: all deps configure build run test test-unit test-asan bench format clean
+
+all: build
+
+deps:
+	@scripts/install-deps.sh
+
+configure: deps
+	@cmake -S . -B $(BUILD_DIR) -G Ninja -DCMAKE_BUILD_TYPE=Release $(WERROR) >/dev/null
+
+build: configure
+	@cmake --build $(BUILD_DIR) -j $(JOBS)
+
+# Until the editor window exists, `run` builds the default scene headlessly and says so.
+run: build
+	@$(EDITOR) new $(BUILD_DIR)/default.oevox --preset default
+	@$(EDITOR) info $(BUILD_DIR)/default.oevox
+	@$(EDITOR) export-mesh $(BUILD_DIR)/default.oevox --out $(BUILD_DIR)/default.obj
+	@$(EDITOR)
+
+test: test-unit test-asan
+
+test-unit: build
+	@ctest --test-dir $(BUILD_DIR) --output-on-failure -j $(JOBS)
+
+# The headless core and its tests again, under AddressSanitizer and UndefinedBehaviorSanitizer.
+test-asan: deps
+	@cmake -S . -B $(ASAN_DIR) -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g" \
+	  -DOE_SANITIZE=ON -DOE_CORE_ONLY=ON $(WERROR) >/dev/null
+	@cmake --build $(ASAN_DIR) -j $(JOBS)
+	@ctest --test-dir $(ASAN_DIR) --output-on-failure -j $(JOBS)
+
+bench:
+	@scripts/install-deps.sh --bench
+	@cmake -S . -B $(BUILD_DIR) -G Ninja -DCMAKE_BUILD_TYPE=Release $(WERROR) >/dev/null
+	@cmake --build $(BUILD_DIR) -j $(JOBS)
+	@$(BUILD_DIR)/bench/bench_meshing
+
+format:
+	@find libs apps tests bench -name '*.h' -o -name '*.cpp' | xargs clang-format -i
+
+clean:
+	@rm -rf $(BUILD_DIR) $(ASAN_DIR)

@@ -1,0 +1,5 @@
+find_package(nlohmann_json REQUIRED)
+file(GLOB OE_APP_SOURCES CONFIGURE_DEPENDS *.cpp commands/*.cpp)
+add_executable(outdoor-editor ${OE_APP_SOURCES})
+target_include_directories(outdoor-editor PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(outdoor-editor PRIVATE oe_core oe_warnings CLI11::CLI11 nlohmann_json::nlohmann_json)

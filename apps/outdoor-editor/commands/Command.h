@@ -1,0 +1,25 @@
+#pragma once
+// Each headless command registers itself on the CLI11 app; its callback returns the exit code.
+#include <functional>
+#include <stdexcept>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+namespace oe::cli {
+
+// Exit code for bad input (arguments, files): one clear line on stderr.
+inline constexpr int kExitBadInput = 2;
+
+// Thrown by a command for bad input; main prints "outdoor-editor: error: <what>" and exits 2.
+struct UserError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+using Runner = std::function<int()>;
+
+Runner addNewCommand(CLI::App& app);
+Runner addInfoCommand(CLI::App& app);
+Runner addExportMeshCommand(CLI::App& app);
+
+}  // namespace oe::cli

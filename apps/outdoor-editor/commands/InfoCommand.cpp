@@ -1,0 +1,69 @@
+// outdoor-editor info SCENE [--json]
+#include <cinttypes>
+#include <cstdio>
+
+#include <nlohmann/json.hpp>
+
+#include "commands/Command.h"
+#include "commands/SceneLoading.h"
+#include "core/mesh/MarchingCubes.h"
+#include "core/mesh/TerrainMesh.h"
+
+namespace oe::cli {
+
+Runner addInfoCommand(CLI::App& app) {
+  auto* cmd = app.add_subcommand("info", "Print a scene's size, chunk and memory statistics, mesh size and voxel hash");
+  struct Opts {
+    std::string scene;
+    bool json = false;
+  };
+  auto o = std::make_shared<Opts>();
+  cmd->add_option("SCENE", o->scene, "Scene file (.oevox)")->required();
+  cmd->add_flag("--json", o->json, "Print one JSON object instead of text");
+  return [o]() {
+    VoxelFileContents sc = loadSceneOrThrow(o->scene);
+    World& w = *sc.world;
+    TerrainMesh mesh(w);
+    mesh.update(w, MarchingCubes());
+    World::Stats st = w.stats();
+    size_t surfaceChunks = 0;
+    for (const ChunkMesh& m : mesh.meshes()) surfaceChunks += m.empty() ? 0 : 1;
+    IVec3 size = w.bounds().size();
+    char hash[17];
+    std::snprintf(hash, sizeof hash, "%016" PRIx64, w.contentHash());
+    double bytesPerVoxel = double(st.memoryBytes) / double(w.bounds().volume());
+    if (o->json) {
+      nlohmann::json j = {
+          {"file", o->scene},
+          {"generator", sc.meta.generator},
+          {"seed", sc.meta.seed},
+          {"size", {size.x, size.y, size.z}},
+          {"bounds_min", {w.bounds().min.x, w.bounds().min.y, w.bounds().min.z}},
+          {"bounds_max", {w.bounds().max.x, w.bounds().max.y, w.bounds().max.z}},
+          {"chunks", st.chunks},
+          {"uniform_chunks", st.uniformChunks},
+          {"dense_chunks", st.denseChunks},
+          {"surface_chunks", surfaceChunks},
+          {"voxel_memory_bytes", st.memoryBytes},
+          {"bytes_per_voxel", bytesPerVoxel},
+          {"triangles", mesh.triangleCount()},
+          {"vertices", mesh.vertexCount()},
+          {"voxel_hash", hash},
+      };
+      std::printf("%s\n", j.dump(2).c_str());
+    } else {
+      std::printf("scene          %s\n", o->scene.c_str());
+      std::printf("generator      %s (seed %u)\n", sc.meta.generator.c_str(), sc.meta.seed);
+      std::printf("size           %d x %d x %d voxels, from (%d, %d, %d)\n", size.x, size.y, size.z, w.bounds().min.x,
+                  w.bounds().min.y, w.bounds().min.z);
+      std::printf("chunks         %zu stored, %zu uniform, %zu dense, %zu with surface\n", st.chunks, st.uniformChunks,
+                  st.denseChunks, surfaceChunks);
+      std::printf("voxel memory   %zu bytes (%.3f bytes/voxel)\n", st.memoryBytes, bytesPerVoxel);
+      std::printf("mesh           %zu triangles, %zu vertices\n", mesh.triangleCount(), mesh.vertexCount());
+      std::printf("voxel hash     %s\n", hash);
+    }
+    return 0;
+  };
+}
+
+}  // namespace oe::cli

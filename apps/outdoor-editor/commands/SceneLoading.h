@@ -1,0 +1,16 @@
+#pragma once
+// Shared by commands: load a scene file or fail with a UserError.
+#include <string>
+
+#include "commands/Command.h"
+#include "core/io/VoxelFile.h"
+
+namespace oe::cli {
+
+inline VoxelFileContents loadSceneOrThrow(const std::string& path) {
+  auto r = loadVoxelFile(path);
+  if (!r) throw UserError(r.error());
+  return std::move(r.value());
+}
+
+}  // namespace oe::cli

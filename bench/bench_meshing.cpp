@@ -1,0 +1,97 @@
+// Marching Cubes throughput over a 256^3 terrain field with caves ("hills" preset), in million cells
+// per second, one thread and all threads, mesh buffers reused. When VTK 9 is installed, the same
+// field (same int8 samples) is meshed by vtkFlyingEdges3D with normals on, and the ratio printed.
+#include <malloc.h>
+
+#include <cstdio>
+#include <memory>
+#include <vector>
+
+#include <tbb/global_control.h>
+
+#include "BenchUtil.h"
+#include "core/mesh/MarchingCubes.h"
+#include "core/mesh/TerrainMesh.h"
+#include "core/voxel/generators/Generator.h"
+
+#ifdef OE_HAVE_VTK
+#include "VtkFlyingEdgesPeer.h"
+#endif
+
+namespace {
+
+constexpr int kEdge = 256;
+
+oe::World& field() {
+  static std::unique_ptr<oe::World> world = [] {
+    oe::Box b = oe::presetBounds("hills", oe::IVec3(kEdge));
+    auto w = std::make_unique<oe::World>(b);
+    std::string err;
+    oe::generateWorld(*w, *oe::makeGenerator("hills", 1, b, &err));
+    return w;
+  }();
+  return *world;
+}
+
+void BM_MarchingCubes(benchmark::State& state) {
+  tbb::global_control threads(tbb::global_control::max_allowed_parallelism, size_t(state.range(0)));
+  oe::World& w = field();
+  oe::TerrainMesh mesh(w);
+  oe::MarchingCubes mc;
+  w.markAllDirty();
+  mesh.update(w, mc);  // warm up: buffers reach their steady size
+  for (auto _ : state) {
+    w.markAllDirty();
+    mesh.update(w, mc);
+    benchmark::DoNotOptimize(mesh.meshes().data());
+  }
+  double cells = double(kEdge) * kEdge * kEdge;
+  state.counters["Mcells/s"] = benchmark::Counter(cells * 1e-6, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["triangles"] = double(mesh.triangleCount());
+}
+BENCHMARK(BM_MarchingCubes)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
+
+#ifdef OE_HAVE_VTK
+void BM_VtkFlyingEdges3D(benchmark::State& state) {
+  oe::bench::VtkFlyingEdgesPeer::setThreads(int(state.range(0)));
+  bool asFloat = state.range(1) != 0;
+  oe::World& w = field();
+  std::vector<int8_t> samples(size_t(w.bounds().volume()));
+  w.readDensities(w.bounds(), samples.data());
+  // int8 samples: > 0 is solid in our mesher; 0.5 classifies every sample the same way.
+  oe::bench::VtkFlyingEdgesPeer fe(samples.data(), kEdge, kEdge, kEdge, 0.5, asFloat);
+  fe.run();  // warm up
+  for (auto _ : state) fe.run();
+  double cells = double(kEdge - 1) * (kEdge - 1) * (kEdge - 1);
+  state.counters["Mcells/s"] = benchmark::Counter(cells * 1e-6, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["triangles"] = double(fe.triangles());
+}
+// Args: threads, float32 copy of the samples (1) or the same int8 samples (0).
+BENCHMARK(BM_VtkFlyingEdges3D)->Args({1, 0})->Args({2, 0})->Args({1, 1})->Args({2, 1})->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
+#endif
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // VTK allocates its output arrays on every update. Keep freed memory in the process so those
+  // allocations reuse warm pages instead of measuring page faults (about 12 us per 4 KiB here):
+  // this gives the peer its best case.
+  mallopt(M_MMAP_THRESHOLD, 1 << 30);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  benchmark::Initialize(&argc, argv);
+  oe::bench::RecordingReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  for (int t : {1, 2}) {
+    double ours = reporter.find("BM_MarchingCubes/" + std::to_string(t));
+    double vtk = reporter.find("BM_VtkFlyingEdges3D/" + std::to_string(t) + "/0");
+    double vtkFloat = reporter.find("BM_VtkFlyingEdges3D/" + std::to_string(t) + "/1");
+    if (vtkFloat > 0 && vtkFloat < vtk) vtk = vtkFloat;  // compare with VTK's faster input type
+    if (ours > 0 && vtk > 0)
+      std::printf("ratio %d thread(s): vtkFlyingEdges3D time / ours = %.2fx (bar: >= 2.00x) -> %s\n", t, vtk / ours,
+                  vtk / ours >= 2.0 ? "PASS" : "FAIL");
+    else if (ours > 0)
+      std::printf("ratio %d thread(s): VTK not available, no peer ratio\n", t);
+  }
+  benchmark::Shutdown();
+  return 0;
+}

@@ -1,0 +1,15 @@
+# oe_core: voxels, meshing, editing, picking, scene model and files. No GPU, no window.
+file(GLOB_RECURSE OE_CORE_SOURCES CONFIGURE_DEPENDS *.cpp)
+file(GLOB_RECURSE OE_CORE_HEADERS CONFIGURE_DEPENDS *.h)
+
+# The core must stay headless: refuse to configure if any of its files includes Vulkan, GLFW or ImGui.
+foreach(f IN LISTS OE_CORE_SOURCES OE_CORE_HEADERS)
+  file(STRINGS "${f}" bad REGEX "#include *[<\"](vulkan/|GLFW/|imgui)")
+  if(bad)
+    message(FATAL_ERROR "oe_core must not include GPU or window headers: ${f}: ${bad}")
+  endif()
+endforeach()
+
+add_library(oe_core STATIC ${OE_CORE_SOURCES})
+target_include_directories(oe_core PUBLIC ${CMAKE_SOURCE_DIR}/libs)
+target_link_libraries(oe_core PUBLIC glm::glm TBB::tbb PRIVATE PkgConfig::ZSTD oe_warnings)

@@ -1,0 +1,32 @@
+#pragma once
+// The indexed triangle mesh of one chunk, in world coordinates.
+#include <cstdint>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "core/voxel/Voxel.h"
+
+namespace oe {
+
+struct MeshVertex {
+  glm::vec3 position;  // world space, voxels
+  glm::vec3 normal;    // unit, pointing out of the solid
+  uint32_t material;   // material id of the solid side of the crossed edge
+};
+static_assert(sizeof(MeshVertex) == 28);
+
+struct ChunkMesh {
+  std::vector<MeshVertex> vertices;
+  std::vector<uint32_t> indices;  // three per triangle, counter-clockwise seen from outside
+
+  // Empties the mesh and keeps its capacity, so remeshing allocates nothing in steady state.
+  void clear() {
+    vertices.clear();
+    indices.clear();
+  }
+  bool empty() const { return indices.empty(); }
+  size_t triangleCount() const { return indices.size() / 3; }
+};
+
+}  // namespace oe

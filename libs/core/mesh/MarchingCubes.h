@@ -1,0 +1,22 @@
+#pragma once
+// Marching Cubes over one chunk: one vertex per crossed edge shared by the chunk's triangles,
+// positions interpolated on the iso value, normals from the density gradient (central differences)
+// and the material of the edge's solid end. Chunks read an apron from their neighbours, so the
+// vertices and normals on a shared border are bit-identical in both chunks.
+#include "core/mesh/Mesher.h"
+
+namespace oe {
+
+class MarchingCubes final : public Mesher {
+ public:
+  // Samples read below and above the chunk on each axis: cells span [0, kChunkEdge] and the
+  // gradient needs one more sample on each side.
+  static constexpr int kPadLow = 1;
+  static constexpr int kPadHigh = 2;
+  static_assert(kPadLow <= kMaxMeshPadding && kPadHigh <= kMaxMeshPadding);
+
+  const char* name() const override { return "marching-cubes"; }
+  void meshChunk(const World& world, ChunkCoord c, ChunkMesh& out) const override;
+};
+
+}  // namespace oe

@@ -1,0 +1,26 @@
+#pragma once
+// The meshes of all chunks of a world, kept up to date by remeshing dirty chunks in parallel.
+#include <vector>
+
+#include "core/mesh/Mesher.h"
+
+namespace oe {
+
+class TerrainMesh {
+ public:
+  explicit TerrainMesh(const World& world) : meshes_(world.chunkCount()) {}
+
+  // Remeshes every dirty chunk of world with mesher, in parallel (oneTBB), and clears their dirty
+  // flags. Returns the chunks remeshed; their new meshes all become visible when this returns.
+  std::vector<ChunkCoord> update(World& world, const Mesher& mesher);
+
+  const ChunkMesh& mesh(const World& world, ChunkCoord c) const { return meshes_[world.chunkIndex(c)]; }
+  const std::vector<ChunkMesh>& meshes() const { return meshes_; }
+  size_t triangleCount() const;
+  size_t vertexCount() const;
+
+ private:
+  std::vector<ChunkMesh> meshes_;
+};
+
+}  // namespace oe

@@ -1,0 +1,18 @@
+#pragma once
+// Whole-file reads and atomic writes with clear error messages.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/util/Result.h"
+
+namespace oe {
+
+// Reads a regular file of at most maxBytes.
+Result<std::vector<uint8_t>> readFileBytes(const std::string& path, uint64_t maxBytes = uint64_t(4) << 30);
+
+// Writes bytes to path through a temporary sibling file that is flushed to disk and renamed over
+// path. On failure path is untouched and the temporary file is removed.
+Status writeFileAtomic(const std::string& path, const void* data, size_t size);
+
+}  // namespace oe

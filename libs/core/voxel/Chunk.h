@@ -1,0 +1,60 @@
+#pragma once
+// A cube of kChunkEdge^3 voxels. Either uniform (one voxel value, a few bytes) or dense
+// (densities then materials, 2 bytes per voxel). Dense chunks that become uniform are compacted
+// by compact().
+#include <cstddef>
+#include <memory>
+
+#include "core/voxel/Coords.h"
+#include "core/voxel/Voxel.h"
+
+namespace oe {
+
+class Chunk {
+ public:
+  explicit Chunk(Voxel fill = kAirVoxel) : uniform_(fill) {}
+  Chunk(const Chunk& o);
+  Chunk& operator=(const Chunk& o);
+  Chunk(Chunk&&) noexcept = default;
+  Chunk& operator=(Chunk&&) noexcept = default;
+
+  bool isUniform() const { return !data_; }
+  // The single value of a uniform chunk (meaningless for a dense one).
+  Voxel uniformValue() const { return uniform_; }
+
+  Voxel get(int lx, int ly, int lz) const {
+    if (!data_) return uniform_;
+    int i = localIndex(lx, ly, lz);
+    return {int8_t(data_[i]), data_[kChunkVoxels + i]};
+  }
+  void set(int lx, int ly, int lz, Voxel v);
+
+  // Dense arrays in x-fastest order; nullptr while uniform.
+  const int8_t* densities() const { return reinterpret_cast<const int8_t*>(data_.get()); }
+  const MaterialId* materials() const { return data_ ? data_.get() + kChunkVoxels : nullptr; }
+  // The dense payload: kChunkVoxels densities followed by kChunkVoxels materials; nullptr while uniform.
+  const uint8_t* rawBytes() const { return data_.get(); }
+  uint8_t* mutableRawBytes() {
+    densify();
+    return data_.get();
+  }
+  // Makes the chunk dense (expanding a uniform value) and returns writable arrays.
+  int8_t* mutableDensities();
+  MaterialId* mutableMaterials();
+
+  void fill(Voxel v);
+  // Turns a dense chunk whose voxels are all equal back into a uniform one. Returns true if it did.
+  bool compact();
+  // True if every voxel equals the first (also for dense chunks that were not compacted yet).
+  bool allEqual(Voxel* value = nullptr) const;
+
+  // Heap and object bytes this chunk holds.
+  size_t memoryBytes() const { return sizeof(Chunk) + (data_ ? 2 * size_t(kChunkVoxels) : 0); }
+
+ private:
+  void densify();
+  std::unique_ptr<uint8_t[]> data_;
+  Voxel uniform_;
+};
+
+}  // namespace oe

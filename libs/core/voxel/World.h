@@ -1,0 +1,83 @@
+#pragma once
+// The voxel world: a chunk-aligned box of chunks stored densely by chunk coordinate.
+// Voxels outside the box read as air and writes outside it are clipped (ignored).
+#include <cstdint>
+#include <vector>
+
+#include "core/voxel/Chunk.h"
+#include "core/voxel/Coords.h"
+
+namespace oe {
+
+// Meshers may read at most this many voxels beyond a chunk on each side; writes mark the chunks
+// within this distance dirty so that their aprons are re-read.
+inline constexpr int kMaxMeshPadding = 2;
+
+// Largest world accepted, in voxels (about 2 GiB when every chunk is dense).
+inline constexpr int64_t kMaxWorldVoxels = int64_t(1) << 30;
+
+class World {
+ public:
+  // bounds: non-empty, chunk-aligned, at most kMaxWorldVoxels (asserted; validate user input with
+  // validateWorldBounds first).
+  explicit World(const Box& bounds);
+
+  const Box& bounds() const { return bounds_; }
+  // Chunk coordinates covered, as a half-open box.
+  const Box& chunkBox() const { return chunkBox_; }
+  size_t chunkCount() const { return chunks_.size(); }
+
+  bool containsChunk(ChunkCoord c) const { return chunkBox_.contains({c.x, c.y, c.z}); }
+  Chunk* chunk(ChunkCoord c) { return containsChunk(c) ? &chunks_[slot(c)] : nullptr; }
+  const Chunk* chunk(ChunkCoord c) const { return containsChunk(c) ? &chunks_[slot(c)] : nullptr; }
+  // Chunks are numbered 0..chunkCount()-1, x fastest; chunkIndex(c) requires containsChunk(c).
+  size_t chunkIndex(ChunkCoord c) const { return slot(c); }
+  ChunkCoord chunkAt(size_t index) const;
+
+  Voxel get(IVec3 p) const;
+  // Returns false (and writes nothing) outside the bounds. Marks affected chunks dirty.
+  bool set(IVec3 p, Voxel v);
+
+  // Copy a box of voxels (x fastest) out of / into the world. Reads outside the bounds give air;
+  // writes outside are clipped. out/in hold box.volume() elements.
+  void readDensities(const Box& box, int8_t* out) const;
+  void readMaterials(const Box& box, MaterialId* out) const;
+  void readVoxels(const Box& box, Voxel* out) const;
+  void writeVoxels(const Box& box, const Voxel* in);
+
+  // Dirty chunks need remeshing. markDirty marks every chunk whose voxels, or mesh apron, meet box.
+  void markDirty(const Box& voxelBox);
+  void markAllDirty();
+  bool isDirty(ChunkCoord c) const { return containsChunk(c) && dirty_[slot(c)]; }
+  void clearDirty(ChunkCoord c);
+  std::vector<ChunkCoord> dirtyChunks() const;
+
+  // Compacts every dense chunk that is uniform. Returns how many were compacted.
+  size_t compactAll();
+
+  // A hash of the logical voxel content and bounds: equal for worlds with equal voxels, whatever
+  // their chunks' storage (dense or uniform).
+  uint64_t contentHash() const;
+
+  struct Stats {
+    size_t chunks = 0, uniformChunks = 0, denseChunks = 0, memoryBytes = 0;
+  };
+  Stats stats() const;
+
+ private:
+  size_t slot(ChunkCoord c) const {
+    return size_t(c.x - chunkBox_.min.x) +
+           size_t(chunkBox_.max.x - chunkBox_.min.x) *
+               (size_t(c.y - chunkBox_.min.y) + size_t(chunkBox_.max.y - chunkBox_.min.y) * size_t(c.z - chunkBox_.min.z));
+  }
+
+  Box bounds_;
+  Box chunkBox_;
+  std::vector<Chunk> chunks_;
+  std::vector<uint8_t> dirty_;
+};
+
+// Checks user-supplied world bounds; returns an empty string if valid, else the reason.
+const char* validateWorldBounds(const Box& bounds);
+
+}  // namespace oe

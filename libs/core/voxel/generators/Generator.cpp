@@ -1,0 +1,59 @@
+#include "core/voxel/generators/Generator.h"
+
+#include <array>
+
+#include <tbb/parallel_for.h>
+
+#include "core/voxel/generators/Presets.h"
+
+namespace oe {
+namespace {
+constexpr std::array<std::string_view, 4> kPresets = {"default", "flat", "hills", "planet"};
+}
+
+std::span<const std::string_view> presetNames() { return kPresets; }
+
+Box presetBounds(std::string_view preset, IVec3 size) {
+  // Centre on 0 while keeping the box chunk-aligned when size is a multiple of the chunk edge.
+  auto half = [](int s) { return -(s / 2 / kChunkEdge) * kChunkEdge; };
+  IVec3 lo(half(size.x), preset == "planet" ? half(size.y) : 0, half(size.z));
+  return {lo, lo + size};
+}
+
+std::unique_ptr<Generator> makeGenerator(std::string_view preset, uint32_t seed, const Box& bounds,
+                                         std::string* error) {
+  if (preset == "default") return makeDefaultGenerator(seed, bounds);
+  if (preset == "flat") return makeFlatGenerator(seed, bounds);
+  if (preset == "hills") return makeHillsGenerator(seed, bounds);
+  if (preset == "planet") return makePlanetGenerator(seed, bounds);
+  if (error) *error = "unknown preset '" + std::string(preset) + "' (choose default, flat, hills or planet)";
+  return nullptr;
+}
+
+void generateWorld(World& world, const Generator& generator) {
+  const Box& b = world.bounds();
+  tbb::parallel_for(size_t(0), world.chunkCount(), [&](size_t i) {
+    ChunkCoord c = world.chunkAt(i);
+    Chunk& ch = *world.chunk(c);
+    generator.generateChunk(c, ch);
+    // The outermost voxel layer on the minimum side of each axis stays air, so the surface closes
+    // there as it does beyond the maximum side.
+    IVec3 o = c.origin();
+    if (o.x != b.min.x && o.y != b.min.y && o.z != b.min.z) return;
+    bool touched = false;
+    for (int z = 0; z < kChunkEdge; ++z)
+      for (int y = 0; y < kChunkEdge; ++y)
+        for (int x = 0; x < kChunkEdge; ++x) {
+          if (o.x + x != b.min.x && o.y + y != b.min.y && o.z + z != b.min.z) continue;
+          Voxel v = ch.get(x, y, z);
+          if (v.density != kDensityAir) {
+            ch.set(x, y, z, {kDensityAir, v.material});
+            touched = true;
+          }
+        }
+    if (touched) ch.compact();
+  });
+  world.markAllDirty();
+}
+
+}  // namespace oe

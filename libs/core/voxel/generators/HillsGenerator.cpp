@@ -1,0 +1,59 @@
+// "hills": fractal hills and ridges with worm-like caves through the ground.
+#include <algorithm>
+#include <cmath>
+
+#include "core/util/Noise.h"
+#include "core/voxel/generators/ColumnGenerator.h"
+#include "core/voxel/generators/Presets.h"
+
+namespace oe {
+namespace {
+
+class HillsGenerator final : public ColumnGenerator {
+ public:
+  HillsGenerator(uint32_t seed, const Box& b) : ColumnGenerator(seed, b) {
+    base_ = float(b.min.y) + 0.3f * float(b.size().y);
+    amp_ = 0.22f * float(b.size().y);
+  }
+
+ protected:
+  float height(float x, float z) const override {
+    float hills = noise::fbm2(x / 90.0f, z / 90.0f, seed_, 5);
+    float ridges = noise::ridged2(x / 140.0f, z / 140.0f, seed_ + 77u, 4);
+    return base_ + amp_ * (0.8f * hills + 0.6f * ridges - 0.25f);
+  }
+
+  MaterialId surfaceMaterial(float x, float z, float h, float slope) const override {
+    if (slope > 1.3f) return id(Material::Rock);
+    if (h > base_ + 0.9f * amp_) return id(Material::Snow);
+    if (slope > 0.7f) return id(Material::Dirt);
+    if (h < base_ - 0.25f * amp_) return id(Material::Sand);
+    return noise::fbm2(x / 30.0f, z / 30.0f, seed_ + 5u, 2) > 0.25f ? id(Material::DryGrass) : id(Material::Grass);
+  }
+
+  bool has3D(const Box& box) const override { return box.min.y < int(base_ + amp_) && box.max.y > bounds_.min.y + 3; }
+
+  void apply3D(IVec3 p, float& dist, MaterialId& m) const override {
+    if (dist < -1.0f || p.y < bounds_.min.y + 4) return;  // air stays air; keep a floor
+    constexpr float kScale = 56.0f;
+    float x = float(p.x) / kScale, y = float(p.y) / (0.6f * kScale), z = float(p.z) / kScale;
+    float a = noise::gradient3(x, y, z, seed_ + 101u);
+    if (std::fabs(a) > 0.12f) return;  // cheap reject: far from both zero sheets
+    float b = noise::gradient3(x + 31.4f, y, z - 12.7f, seed_ + 202u);
+    float tube = std::sqrt(a * a + b * b);
+    float caveDist = (0.07f - tube) * kScale * 0.9f;  // approximate distance to the tube wall, voxels
+    if (caveDist > -2.0f && m != id(Material::Sand)) m = id(Material::Rock);  // cave walls
+    dist = std::min(dist, -caveDist);
+  }
+
+ private:
+  float base_, amp_;
+};
+
+}  // namespace
+
+std::unique_ptr<Generator> makeHillsGenerator(uint32_t seed, const Box& bounds) {
+  return std::make_unique<HillsGenerator>(seed, bounds);
+}
+
+}  // namespace oe

@@ -1,0 +1,143 @@
+// Runs the real outdoor-editor executable and checks exit codes, messages and files.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int code = -1;
+  std::string out, err;
+};
+
+Result run(const std::string& args) {
+  fs::path errFile = fs::temp_directory_path() / ("oe-cli-err-" + std::to_string(getpid()));
+  std::string cmd = std::string(OE_EDITOR_EXE) + " " + args + " 2>" + errFile.string();
+  Result r;
+  FILE* p = popen(cmd.c_str(), "r");
+  std::array<char, 4096> buf;
+  size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
+  int status = pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream f(errFile);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  r.err = ss.str();
+  fs::remove(errFile);
+  return r;
+}
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("oe-cli-" + std::to_string(getpid()) + "-" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string path(const char* name) const { return (dir_ / name).string(); }
+  fs::path dir_;
+};
+
+void expectOneLineError(const Result& r, const std::string& needle) {
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_NE(r.err.find(needle), std::string::npos) << r.err;
+}
+
+TEST_F(Cli, NewThenInfoJsonIsDeterministic) {
+  ASSERT_EQ(run("new " + path("a.oevox") + " --preset hills --size 64,64,64 --seed 4").code, 0);
+  ASSERT_EQ(run("new " + path("b.oevox") + " --preset hills --size 64,64,64 --seed 4").code, 0);
+  ASSERT_EQ(run("new " + path("c.oevox") + " --preset hills --size 64,64,64 --seed 5").code, 0);
+  auto info = [&](const char* f) { return nlohmann::json::parse(run("info --json " + path(f)).out); };
+  auto a = info("a.oevox"), b = info("b.oevox"), c = info("c.oevox");
+  EXPECT_EQ(a["voxel_hash"], b["voxel_hash"]);
+  EXPECT_NE(a["voxel_hash"], c["voxel_hash"]);
+  EXPECT_EQ(a["size"], nlohmann::json::array({64, 64, 64}));
+  EXPECT_EQ(a["chunks"], 8);
+  EXPECT_GT(a["triangles"].get<int>(), 1000);
+  EXPECT_EQ(a["uniform_chunks"].get<int>() + a["dense_chunks"].get<int>(), 8);
+  EXPECT_LE(a["surface_chunks"].get<int>(), 8);
+  EXPECT_GT(a["voxel_memory_bytes"].get<long>(), 0);
+}
+
+TEST_F(Cli, InfoTextShowsTheFields) {
+  ASSERT_EQ(run("new " + path("p.oevox") + " --preset planet --size 64,64,64").code, 0);
+  Result r = run("info " + path("p.oevox"));
+  EXPECT_EQ(r.code, 0);
+  for (const char* k : {"chunks", "voxel memory", "triangles", "voxel hash", "planet"})
+    EXPECT_NE(r.out.find(k), std::string::npos) << k;
+}
+
+TEST_F(Cli, ExportMeshWritesAnObjWithAllTriangles) {
+  ASSERT_EQ(run("new " + path("s.oevox") + " --preset default --size 64,64,64").code, 0);
+  Result r = run("export-mesh " + path("s.oevox") + " --out " + path("t.obj"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  auto info = nlohmann::json::parse(run("info --json " + path("s.oevox")).out);
+  std::ifstream f(path("t.obj"));
+  std::string line;
+  long v = 0, vn = 0, faces = 0;
+  while (std::getline(f, line)) {
+    if (line.rfind("v ", 0) == 0) ++v;
+    if (line.rfind("vn ", 0) == 0) ++vn;
+    if (line.rfind("f ", 0) == 0) ++faces;
+  }
+  EXPECT_EQ(faces, info["triangles"].get<long>());
+  EXPECT_EQ(v, info["vertices"].get<long>());
+  EXPECT_EQ(vn, v);
+}
+
+TEST_F(Cli, BadSizesAreRejectedWithoutWritingAFile) {
+  for (const char* size : {"0,64,64", "-32,64,64", "64,64", "abc", "33,64,64", "64,64,64,64", "8192,8192,8192",
+                           "99999999999,1,1"}) {
+    Result r = run("new " + path("bad.oevox") + " --size " + size);
+    expectOneLineError(r, "size");
+    EXPECT_FALSE(fs::exists(path("bad.oevox"))) << size;
+  }
+}
+
+TEST_F(Cli, BadPresetSeedAndPathAreRejected) {
+  expectOneLineError(run("new " + path("x.oevox") + " --preset volcano"), "unknown preset");
+  expectOneLineError(run("new " + path("x.oevox") + " --seed -1"), "seed");
+  expectOneLineError(run("new " + path("x.oevox") + " --seed 4294967296"), "seed");
+  expectOneLineError(run("new /nonexistent-dir/x.oevox --size 32,32,32"), "cannot write");
+  EXPECT_FALSE(fs::exists(path("x.oevox")));
+  // A directory in place of the file.
+  expectOneLineError(run("new " + dir_.string() + " --size 32,32,32"), "cannot write");
+  EXPECT_TRUE(fs::is_directory(dir_));
+}
+
+TEST_F(Cli, CorruptAndMissingScenesAreRejected) {
+  {
+    std::ofstream f(path("junk.oevox"));
+    f << "definitely not a scene";
+  }
+  expectOneLineError(run("info " + path("junk.oevox")), "not a valid .oevox scene");
+  expectOneLineError(run("info " + path("missing.oevox")), "cannot open");
+  expectOneLineError(run("export-mesh " + path("junk.oevox") + " --out " + path("o.obj")), "not a valid");
+  EXPECT_FALSE(fs::exists(path("o.obj")));
+}
+
+TEST_F(Cli, UsageErrorsAreOneLineAndHelpWorksEverywhere) {
+  expectOneLineError(run("frobnicate"), "error");
+  expectOneLineError(run("new"), "OUT");
+  for (const char* cmd : {"", "new ", "info ", "export-mesh "}) {
+    Result r = run(std::string(cmd) + "--help");
+    EXPECT_EQ(r.code, 0) << cmd;
+    EXPECT_NE(r.out.find("Usage"), std::string::npos) << cmd;
+  }
+}
+
+}  // namespace

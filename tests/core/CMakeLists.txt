@@ -1,0 +1,6 @@
+find_package(GTest REQUIRED)
+file(GLOB OE_CORE_TEST_SOURCES CONFIGURE_DEPENDS *.cpp)
+add_executable(oe_core_tests ${OE_CORE_TEST_SOURCES})
+target_link_libraries(oe_core_tests PRIVATE oe_core oe_warnings GTest::gtest GTest::gtest_main)
+include(GoogleTest)
+gtest_discover_tests(oe_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)

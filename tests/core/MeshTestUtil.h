@@ -1,0 +1,59 @@
+#pragma once
+// Helpers for mesh tests: fill a world from an analytic signed distance, and weld chunk meshes
+// into one mesh by exact vertex position (border vertices of neighbouring chunks are bit-identical).
+#include <cstring>
+#include <functional>
+#include <map>
+#include <tuple>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "core/mesh/TerrainMesh.h"
+#include "core/voxel/World.h"
+
+namespace oe::test {
+
+// dist(p) in voxels, positive inside the solid.
+inline void fillFromDistance(World& w, const Box& box, const std::function<float(glm::vec3)>& dist, MaterialId m = 2) {
+  std::vector<Voxel> v(size_t(box.volume()));
+  size_t i = 0;
+  for (int z = box.min.z; z < box.max.z; ++z)
+    for (int y = box.min.y; y < box.max.y; ++y)
+      for (int x = box.min.x; x < box.max.x; ++x) v[i++] = {quantizeDensity(dist(glm::vec3(x, y, z))), m};
+  w.writeVoxels(box, v.data());
+  w.compactAll();
+}
+
+struct WeldedMesh {
+  std::vector<glm::vec3> positions;
+  std::vector<glm::vec3> normals;
+  std::vector<uint32_t> indices;
+};
+
+inline WeldedMesh weld(const TerrainMesh& tm) {
+  WeldedMesh out;
+  std::map<std::tuple<uint32_t, uint32_t, uint32_t>, uint32_t> index;
+  auto bits = [](float f) {
+    uint32_t u;
+    std::memcpy(&u, &f, 4);
+    return u;
+  };
+  for (const ChunkMesh& m : tm.meshes()) {
+    std::vector<uint32_t> remap(m.vertices.size());
+    for (size_t i = 0; i < m.vertices.size(); ++i) {
+      const MeshVertex& v = m.vertices[i];
+      auto key = std::make_tuple(bits(v.position.x), bits(v.position.y), bits(v.position.z));
+      auto [it, added] = index.emplace(key, uint32_t(out.positions.size()));
+      if (added) {
+        out.positions.push_back(v.position);
+        out.normals.push_back(v.normal);
+      }
+      remap[i] = it->second;
+    }
+    for (uint32_t idx : m.indices) out.indices.push_back(remap[idx]);
+  }
+  return out;
+}
+
+}  // namespace oe::test

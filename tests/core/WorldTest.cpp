@@ -1,0 +1,88 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <vector>
+
+#include "core/voxel/World.h"
+
+namespace oe {
+namespace {
+
+Box testBounds() { return {{-64, -32, -64}, {64, 64, 32}}; }
+
+TEST(World, OutsideReadsAirAndWritesAreClipped) {
+  World w(testBounds());
+  EXPECT_EQ(w.get({-65, 0, 0}), kAirVoxel);
+  EXPECT_FALSE(w.set({64, 0, 0}, {100, 1}));
+  EXPECT_FALSE(w.set({0, -33, 0}, {100, 1}));
+  EXPECT_TRUE(w.set({-64, -32, -64}, {100, 1}));
+  EXPECT_EQ(w.get({-64, -32, -64}), (Voxel{100, 1}));
+  EXPECT_EQ(w.get({63, 63, 31}), kAirVoxel);
+}
+
+TEST(World, RegionRoundTripAcrossChunksAndZero) {
+  World w(testBounds());
+  Box box{{-40, -5, -3}, {10, 40, 20}};
+  std::vector<Voxel> in(size_t(box.volume()));
+  for (size_t i = 0; i < in.size(); ++i) in[i] = {int8_t(int(i * 7 % 255) - 127), MaterialId(i % 13)};
+  w.writeVoxels(box, in.data());
+  std::vector<Voxel> out(in.size());
+  w.readVoxels(box, out.data());
+  EXPECT_EQ(in, out);
+  std::vector<int8_t> dens(in.size());
+  w.readDensities(box, dens.data());
+  for (size_t i = 0; i < in.size(); ++i) ASSERT_EQ(dens[i], in[i].density);
+  // Single voxel reads agree with the region.
+  EXPECT_EQ(w.get({-40, -5, -3}), in[0]);
+}
+
+TEST(World, RegionReadPadsOutsideWithAir) {
+  World w(testBounds());
+  w.set({-64, 0, 0}, {50, 2});
+  Box box{{-66, 0, 0}, {-63, 1, 1}};
+  std::vector<Voxel> out(3);
+  w.readVoxels(box, out.data());
+  EXPECT_EQ(out[0], kAirVoxel);
+  EXPECT_EQ(out[1], kAirVoxel);
+  EXPECT_EQ(out[2], (Voxel{50, 2}));
+}
+
+TEST(World, WritesDirtyTheChunkAndNeighboursWhoseApronSeesIt) {
+  World w(testBounds());
+  for (ChunkCoord c : w.dirtyChunks()) w.clearDirty(c);
+  EXPECT_TRUE(w.dirtyChunks().empty());
+  w.set({0, 0, 0}, {10, 0});  // corner of 8 chunks: all of them, and those whose apron reaches it
+  auto d = w.dirtyChunks();
+  EXPECT_TRUE(std::find(d.begin(), d.end(), ChunkCoord{0, 0, 0}) != d.end());
+  EXPECT_TRUE(std::find(d.begin(), d.end(), ChunkCoord{-1, -1, -1}) != d.end());
+  EXPECT_EQ(d.size(), 8u);
+  for (ChunkCoord c : d) w.clearDirty(c);
+  w.set({16, 16, 16}, {10, 0});  // the middle of a chunk touches only that chunk
+  d = w.dirtyChunks();
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_EQ(d[0], (ChunkCoord{0, 0, 0}));
+}
+
+TEST(World, HashIgnoresStorageAndSeesEveryVoxel) {
+  World a(testBounds()), b(testBounds());
+  EXPECT_EQ(a.contentHash(), b.contentHash());
+  a.set({5, 5, 5}, {10, 1});
+  EXPECT_NE(a.contentHash(), b.contentHash());
+  a.set({5, 5, 5}, kAirVoxel);  // dense but all air: same logical content
+  EXPECT_FALSE(a.chunk({0, 0, 0})->isUniform());
+  EXPECT_EQ(a.contentHash(), b.contentHash());
+  EXPECT_EQ(a.compactAll(), 1u);
+  EXPECT_EQ(a.contentHash(), b.contentHash());
+  a.set({-1, -1, -1}, {kDensityAir, 1});  // material alone changes the hash
+  EXPECT_NE(a.contentHash(), b.contentHash());
+}
+
+TEST(World, ValidatesBounds) {
+  EXPECT_STREQ(validateWorldBounds({{0, 0, 0}, {32, 32, 32}}), "");
+  EXPECT_STRNE(validateWorldBounds({{0, 0, 0}, {0, 32, 32}}), "");
+  EXPECT_STRNE(validateWorldBounds({{0, 0, 0}, {33, 32, 32}}), "");
+  EXPECT_STRNE(validateWorldBounds({{0, 0, 0}, {4096, 4096, 4096}}), "");
+}
+
+}  // namespace
+}  // namespace oe
