@@ -77,6 +77,19 @@ TEST(World, HashIgnoresStorageAndSeesEveryVoxel) {
   EXPECT_NE(a.contentHash(), b.contentHash());
 }
 
+TEST(World, ChunksThatBecomeUniformAfterWritesAreCompacted) {
+  World w(testBounds());
+  Box box{{0, 0, 0}, {32, 32, 32}};  // exactly chunk (0, 0, 0)
+  std::vector<Voxel> v(size_t(box.volume()), Voxel{kDensitySolid, 3});
+  v[100] = {10, 1};
+  w.writeVoxels(box, v.data());
+  EXPECT_FALSE(w.chunk({0, 0, 0})->isUniform());
+  v[100] = {kDensitySolid, 3};
+  w.writeVoxels(box, v.data());
+  EXPECT_TRUE(w.chunk({0, 0, 0})->isUniform());
+  EXPECT_EQ(w.get({5, 5, 5}), (Voxel{kDensitySolid, 3}));
+}
+
 TEST(World, ValidatesBounds) {
   EXPECT_STREQ(validateWorldBounds({{0, 0, 0}, {32, 32, 32}}), "");
   EXPECT_STRNE(validateWorldBounds({{0, 0, 0}, {0, 32, 32}}), "");

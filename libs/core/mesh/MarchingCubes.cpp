@@ -2,6 +2,7 @@
 
 #include <bit>
 #include <cmath>
+#include <cstring>
 #include <memory>
 
 #include "core/mesh/MarchingCubesTables.h"
@@ -21,7 +22,6 @@ constexpr uint64_t kCellBits = (uint64_t(1) << kChunkEdge) - 1;
 // Per-thread buffers, allocated once per thread and reused for every chunk.
 struct Scratch {
   int8_t density[N * N * N];   // (x + 1) + N * ((y + 1) + N * (z + 1)) for local x, y, z in [-1, 33]
-  MaterialId material[M * M * M];  // x + M * (y + M * z) for local x, y, z in [0, 32]
   uint64_t solid[M * M];       // [z * M + y]: bit x set when sample (x, y, z) is solid
   int32_t xEdge[2][M * M];     // vertex of the x-edge starting at (x, y) on planes z % 2
   int32_t yEdge[2][M * M];
@@ -50,9 +50,53 @@ uint64_t solidMask(const int8_t* row) {
 #endif
 }
 
+// The 3 x 3 x 3 chunks around the one being meshed; nullptr outside the world (reads as air).
+struct Neighbourhood {
+  const Chunk* at[3][3][3];  // [z + 1][y + 1][x + 1]
+  Neighbourhood(const World& w, ChunkCoord c) {
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) at[dz + 1][dy + 1][dx + 1] = w.chunk({c.x + dx, c.y + dy, c.z + dz});
+  }
+  // Material of local voxel (x, y, z), each in [0, 32]: the chunk itself or its +x/+y/+z neighbours.
+  MaterialId material(int x, int y, int z) const {
+    const Chunk* ch = at[1 + (z >> kChunkShift)][1 + (y >> kChunkShift)][1 + (x >> kChunkShift)];
+    if (!ch) return kAirVoxel.material;
+    if (ch->isUniform()) return ch->uniformValue().material;
+    return ch->materials()[localIndex(x & kChunkMask, y & kChunkMask, z & kChunkMask)];
+  }
+};
+
+// Fills the padded density block from the neighbourhood: whole 32-voxel rows from the chunks on
+// the row's line, plus the apron samples from the -x and +x neighbours.
+void gatherDensities(const Neighbourhood& nb, int8_t* out) {
+  auto densityAt = [](const Chunk* ch, int x, int y, int z) -> int8_t {
+    if (!ch) return kDensityAir;
+    if (ch->isUniform()) return ch->uniformValue().density;
+    return ch->densities()[localIndex(x, y, z)];
+  };
+  for (int z = -MarchingCubes::kPadLow; z < kChunkEdge + MarchingCubes::kPadHigh; ++z) {
+    int cz = z < 0 ? 0 : z < kChunkEdge ? 1 : 2, lz = z & kChunkMask;
+    for (int y = -MarchingCubes::kPadLow; y < kChunkEdge + MarchingCubes::kPadHigh; ++y) {
+      int cy = y < 0 ? 0 : y < kChunkEdge ? 1 : 2, ly = y & kChunkMask;
+      int8_t* row = out + sampleIndex(0, y, z);
+      const Chunk* mid = nb.at[cz][cy][1];
+      if (!mid)
+        std::memset(row, uint8_t(kDensityAir), kChunkEdge);
+      else if (mid->isUniform())
+        std::memset(row, uint8_t(mid->uniformValue().density), kChunkEdge);
+      else
+        std::memcpy(row, mid->densities() + localIndex(0, ly, lz), kChunkEdge);
+      row[-1] = densityAt(nb.at[cz][cy][0], kChunkMask, ly, lz);
+      for (int x = 0; x < MarchingCubes::kPadHigh; ++x) row[kChunkEdge + x] = densityAt(nb.at[cz][cy][2], x, ly, lz);
+    }
+  }
+}
+
 class ChunkMesherRun {
  public:
-  ChunkMesherRun(Scratch& s, IVec3 origin, ChunkMesh& out) : s_(s), origin_(origin), out_(out) {}
+  ChunkMesherRun(Scratch& s, const Neighbourhood& nb, IVec3 origin, ChunkMesh& out)
+      : s_(s), nb_(nb), origin_(origin), out_(out) {}
 
   void run() {
     for (int z = 0; z < M; ++z)
@@ -138,24 +182,24 @@ class ChunkMesherRun {
       n = glm::vec3(0.0f);
       n[axis] = a > kIsoValue ? 1.0f : -1.0f;  // out of the solid end
     }
-    int mi = x + M * (y + M * z);
-    if (a <= kIsoValue) mi += axis == 0 ? 1 : axis == 1 ? M : M * M;
-    out_.vertices.push_back({p, n, s_.material[mi]});
+    IVec3 solidEnd(x, y, z);
+    if (a <= kIsoValue) solidEnd[axis] += 1;
+    out_.vertices.push_back({p, n, nb_.material(solidEnd.x, solidEnd.y, solidEnd.z)});
     return int32_t(out_.vertices.size() - 1);
   }
 
   Scratch& s_;
+  const Neighbourhood& nb_;
   IVec3 origin_;
   ChunkMesh& out_;
 };
 
 // True when the chunk and every neighbour its apron reads are uniform on the same side of the surface.
-bool provablyEmpty(const World& world, ChunkCoord c) {
+bool provablyEmpty(const Neighbourhood& nb) {
   int solid = -1;
-  for (int dz = -1; dz <= 1; ++dz)
-    for (int dy = -1; dy <= 1; ++dy)
-      for (int dx = -1; dx <= 1; ++dx) {
-        const Chunk* n = world.chunk({c.x + dx, c.y + dy, c.z + dz});
+  for (auto& plane : nb.at)
+    for (auto& row : plane)
+      for (const Chunk* n : row) {
         if (n && !n->isUniform()) return false;
         int s = n ? int(n->uniformValue().solid()) : 0;
         if (solid >= 0 && s != solid) return false;
@@ -168,12 +212,12 @@ bool provablyEmpty(const World& world, ChunkCoord c) {
 
 void MarchingCubes::meshChunk(const World& world, ChunkCoord c, ChunkMesh& out) const {
   out.clear();
-  if (!world.containsChunk(c) || provablyEmpty(world, c)) return;
+  if (!world.containsChunk(c)) return;
+  Neighbourhood nb(world, c);
+  if (provablyEmpty(nb)) return;
   Scratch& s = threadScratch();
-  IVec3 o = c.origin();
-  world.readDensities({o - IVec3(kPadLow), o + IVec3(kChunkEdge + kPadHigh)}, s.density);
-  world.readMaterials({o, o + IVec3(M)}, s.material);
-  ChunkMesherRun(s, o, out).run();
+  gatherDensities(nb, s.density);
+  ChunkMesherRun(s, nb, c.origin(), out).run();
 }
 
 }  // namespace oe

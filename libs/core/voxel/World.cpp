@@ -121,6 +121,7 @@ void World::writeVoxels(const Box& box, const Voxel* in) {
         const Voxel* src = in + (part.min.x - box.min.x) + size_t(n.x) * ((y - box.min.y) + size_t(n.y) * (z - box.min.z));
         for (int x = part.min.x; x < part.max.x; ++x) ch.set(x - o.x, y - o.y, z - o.z, *src++);
       }
+    ch.compact();
   });
   markDirty(box);
 }

@@ -39,7 +39,8 @@ class World {
   bool set(IVec3 p, Voxel v);
 
   // Copy a box of voxels (x fastest) out of / into the world. Reads outside the bounds give air;
-  // writes outside are clipped. out/in hold box.volume() elements.
+  // writes outside are clipped. out/in hold box.volume() elements. writeVoxels compacts the chunks
+  // it wrote that became uniform.
   void readDensities(const Box& box, int8_t* out) const;
   void readMaterials(const Box& box, MaterialId* out) const;
   void readVoxels(const Box& box, Voxel* out) const;
