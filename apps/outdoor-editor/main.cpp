@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   runners["new"] = addNewCommand(app);
   runners["info"] = addInfoCommand(app);
   runners["export-mesh"] = addExportMeshCommand(app);
+  runners["render"] = addRenderCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -30,7 +31,7 @@ int main(int argc, char** argv) {
       if (app.got_subcommand(name)) return run();
     std::printf(
         "outdoor-editor: the editor window is not built yet. Headless commands work now:\n"
-        "  new, info, export-mesh (see outdoor-editor --help)\n");
+        "  new, info, export-mesh, render (see outdoor-editor --help)\n");
     return 0;
   } catch (const UserError& e) {
     std::fprintf(stderr, "outdoor-editor: error: %s\n", e.what());

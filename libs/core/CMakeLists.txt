@@ -12,4 +12,5 @@ endforeach()
 
 add_library(oe_core STATIC ${OE_CORE_SOURCES})
 target_include_directories(oe_core PUBLIC ${CMAKE_SOURCE_DIR}/libs)
-target_link_libraries(oe_core PUBLIC glm::glm TBB::tbb PRIVATE PkgConfig::ZSTD oe_warnings)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+target_link_libraries(oe_core PUBLIC glm::glm TBB::tbb PRIVATE PkgConfig::ZSTD PkgConfig::STB oe_warnings)

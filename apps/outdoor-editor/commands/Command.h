@@ -21,5 +21,6 @@ using Runner = std::function<int()>;
 Runner addNewCommand(CLI::App& app);
 Runner addInfoCommand(CLI::App& app);
 Runner addExportMeshCommand(CLI::App& app);
+Runner addRenderCommand(CLI::App& app);
 
 }  // namespace oe::cli

@@ -72,8 +72,8 @@ class DefaultGenerator final : public ColumnGenerator {
     if (h > y0_ + 0.66f * Y_ + 4.0f * n && slope < 1.6f) return id(Material::Snow);
     if (slope > 1.2f) return id(Material::Rock);
     if (slope > 0.65f) return n > 0.1f ? id(Material::Gravel) : id(Material::Dirt);
-    if (h < ground_ - 0.07f * Y_ + 1.5f * n) return id(Material::Sand);
-    if (h < ground_ - 0.05f * Y_) return id(Material::Mud);
+    if (h < ground_ - 0.1f * Y_ + 1.5f * n) return id(Material::Sand);
+    if (h < ground_ - 0.08f * Y_) return id(Material::Mud);
     if (n > 0.3f) return id(Material::DryGrass);
     return id(Material::Grass);
   }

@@ -1,0 +1,112 @@
+// outdoor-editor render [SCENE] --out shot.png [--size WxH] [--camera EX,EY,EZ:TX,TY,TZ] [--fov DEG]
+//                       [--sun AZ,EL] [--brush X,Y,Z,R] [--no-shadows] [--validation]
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+
+#include "commands/Command.h"
+#include "commands/Parse.h"
+#include "commands/SceneLoading.h"
+#include "core/io/Png.h"
+#include "core/mesh/MarchingCubes.h"
+#include "core/voxel/generators/Generator.h"
+#include "render/OffscreenTarget.h"
+#include "render/Renderer.h"
+#include "render/VulkanContext.h"
+
+namespace oe::cli {
+
+// The default viewpoint: an overview of the whole world from the south-west, above the terrain.
+Camera defaultCamera(const World& w, float fov, float aspect) {
+  glm::vec3 lo(w.bounds().min), hi(w.bounds().max), size = hi - lo, c = 0.5f * (lo + hi);
+  glm::vec3 eye(c.x - 0.42f * size.x, lo.y + 0.95f * size.y, c.z + 0.62f * size.z);
+  glm::vec3 target(c.x + 0.05f * size.x, lo.y + 0.22f * size.y, c.z - 0.05f * size.z);
+  return Camera::lookAt(eye, target, fov, aspect);
+}
+
+Runner addRenderCommand(CLI::App& app) {
+  auto* cmd = app.add_subcommand("render", "Render a scene (the default scene when none is given) to a PNG, without a display");
+  struct Opts {
+    std::string scene, out, size = "1280x720", camera, sun = "135,40", brush;
+    float fov = 60.0f;
+    bool noShadows = false, validation = false;
+  };
+  auto o = std::make_shared<Opts>();
+  cmd->add_option("SCENE", o->scene, "Scene file (.oevox); omitted: the built-in default scene");
+  cmd->add_option("--out", o->out, "PNG file to write")->required();
+  cmd->add_option("--size", o->size, "Image size WxH")->capture_default_str();
+  cmd->add_option("--camera", o->camera, "Eye and target EX,EY,EZ:TX,TY,TZ (default: an overview)");
+  cmd->add_option("--fov", o->fov, "Vertical field of view, degrees")->capture_default_str();
+  cmd->add_option("--sun", o->sun, "Sun azimuth and elevation AZ,EL in degrees (azimuth 0 = north, 90 = east)")->capture_default_str();
+  cmd->add_option("--brush", o->brush, "Draw the brush ring at X,Y,Z with radius R");
+  cmd->add_flag("--no-shadows", o->noShadows, "Turn sun shadows off");
+  cmd->add_flag("--validation", o->validation, "Enable the Vulkan validation layer; any message fails the command (exit 3)");
+  return [o]() {
+    auto size = parseFloats(o->size, 2, "--size", "x");
+    if (size[0] < 1 || size[1] < 1 || size[0] > 8192 || size[1] > 8192 || size[0] != std::floor(size[0]) || size[1] != std::floor(size[1]))
+      throw UserError("--size must be WxH with whole numbers from 1 to 8192 (got '" + o->size + "')");
+    if (!(o->fov > 1.0f && o->fov < 179.0f)) throw UserError("--fov must be between 1 and 179 degrees");
+    auto sun = parseFloats(o->sun, 2, "--sun");
+    if (sun[1] < -90 || sun[1] > 90) throw UserError("--sun elevation must be between -90 and 90 degrees");
+
+    std::unique_ptr<World> world;
+    if (o->scene.empty()) {
+      Box b = presetBounds("default", {256, 128, 256});
+      world = std::make_unique<World>(b);
+      std::string err;
+      generateWorld(*world, *makeGenerator("default", 1, b, &err));
+    } else {
+      world = std::move(loadSceneOrThrow(o->scene).world);
+    }
+    float aspect = size[0] / size[1];
+    Camera cam = defaultCamera(*world, o->fov, aspect);
+    if (!o->camera.empty()) {
+      auto v = parseFloats(o->camera, 6, "--camera", ",:");
+      glm::vec3 eye(v[0], v[1], v[2]), target(v[3], v[4], v[5]);
+      if (glm::length(target - eye) < 1e-3f) throw UserError("--camera eye and target must differ");
+      cam = Camera::lookAt(eye, target, o->fov, aspect);
+    }
+    render::FrameParams fp;
+    fp.camera = cam;
+    fp.sunAzimuthDegrees = sun[0];
+    fp.sunElevationDegrees = sun[1];
+    fp.shadows = !o->noShadows;
+    if (!o->brush.empty()) {
+      auto b = parseFloats(o->brush, 4, "--brush");
+      if (b[3] <= 0) throw UserError("--brush radius must be positive");
+      fp.brush = glm::vec4(b[0], b[1], b[2], b[3]);
+    }
+
+    bool validation = o->validation || std::getenv("OE_VK_VALIDATION") != nullptr;
+    vk::ContextOptions co;
+    co.validation = validation;
+    auto ctx = vk::VulkanContext::create(co);
+    if (!ctx) throw UserError(ctx.error());
+    size_t messages = 0;
+    {
+      TerrainMesh mesh(*world);
+      auto changed = mesh.update(*world, MarchingCubes());
+      render::Renderer renderer(*ctx.value(), {});
+      render::OffscreenTarget target(*ctx.value(), {uint32_t(size[0]), uint32_t(size[1])});
+      renderer.updateChunks(*world, mesh, changed);
+      auto t0 = std::chrono::steady_clock::now();
+      renderer.render(fp, target);
+      Image8 im = target.readPixels();
+      double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+      Status s = writePng(o->out, im);
+      if (!s) throw UserError(s.error());
+      std::printf("wrote %s: %dx%d on %s, %zu chunks drawn (%zu culled), %zu triangles, %.0f ms\n", o->out.c_str(),
+                  im.width, im.height, ctx.value()->deviceName().c_str(), renderer.lastFrame().chunksDrawn,
+                  renderer.lastFrame().chunksCulled, renderer.lastFrame().trianglesDrawn, ms);
+    }
+    messages = ctx.value()->validationMessageCount();
+    ctx.value().reset();  // the validation layer reports leaks when the device is destroyed
+    if (validation && messages > 0) {
+      std::fprintf(stderr, "outdoor-editor: error: %zu Vulkan validation messages\n", messages);
+      return 3;
+    }
+    return 0;
+  };
+}
+
+}  // namespace oe::cli

@@ -1,0 +1,29 @@
+#pragma once
+// The per-frame uniform block; mirrors `Frame` in shaders/frame.glsl (std140).
+#include <glm/mat4x4.hpp>
+#include <glm/vec4.hpp>
+
+namespace oe::render {
+
+inline constexpr int kMaterialLayers = 16;
+
+struct FrameUniforms {
+  glm::mat4 viewProj;
+  glm::mat4 lightViewProj;
+  glm::mat4 invViewProj;
+  glm::vec4 cameraPos;
+  glm::vec4 sunDir;
+  glm::vec4 sunColor;
+  glm::vec4 skyZenith;
+  glm::vec4 skyHorizon;
+  glm::vec4 groundColor;
+  glm::vec4 fog;
+  glm::vec4 brush;
+  glm::vec4 brushColor;
+  glm::vec4 shadowParams;
+  glm::vec4 materialScale[kMaterialLayers];
+};
+static_assert(sizeof(FrameUniforms) == 3 * 64 + 10 * 16 + kMaterialLayers * 16, "std140 layout");
+static_assert(offsetof(FrameUniforms, cameraPos) == 192 && offsetof(FrameUniforms, materialScale) == 352);
+
+}  // namespace oe::render

@@ -1,0 +1,106 @@
+#include "render/GpuResources.h"
+
+#include <cstring>
+
+#include "render/VkCheck.h"
+
+namespace oe::vk {
+
+Buffer createBuffer(const VulkanContext& ctx, VkDeviceSize size, VkBufferUsageFlags usage, bool host) {
+  Buffer b;
+  b.size = size;
+  VkBufferCreateInfo bi{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
+  bi.size = size;
+  bi.usage = usage;
+  bi.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
+  OE_VK(vkCreateBuffer(ctx.device(), &bi, nullptr, &b.buffer));
+  VkMemoryRequirements req;
+  vkGetBufferMemoryRequirements(ctx.device(), b.buffer, &req);
+  VkMemoryAllocateInfo ai{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
+  ai.allocationSize = req.size;
+  ai.memoryTypeIndex = ctx.memoryType(req.memoryTypeBits, host ? VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT
+                                                               : VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+  VkResult r = vkAllocateMemory(ctx.device(), &ai, nullptr, &b.memory);
+  if (r != VK_SUCCESS) {
+    vkDestroyBuffer(ctx.device(), b.buffer, nullptr);
+    fail(r, "vkAllocateMemory(buffer)");
+  }
+  OE_VK(vkBindBufferMemory(ctx.device(), b.buffer, b.memory, 0));
+  if (host) OE_VK(vkMapMemory(ctx.device(), b.memory, 0, VK_WHOLE_SIZE, 0, &b.mapped));
+  return b;
+}
+
+void destroyBuffer(const VulkanContext& ctx, Buffer& b) {
+  if (b.buffer) vkDestroyBuffer(ctx.device(), b.buffer, nullptr);
+  if (b.memory) vkFreeMemory(ctx.device(), b.memory, nullptr);
+  b = {};
+}
+
+Image createImage(const VulkanContext& ctx, const ImageDesc& d) {
+  Image im;
+  im.desc = d;
+  VkImageCreateInfo ii{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
+  ii.imageType = VK_IMAGE_TYPE_2D;
+  ii.format = d.format;
+  ii.extent = {d.extent.width, d.extent.height, 1};
+  ii.mipLevels = d.mipLevels;
+  ii.arrayLayers = d.layers;
+  ii.samples = d.samples;
+  ii.tiling = VK_IMAGE_TILING_OPTIMAL;
+  ii.usage = d.usage;
+  ii.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
+  ii.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+  OE_VK(vkCreateImage(ctx.device(), &ii, nullptr, &im.image));
+  VkMemoryRequirements req;
+  vkGetImageMemoryRequirements(ctx.device(), im.image, &req);
+  VkMemoryAllocateInfo ai{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
+  ai.allocationSize = req.size;
+  ai.memoryTypeIndex = ctx.memoryType(req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+  OE_VK(vkAllocateMemory(ctx.device(), &ai, nullptr, &im.memory));
+  OE_VK(vkBindImageMemory(ctx.device(), im.image, im.memory, 0));
+  VkImageViewCreateInfo vi{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
+  vi.image = im.image;
+  vi.viewType = (d.layers > 1 || d.arrayView) ? VK_IMAGE_VIEW_TYPE_2D_ARRAY : VK_IMAGE_VIEW_TYPE_2D;
+  vi.format = d.format;
+  vi.subresourceRange = {d.aspect, 0, d.mipLevels, 0, d.layers};
+  OE_VK(vkCreateImageView(ctx.device(), &vi, nullptr, &im.view));
+  return im;
+}
+
+void destroyImage(const VulkanContext& ctx, Image& im) {
+  if (im.view) vkDestroyImageView(ctx.device(), im.view, nullptr);
+  if (im.image) vkDestroyImage(ctx.device(), im.image, nullptr);
+  if (im.memory) vkFreeMemory(ctx.device(), im.memory, nullptr);
+  im = {};
+}
+
+void transition(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, VkImageLayout from, VkImageLayout to,
+                uint32_t mipLevels, uint32_t layers) {
+  VkImageMemoryBarrier2 b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
+  b.srcStageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
+  b.srcAccessMask = VK_ACCESS_2_MEMORY_WRITE_BIT;
+  b.dstStageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
+  b.dstAccessMask = VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT;
+  b.oldLayout = from;
+  b.newLayout = to;
+  b.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+  b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+  b.image = image;
+  b.subresourceRange = {aspect, 0, mipLevels, 0, layers};
+  VkDependencyInfo di{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+  di.imageMemoryBarrierCount = 1;
+  di.pImageMemoryBarriers = &b;
+  vkCmdPipelineBarrier2(cmd, &di);
+}
+
+void uploadToBuffer(const VulkanContext& ctx, const Buffer& dst, const void* data, VkDeviceSize size) {
+  Buffer staging = createBuffer(ctx, size, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, true);
+  std::memcpy(staging.mapped, data, size_t(size));
+  ctx.submitAndWait([&](VkCommandBuffer cmd) {
+    VkBufferCopy region{0, 0, size};
+    vkCmdCopyBuffer(cmd, staging.buffer, dst.buffer, 1, &region);
+  });
+  destroyBuffer(ctx, staging);
+}
+
+}  // namespace oe::vk

@@ -1,0 +1,48 @@
+#pragma once
+// Buffers and images with their memory, and the few barriers the renderer needs.
+#include <vulkan/vulkan.h>
+
+#include "render/VulkanContext.h"
+
+namespace oe::vk {
+
+struct Buffer {
+  VkBuffer buffer = VK_NULL_HANDLE;
+  VkDeviceMemory memory = VK_NULL_HANDLE;
+  VkDeviceSize size = 0;
+  void* mapped = nullptr;  // set for host-visible buffers
+};
+
+// host: host-visible, coherent and mapped; otherwise device-local.
+Buffer createBuffer(const VulkanContext& ctx, VkDeviceSize size, VkBufferUsageFlags usage, bool host);
+void destroyBuffer(const VulkanContext& ctx, Buffer& b);
+
+struct ImageDesc {
+  VkExtent2D extent{1, 1};
+  VkFormat format = VK_FORMAT_R8G8B8A8_SRGB;
+  VkImageUsageFlags usage = VK_IMAGE_USAGE_SAMPLED_BIT;
+  VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
+  uint32_t mipLevels = 1;
+  uint32_t layers = 1;
+  VkImageAspectFlags aspect = VK_IMAGE_ASPECT_COLOR_BIT;
+  bool arrayView = false;  // view as a 2D array even with one layer
+};
+
+struct Image {
+  VkImage image = VK_NULL_HANDLE;
+  VkDeviceMemory memory = VK_NULL_HANDLE;
+  VkImageView view = VK_NULL_HANDLE;
+  ImageDesc desc;
+};
+
+Image createImage(const VulkanContext& ctx, const ImageDesc& desc);
+void destroyImage(const VulkanContext& ctx, Image& im);
+
+// A full-subresource layout transition with conservative (all commands) synchronization.
+void transition(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, VkImageLayout from, VkImageLayout to,
+                uint32_t mipLevels = 1, uint32_t layers = 1);
+
+// Copies bytes into a device-local buffer through a temporary staging buffer (waits).
+void uploadToBuffer(const VulkanContext& ctx, const Buffer& dst, const void* data, VkDeviceSize size);
+
+}  // namespace oe::vk

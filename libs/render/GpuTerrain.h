@@ -1,0 +1,44 @@
+#pragma once
+// The terrain's chunk meshes on the GPU: one buffer per chunk (vertices, then indices) and its
+// bounds. Only chunks named in an update are re-uploaded, all in one submission, so every changed
+// chunk shows its new mesh in the same frame.
+#include <span>
+#include <unordered_map>
+
+#include <glm/vec3.hpp>
+
+#include "core/mesh/TerrainMesh.h"
+#include "render/GpuResources.h"
+
+namespace oe::render {
+
+struct GpuChunk {
+  vk::Buffer buffer;
+  VkDeviceSize indexOffset = 0;
+  uint32_t indexCount = 0;
+  glm::vec3 lo{0.0f}, hi{0.0f};  // bounds of the mesh's vertices
+};
+
+class GpuTerrain {
+ public:
+  explicit GpuTerrain(const vk::VulkanContext& ctx) : ctx_(ctx) {}
+  ~GpuTerrain();
+
+  // Uploads the current meshes of `chunks` (replacing or freeing their buffers). The caller makes
+  // sure the GPU no longer uses the old buffers (the renderer waits for its frames first).
+  void update(const World& world, const TerrainMesh& mesh, std::span<const ChunkCoord> chunks);
+  void clear();
+
+  const std::unordered_map<ChunkCoord, GpuChunk, ChunkCoordHash>& chunks() const { return chunks_; }
+  // Bounds of everything uploaded (empty box when nothing is).
+  void bounds(glm::vec3* lo, glm::vec3* hi) const;
+  size_t uploadedBytes() const { return uploadedBytes_; }
+
+ private:
+  const vk::VulkanContext& ctx_;
+  std::unordered_map<ChunkCoord, GpuChunk, ChunkCoordHash> chunks_;
+  vk::Buffer staging_;
+  size_t uploadedBytes_ = 0;
+};
+
+}  // namespace oe::render

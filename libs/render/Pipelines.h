@@ -1,0 +1,30 @@
+#pragma once
+// Graphics pipeline creation for dynamic rendering, with the defaults this renderer uses.
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include <vulkan/vulkan.h>
+
+namespace oe::vk {
+
+struct PipelineDesc {
+  std::span<const uint32_t> vertexSpirv;
+  std::span<const uint32_t> fragmentSpirv;  // empty: depth-only
+  std::vector<VkVertexInputBindingDescription> bindings;
+  std::vector<VkVertexInputAttributeDescription> attributes;
+  VkPipelineLayout layout = VK_NULL_HANDLE;
+  VkFormat colorFormat = VK_FORMAT_UNDEFINED;  // UNDEFINED: no colour attachment
+  VkFormat depthFormat = VK_FORMAT_D32_SFLOAT;
+  VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
+  VkCullModeFlags cull = VK_CULL_MODE_BACK_BIT;
+  bool depthWrite = true;
+  VkCompareOp depthCompare = VK_COMPARE_OP_LESS;
+  bool depthBias = false;
+  float depthBiasConstant = 0.0f, depthBiasSlope = 0.0f;
+};
+
+VkShaderModule createShaderModule(VkDevice device, std::span<const uint32_t> spirv);
+VkPipeline createGraphicsPipeline(VkDevice device, const PipelineDesc& desc);
+
+}  // namespace oe::vk

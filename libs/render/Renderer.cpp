@@ -1,0 +1,427 @@
+#include "render/Renderer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include <glm/ext/matrix_clip_space.hpp>
+#include <glm/ext/matrix_transform.hpp>
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
+
+#include "render/FrameUniforms.h"
+#include "render/Pipelines.h"
+#include "render/TerrainTextures.h"
+#include "render/VkCheck.h"
+
+namespace oe::render {
+namespace {
+
+const uint32_t kTerrainVert[] = {
+#include "terrain.vert.inc"
+};
+const uint32_t kTerrainFrag[] = {
+#include "terrain.frag.inc"
+};
+const uint32_t kShadowVert[] = {
+#include "shadow.vert.inc"
+};
+const uint32_t kSkyVert[] = {
+#include "sky.vert.inc"
+};
+const uint32_t kSkyFrag[] = {
+#include "sky.frag.inc"
+};
+
+constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
+
+}  // namespace
+
+glm::vec3 Renderer::sunDirection(float az, float el) {
+  float a = glm::radians(az), e = glm::radians(el);
+  return glm::normalize(glm::vec3(std::sin(a) * std::cos(e), std::sin(e), -std::cos(a) * std::cos(e)));
+}
+
+Renderer::Renderer(const vk::VulkanContext& ctx, const RendererOptions& opt) : ctx_(ctx), opt_(opt), terrain_(ctx) {
+  VkDevice dev = ctx.device();
+  // Samplers: trilinear repeat for materials; comparison sampler for the shadow map.
+  VkSamplerCreateInfo si{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+  si.magFilter = si.minFilter = VK_FILTER_LINEAR;
+  si.mipmapMode = VK_SAMPLER_MIPMAP_MODE_LINEAR;
+  si.addressModeU = si.addressModeV = si.addressModeW = VK_SAMPLER_ADDRESS_MODE_REPEAT;
+  si.maxLod = VK_LOD_CLAMP_NONE;
+  OE_VK(vkCreateSampler(dev, &si, nullptr, &textureSampler_));
+  si.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
+  si.addressModeU = si.addressModeV = si.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+  si.compareEnable = VK_TRUE;
+  si.compareOp = VK_COMPARE_OP_LESS_OR_EQUAL;
+  si.maxLod = 0.0f;
+  OE_VK(vkCreateSampler(dev, &si, nullptr, &shadowSampler_));
+
+  VkDescriptorSetLayoutBinding b[3] = {};
+  b[0] = {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
+  b[1] = {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
+  b[2] = {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
+  VkDescriptorSetLayoutCreateInfo li{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+  li.bindingCount = 3;
+  li.pBindings = b;
+  OE_VK(vkCreateDescriptorSetLayout(dev, &li, nullptr, &setLayout_));
+  VkPipelineLayoutCreateInfo pli{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+  pli.setLayoutCount = 1;
+  pli.pSetLayouts = &setLayout_;
+  OE_VK(vkCreatePipelineLayout(dev, &pli, nullptr, &pipelineLayout_));
+  VkDescriptorPoolSize sizes[2] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 2}, {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 4}};
+  VkDescriptorPoolCreateInfo dpi{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+  dpi.maxSets = 2;
+  dpi.poolSizeCount = 2;
+  dpi.pPoolSizes = sizes;
+  OE_VK(vkCreateDescriptorPool(dev, &dpi, nullptr, &descriptorPool_));
+
+  // Pipelines.
+  vk::PipelineDesc terrain;
+  terrain.vertexSpirv = kTerrainVert;
+  terrain.fragmentSpirv = kTerrainFrag;
+  terrain.bindings = {{0, sizeof(MeshVertex), VK_VERTEX_INPUT_RATE_VERTEX}};
+  terrain.attributes = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(MeshVertex, position)},
+                        {1, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(MeshVertex, normal)},
+                        {2, 0, VK_FORMAT_R32_UINT, offsetof(MeshVertex, material)}};
+  terrain.layout = pipelineLayout_;
+  terrain.colorFormat = opt.targetFormat;
+  terrain.depthFormat = kDepthFormat;
+  terrain.samples = opt.msaa;
+  terrainPipeline_ = vk::createGraphicsPipeline(dev, terrain);
+
+  vk::PipelineDesc shadow;
+  shadow.vertexSpirv = kShadowVert;
+  shadow.bindings = terrain.bindings;
+  shadow.attributes = {terrain.attributes[0]};
+  shadow.layout = pipelineLayout_;
+  shadow.depthFormat = kDepthFormat;
+  shadow.cull = VK_CULL_MODE_NONE;  // the terrain is closed; both faces keep thin walls shadowing
+  shadow.depthBias = true;
+  shadow.depthBiasConstant = 1.5f;
+  shadow.depthBiasSlope = 2.0f;
+  shadowPipeline_ = vk::createGraphicsPipeline(dev, shadow);
+
+  vk::PipelineDesc sky;
+  sky.vertexSpirv = kSkyVert;
+  sky.fragmentSpirv = kSkyFrag;
+  sky.layout = pipelineLayout_;
+  sky.colorFormat = opt.targetFormat;
+  sky.depthFormat = kDepthFormat;
+  sky.samples = opt.msaa;
+  sky.cull = VK_CULL_MODE_NONE;
+  sky.depthWrite = false;
+  sky.depthCompare = VK_COMPARE_OP_LESS_OR_EQUAL;  // only where no terrain was drawn
+  skyPipeline_ = vk::createGraphicsPipeline(dev, sky);
+
+  // Shadow map and material textures.
+  vk::ImageDesc sd;
+  sd.extent = {opt.shadowMapSize, opt.shadowMapSize};
+  sd.format = kDepthFormat;
+  sd.usage = VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+  sd.aspect = VK_IMAGE_ASPECT_DEPTH_BIT;
+  shadowMap_ = vk::createImage(ctx, sd);
+  uploadTextures();
+
+  for (Frame& f : frames_) {
+    VkCommandBufferAllocateInfo ai{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+    ai.commandPool = ctx.commandPool();
+    ai.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+    ai.commandBufferCount = 1;
+    OE_VK(vkAllocateCommandBuffers(dev, &ai, &f.cmd));
+    VkFenceCreateInfo fi{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+    fi.flags = VK_FENCE_CREATE_SIGNALED_BIT;
+    OE_VK(vkCreateFence(dev, &fi, nullptr, &f.fence));
+    f.uniforms = vk::createBuffer(ctx, sizeof(FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, true);
+    VkDescriptorSetAllocateInfo dai{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+    dai.descriptorPool = descriptorPool_;
+    dai.descriptorSetCount = 1;
+    dai.pSetLayouts = &setLayout_;
+    OE_VK(vkAllocateDescriptorSets(dev, &dai, &f.set));
+    VkDescriptorBufferInfo ub{f.uniforms.buffer, 0, sizeof(FrameUniforms)};
+    VkDescriptorImageInfo tex{textureSampler_, textures_.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+    VkDescriptorImageInfo sh{shadowSampler_, shadowMap_.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+    VkWriteDescriptorSet w[3] = {{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET}, {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET},
+                                 {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET}};
+    for (uint32_t i = 0; i < 3; ++i) {
+      w[i].dstSet = f.set;
+      w[i].dstBinding = i;
+      w[i].descriptorCount = 1;
+      w[i].descriptorType = i == 0 ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER : VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+    }
+    w[0].pBufferInfo = &ub;
+    w[1].pImageInfo = &tex;
+    w[2].pImageInfo = &sh;
+    vkUpdateDescriptorSets(dev, 3, w, 0, nullptr);
+  }
+}
+
+Renderer::~Renderer() {
+  VkDevice dev = ctx_.device();
+  vkDeviceWaitIdle(dev);
+  terrain_.clear();
+  for (Frame& f : frames_) {
+    vkDestroyFence(dev, f.fence, nullptr);
+    vkFreeCommandBuffers(dev, ctx_.commandPool(), 1, &f.cmd);
+    vk::destroyBuffer(ctx_, f.uniforms);
+  }
+  destroyTargets();
+  vk::destroyImage(ctx_, textures_);
+  vk::destroyImage(ctx_, shadowMap_);
+  vkDestroyPipeline(dev, terrainPipeline_, nullptr);
+  vkDestroyPipeline(dev, shadowPipeline_, nullptr);
+  vkDestroyPipeline(dev, skyPipeline_, nullptr);
+  vkDestroyPipelineLayout(dev, pipelineLayout_, nullptr);
+  vkDestroyDescriptorPool(dev, descriptorPool_, nullptr);
+  vkDestroyDescriptorSetLayout(dev, setLayout_, nullptr);
+  vkDestroySampler(dev, textureSampler_, nullptr);
+  vkDestroySampler(dev, shadowSampler_, nullptr);
+}
+
+void Renderer::uploadTextures() {
+  TextureArray t = makeTerrainTextures(opt_.textureSize);
+  vk::ImageDesc d;
+  d.extent = {uint32_t(t.size), uint32_t(t.size)};
+  d.format = VK_FORMAT_R8G8B8A8_SRGB;
+  d.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+  d.mipLevels = uint32_t(t.mipLevels);
+  d.layers = uint32_t(t.layers);
+  textures_ = vk::createImage(ctx_, d);
+  VkDeviceSize total = 0;
+  for (auto& m : t.mips) total += m.size();
+  vk::Buffer staging = vk::createBuffer(ctx_, total, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, true);
+  std::vector<VkBufferImageCopy> regions;
+  VkDeviceSize off = 0;
+  for (int level = 0; level < t.mipLevels; ++level) {
+    std::memcpy(static_cast<uint8_t*>(staging.mapped) + off, t.mips[size_t(level)].data(), t.mips[size_t(level)].size());
+    VkBufferImageCopy r{};
+    r.bufferOffset = off;
+    r.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, uint32_t(level), 0, uint32_t(t.layers)};
+    uint32_t s = uint32_t(t.size >> level);
+    r.imageExtent = {s, s, 1};
+    regions.push_back(r);
+    off += t.mips[size_t(level)].size();
+  }
+  ctx_.submitAndWait([&](VkCommandBuffer cmd) {
+    vk::transition(cmd, textures_.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                   VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, d.mipLevels, d.layers);
+    vkCmdCopyBufferToImage(cmd, staging.buffer, textures_.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                           uint32_t(regions.size()), regions.data());
+    vk::transition(cmd, textures_.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                   VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, d.mipLevels, d.layers);
+    // The shadow map starts cleared to "no occluder" so frames without shadows can sample it.
+    vk::transition(cmd, shadowMap_.image, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                   VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL);
+    VkClearDepthStencilValue one{1.0f, 0};
+    VkImageSubresourceRange range{VK_IMAGE_ASPECT_DEPTH_BIT, 0, 1, 0, 1};
+    vkCmdClearDepthStencilImage(cmd, shadowMap_.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &one, 1, &range);
+    vk::transition(cmd, shadowMap_.image, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                   VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+  });
+  vk::destroyBuffer(ctx_, staging);
+}
+
+void Renderer::createTargets(VkExtent2D e) {
+  destroyTargets();
+  vk::ImageDesc c;
+  c.extent = e;
+  c.format = opt_.targetFormat;
+  c.samples = opt_.msaa;
+  c.usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT;
+  msaaColor_ = vk::createImage(ctx_, c);
+  vk::ImageDesc d = c;
+  d.format = kDepthFormat;
+  d.usage = VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT;
+  d.aspect = VK_IMAGE_ASPECT_DEPTH_BIT;
+  depth_ = vk::createImage(ctx_, d);
+  targetExtent_ = e;
+}
+
+void Renderer::destroyTargets() {
+  vk::destroyImage(ctx_, msaaColor_);
+  vk::destroyImage(ctx_, depth_);
+  targetExtent_ = {0, 0};
+}
+
+void Renderer::waitIdle() const { vkDeviceWaitIdle(ctx_.device()); }
+
+void Renderer::updateChunks(const World& world, const TerrainMesh& mesh, std::span<const ChunkCoord> changed) {
+  if (changed.empty()) return;
+  for (Frame& f : frames_) OE_VK(vkWaitForFences(ctx_.device(), 1, &f.fence, VK_TRUE, UINT64_MAX));
+  terrain_.update(world, mesh, changed);
+  shadowDirty_ = true;
+}
+
+void Renderer::clearChunks() {
+  waitIdle();
+  terrain_.clear();
+  shadowDirty_ = true;
+}
+
+glm::mat4 Renderer::lightMatrix(glm::vec3 sun) const {
+  glm::vec3 lo, hi;
+  terrain_.bounds(&lo, &hi);
+  glm::vec3 centre = 0.5f * (lo + hi);
+  float radius = std::max(0.5f * glm::length(hi - lo), 1.0f);
+  glm::vec3 up = std::fabs(sun.y) > 0.99f ? glm::vec3(0, 0, 1) : glm::vec3(0, 1, 0);
+  glm::mat4 view = glm::lookAtRH(centre + sun * radius * 2.0f, centre, up);
+  // Fit the orthographic box to the terrain's bounds as seen from the sun.
+  glm::vec3 mn(1e30f), mx(-1e30f);
+  for (int i = 0; i < 8; ++i) {
+    glm::vec3 corner((i & 1) ? hi.x : lo.x, (i & 2) ? hi.y : lo.y, (i & 4) ? hi.z : lo.z);
+    glm::vec3 p = glm::vec3(view * glm::vec4(corner, 1.0f));
+    mn = glm::min(mn, p), mx = glm::max(mx, p);
+  }
+  glm::mat4 proj = glm::orthoRH_ZO(mn.x, mx.x, mn.y, mx.y, -mx.z - 1.0f, -mn.z + 1.0f);
+  return proj * view;
+}
+
+void Renderer::drawChunks(VkCommandBuffer cmd, const Frustum* cull, bool positionsOnly) {
+  (void)positionsOnly;
+  for (auto& [c, g] : terrain_.chunks()) {
+    if (cull && !cull->intersectsBox(g.lo, g.hi)) {
+      stats_.chunksCulled++;
+      continue;
+    }
+    VkDeviceSize zero = 0;
+    vkCmdBindVertexBuffers(cmd, 0, 1, &g.buffer.buffer, &zero);
+    vkCmdBindIndexBuffer(cmd, g.buffer.buffer, g.indexOffset, VK_INDEX_TYPE_UINT32);
+    vkCmdDrawIndexed(cmd, g.indexCount, 1, 0, 0, 0);
+    if (cull) {
+      stats_.chunksDrawn++;
+      stats_.trianglesDrawn += g.indexCount / 3;
+    }
+  }
+}
+
+bool Renderer::render(const FrameParams& p, RenderTarget& target) {
+  Frame& f = frames_[frameIndex_];
+  VkDevice dev = ctx_.device();
+  OE_VK(vkWaitForFences(dev, 1, &f.fence, VK_TRUE, UINT64_MAX));
+  TargetImage ti;
+  if (!target.acquire(frameIndex_, ti)) return false;
+  VkExtent2D e = target.extent();
+  if (e.width != targetExtent_.width || e.height != targetExtent_.height) {
+    for (Frame& other : frames_) OE_VK(vkWaitForFences(dev, 1, &other.fence, VK_TRUE, UINT64_MAX));
+    createTargets(e);
+  }
+  stats_ = {};
+
+  glm::vec3 sun = sunDirection(p.sunAzimuthDegrees, p.sunElevationDegrees);
+  bool renderShadow = p.shadows && (shadowDirty_ || glm::length(sun - shadowSun_) > 1e-5f);
+  FrameUniforms u{};
+  Camera cam = p.camera;
+  cam.aspect = float(e.width) / float(e.height);
+  u.viewProj = cam.viewProjection();
+  u.invViewProj = glm::inverse(u.viewProj);
+  u.lightViewProj = lightMatrix(sun);
+  u.cameraPos = glm::vec4(cam.position, 1.0f);
+  u.sunDir = glm::vec4(sun, p.shadows ? 1.0f : 0.0f);
+  float warm = std::clamp(p.sunElevationDegrees / 30.0f, 0.0f, 1.0f);
+  u.sunColor = glm::vec4(glm::mix(glm::vec3(1.9f, 1.1f, 0.6f), glm::vec3(2.2f, 2.05f, 1.85f), warm), 1.0f);
+  u.skyZenith = glm::vec4(0.16f, 0.32f, 0.75f, 1.0f);
+  u.skyHorizon = glm::vec4(0.62f, 0.74f, 0.90f, 1.0f);
+  u.groundColor = glm::vec4(0.28f, 0.25f, 0.20f, 1.0f);
+  u.fog = glm::vec4(0.0016f, 0.0f, 1.0f, 0.0f);
+  u.brush = p.brush.value_or(glm::vec4(0.0f));
+  u.brushColor = glm::vec4(1.0f, 0.12f, 0.08f, 0.35f);
+  u.shadowParams = glm::vec4(1.0f / float(opt_.shadowMapSize), 0.35f, 0.0f, 0.0f);
+  for (int i = 0; i < kMaterialLayers; ++i) u.materialScale[i] = glm::vec4(materialTiling(MaterialId(i)), 0, 0, 0);
+  std::memcpy(f.uniforms.mapped, &u, sizeof u);
+
+  OE_VK(vkResetFences(dev, 1, &f.fence));
+  OE_VK(vkResetCommandBuffer(f.cmd, 0));
+  VkCommandBufferBeginInfo bi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+  bi.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+  OE_VK(vkBeginCommandBuffer(f.cmd, &bi));
+  VkCommandBuffer cmd = f.cmd;
+  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_, 0, 1, &f.set, 0, nullptr);
+
+  if (renderShadow) {
+    // Both frames in flight sample the shadow map: wait for the other one before overwriting it.
+    Frame& other = frames_[frameIndex_ ^ 1];
+    OE_VK(vkWaitForFences(dev, 1, &other.fence, VK_TRUE, UINT64_MAX));
+    vk::transition(cmd, shadowMap_.image, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                   VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL);
+    VkRenderingAttachmentInfo da{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    da.imageView = shadowMap_.view;
+    da.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+    da.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    da.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    da.clearValue.depthStencil = {1.0f, 0};
+    VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
+    ri.renderArea = {{0, 0}, {opt_.shadowMapSize, opt_.shadowMapSize}};
+    ri.layerCount = 1;
+    ri.pDepthAttachment = &da;
+    vkCmdBeginRendering(cmd, &ri);
+    VkViewport vp{0, 0, float(opt_.shadowMapSize), float(opt_.shadowMapSize), 0, 1};
+    VkRect2D sc{{0, 0}, {opt_.shadowMapSize, opt_.shadowMapSize}};
+    vkCmdSetViewport(cmd, 0, 1, &vp);
+    vkCmdSetScissor(cmd, 0, 1, &sc);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, shadowPipeline_);
+    drawChunks(cmd, nullptr, true);
+    vkCmdEndRendering(cmd);
+    vk::transition(cmd, shadowMap_.image, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
+                   VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+    shadowDirty_ = false;
+    shadowSun_ = sun;
+    stats_.shadowMapRendered = true;
+  }
+
+  vk::transition(cmd, msaaColor_.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                 VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
+  vk::transition(cmd, depth_.image, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                 VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL);
+  vk::transition(cmd, ti.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
+  VkRenderingAttachmentInfo ca{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+  ca.imageView = msaaColor_.view;
+  ca.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+  ca.resolveMode = VK_RESOLVE_MODE_AVERAGE_BIT;
+  ca.resolveImageView = ti.view;
+  ca.resolveImageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+  ca.loadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;  // the sky covers every pixel the terrain does not
+  ca.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+  VkRenderingAttachmentInfo da{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+  da.imageView = depth_.view;
+  da.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+  da.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+  da.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+  da.clearValue.depthStencil = {1.0f, 0};
+  VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
+  ri.renderArea = {{0, 0}, e};
+  ri.layerCount = 1;
+  ri.colorAttachmentCount = 1;
+  ri.pColorAttachments = &ca;
+  ri.pDepthAttachment = &da;
+  vkCmdBeginRendering(cmd, &ri);
+  VkViewport vp{0, 0, float(e.width), float(e.height), 0, 1};
+  VkRect2D sc{{0, 0}, e};
+  vkCmdSetViewport(cmd, 0, 1, &vp);
+  vkCmdSetScissor(cmd, 0, 1, &sc);
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, terrainPipeline_);
+  Frustum frustum(u.viewProj);
+  drawChunks(cmd, &frustum, false);
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, skyPipeline_);
+  vkCmdDraw(cmd, 3, 1, 0, 0);
+  vkCmdEndRendering(cmd);
+  vk::transition(cmd, ti.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, ti.finalLayout);
+  OE_VK(vkEndCommandBuffer(cmd));
+
+  VkPipelineStageFlags waitStage = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
+  VkSubmitInfo s{VK_STRUCTURE_TYPE_SUBMIT_INFO};
+  s.waitSemaphoreCount = ti.waitBeforeWriting ? 1 : 0;
+  s.pWaitSemaphores = &ti.waitBeforeWriting;
+  s.pWaitDstStageMask = &waitStage;
+  s.commandBufferCount = 1;
+  s.pCommandBuffers = &cmd;
+  s.signalSemaphoreCount = ti.signalWhenDone ? 1 : 0;
+  s.pSignalSemaphores = &ti.signalWhenDone;
+  OE_VK(vkQueueSubmit(ctx_.queue(), 1, &s, f.fence));
+  target.finish(ti);
+  frameIndex_ ^= 1;
+  return true;
+}
+
+}  // namespace oe::render

@@ -1,0 +1,92 @@
+#pragma once
+// Draws the terrain (tri-planar, shadowed, fogged, with a brush ring) and the sky into a render
+// target. It reads core meshes and never edits the scene: the caller tells it which chunks changed.
+#include <array>
+#include <memory>
+#include <optional>
+#include <span>
+
+#include <glm/vec4.hpp>
+
+#include "core/mesh/TerrainMesh.h"
+#include "core/pick/Camera.h"
+#include "core/pick/Frustum.h"
+#include "render/GpuResources.h"
+#include "render/GpuTerrain.h"
+#include "render/RenderTarget.h"
+
+namespace oe::render {
+
+struct RendererOptions {
+  VkFormat targetFormat = VK_FORMAT_R8G8B8A8_SRGB;
+  VkSampleCountFlagBits msaa = VK_SAMPLE_COUNT_4_BIT;
+  uint32_t shadowMapSize = 2048;
+  int textureSize = 256;
+};
+
+struct FrameParams {
+  Camera camera;
+  float sunAzimuthDegrees = 135.0f;  // compass direction the sun shines from: 0 = -z (north), 90 = +x
+  float sunElevationDegrees = 40.0f;
+  std::optional<glm::vec4> brush;    // xyz centre, w radius (voxels)
+  bool shadows = true;
+};
+
+struct FrameStats {
+  size_t chunksDrawn = 0, chunksCulled = 0, trianglesDrawn = 0;
+  bool shadowMapRendered = false;
+};
+
+class Renderer {
+ public:
+  Renderer(const vk::VulkanContext& ctx, const RendererOptions& options);
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  // Uploads the meshes of `changed` chunks; waits for frames in flight first. All of them appear
+  // together in the next frame.
+  void updateChunks(const World& world, const TerrainMesh& mesh, std::span<const ChunkCoord> changed);
+  void clearChunks();
+
+  // Records and submits one frame. Returns false (drawing nothing) when the target is out of date.
+  bool render(const FrameParams& params, RenderTarget& target);
+  void waitIdle() const;
+
+  const FrameStats& lastFrame() const { return stats_; }
+  const GpuTerrain& terrain() const { return terrain_; }
+
+  // The unit vector towards the sun for an azimuth and elevation in degrees.
+  static glm::vec3 sunDirection(float azimuthDegrees, float elevationDegrees);
+
+ private:
+  struct Frame {
+    VkCommandBuffer cmd = VK_NULL_HANDLE;
+    VkFence fence = VK_NULL_HANDLE;
+    vk::Buffer uniforms;
+    VkDescriptorSet set = VK_NULL_HANDLE;
+  };
+  void createTargets(VkExtent2D extent);
+  void destroyTargets();
+  void uploadTextures();
+  void drawChunks(VkCommandBuffer cmd, const Frustum* cull, bool positionsOnly);
+  glm::mat4 lightMatrix(glm::vec3 sunDir) const;
+
+  const vk::VulkanContext& ctx_;
+  RendererOptions opt_;
+  GpuTerrain terrain_;
+  vk::Image textures_, shadowMap_, msaaColor_, depth_;
+  VkExtent2D targetExtent_{0, 0};
+  VkSampler textureSampler_ = VK_NULL_HANDLE, shadowSampler_ = VK_NULL_HANDLE;
+  VkDescriptorSetLayout setLayout_ = VK_NULL_HANDLE;
+  VkDescriptorPool descriptorPool_ = VK_NULL_HANDLE;
+  VkPipelineLayout pipelineLayout_ = VK_NULL_HANDLE;
+  VkPipeline terrainPipeline_ = VK_NULL_HANDLE, shadowPipeline_ = VK_NULL_HANDLE, skyPipeline_ = VK_NULL_HANDLE;
+  std::array<Frame, 2> frames_;
+  uint32_t frameIndex_ = 0;
+  bool shadowDirty_ = true;
+  glm::vec3 shadowSun_{0.0f};
+  FrameStats stats_;
+};
+
+}  // namespace oe::render

@@ -1,0 +1,25 @@
+#pragma once
+// Procedural, tileable terrain material textures (one layer per built-in material), with a full
+// mip chain. RGB is sRGB-encoded albedo; alpha is a height used for blending between materials.
+#include <cstdint>
+#include <vector>
+
+#include "core/voxel/Materials.h"
+
+namespace oe::render {
+
+struct TextureArray {
+  int size = 0;                // width = height of mip 0
+  int layers = 0;
+  int mipLevels = 0;
+  // mips[level] holds `layers` images of (size >> level)^2 RGBA8 pixels, layer after layer.
+  std::vector<std::vector<uint8_t>> mips;
+};
+
+// Deterministic: the same size gives the same bytes. size must be a power of two >= 8.
+TextureArray makeTerrainTextures(int size);
+
+// Metres (voxels) per texture repeat for each material layer.
+float materialTiling(MaterialId m);
+
+}  // namespace oe::render

@@ -1,0 +1,184 @@
+#include "render/VulkanContext.h"
+
+#include <cstring>
+
+#include "render/VkCheck.h"
+
+namespace oe::vk {
+namespace {
+constexpr const char* kValidationLayer = "VK_LAYER_KHRONOS_validation";
+
+bool hasLayer(const char* name) {
+  uint32_t n = 0;
+  vkEnumerateInstanceLayerProperties(&n, nullptr);
+  std::vector<VkLayerProperties> layers(n);
+  vkEnumerateInstanceLayerProperties(&n, layers.data());
+  for (auto& l : layers)
+    if (std::strcmp(l.layerName, name) == 0) return true;
+  return false;
+}
+}  // namespace
+
+VkBool32 VulkanContext::onMessage(VkDebugUtilsMessageSeverityFlagBitsEXT severity, VkDebugUtilsMessageTypeFlagsEXT,
+                                  const VkDebugUtilsMessengerCallbackDataEXT* data, void* user) {
+  auto* self = static_cast<VulkanContext*>(user);
+  if (severity & (VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT)) {
+    self->validationCount_++;
+    std::lock_guard lock(self->messagesMutex_);
+    if (self->messages_.size() < 100) self->messages_.push_back(data->pMessage ? data->pMessage : "(no message)");
+    std::fprintf(stderr, "vulkan validation: %s\n", data->pMessage ? data->pMessage : "");
+  }
+  return VK_FALSE;
+}
+
+std::vector<std::string> VulkanContext::validationMessages() const {
+  std::lock_guard lock(messagesMutex_);
+  return messages_;
+}
+
+Result<std::unique_ptr<VulkanContext>> VulkanContext::create(const ContextOptions& opt) {
+  std::unique_ptr<VulkanContext> c(new VulkanContext());
+  try {
+    uint32_t apiVersion = 0;
+    if (vkEnumerateInstanceVersion(&apiVersion) != VK_SUCCESS || apiVersion < VK_API_VERSION_1_3)
+      return Error{"Vulkan 1.3 is not available (install mesa-vulkan-drivers for a CPU device)"};
+    std::vector<const char*> exts = opt.instanceExtensions;
+    std::vector<const char*> layers;
+    if (opt.validation) {
+      if (!hasLayer(kValidationLayer))
+        return Error{"the Vulkan validation layer is not installed (package vulkan-validationlayers)"};
+      layers.push_back(kValidationLayer);
+      exts.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
+    }
+    VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
+    app.pApplicationName = "Outdoor Editor";
+    app.apiVersion = VK_API_VERSION_1_3;
+    VkDebugUtilsMessengerCreateInfoEXT dbg{VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
+    dbg.messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
+    dbg.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
+                      VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT;
+    dbg.pfnUserCallback = &VulkanContext::onMessage;
+    dbg.pUserData = c.get();
+    VkInstanceCreateInfo ici{VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO};
+    ici.pNext = opt.validation ? &dbg : nullptr;  // also reports instance creation and destruction
+    ici.pApplicationInfo = &app;
+    ici.enabledLayerCount = uint32_t(layers.size());
+    ici.ppEnabledLayerNames = layers.data();
+    ici.enabledExtensionCount = uint32_t(exts.size());
+    ici.ppEnabledExtensionNames = exts.data();
+    VkResult r = vkCreateInstance(&ici, nullptr, &c->instance_);
+    if (r != VK_SUCCESS) return Error{std::string("cannot create a Vulkan instance: ") + resultName(r)};
+    if (opt.validation) {
+      auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
+          vkGetInstanceProcAddr(c->instance_, "vkCreateDebugUtilsMessengerEXT"));
+      if (create) OE_VK(create(c->instance_, &dbg, nullptr, &c->messenger_));
+    }
+
+    // Pick a Vulkan 1.3 device with dynamic rendering and a graphics queue, discrete GPUs first.
+    uint32_t n = 0;
+    vkEnumeratePhysicalDevices(c->instance_, &n, nullptr);
+    std::vector<VkPhysicalDevice> devices(n);
+    vkEnumeratePhysicalDevices(c->instance_, &n, devices.data());
+    int bestScore = -1;
+    for (VkPhysicalDevice d : devices) {
+      VkPhysicalDeviceProperties p;
+      vkGetPhysicalDeviceProperties(d, &p);
+      if (p.apiVersion < VK_API_VERSION_1_3) continue;
+      VkPhysicalDeviceVulkan13Features f13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
+      VkPhysicalDeviceFeatures2 f2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &f13};
+      vkGetPhysicalDeviceFeatures2(d, &f2);
+      if (!f13.dynamicRendering || !f13.synchronization2) continue;
+      uint32_t qn = 0;
+      vkGetPhysicalDeviceQueueFamilyProperties(d, &qn, nullptr);
+      std::vector<VkQueueFamilyProperties> qs(qn);
+      vkGetPhysicalDeviceQueueFamilyProperties(d, &qn, qs.data());
+      for (uint32_t i = 0; i < qn; ++i) {
+        if (!(qs[i].queueFlags & VK_QUEUE_GRAPHICS_BIT)) continue;
+        int score = p.deviceType == VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU ? 3
+                    : p.deviceType == VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU ? 2 : 1;
+        if (score > bestScore) bestScore = score, c->physical_ = d, c->queueFamily_ = i;
+        break;
+      }
+    }
+    if (!c->physical_) return Error{"no Vulkan 1.3 device with dynamic rendering and a graphics queue"};
+    vkGetPhysicalDeviceProperties(c->physical_, &c->props_);
+    vkGetPhysicalDeviceMemoryProperties(c->physical_, &c->memory_);
+
+    float priority = 1.0f;
+    VkDeviceQueueCreateInfo qci{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
+    qci.queueFamilyIndex = c->queueFamily_;
+    qci.queueCount = 1;
+    qci.pQueuePriorities = &priority;
+    VkPhysicalDeviceFeatures supported;
+    vkGetPhysicalDeviceFeatures(c->physical_, &supported);
+    VkPhysicalDeviceVulkan13Features f13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
+    f13.dynamicRendering = VK_TRUE;
+    f13.synchronization2 = VK_TRUE;
+    VkPhysicalDeviceFeatures2 f2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &f13};
+    f2.features.samplerAnisotropy = supported.samplerAnisotropy;
+    std::vector<const char*> devExts;
+    if (opt.swapchain) devExts.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
+    VkDeviceCreateInfo dci{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &f2};
+    dci.queueCreateInfoCount = 1;
+    dci.pQueueCreateInfos = &qci;
+    dci.enabledExtensionCount = uint32_t(devExts.size());
+    dci.ppEnabledExtensionNames = devExts.data();
+    r = vkCreateDevice(c->physical_, &dci, nullptr, &c->device_);
+    if (r != VK_SUCCESS) return Error{std::string("cannot create a Vulkan device: ") + resultName(r)};
+    vkGetDeviceQueue(c->device_, c->queueFamily_, 0, &c->queue_);
+    VkCommandPoolCreateInfo pci{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
+    pci.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
+    pci.queueFamilyIndex = c->queueFamily_;
+    OE_VK(vkCreateCommandPool(c->device_, &pci, nullptr, &c->pool_));
+  } catch (const VulkanError& e) {
+    return Error{e.what()};
+  }
+  return c;
+}
+
+VulkanContext::~VulkanContext() {
+  if (device_) {
+    vkDeviceWaitIdle(device_);
+    if (pool_) vkDestroyCommandPool(device_, pool_, nullptr);
+    vkDestroyDevice(device_, nullptr);
+  }
+  if (messenger_) {
+    auto destroy = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(
+        vkGetInstanceProcAddr(instance_, "vkDestroyDebugUtilsMessengerEXT"));
+    if (destroy) destroy(instance_, messenger_, nullptr);
+  }
+  if (instance_) vkDestroyInstance(instance_, nullptr);
+}
+
+uint32_t VulkanContext::memoryType(uint32_t typeBits, VkMemoryPropertyFlags flags) const {
+  for (uint32_t i = 0; i < memory_.memoryTypeCount; ++i)
+    if ((typeBits & (1u << i)) && (memory_.memoryTypes[i].propertyFlags & flags) == flags) return i;
+  throw VulkanError("no Vulkan memory type with the required properties");
+}
+
+void VulkanContext::submitAndWait(const std::function<void(VkCommandBuffer)>& f) const {
+  VkCommandBufferAllocateInfo ai{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+  ai.commandPool = pool_;
+  ai.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+  ai.commandBufferCount = 1;
+  VkCommandBuffer cmd;
+  OE_VK(vkAllocateCommandBuffers(device_, &ai, &cmd));
+  VkCommandBufferBeginInfo bi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+  bi.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+  OE_VK(vkBeginCommandBuffer(cmd, &bi));
+  f(cmd);
+  OE_VK(vkEndCommandBuffer(cmd));
+  VkFenceCreateInfo fci{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+  VkFence fence;
+  OE_VK(vkCreateFence(device_, &fci, nullptr, &fence));
+  VkSubmitInfo si{VK_STRUCTURE_TYPE_SUBMIT_INFO};
+  si.commandBufferCount = 1;
+  si.pCommandBuffers = &cmd;
+  VkResult r = vkQueueSubmit(queue_, 1, &si, fence);
+  if (r == VK_SUCCESS) r = vkWaitForFences(device_, 1, &fence, VK_TRUE, UINT64_MAX);
+  vkDestroyFence(device_, fence, nullptr);
+  vkFreeCommandBuffers(device_, pool_, 1, &cmd);
+  if (r != VK_SUCCESS) fail(r, "vkQueueSubmit/vkWaitForFences");
+}
+
+}  // namespace oe::vk

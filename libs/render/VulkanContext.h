@@ -1,0 +1,67 @@
+#pragma once
+// Instance, device, queue and command pool; optional Khronos validation with a message counter.
+#include <atomic>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include <vulkan/vulkan.h>
+
+#include "core/util/Result.h"
+
+namespace oe::vk {
+
+struct ContextOptions {
+  bool validation = false;                       // enable VK_LAYER_KHRONOS_validation
+  std::vector<const char*> instanceExtensions;   // e.g. from glfwGetRequiredInstanceExtensions
+  bool swapchain = false;                        // enable VK_KHR_swapchain on the device
+};
+
+class VulkanContext {
+ public:
+  // Fails with a message when no Vulkan 1.3 device with a graphics queue exists, or the validation
+  // layer was asked for and is not installed.
+  static Result<std::unique_ptr<VulkanContext>> create(const ContextOptions& options);
+  ~VulkanContext();
+  VulkanContext(const VulkanContext&) = delete;
+  VulkanContext& operator=(const VulkanContext&) = delete;
+
+  VkInstance instance() const { return instance_; }
+  VkPhysicalDevice physicalDevice() const { return physical_; }
+  VkDevice device() const { return device_; }
+  VkQueue queue() const { return queue_; }
+  uint32_t queueFamily() const { return queueFamily_; }
+  VkCommandPool commandPool() const { return pool_; }
+  const VkPhysicalDeviceProperties& properties() const { return props_; }
+  std::string deviceName() const { return props_.deviceName; }
+
+  // A memory type index with all of `flags` among `typeBits`; throws if there is none.
+  uint32_t memoryType(uint32_t typeBits, VkMemoryPropertyFlags flags) const;
+  // Records f into a one-time command buffer, submits it and waits for it.
+  void submitAndWait(const std::function<void(VkCommandBuffer)>& f) const;
+
+  // Validation messages of warning or error severity seen so far (thread-safe).
+  size_t validationMessageCount() const { return validationCount_.load(); }
+  std::vector<std::string> validationMessages() const;
+
+ private:
+  VulkanContext() = default;
+  static VKAPI_ATTR VkBool32 VKAPI_CALL onMessage(VkDebugUtilsMessageSeverityFlagBitsEXT, VkDebugUtilsMessageTypeFlagsEXT,
+                                                  const VkDebugUtilsMessengerCallbackDataEXT*, void*);
+  VkInstance instance_ = VK_NULL_HANDLE;
+  VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
+  VkPhysicalDevice physical_ = VK_NULL_HANDLE;
+  VkDevice device_ = VK_NULL_HANDLE;
+  VkQueue queue_ = VK_NULL_HANDLE;
+  uint32_t queueFamily_ = 0;
+  VkCommandPool pool_ = VK_NULL_HANDLE;
+  VkPhysicalDeviceProperties props_{};
+  VkPhysicalDeviceMemoryProperties memory_{};
+  std::atomic<size_t> validationCount_{0};
+  mutable std::mutex messagesMutex_;
+  std::vector<std::string> messages_;
+};
+
+}  // namespace oe::vk

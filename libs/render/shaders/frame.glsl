@@ -1,0 +1,32 @@
+// Per-frame constants shared by every pass (std140). Mirrors FrameUniforms in FrameUniforms.h.
+layout(set = 0, binding = 0, std140) uniform Frame {
+  mat4 viewProj;
+  mat4 lightViewProj;
+  mat4 invViewProj;
+  vec4 cameraPos;     // xyz
+  vec4 sunDir;        // xyz: unit vector towards the sun; w: 1 when shadows are on
+  vec4 sunColor;      // rgb, linear
+  vec4 skyZenith;     // rgb
+  vec4 skyHorizon;    // rgb
+  vec4 groundColor;   // rgb, for hemisphere ambient
+  vec4 fog;           // x: density per voxel, y: height falloff, z: exposure
+  vec4 brush;         // xyz centre, w radius (<= 0: no brush)
+  vec4 brushColor;    // rgb, a: ring width in voxels at distance 0
+  vec4 shadowParams;  // x: 1 / shadow map size, y: normal offset (voxels)
+  vec4 materialScale[16];  // x: metres per texture repeat
+} frame;
+
+vec3 tonemapAces(vec3 x) {
+  // Narkowicz's fit of the ACES filmic curve.
+  x *= frame.fog.z;
+  return clamp((x * (2.51 * x + 0.03)) / (x * (2.43 * x + 0.59) + 0.14), 0.0, 1.0);
+}
+
+vec3 skyColor(vec3 dir) {
+  float h = clamp(dir.y, -1.0, 1.0);
+  vec3 sky = mix(frame.skyHorizon.rgb, frame.skyZenith.rgb, pow(max(h, 0.0), 0.5));
+  sky = mix(sky, frame.groundColor.rgb * 0.6, smoothstep(0.0, -0.25, h));
+  float s = max(dot(dir, frame.sunDir.xyz), 0.0);
+  sky += frame.sunColor.rgb * (0.35 * pow(s, 8.0) + 0.25 * pow(s, 64.0));
+  return sky;
+}
