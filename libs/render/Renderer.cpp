@@ -326,7 +326,7 @@ bool Renderer::render(const FrameParams& p, RenderTarget& target) {
   u.groundColor = glm::vec4(0.28f, 0.25f, 0.20f, 1.0f);
   u.fog = glm::vec4(0.0016f, 0.0f, 1.0f, 0.0f);
   u.brush = p.brush.value_or(glm::vec4(0.0f));
-  u.brushColor = glm::vec4(1.0f, 0.12f, 0.08f, 0.35f);
+  u.brushColor = glm::vec4(0.9f, 0.05f, 0.03f, 0.35f);  // linear display colour after tone mapping
   u.shadowParams = glm::vec4(1.0f / float(opt_.shadowMapSize), 0.35f, 0.0f, 0.0f);
   for (int i = 0; i < kMaterialLayers; ++i) u.materialScale[i] = glm::vec4(materialTiling(MaterialId(i)), 0, 0, 0);
   std::memcpy(f.uniforms.mapped, &u, sizeof u);

@@ -77,13 +77,15 @@ void main() {
   float fogAmount = 1.0 - exp(-dist * frame.fog.x);
   color = mix(color, skyColor(toFrag / max(dist, 1e-4)), fogAmount);
 
-  // Brush footprint: a ring where the brush sphere meets the surface.
+
+  color = tonemapAces(color);
+  // Brush footprint: a ring where the brush sphere meets the surface, in a fixed display colour.
   if (frame.brush.w > 0.0) {
     float d = length(inWorld - frame.brush.xyz);
     float width = frame.brushColor.a + 0.003 * dist;
     float ring = 1.0 - smoothstep(0.0, width, abs(d - frame.brush.w));
-    float inside = d < frame.brush.w ? 0.12 : 0.0;
-    color = mix(color, frame.brushColor.rgb * 4.0, clamp(ring + inside, 0.0, 1.0));
+    float inside = d < frame.brush.w ? 0.15 : 0.0;
+    color = mix(color, frame.brushColor.rgb, clamp(ring + inside, 0.0, 1.0));
   }
-  outColor = vec4(tonemapAces(color), 1.0);
+  outColor = vec4(color, 1.0);
 }

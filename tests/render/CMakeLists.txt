@@ -1,0 +1,7 @@
+find_package(GTest REQUIRED)
+add_executable(oe_render_tests RenderTest.cpp ImageChecks.cpp)
+target_link_libraries(oe_render_tests PRIVATE oe_render oe_core oe_warnings GTest::gtest GTest::gtest_main)
+target_compile_definitions(oe_render_tests PRIVATE OE_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
+include(GoogleTest)
+# Real Vulkan (lavapipe where there is no GPU) with the Khronos validation layer on.
+gtest_discover_tests(oe_render_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS render ENVIRONMENT "XDG_RUNTIME_DIR=/tmp")

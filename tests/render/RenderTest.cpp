@@ -1,0 +1,226 @@
+// Renders real frames with Vulkan (lavapipe on machines without a GPU), validation layer on: any
+// validation message fails the test.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+
+#include <glm/geometric.hpp>
+
+#include "ImageChecks.h"
+#include "core/mesh/MarchingCubes.h"
+#include "core/voxel/generators/Generator.h"
+#include "render/OffscreenTarget.h"
+#include "render/Renderer.h"
+#include "render/VulkanContext.h"
+
+namespace oe {
+namespace {
+
+using test::pixel;
+
+constexpr VkExtent2D kSize{320, 180};
+
+std::unique_ptr<vk::VulkanContext> makeContext() {
+  vk::ContextOptions o;
+  o.validation = true;
+  auto c = vk::VulkanContext::create(o);
+  if (!c) ADD_FAILURE() << c.error();
+  return c ? std::move(c.value()) : nullptr;
+}
+
+class RenderDefaultScene : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    Box b = presetBounds("default", {256, 128, 256});
+    world_ = new World(b);
+    std::string err;
+    generateWorld(*world_, *makeGenerator("default", 1, b, &err));
+    mesh_ = new TerrainMesh(*world_);
+    changed_ = new std::vector<ChunkCoord>(mesh_->update(*world_, MarchingCubes()));
+  }
+  static void TearDownTestSuite() {
+    delete changed_;
+    delete mesh_;
+    delete world_;
+  }
+  void SetUp() override {
+    ctx_ = makeContext();
+    ASSERT_TRUE(ctx_);
+    renderer_ = std::make_unique<render::Renderer>(*ctx_, render::RendererOptions{});
+    renderer_->updateChunks(*world_, *mesh_, *changed_);
+  }
+  void TearDown() override {
+    renderer_.reset();
+    ASSERT_TRUE(ctx_);
+    size_t n = ctx_->validationMessageCount();
+    auto msgs = ctx_->validationMessages();
+    ctx_.reset();
+    EXPECT_EQ(n, 0u) << (msgs.empty() ? "" : msgs[0]);
+  }
+
+  // The overview the render command uses by default.
+  static Camera overview() {
+    glm::vec3 lo(world_->bounds().min), hi(world_->bounds().max), size = hi - lo, c = 0.5f * (lo + hi);
+    return Camera::lookAt({c.x - 0.42f * size.x, lo.y + 0.95f * size.y, c.z + 0.62f * size.z},
+                          {c.x + 0.05f * size.x, lo.y + 0.22f * size.y, c.z - 0.05f * size.z}, 60.0f, 16.0f / 9.0f);
+  }
+  Image8 render(const render::FrameParams& p) {
+    render::OffscreenTarget target(*ctx_, kSize);
+    EXPECT_TRUE(renderer_->render(p, target));
+    return target.readPixels();
+  }
+  static float surfaceY(int x, int z) {
+    for (int y = world_->bounds().max.y - 1; y > 0; --y)
+      if (world_->get({x, y, z}).solid()) return float(y);
+    return 0.0f;
+  }
+
+  static World* world_;
+  static TerrainMesh* mesh_;
+  static std::vector<ChunkCoord>* changed_;
+  std::unique_ptr<vk::VulkanContext> ctx_;
+  std::unique_ptr<render::Renderer> renderer_;
+};
+World* RenderDefaultScene::world_ = nullptr;
+TerrainMesh* RenderDefaultScene::mesh_ = nullptr;
+std::vector<ChunkCoord>* RenderDefaultScene::changed_ = nullptr;
+
+TEST_F(RenderDefaultScene, SkyAboveTerrainBelowWithGrassAndRock) {
+  render::FrameParams p;
+  p.camera = overview();
+  Image8 im = render(p);
+  ASSERT_EQ(im.width, 320);
+  int skyTop = 0, skyBottom = 0, green = 0, grey = 0, terrain = 0;
+  for (int x = 0; x < im.width; ++x) {
+    skyTop += test::isSky(pixel(im, x, 2));
+    skyBottom += test::isSky(pixel(im, x, im.height - 3));
+  }
+  for (int y = im.height / 3; y < im.height; ++y)
+    for (int x = 0; x < im.width; ++x) {
+      auto c = pixel(im, x, y);
+      if (test::isSky(c)) continue;
+      ++terrain;
+      green += test::isGreen(c);
+      grey += test::isGrey(c);
+    }
+  EXPECT_GT(skyTop, im.width * 9 / 10) << "the top row should be sky";
+  EXPECT_LT(skyBottom, im.width / 10) << "the bottom row should be terrain";
+  double g = double(green) / terrain, r = double(grey) / terrain;
+  EXPECT_GT(g, 0.25) << "grass fraction";
+  EXPECT_LT(g, 0.85);
+  EXPECT_GT(r, 0.05) << "rock fraction";
+  EXPECT_LT(r, 0.60);
+}
+
+TEST_F(RenderDefaultScene, BrushRingAppearsOnlyWhereRequested) {
+  // The meadow of the default scene.
+  int mx = -51, mz = 51;
+  glm::vec3 centre(float(mx), surfaceY(mx, mz), float(mz));
+  render::FrameParams p;
+  p.camera = Camera::lookAt(centre + glm::vec3(0, 45, 60), centre, 60.0f, 16.0f / 9.0f);
+  Image8 without = render(p);
+  p.brush = glm::vec4(centre, 8.0f);
+  Image8 with = render(p);
+  auto redPixels = [](const Image8& im, int* sx, int* sy) {
+    int n = 0;
+    for (int y = 0; y < im.height; ++y)
+      for (int x = 0; x < im.width; ++x)
+        if (test::isRed(pixel(im, x, y))) ++n, *sx += x, *sy += y;
+    return n;
+  };
+  int ax = 0, ay = 0, bx = 0, by = 0;
+  EXPECT_EQ(redPixels(without, &ax, &ay), 0);
+  int n = redPixels(with, &bx, &by);
+  ASSERT_GT(n, 30);  // a ring of about 15 px radius, 1-2 px wide
+  // The ring is centred where the brush centre projects (the image centre: the camera looks at it).
+  EXPECT_NEAR(double(bx) / n, kSize.width / 2.0, 20.0);
+  EXPECT_NEAR(double(by) / n, kSize.height / 2.0, 20.0);
+}
+
+TEST_F(RenderDefaultScene, SunDirectionChangesTheShadows) {
+  render::FrameParams p;
+  p.camera = overview();
+  p.sunAzimuthDegrees = 135;
+  p.sunElevationDegrees = 40;
+  Image8 a = render(p);
+  p.sunAzimuthDegrees = 290;
+  p.sunElevationDegrees = 20;
+  Image8 b = render(p);
+  EXPECT_GT(test::fractionDiffering(a, b, 30), 0.10);
+  // Without shadows the cliff's shadow disappears: the image brightens where it was.
+  p.sunAzimuthDegrees = 135;
+  p.sunElevationDegrees = 40;
+  p.shadows = false;
+  Image8 c = render(p);
+  double diff = test::fractionDiffering(a, c, 30);
+  EXPECT_GT(diff, 0.01);
+  long sumA = 0, sumC = 0;
+  for (size_t i = 0; i < a.pixels.size(); i += 4) sumA += a.pixels[i + 1], sumC += c.pixels[i + 1];
+  EXPECT_GT(sumC, sumA);
+}
+
+TEST_F(RenderDefaultScene, MatchesTheGoldenImage) {
+  // To update after an intended visual change:
+  //   OE_UPDATE_GOLDEN=1 build/tests/render/oe_render_tests --gtest_filter='*Golden*'
+  render::FrameParams p;
+  p.camera = overview();
+  Image8 im = render(p);
+  std::string path = std::string(OE_GOLDEN_DIR) + "/default_overview_320x180.png";
+  if (std::getenv("OE_UPDATE_GOLDEN")) {
+    ASSERT_TRUE(writePng(path, im).ok());
+    GTEST_SKIP() << "golden image updated: " << path;
+  }
+  auto golden = readPng(path);
+  ASSERT_TRUE(golden.ok()) << golden.error();
+  ASSERT_EQ(golden->width, im.width);
+  ASSERT_EQ(golden->height, im.height);
+  if (golden->channels != im.channels) GTEST_FAIL() << "golden has " << golden->channels << " channels";
+  double f = test::fractionDiffering(golden.value(), im, 24);
+  if (f >= 0.02) (void)writePng(path + ".actual.png", im);
+  EXPECT_LT(f, 0.02) << "fraction of pixels differing by more than 24/255; actual image written beside the golden";
+}
+
+TEST_F(RenderDefaultScene, FrustumCullingSkipsChunksBehindTheCamera) {
+  render::FrameParams p;
+  Box b = world_->bounds();
+  glm::vec3 eye(float(b.min.x) + 10.0f, 90.0f, 0.0f);
+  p.camera = Camera::lookAt(eye, eye + glm::vec3(-1, -0.3f, 0), 60.0f, 16.0f / 9.0f);  // facing out of the world
+  (void)render(p);
+  EXPECT_GT(renderer_->lastFrame().chunksCulled, renderer_->terrain().chunks().size() / 2);
+  p.camera = overview();
+  (void)render(p);
+  EXPECT_GT(renderer_->lastFrame().chunksDrawn, renderer_->lastFrame().chunksCulled);
+}
+
+TEST(RenderLifetime, RepeatedCreateUploadDestroyLeaksNothing) {
+  Box b = presetBounds("hills", {96, 64, 96});
+  World w(b);
+  std::string err;
+  generateWorld(w, *makeGenerator("hills", 3, b, &err));
+  TerrainMesh mesh(w);
+  auto all = mesh.update(w, MarchingCubes());
+  auto ctx = makeContext();
+  ASSERT_TRUE(ctx);
+  for (int round = 0; round < 3; ++round) {
+    render::Renderer r(*ctx, {});
+    render::OffscreenTarget target(*ctx, {64, 36});
+    for (int i = 0; i < 8; ++i) {
+      r.updateChunks(w, mesh, all);  // re-upload everything, replacing the old buffers
+      render::FrameParams p;
+      p.camera = Camera::lookAt({0, 80, 90}, {0, 20, 0}, 60.0f, 16.0f / 9.0f);
+      ASSERT_TRUE(r.render(p, target));
+    }
+    EXPECT_EQ(r.terrain().chunks().size(), size_t(std::count_if(mesh.meshes().begin(), mesh.meshes().end(),
+                                                                [](const ChunkMesh& m) { return !m.empty(); })));
+    r.clearChunks();
+    EXPECT_TRUE(r.terrain().chunks().empty());
+  }
+  size_t n = ctx->validationMessageCount();
+  auto msgs = ctx->validationMessages();
+  ctx.reset();  // leaked objects would be reported now
+  EXPECT_EQ(n, 0u) << (msgs.empty() ? "" : msgs[0]);
+}
+
+}  // namespace
+}  // namespace oe
