@@ -12,3 +12,6 @@ if(VTK_FOUND)
 else()
   message(STATUS "bench: VTK 9 not found, meshing benchmark runs without its peer")
 endif()
+
+add_executable(bench_render bench_render.cpp)
+target_link_libraries(bench_render PRIVATE oe_core oe_render oe_warnings benchmark::benchmark)

@@ -10,25 +10,25 @@ OffscreenTarget::OffscreenTarget(const vk::VulkanContext& ctx, VkExtent2D extent
   d.extent = extent;
   d.format = VK_FORMAT_R8G8B8A8_SRGB;
   d.usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
-  image_ = vk::createImage(ctx, d);
+  for (vk::Image& im : images_) im = vk::createImage(ctx, d);
 }
 
 OffscreenTarget::~OffscreenTarget() {
   vkDeviceWaitIdle(ctx_.device());
-  vk::destroyImage(ctx_, image_);
+  for (vk::Image& im : images_) vk::destroyImage(ctx_, im);
 }
 
-bool OffscreenTarget::acquire(uint32_t, TargetImage& out) {
+bool OffscreenTarget::acquire(uint32_t slot, TargetImage& out) {
   out = {};
-  out.image = image_.image;
-  out.view = image_.view;
+  out.image = images_[slot & 1].image;
+  out.view = images_[slot & 1].view;
   out.finalLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
-  rendered_ = true;
+  last_ = int(slot & 1);
   return true;
 }
 
 Image8 OffscreenTarget::readPixels() {
-  if (!rendered_) throw std::logic_error("OffscreenTarget::readPixels before any frame");
+  if (last_ < 0) throw std::logic_error("OffscreenTarget::readPixels before any frame");
   VkExtent2D e = extent();
   VkDeviceSize bytes = VkDeviceSize(e.width) * e.height * 4;
   vk::Buffer buf = vk::createBuffer(ctx_, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, true);
@@ -36,7 +36,7 @@ Image8 OffscreenTarget::readPixels() {
     VkBufferImageCopy region{};
     region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
     region.imageExtent = {e.width, e.height, 1};
-    vkCmdCopyImageToBuffer(cmd, image_.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, buf.buffer, 1, &region);
+    vkCmdCopyImageToBuffer(cmd, images_[last_].image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, buf.buffer, 1, &region);
   });
   Image8 im{int(e.width), int(e.height), 4, std::vector<uint8_t>(size_t(bytes))};
   std::memcpy(im.pixels.data(), buf.mapped, size_t(bytes));

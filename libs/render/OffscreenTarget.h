@@ -1,5 +1,5 @@
 #pragma once
-// A headless render target: an sRGB colour image that can be read back to pixels.
+// A headless render target: sRGB colour images (one per frame slot) that can be read back to pixels.
 #include "core/io/Png.h"
 #include "render/GpuResources.h"
 #include "render/RenderTarget.h"
@@ -11,8 +11,8 @@ class OffscreenTarget final : public RenderTarget {
   OffscreenTarget(const vk::VulkanContext& ctx, VkExtent2D extent);
   ~OffscreenTarget() override;
 
-  VkExtent2D extent() const override { return image_.desc.extent; }
-  VkFormat format() const override { return image_.desc.format; }
+  VkExtent2D extent() const override { return images_[0].desc.extent; }
+  VkFormat format() const override { return images_[0].desc.format; }
   bool acquire(uint32_t slot, TargetImage& out) override;
   void finish(const TargetImage&) override {}
 
@@ -21,8 +21,8 @@ class OffscreenTarget final : public RenderTarget {
 
  private:
   const vk::VulkanContext& ctx_;
-  vk::Image image_;
-  bool rendered_ = false;
+  vk::Image images_[2];  // one per frame slot, so two frames in flight never share an image
+  int last_ = -1;
 };
 
 }  // namespace oe::render

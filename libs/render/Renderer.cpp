@@ -278,13 +278,20 @@ glm::mat4 Renderer::lightMatrix(glm::vec3 sun) const {
   return proj * view;
 }
 
-void Renderer::drawChunks(VkCommandBuffer cmd, const Frustum* cull, bool positionsOnly) {
-  (void)positionsOnly;
+void Renderer::drawChunks(VkCommandBuffer cmd, const Frustum* cull, const glm::vec3* eye) {
+  // Visible chunks, nearest first, so the depth test rejects hidden fragments before shading them.
+  drawList_.clear();
   for (auto& [c, g] : terrain_.chunks()) {
     if (cull && !cull->intersectsBox(g.lo, g.hi)) {
       stats_.chunksCulled++;
       continue;
     }
+    float d = eye ? glm::length(0.5f * (g.lo + g.hi) - *eye) : 0.0f;
+    drawList_.push_back({d, &g});
+  }
+  if (eye) std::sort(drawList_.begin(), drawList_.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (auto& [dist, gp] : drawList_) {
+    const GpuChunk& g = *gp;
     VkDeviceSize zero = 0;
     vkCmdBindVertexBuffers(cmd, 0, 1, &g.buffer.buffer, &zero);
     vkCmdBindIndexBuffer(cmd, g.buffer.buffer, g.indexOffset, VK_INDEX_TYPE_UINT32);
@@ -361,7 +368,7 @@ bool Renderer::render(const FrameParams& p, RenderTarget& target) {
     vkCmdSetViewport(cmd, 0, 1, &vp);
     vkCmdSetScissor(cmd, 0, 1, &sc);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, shadowPipeline_);
-    drawChunks(cmd, nullptr, true);
+    drawChunks(cmd, nullptr, nullptr);
     vkCmdEndRendering(cmd);
     vk::transition(cmd, shadowMap_.image, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
                    VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
@@ -402,7 +409,7 @@ bool Renderer::render(const FrameParams& p, RenderTarget& target) {
   vkCmdSetScissor(cmd, 0, 1, &sc);
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, terrainPipeline_);
   Frustum frustum(u.viewProj);
-  drawChunks(cmd, &frustum, false);
+  drawChunks(cmd, &frustum, &cam.position);
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, skyPipeline_);
   vkCmdDraw(cmd, 3, 1, 0, 0);
   vkCmdEndRendering(cmd);

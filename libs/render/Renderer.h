@@ -69,7 +69,8 @@ class Renderer {
   void createTargets(VkExtent2D extent);
   void destroyTargets();
   void uploadTextures();
-  void drawChunks(VkCommandBuffer cmd, const Frustum* cull, bool positionsOnly);
+  // Draws the uploaded chunks; with cull, only those in the frustum, sorted near to far from eye.
+  void drawChunks(VkCommandBuffer cmd, const Frustum* cull, const glm::vec3* eye);
   glm::mat4 lightMatrix(glm::vec3 sunDir) const;
 
   const vk::VulkanContext& ctx_;
@@ -87,6 +88,7 @@ class Renderer {
   bool shadowDirty_ = true;
   glm::vec3 shadowSun_{0.0f};
   FrameStats stats_;
+  std::vector<std::pair<float, const GpuChunk*>> drawList_;  // reused every frame
 };
 
 }  // namespace oe::render

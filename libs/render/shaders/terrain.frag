@@ -16,11 +16,13 @@ layout(location = 0) out vec4 outColor;
 // Tri-planar sample of one material layer: three projections blended by the normal, so steep
 // walls and cave ceilings are not stretched.
 vec4 triplanar(uint layer, vec3 p, vec3 blend) {
+  // Projections with a negligible weight are skipped: most surfaces need one or two samples.
   float s = 1.0 / frame.materialScale[layer].x;
-  vec4 x = texture(materials, vec3(p.zy * s, float(layer)));
-  vec4 y = texture(materials, vec3(p.xz * s, float(layer)));
-  vec4 z = texture(materials, vec3(p.xy * s, float(layer)));
-  return x * blend.x + y * blend.y + z * blend.z;
+  vec4 c = vec4(0.0);
+  if (blend.x > 0.02) c += blend.x * texture(materials, vec3(p.zy * s, float(layer)));
+  if (blend.y > 0.02) c += blend.y * texture(materials, vec3(p.xz * s, float(layer)));
+  if (blend.z > 0.02) c += blend.z * texture(materials, vec3(p.xy * s, float(layer)));
+  return c;
 }
 
 float shadowFactor(vec3 p, vec3 n) {
@@ -29,41 +31,39 @@ float shadowFactor(vec3 p, vec3 n) {
   vec3 uvz = l.xyz / l.w;
   vec2 uv = uvz.xy * 0.5 + 0.5;
   if (any(lessThan(uv, vec2(0.0))) || any(greaterThan(uv, vec2(1.0)))) return 1.0;
+  // Four bilinear comparison taps (each already a 2x2 percentage-closer filter).
   float t = frame.shadowParams.x, sum = 0.0;
-  for (int y = -1; y <= 1; ++y)
-    for (int x = -1; x <= 1; ++x) sum += texture(shadowMap, vec3(uv + vec2(x, y) * t, uvz.z));
-  return sum / 9.0;
+  for (int y = 0; y < 2; ++y)
+    for (int x = 0; x < 2; ++x) sum += texture(shadowMap, vec3(uv + (vec2(x, y) - 0.5) * t, uvz.z));
+  return sum * 0.25;
 }
 
 void main() {
   vec3 n = normalize(inNormal);
   vec3 blend = pow(abs(n), vec3(4.0));
   blend /= blend.x + blend.y + blend.z;
+  blend = max(blend - 0.02, 0.0);
+  blend /= blend.x + blend.y + blend.z;
 
-  float w[16] = float[16](inW0.x, inW0.y, inW0.z, inW0.w, inW1.x, inW1.y, inW1.z, inW1.w,
-                          inW2.x, inW2.y, inW2.z, inW2.w, inW3.x, inW3.y, inW3.z, inW3.w);
-  // Height-aware blending: where materials meet, the one whose texture is locally higher (alpha)
-  // wins, which breaks up the straight triangle edges of the weights.
-  vec4 samples[3];
-  float weights[3];
-  uint count = 0u;
-  float best = 0.0;
-  for (uint i = 0u; i < 16u && count < 3u; ++i) {
-    if (w[i] < 0.002) continue;
-    vec4 t = triplanar(i, inWorld, blend);
-    samples[count] = t;
-    weights[count] = w[i] + t.a * 0.5;
-    best = max(best, weights[count]);
-    ++count;
+  // Height-aware blending: a material's weight is raised where its texture is locally higher
+  // (alpha), then sharpened, which breaks up the straight triangle edges of the weights. Written
+  // without dynamically indexed arrays, which are slow on CPU Vulkan drivers.
+  vec3 albedoSum = vec3(0.0);
+  float weightSum = 0.0;
+  vec4 weights[4] = vec4[4](inW0, inW1, inW2, inW3);
+  for (int v = 0; v < 4; ++v) {
+    for (int c = 0; c < 4; ++c) {
+      float wi = weights[v][c];
+      if (wi < 0.002) continue;
+      vec4 t = triplanar(uint(v * 4 + c), inWorld, blend);
+      float k = wi * (0.35 + t.a);
+      k *= k;
+      k *= k;
+      albedoSum += t.rgb * k;
+      weightSum += k;
+    }
   }
-  vec3 albedo = vec3(0.0);
-  float total = 0.0;
-  for (uint i = 0u; i < count; ++i) {
-    float k = max(weights[i] - best + 0.25, 0.0);
-    albedo += samples[i].rgb * k;
-    total += k;
-  }
-  albedo /= max(total, 1e-4);
+  vec3 albedo = albedoSum / max(weightSum, 1e-6);
 
   vec3 l = frame.sunDir.xyz;
   float ndl = max(dot(n, l), 0.0);

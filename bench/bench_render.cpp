@@ -1,0 +1,134 @@
+// Frame time of the default scene (256 x 128 x 256, with its shadow map cached and re-rendered),
+// and chunk upload cost. Runs on whatever Vulkan device there is: lavapipe here, an H100 through
+// the device tool. Prints frames per second against the bars (10 fps at 1280x720 on lavapipe,
+// 240 fps at 1920x1080 on an H100).
+//   bench_render [--size WxH] [--benchmark_* options]
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <memory>
+#include <string>
+
+#include "BenchUtil.h"
+#include "core/mesh/MarchingCubes.h"
+#include "core/voxel/generators/Generator.h"
+#include "render/OffscreenTarget.h"
+#include "render/Renderer.h"
+#include "render/VulkanContext.h"
+
+namespace {
+
+struct Scene {
+  std::unique_ptr<oe::World> world;
+  std::unique_ptr<oe::TerrainMesh> mesh;
+  std::vector<oe::ChunkCoord> chunks;
+  std::unique_ptr<oe::vk::VulkanContext> ctx;
+  std::unique_ptr<oe::render::Renderer> renderer;
+  std::unique_ptr<oe::render::OffscreenTarget> target;
+  oe::render::FrameParams params;
+};
+
+VkExtent2D gSize{1280, 720};
+oe::render::RendererOptions gOptions;
+
+Scene& scene() {
+  static Scene s = [] {
+    Scene sc;
+    oe::Box b = oe::presetBounds("default", {256, 128, 256});
+    sc.world = std::make_unique<oe::World>(b);
+    std::string err;
+    oe::generateWorld(*sc.world, *oe::makeGenerator("default", 1, b, &err));
+    sc.mesh = std::make_unique<oe::TerrainMesh>(*sc.world);
+    sc.chunks = sc.mesh->update(*sc.world, oe::MarchingCubes());
+    auto ctx = oe::vk::VulkanContext::create({});
+    if (!ctx) {
+      std::fprintf(stderr, "bench_render: %s\n", ctx.error().c_str());
+      std::exit(1);
+    }
+    sc.ctx = std::move(ctx.value());
+    std::printf("device: %s, image %ux%u\n", sc.ctx->deviceName().c_str(), gSize.width, gSize.height);
+    sc.renderer = std::make_unique<oe::render::Renderer>(*sc.ctx, gOptions);
+    sc.target = std::make_unique<oe::render::OffscreenTarget>(*sc.ctx, gSize);
+    sc.renderer->updateChunks(*sc.world, *sc.mesh, sc.chunks);
+    glm::vec3 lo(b.min), hi(b.max), size = hi - lo, c = 0.5f * (lo + hi);
+    sc.params.camera = oe::Camera::lookAt({c.x - 0.42f * size.x, lo.y + 0.95f * size.y, c.z + 0.62f * size.z},
+                                          {c.x + 0.05f * size.x, lo.y + 0.22f * size.y, c.z - 0.05f * size.z}, 60.0f,
+                                          float(gSize.width) / float(gSize.height));
+    return sc;
+  }();
+  return s;
+}
+
+// Steady state: two frames in flight, shadow map cached (the sun and terrain do not change).
+void BM_Frame(benchmark::State& state) {
+  Scene& s = scene();
+  for (int i = 0; i < 3; ++i) s.renderer->render(s.params, *s.target);  // shader compilation, shadow map
+  s.renderer->waitIdle();
+  for (auto _ : state) s.renderer->render(s.params, *s.target);
+  s.renderer->waitIdle();
+  state.counters["fps"] = benchmark::Counter(1.0, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["triangles"] = double(s.renderer->lastFrame().trianglesDrawn);
+}
+BENCHMARK(BM_Frame)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+
+// Every frame re-renders the shadow map (the sun moves a little each frame).
+void BM_FrameWithShadowUpdate(benchmark::State& state) {
+  Scene& s = scene();
+  oe::render::FrameParams p = s.params;
+  for (auto _ : state) {
+    p.sunAzimuthDegrees += 0.01f;
+    s.renderer->render(p, *s.target);
+  }
+  s.renderer->waitIdle();
+  state.counters["fps"] = benchmark::Counter(1.0, benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_FrameWithShadowUpdate)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+
+// Re-uploading changed chunks (Arg: how many), as after an edit; time per call and per chunk.
+void BM_ChunkUpload(benchmark::State& state) {
+  Scene& s = scene();
+  size_t n = std::min(size_t(state.range(0)), s.chunks.size());
+  std::vector<oe::ChunkCoord> some;
+  for (size_t i = 0; i < s.chunks.size() && some.size() < n; ++i)
+    if (!s.mesh->mesh(*s.world, s.chunks[i]).empty()) some.push_back(s.chunks[i]);
+  for (auto _ : state) s.renderer->updateChunks(*s.world, *s.mesh, some);
+  state.counters["us/chunk"] = benchmark::Counter(double(some.size()) * 1e-6,
+                                                  benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_ChunkUpload)->Arg(8)->Arg(64)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i)
+    if (std::strcmp(argv[i], "--size") == 0 && i + 1 < argc) {
+      unsigned w = 0, h = 0;
+      if (std::sscanf(argv[i + 1], "%ux%u", &w, &h) == 2 && w > 0 && h > 0) gSize = {w, h};
+      for (int j = i; j + 2 <= argc; ++j) argv[j] = argv[j + 2];
+      argc -= 2;
+      --i;
+    } else if (std::strcmp(argv[i], "--msaa") == 0 && i + 1 < argc) {
+      gOptions.msaa = VkSampleCountFlagBits(std::atoi(argv[i + 1]));
+      for (int j = i; j + 2 <= argc; ++j) argv[j] = argv[j + 2];
+      argc -= 2;
+      --i;
+    }
+  benchmark::Initialize(&argc, argv);
+  oe::bench::RecordingReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  double frame = reporter.find("BM_Frame/");
+  if (frame <= 0) frame = reporter.find("BM_Frame");
+  double shadow = reporter.find("BM_FrameWithShadowUpdate");
+  std::string dev = scene().ctx->deviceName();
+  bool cpu = dev.find("llvmpipe") != std::string::npos;
+  double bar = cpu ? 10.0 : 240.0;
+  if (frame > 0)
+    std::printf("default scene %ux%u on %s: %.1f fps steady (bar %.0f fps: %s, %.2fx), %.1f fps with shadow update\n",
+                gSize.width, gSize.height, dev.c_str(), 1.0 / frame, bar, 1.0 / frame >= bar ? "PASS" : "FAIL",
+                (1.0 / frame) / bar, shadow > 0 ? 1.0 / shadow : 0.0);
+  scene().renderer.reset();
+  scene().target.reset();
+  scene().ctx.reset();
+  benchmark::Shutdown();
+  return 0;
+}
