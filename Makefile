@@ -20,11 +20,12 @@ configure: deps
 build: configure
 	@cmake --build $(BUILD_DIR) -j $(JOBS)
 
-# Until the editor window exists, `run` builds the default scene headlessly and says so.
+# Until the editor window exists, `run` builds the default scene headlessly, renders it and says so.
 run: build
 	@$(EDITOR) new $(BUILD_DIR)/default.oevox --preset default
 	@$(EDITOR) info $(BUILD_DIR)/default.oevox
 	@$(EDITOR) export-mesh $(BUILD_DIR)/default.oevox --out $(BUILD_DIR)/default.obj
+	@XDG_RUNTIME_DIR=$${XDG_RUNTIME_DIR:-/tmp} $(EDITOR) render $(BUILD_DIR)/default.oevox --out $(BUILD_DIR)/default.png
 	@$(EDITOR)
 
 test: test-unit test-asan
@@ -44,6 +45,7 @@ bench:
 	@cmake -S . -B $(BUILD_DIR) -G Ninja -DCMAKE_BUILD_TYPE=Release $(WERROR) >/dev/null
 	@cmake --build $(BUILD_DIR) -j $(JOBS)
 	@$(BUILD_DIR)/bench/bench_meshing
+	@XDG_RUNTIME_DIR=$${XDG_RUNTIME_DIR:-/tmp} $(BUILD_DIR)/bench/bench_render
 
 format:
 	@find libs apps tests bench -name '*.h' -o -name '*.cpp' | xargs clang-format -i

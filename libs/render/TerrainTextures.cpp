@@ -85,7 +85,7 @@ void shade(MaterialId m, float u, float v, Rgb* c, float* h) {
       break;
     case Material::Rock: {
       float cracks = std::pow(1.0f - std::fabs(fbm(u, v, 8, 4, s + 4)), 8.0f);
-      *c = scale(mix({0.22f, 0.21f, 0.20f}, {0.38f, 0.36f, 0.33f}, 0.5f + 0.5f * n1), (0.85f + 0.2f * n2) * (1.0f - 0.6f * cracks));
+      *c = scale(mix({0.22f, 0.21f, 0.20f}, {0.38f, 0.36f, 0.33f}, 0.5f + 0.5f * n1), (0.85f + 0.2f * n2) * (1.0f - 0.3f * cracks));
       *h = 0.7f + 0.3f * n1 - 0.4f * cracks;
       break;
     }
