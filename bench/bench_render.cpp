@@ -2,7 +2,8 @@
 // and chunk upload cost. Runs on whatever Vulkan device there is: lavapipe here, an H100 through
 // the device tool. Prints frames per second against the bars (10 fps at 1280x720 on lavapipe,
 // 240 fps at 1920x1080 on an H100).
-//   bench_render [--size WxH] [--benchmark_* options]
+//   bench_render [--size WxH] [--msaa N] [--cheap 0|1] [--benchmark_* options]
+// (defaults: RendererOptions::forDevice)
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -29,7 +30,8 @@ struct Scene {
 };
 
 VkExtent2D gSize{1280, 720};
-oe::render::RendererOptions gOptions;
+int gMsaa = 0;         // 0: the device default
+int gCheap = -1;        // < 0: the device default
 
 Scene& scene() {
   static Scene s = [] {
@@ -47,7 +49,11 @@ Scene& scene() {
     }
     sc.ctx = std::move(ctx.value());
     std::printf("device: %s, image %ux%u\n", sc.ctx->deviceName().c_str(), gSize.width, gSize.height);
-    sc.renderer = std::make_unique<oe::render::Renderer>(*sc.ctx, gOptions);
+    oe::render::RendererOptions o = oe::render::RendererOptions::forDevice(*sc.ctx);
+    if (gMsaa) o.msaa = VkSampleCountFlagBits(gMsaa);
+    if (gCheap >= 0) o.cheapSampling = gCheap != 0;
+    std::printf("options: %dx MSAA, %s sampling\n", int(o.msaa), o.cheapSampling ? "cheap" : "full tri-planar");
+    sc.renderer = std::make_unique<oe::render::Renderer>(*sc.ctx, o);
     sc.target = std::make_unique<oe::render::OffscreenTarget>(*sc.ctx, gSize);
     sc.renderer->updateChunks(*sc.world, *sc.mesh, sc.chunks);
     glm::vec3 lo(b.min), hi(b.max), size = hi - lo, c = 0.5f * (lo + hi);
@@ -108,7 +114,12 @@ int main(int argc, char** argv) {
       argc -= 2;
       --i;
     } else if (std::strcmp(argv[i], "--msaa") == 0 && i + 1 < argc) {
-      gOptions.msaa = VkSampleCountFlagBits(std::atoi(argv[i + 1]));
+      gMsaa = std::atoi(argv[i + 1]);
+      for (int j = i; j + 2 <= argc; ++j) argv[j] = argv[j + 2];
+      argc -= 2;
+      --i;
+    } else if (std::strcmp(argv[i], "--cheap") == 0 && i + 1 < argc) {
+      gCheap = std::atoi(argv[i + 1]);
       for (int j = i; j + 2 <= argc; ++j) argv[j] = argv[j + 2];
       argc -= 2;
       --i;

@@ -22,8 +22,9 @@ struct FrameUniforms {
   glm::vec4 brushColor;
   glm::vec4 shadowParams;
   glm::vec4 materialScale[kMaterialLayers];
+  glm::vec4 materialAverage[kMaterialLayers];
 };
-static_assert(sizeof(FrameUniforms) == 3 * 64 + 10 * 16 + kMaterialLayers * 16, "std140 layout");
+static_assert(sizeof(FrameUniforms) == 3 * 64 + 10 * 16 + 2 * kMaterialLayers * 16, "std140 layout");
 static_assert(offsetof(FrameUniforms, cameraPos) == 192 && offsetof(FrameUniforms, materialScale) == 352);
 
 }  // namespace oe::render

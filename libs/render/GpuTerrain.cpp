@@ -1,9 +1,11 @@
 #include "render/GpuTerrain.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 
 #include <glm/common.hpp>
+#include <glm/geometric.hpp>
 
 namespace oe::render {
 
@@ -41,6 +43,26 @@ void GpuTerrain::update(const World& world, const TerrainMesh& mesh, std::span<c
     g.indexCount = uint32_t(m.indices.size());
     g.lo = g.hi = m.vertices[0].position;
     for (const MeshVertex& v : m.vertices) g.lo = glm::min(g.lo, v.position), g.hi = glm::max(g.hi, v.position);
+    // Normal cone from the face normals.
+    glm::vec3 sum(0.0f);
+    for (size_t t = 0; t < m.indices.size(); t += 3) {
+      glm::vec3 a = m.vertices[m.indices[t]].position, b = m.vertices[m.indices[t + 1]].position,
+                c3 = m.vertices[m.indices[t + 2]].position;
+      sum += glm::cross(b - a, c3 - a);
+    }
+    g.coneCos = -1.0f;
+    if (glm::length(sum) > 1e-6f) {
+      g.coneAxis = glm::normalize(sum);
+      float minCos = 1.0f;
+      for (size_t t = 0; t < m.indices.size(); t += 3) {
+        glm::vec3 a = m.vertices[m.indices[t]].position, b = m.vertices[m.indices[t + 1]].position,
+                  c3 = m.vertices[m.indices[t + 2]].position;
+        glm::vec3 n = glm::cross(b - a, c3 - a);
+        float len = glm::length(n);
+        if (len > 1e-12f) minCos = std::min(minCos, glm::dot(n / len, g.coneAxis));
+      }
+      g.coneCos = minCos;
+    }
     pending.push_back({&m, &g, total, vb, ib});
     total += vb + ib;
   }
@@ -61,6 +83,22 @@ void GpuTerrain::update(const World& world, const TerrainMesh& mesh, std::span<c
     }
   });
   uploadedBytes_ += size_t(total);
+}
+
+bool facesAwayFrom(const GpuChunk& c, glm::vec3 eye) {
+  if (c.coneCos <= 0.0f) return false;
+  // All normals within angle t of the axis face away from every view vector v = p - eye that is
+  // within 90 - t degrees of the axis: dot(axis, v) / |v| > sin t. The numerator is linear in p,
+  // so its minimum over the box is at a corner; bound |v| by its largest corner value.
+  float minDot = 1e30f, maxLen = 0.0f;
+  for (int i = 0; i < 8; ++i) {
+    glm::vec3 p((i & 1) ? c.hi.x : c.lo.x, (i & 2) ? c.hi.y : c.lo.y, (i & 4) ? c.hi.z : c.lo.z);
+    glm::vec3 v = p - eye;
+    minDot = std::min(minDot, glm::dot(c.coneAxis, v));
+    maxLen = std::max(maxLen, glm::length(v));
+  }
+  float sinT = std::sqrt(std::max(0.0f, 1.0f - c.coneCos * c.coneCos));
+  return minDot > 0.0f && minDot > sinT * maxLen;
 }
 
 void GpuTerrain::bounds(glm::vec3* lo, glm::vec3* hi) const {

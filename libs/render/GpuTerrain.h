@@ -17,7 +17,15 @@ struct GpuChunk {
   VkDeviceSize indexOffset = 0;
   uint32_t indexCount = 0;
   glm::vec3 lo{0.0f}, hi{0.0f};  // bounds of the mesh's vertices
+  // Normal cone of the chunk's triangles: every face normal is within acos(coneCos) of coneAxis.
+  // coneCos <= 0 means the cone is too wide to ever cull.
+  glm::vec3 coneAxis{0.0f, 1.0f, 0.0f};
+  float coneCos = -1.0f;
 };
+
+// True when every triangle of the chunk faces away from eye, so back-face culling would drop
+// them all. Conservative: may return false for a chunk that is in fact entirely back-facing.
+bool facesAwayFrom(const GpuChunk& c, glm::vec3 eye);
 
 class GpuTerrain {
  public:

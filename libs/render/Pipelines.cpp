@@ -24,6 +24,9 @@ VkPipeline createGraphicsPipeline(VkDevice device, const PipelineDesc& d) {
   stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
   stages[1].module = fs;
   stages[1].pName = "main";
+  VkSpecializationMapEntry entry{0, 0, sizeof(int32_t)};
+  VkSpecializationInfo spec{1, &entry, sizeof(int32_t), &d.fragmentSpecialization};
+  if (d.fragmentSpecialization >= 0) stages[1].pSpecializationInfo = &spec;
 
   VkPipelineVertexInputStateCreateInfo vi{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
   vi.vertexBindingDescriptionCount = uint32_t(d.bindings.size());

@@ -20,6 +20,7 @@ struct PipelineDesc {
   VkCullModeFlags cull = VK_CULL_MODE_BACK_BIT;
   bool depthWrite = true;
   VkCompareOp depthCompare = VK_COMPARE_OP_LESS;
+  int32_t fragmentSpecialization = -1;  // >= 0: value of the fragment shader's constant_id 0
   bool depthBias = false;
   float depthBiasConstant = 0.0f, depthBiasSlope = 0.0f;
 };

@@ -38,6 +38,16 @@ constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
 
 }  // namespace
 
+RendererOptions RendererOptions::forDevice(const vk::VulkanContext& ctx, VkFormat targetFormat) {
+  RendererOptions o;
+  o.targetFormat = targetFormat;
+  if (ctx.properties().deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU) {
+    o.msaa = VK_SAMPLE_COUNT_1_BIT;
+    o.cheapSampling = true;
+  }
+  return o;
+}
+
 glm::vec3 Renderer::sunDirection(float az, float el) {
   float a = glm::radians(az), e = glm::radians(el);
   return glm::normalize(glm::vec3(std::sin(a) * std::cos(e), std::sin(e), -std::cos(a) * std::cos(e)));
@@ -90,6 +100,7 @@ Renderer::Renderer(const vk::VulkanContext& ctx, const RendererOptions& opt) : c
   terrain.colorFormat = opt.targetFormat;
   terrain.depthFormat = kDepthFormat;
   terrain.samples = opt.msaa;
+  terrain.fragmentSpecialization = opt.cheapSampling ? 1 : 0;
   terrainPipeline_ = vk::createGraphicsPipeline(dev, terrain);
 
   vk::PipelineDesc shadow;
@@ -182,6 +193,15 @@ Renderer::~Renderer() {
 
 void Renderer::uploadTextures() {
   TextureArray t = makeTerrainTextures(opt_.textureSize);
+  // Mean albedo per layer: the 1x1 mip, decoded from sRGB.
+  for (int layer = 0; layer < t.layers && layer < 16; ++layer) {
+    const uint8_t* p = t.mips.back().data() + size_t(layer) * 4;
+    auto lin = [](uint8_t v) {
+      float x = float(v) / 255.0f;
+      return x <= 0.04045f ? x / 12.92f : std::pow((x + 0.055f) / 1.055f, 2.4f);
+    };
+    materialAverage_[layer] = glm::vec4(lin(p[0]), lin(p[1]), lin(p[2]), 1.0f);
+  }
   vk::ImageDesc d;
   d.extent = {uint32_t(t.size), uint32_t(t.size)};
   d.format = VK_FORMAT_R8G8B8A8_SRGB;
@@ -230,7 +250,7 @@ void Renderer::createTargets(VkExtent2D e) {
   c.format = opt_.targetFormat;
   c.samples = opt_.msaa;
   c.usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT;
-  msaaColor_ = vk::createImage(ctx_, c);
+  if (opt_.msaa != VK_SAMPLE_COUNT_1_BIT) msaaColor_ = vk::createImage(ctx_, c);  // else draw into the target
   vk::ImageDesc d = c;
   d.format = kDepthFormat;
   d.usage = VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT;
@@ -282,7 +302,7 @@ void Renderer::drawChunks(VkCommandBuffer cmd, const Frustum* cull, const glm::v
   // Visible chunks, nearest first, so the depth test rejects hidden fragments before shading them.
   drawList_.clear();
   for (auto& [c, g] : terrain_.chunks()) {
-    if (cull && !cull->intersectsBox(g.lo, g.hi)) {
+    if (cull && (!cull->intersectsBox(g.lo, g.hi) || (eye && facesAwayFrom(g, *eye)))) {
       stats_.chunksCulled++;
       continue;
     }
@@ -335,7 +355,10 @@ bool Renderer::render(const FrameParams& p, RenderTarget& target) {
   u.brush = p.brush.value_or(glm::vec4(0.0f));
   u.brushColor = glm::vec4(0.9f, 0.05f, 0.03f, 0.35f);  // linear display colour after tone mapping
   u.shadowParams = glm::vec4(1.0f / float(opt_.shadowMapSize), 0.35f, 0.0f, 0.0f);
-  for (int i = 0; i < kMaterialLayers; ++i) u.materialScale[i] = glm::vec4(materialTiling(MaterialId(i)), 0, 0, 0);
+  for (int i = 0; i < kMaterialLayers; ++i) {
+    u.materialScale[i] = glm::vec4(materialTiling(MaterialId(i)), 0, 0, 0);
+    u.materialAverage[i] = materialAverage_[i];
+  }
   std::memcpy(f.uniforms.mapped, &u, sizeof u);
 
   OE_VK(vkResetFences(dev, 1, &f.fence));
@@ -377,19 +400,26 @@ bool Renderer::render(const FrameParams& p, RenderTarget& target) {
     stats_.shadowMapRendered = true;
   }
 
-  vk::transition(cmd, msaaColor_.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
-                 VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
+  bool msaa = msaaColor_.image != VK_NULL_HANDLE;
+  if (msaa)
+    vk::transition(cmd, msaaColor_.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                   VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
   vk::transition(cmd, depth_.image, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                  VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL);
   vk::transition(cmd, ti.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
   VkRenderingAttachmentInfo ca{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-  ca.imageView = msaaColor_.view;
   ca.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-  ca.resolveMode = VK_RESOLVE_MODE_AVERAGE_BIT;
-  ca.resolveImageView = ti.view;
-  ca.resolveImageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
   ca.loadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;  // the sky covers every pixel the terrain does not
-  ca.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+  if (msaa) {
+    ca.imageView = msaaColor_.view;
+    ca.resolveMode = VK_RESOLVE_MODE_AVERAGE_BIT;
+    ca.resolveImageView = ti.view;
+    ca.resolveImageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    ca.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+  } else {
+    ca.imageView = ti.view;
+    ca.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+  }
   VkRenderingAttachmentInfo da{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
   da.imageView = depth_.view;
   da.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;

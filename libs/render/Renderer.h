@@ -22,6 +22,11 @@ struct RendererOptions {
   VkSampleCountFlagBits msaa = VK_SAMPLE_COUNT_4_BIT;
   uint32_t shadowMapSize = 2048;
   int textureSize = 256;
+  bool cheapSampling = false;  // one material sample per pixel (dominant axis), one shadow tap
+
+  // Defaults for this device: GPUs get the above; CPU devices (lavapipe), where every texture
+  // sample is expensive and both sides of a branch run, get no MSAA and cheap sampling.
+  static RendererOptions forDevice(const vk::VulkanContext& ctx, VkFormat targetFormat = VK_FORMAT_R8G8B8A8_SRGB);
 };
 
 struct FrameParams {
@@ -89,6 +94,7 @@ class Renderer {
   glm::vec3 shadowSun_{0.0f};
   FrameStats stats_;
   std::vector<std::pair<float, const GpuChunk*>> drawList_;  // reused every frame
+  glm::vec4 materialAverage_[16];
 };
 
 }  // namespace oe::render

@@ -47,7 +47,7 @@ class RenderDefaultScene : public ::testing::Test {
   void SetUp() override {
     ctx_ = makeContext();
     ASSERT_TRUE(ctx_);
-    renderer_ = std::make_unique<render::Renderer>(*ctx_, render::RendererOptions{});
+    renderer_ = std::make_unique<render::Renderer>(*ctx_, render::RendererOptions::forDevice(*ctx_));
     renderer_->updateChunks(*world_, *mesh_, *changed_);
   }
   void TearDown() override {
@@ -193,6 +193,20 @@ TEST_F(RenderDefaultScene, FrustumCullingSkipsChunksBehindTheCamera) {
   EXPECT_GT(renderer_->lastFrame().chunksDrawn, renderer_->lastFrame().chunksCulled);
 }
 
+TEST_F(RenderDefaultScene, GpuQualityOptionsRenderTheSameScene) {
+  // The options GPUs get (4x MSAA, texture detail at every distance, four shadow taps) also run
+  // here, validation-clean, and give the same picture up to detail.
+  render::FrameParams p;
+  p.camera = overview();
+  Image8 cpu = render(p);
+  render::RendererOptions o;  // GPU defaults
+  renderer_ = std::make_unique<render::Renderer>(*ctx_, o);
+  renderer_->updateChunks(*world_, *mesh_, *changed_);
+  Image8 gpu = render(p);
+  EXPECT_LT(test::fractionDiffering(cpu, gpu, 60), 0.10);
+  EXPECT_GT(test::fractionDiffering(cpu, gpu, 2), 0.01);  // but not identical: detail and AA differ
+}
+
 TEST(RenderLifetime, RepeatedCreateUploadDestroyLeaksNothing) {
   Box b = presetBounds("hills", {96, 64, 96});
   World w(b);
@@ -203,7 +217,7 @@ TEST(RenderLifetime, RepeatedCreateUploadDestroyLeaksNothing) {
   auto ctx = makeContext();
   ASSERT_TRUE(ctx);
   for (int round = 0; round < 3; ++round) {
-    render::Renderer r(*ctx, {});
+    render::Renderer r(*ctx, render::RendererOptions::forDevice(*ctx));
     render::OffscreenTarget target(*ctx, {64, 36});
     for (int i = 0; i < 8; ++i) {
       r.updateChunks(w, mesh, all);  // re-upload everything, replacing the old buffers

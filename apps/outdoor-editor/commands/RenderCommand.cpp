@@ -86,7 +86,7 @@ Runner addRenderCommand(CLI::App& app) {
     {
       TerrainMesh mesh(*world);
       auto changed = mesh.update(*world, MarchingCubes());
-      render::Renderer renderer(*ctx.value(), {});
+      render::Renderer renderer(*ctx.value(), render::RendererOptions::forDevice(*ctx.value()));
       render::OffscreenTarget target(*ctx.value(), {uint32_t(size[0]), uint32_t(size[1])});
       renderer.updateChunks(*world, mesh, changed);
       auto t0 = std::chrono::steady_clock::now();

@@ -13,7 +13,8 @@ layout(set = 0, binding = 0, std140) uniform Frame {
   vec4 brush;         // xyz centre, w radius (<= 0: no brush)
   vec4 brushColor;    // rgb, a: ring width in voxels at distance 0
   vec4 shadowParams;  // x: 1 / shadow map size, y: normal offset (voxels)
-  vec4 materialScale[16];  // x: metres per texture repeat
+  vec4 materialScale[16];    // x: metres per texture repeat
+  vec4 materialAverage[16];  // rgb: mean linear albedo of the layer (its last mip)
 } frame;
 
 vec3 tonemapAces(vec3 x) {
@@ -24,9 +25,15 @@ vec3 tonemapAces(vec3 x) {
 
 vec3 skyColor(vec3 dir) {
   float h = clamp(dir.y, -1.0, 1.0);
-  vec3 sky = mix(frame.skyHorizon.rgb, frame.skyZenith.rgb, pow(max(h, 0.0), 0.5));
+  vec3 sky = mix(frame.skyHorizon.rgb, frame.skyZenith.rgb, sqrt(max(h, 0.0)));
   sky = mix(sky, frame.groundColor.rgb * 0.6, smoothstep(0.0, -0.25, h));
+  // Sun glow: s^8 and s^64 by squaring (pow is costly on CPU drivers).
   float s = max(dot(dir, frame.sunDir.xyz), 0.0);
-  sky += frame.sunColor.rgb * (0.35 * pow(s, 8.0) + 0.25 * pow(s, 64.0));
+  float s8 = s * s;
+  s8 *= s8;
+  s8 *= s8;
+  float s64 = s8 * s8;
+  s64 *= s64 * s64;
+  sky += frame.sunColor.rgb * (0.35 * s8 + 0.25 * s64);
   return sky;
 }

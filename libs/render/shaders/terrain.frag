@@ -1,6 +1,10 @@
 #version 450
 #include "frame.glsl"
 
+// 1 on devices where every texture sample is expensive (CPU drivers run both sides of a branch):
+// one sample of the main material along the dominant axis, the second material by its mean colour.
+layout(constant_id = 0) const int kCheapSampling = 0;
+
 layout(set = 0, binding = 1) uniform sampler2DArray materials;
 layout(set = 0, binding = 2) uniform sampler2DShadow shadowMap;
 
@@ -15,6 +19,14 @@ layout(location = 0) out vec4 outColor;
 
 // Tri-planar sample of one material layer: three projections blended by the normal, so steep
 // walls and cave ceilings are not stretched.
+// The projection along the axis the surface faces most: one sample, no stretching beyond 55 degrees.
+vec4 dominantPlanar(uint layer, vec3 p, vec3 n) {
+  float s = 1.0 / frame.materialScale[layer].x;
+  vec3 a = abs(n);
+  vec2 uv = a.x > a.y && a.x > a.z ? p.zy : (a.y > a.z ? p.xz : p.xy);
+  return texture(materials, vec3(uv * s, float(layer)));
+}
+
 vec4 triplanar(uint layer, vec3 p, vec3 blend) {
   // Projections with a negligible weight are skipped: most surfaces need one or two samples.
   float s = 1.0 / frame.materialScale[layer].x;
@@ -32,6 +44,7 @@ float shadowFactor(vec3 p, vec3 n) {
   vec2 uv = uvz.xy * 0.5 + 0.5;
   if (any(lessThan(uv, vec2(0.0))) || any(greaterThan(uv, vec2(1.0)))) return 1.0;
   // Four bilinear comparison taps (each already a 2x2 percentage-closer filter).
+  if (kCheapSampling == 1) return texture(shadowMap, uvz);  // one bilinear comparison tap
   float t = frame.shadowParams.x, sum = 0.0;
   for (int y = 0; y < 2; ++y)
     for (int x = 0; x < 2; ++x) sum += texture(shadowMap, vec3(uv + (vec2(x, y) - 0.5) * t, uvz.z));
@@ -40,30 +53,39 @@ float shadowFactor(vec3 p, vec3 n) {
 
 void main() {
   vec3 n = normalize(inNormal);
-  vec3 blend = pow(abs(n), vec3(4.0));
+  vec3 blend = n * n;
+  blend *= blend;  // |n|^4
   blend /= blend.x + blend.y + blend.z;
   blend = max(blend - 0.02, 0.0);
   blend /= blend.x + blend.y + blend.z;
 
-  // Height-aware blending: a material's weight is raised where its texture is locally higher
-  // (alpha), then sharpened, which breaks up the straight triangle edges of the weights. Written
-  // without dynamically indexed arrays, which are slow on CPU Vulkan drivers.
-  vec3 albedoSum = vec3(0.0);
-  float weightSum = 0.0;
+  // The two strongest of the 16 interpolated material weights; only they are sampled.
   vec4 weights[4] = vec4[4](inW0, inW1, inW2, inW3);
-  for (int v = 0; v < 4; ++v) {
+  float w1 = -1.0, w2 = -1.0;
+  uint m1 = 0u, m2 = 0u;
+  for (int v = 0; v < 4; ++v)
     for (int c = 0; c < 4; ++c) {
       float wi = weights[v][c];
-      if (wi < 0.002) continue;
-      vec4 t = triplanar(uint(v * 4 + c), inWorld, blend);
-      float k = wi * (0.35 + t.a);
-      k *= k;
-      k *= k;
-      albedoSum += t.rgb * k;
-      weightSum += k;
+      uint idx = uint(v * 4 + c);
+      if (wi > w1) {
+        w2 = w1, m2 = m1, w1 = wi, m1 = idx;
+      } else if (wi > w2) {
+        w2 = wi, m2 = idx;
+      }
     }
+  // Height-aware blending: a material's weight is raised where its texture is locally higher
+  // (alpha), then sharpened, which breaks up the straight triangle edges of the weights.
+  vec4 t1, t2;
+  if (kCheapSampling == 1) {
+    t1 = dominantPlanar(m1, inWorld, n);
+    t2 = vec4(frame.materialAverage[m2].rgb, 0.5);
+  } else {
+    t1 = triplanar(m1, inWorld, blend);
+    t2 = w2 > 0.002 ? triplanar(m2, inWorld, blend) : t1;
   }
-  vec3 albedo = albedoSum / max(weightSum, 1e-6);
+  float k1 = w1 * (0.35 + t1.a), k2 = max(w2, 0.0) * (0.35 + t2.a);
+  k1 *= k1, k1 *= k1, k2 *= k2, k2 *= k2;
+  vec3 albedo = (t1.rgb * k1 + t2.rgb * k2) / max(k1 + k2, 1e-6);
 
   vec3 l = frame.sunDir.xyz;
   float ndl = max(dot(n, l), 0.0);
