@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstring>
 
+#include <tbb/parallel_for.h>
+
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
@@ -23,11 +25,22 @@ void GpuTerrain::update(const World& world, const TerrainMesh& mesh, std::span<c
   struct Pending {
     const ChunkMesh* mesh;
     GpuChunk* gpu;
-    VkDeviceSize stagingOffset, vertexBytes, indexBytes;
+    VkDeviceSize stagingOffset, vertexBytes, indexBytes, lodBytes;
+    size_t lod;  // index into lodScratch_
   };
   std::vector<Pending> pending;
   VkDeviceSize total = 0;
+  // Simplified index buffers for distant views, in parallel (half the triangles, 0.5 voxel error).
+  std::vector<const ChunkMesh*> meshes;
+  for (ChunkCoord c : coords)
+    meshes.push_back(world.containsChunk(c) ? &mesh.mesh(world, c) : nullptr);
+  if (lodScratch_.size() < meshes.size()) lodScratch_.resize(meshes.size());
+  tbb::parallel_for(size_t(0), meshes.size(), [&](size_t i) {
+    if (meshes[i] && !meshes[i]->empty()) simplifyChunkMesh(*meshes[i], 0.4f, 0.5f, lodScratch_[i]);
+  });
+  size_t k = 0;
   for (ChunkCoord c : coords) {
+    size_t lod = k++;
     auto it = chunks_.find(c);
     if (it != chunks_.end()) {
       vk::destroyBuffer(ctx_, it->second.buffer);
@@ -38,9 +51,13 @@ void GpuTerrain::update(const World& world, const TerrainMesh& mesh, std::span<c
     if (m.empty()) continue;
     GpuChunk& g = chunks_[c];
     VkDeviceSize vb = m.vertices.size() * sizeof(MeshVertex), ib = m.indices.size() * sizeof(uint32_t);
-    g.buffer = vk::createBuffer(ctx_, vb + ib, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, false);
+    VkDeviceSize lb = lodScratch_[lod].size() * sizeof(uint32_t);
+    g.buffer = vk::createBuffer(ctx_, vb + ib + lb,
+                                VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, false);
     g.indexOffset = vb;
     g.indexCount = uint32_t(m.indices.size());
+    g.lodIndexOffset = vb + ib;
+    g.lodIndexCount = uint32_t(lodScratch_[lod].size());
     g.lo = g.hi = m.vertices[0].position;
     for (const MeshVertex& v : m.vertices) g.lo = glm::min(g.lo, v.position), g.hi = glm::max(g.hi, v.position);
     // Normal cone from the face normals.
@@ -63,8 +80,8 @@ void GpuTerrain::update(const World& world, const TerrainMesh& mesh, std::span<c
       }
       g.coneCos = minCos;
     }
-    pending.push_back({&m, &g, total, vb, ib});
-    total += vb + ib;
+    pending.push_back({&m, &g, total, vb, ib, lb, lod});
+    total += vb + ib + lb;
   }
   if (pending.empty()) return;
   if (staging_.size < total) {
@@ -75,10 +92,11 @@ void GpuTerrain::update(const World& world, const TerrainMesh& mesh, std::span<c
   for (const Pending& p : pending) {
     std::memcpy(dst + p.stagingOffset, p.mesh->vertices.data(), size_t(p.vertexBytes));
     std::memcpy(dst + p.stagingOffset + p.vertexBytes, p.mesh->indices.data(), size_t(p.indexBytes));
+    std::memcpy(dst + p.stagingOffset + p.vertexBytes + p.indexBytes, lodScratch_[p.lod].data(), size_t(p.lodBytes));
   }
   ctx_.submitAndWait([&](VkCommandBuffer cmd) {
     for (const Pending& p : pending) {
-      VkBufferCopy region{p.stagingOffset, 0, p.vertexBytes + p.indexBytes};
+      VkBufferCopy region{p.stagingOffset, 0, p.vertexBytes + p.indexBytes + p.lodBytes};
       vkCmdCopyBuffer(cmd, staging_.buffer, p.gpu->buffer.buffer, 1, &region);
     }
   });

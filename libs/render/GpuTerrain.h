@@ -7,6 +7,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "core/mesh/MeshLod.h"
 #include "core/mesh/TerrainMesh.h"
 #include "render/GpuResources.h"
 
@@ -16,6 +17,8 @@ struct GpuChunk {
   vk::Buffer buffer;
   VkDeviceSize indexOffset = 0;
   uint32_t indexCount = 0;
+  VkDeviceSize lodIndexOffset = 0;  // simplified indices for distant views (same vertices)
+  uint32_t lodIndexCount = 0;
   glm::vec3 lo{0.0f}, hi{0.0f};  // bounds of the mesh's vertices
   // Normal cone of the chunk's triangles: every face normal is within acos(coneCos) of coneAxis.
   // coneCos <= 0 means the cone is too wide to ever cull.
@@ -46,6 +49,7 @@ class GpuTerrain {
   const vk::VulkanContext& ctx_;
   std::unordered_map<ChunkCoord, GpuChunk, ChunkCoordHash> chunks_;
   vk::Buffer staging_;
+  std::vector<std::vector<uint32_t>> lodScratch_;
   size_t uploadedBytes_ = 0;
 };
 

@@ -44,6 +44,8 @@ RendererOptions RendererOptions::forDevice(const vk::VulkanContext& ctx, VkForma
   if (ctx.properties().deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU) {
     o.msaa = VK_SAMPLE_COUNT_1_BIT;
     o.cheapSampling = true;
+    o.lodDistance = 110.0f;
+    o.shadowMapSize = 1024;  // 4 MiB instead of 16: shadow lookups stay in the CPU's caches
   }
   return o;
 }
@@ -306,7 +308,8 @@ void Renderer::drawChunks(VkCommandBuffer cmd, const Frustum* cull, const glm::v
       stats_.chunksCulled++;
       continue;
     }
-    float d = eye ? glm::length(0.5f * (g.lo + g.hi) - *eye) : 0.0f;
+    // Distance from the eye to the nearest point of the chunk's box.
+    float d = eye ? glm::length(glm::clamp(*eye, g.lo, g.hi) - *eye) : 0.0f;
     drawList_.push_back({d, &g});
   }
   if (eye) std::sort(drawList_.begin(), drawList_.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
@@ -314,11 +317,14 @@ void Renderer::drawChunks(VkCommandBuffer cmd, const Frustum* cull, const glm::v
     const GpuChunk& g = *gp;
     VkDeviceSize zero = 0;
     vkCmdBindVertexBuffers(cmd, 0, 1, &g.buffer.buffer, &zero);
-    vkCmdBindIndexBuffer(cmd, g.buffer.buffer, g.indexOffset, VK_INDEX_TYPE_UINT32);
-    vkCmdDrawIndexed(cmd, g.indexCount, 1, 0, 0, 0);
+    bool far = eye && dist > opt_.lodDistance && g.lodIndexCount > 0;
+    uint32_t count = far ? g.lodIndexCount : g.indexCount;
+    vkCmdBindIndexBuffer(cmd, g.buffer.buffer, far ? g.lodIndexOffset : g.indexOffset, VK_INDEX_TYPE_UINT32);
+    vkCmdDrawIndexed(cmd, count, 1, 0, 0, 0);
     if (cull) {
       stats_.chunksDrawn++;
-      stats_.trianglesDrawn += g.indexCount / 3;
+      stats_.chunksSimplified += far ? 1 : 0;
+      stats_.trianglesDrawn += count / 3;
     }
   }
 }
@@ -354,7 +360,8 @@ bool Renderer::render(const FrameParams& p, RenderTarget& target) {
   u.fog = glm::vec4(0.0016f, 0.0f, 1.0f, 0.0f);
   u.brush = p.brush.value_or(glm::vec4(0.0f));
   u.brushColor = glm::vec4(0.9f, 0.05f, 0.03f, 0.35f);  // linear display colour after tone mapping
-  u.shadowParams = glm::vec4(1.0f / float(opt_.shadowMapSize), 0.35f, 0.0f, 0.0f);
+  // Normal offset covers the simplified meshes of distant chunks (up to 0.5 voxel off the surface).
+  u.shadowParams = glm::vec4(1.0f / float(opt_.shadowMapSize), 0.9f, 0.0f, 0.0f);
   for (int i = 0; i < kMaterialLayers; ++i) {
     u.materialScale[i] = glm::vec4(materialTiling(MaterialId(i)), 0, 0, 0);
     u.materialAverage[i] = materialAverage_[i];

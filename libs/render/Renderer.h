@@ -23,9 +23,11 @@ struct RendererOptions {
   uint32_t shadowMapSize = 2048;
   int textureSize = 256;
   bool cheapSampling = false;  // one material sample per pixel (dominant axis), one shadow tap
+  float lodDistance = 160.0f;  // chunks farther than this (voxels) draw their simplified mesh
 
   // Defaults for this device: GPUs get the above; CPU devices (lavapipe), where every texture
-  // sample is expensive and both sides of a branch run, get no MSAA and cheap sampling.
+  // sample is expensive and both sides of a branch run, get no MSAA, cheap sampling, a nearer
+  // LOD distance and a smaller shadow map.
   static RendererOptions forDevice(const vk::VulkanContext& ctx, VkFormat targetFormat = VK_FORMAT_R8G8B8A8_SRGB);
 };
 
@@ -38,7 +40,7 @@ struct FrameParams {
 };
 
 struct FrameStats {
-  size_t chunksDrawn = 0, chunksCulled = 0, trianglesDrawn = 0;
+  size_t chunksDrawn = 0, chunksCulled = 0, trianglesDrawn = 0, chunksSimplified = 0;
   bool shadowMapRendered = false;
 };
 

@@ -44,7 +44,7 @@ float shadowFactor(vec3 p, vec3 n) {
   vec2 uv = uvz.xy * 0.5 + 0.5;
   if (any(lessThan(uv, vec2(0.0))) || any(greaterThan(uv, vec2(1.0)))) return 1.0;
   // Four bilinear comparison taps (each already a 2x2 percentage-closer filter).
-  if (kCheapSampling == 1) return texture(shadowMap, uvz);  // one bilinear comparison tap
+  if (kCheapSampling == 1) return texture(shadowMap, vec3(uv, uvz.z));  // one bilinear comparison tap
   float t = frame.shadowParams.x, sum = 0.0;
   for (int y = 0; y < 2; ++y)
     for (int x = 0; x < 2; ++x) sum += texture(shadowMap, vec3(uv + (vec2(x, y) - 0.5) * t, uvz.z));

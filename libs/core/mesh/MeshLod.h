@@ -1,0 +1,15 @@
+#pragma once
+// Simplified index buffers of chunk meshes for distant rendering. The chunk's border vertices are
+// locked, so a simplified chunk meets its full-detail neighbours without cracks.
+#include <cstdint>
+#include <vector>
+
+#include "core/mesh/ChunkMesh.h"
+
+namespace oe {
+
+// Writes to out an index buffer over mesh.vertices with about targetRatio of the triangles, moving
+// the surface by at most maxError voxels; out is the full index buffer if that cannot be reached.
+void simplifyChunkMesh(const ChunkMesh& mesh, float targetRatio, float maxError, std::vector<uint32_t>& out);
+
+}  // namespace oe
