@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   runners["info"] = addInfoCommand(app);
   runners["export-mesh"] = addExportMeshCommand(app);
   runners["render"] = addRenderCommand(app);
+  runners["materials"] = addMaterialsCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -31,7 +32,7 @@ int main(int argc, char** argv) {
       if (app.got_subcommand(name)) return run();
     std::printf(
         "outdoor-editor: the editor window is not built yet. Headless commands work now:\n"
-        "  new, info, export-mesh, render (see outdoor-editor --help)\n");
+        "  new, info, export-mesh, render, materials (see outdoor-editor --help)\n");
     return 0;
   } catch (const UserError& e) {
     std::fprintf(stderr, "outdoor-editor: error: %s\n", e.what());

@@ -4,4 +4,4 @@ target_link_libraries(oe_cli_tests PRIVATE oe_warnings GTest::gtest GTest::gtest
 target_compile_definitions(oe_cli_tests PRIVATE OE_EDITOR_EXE="$<TARGET_FILE:outdoor-editor>")
 add_dependencies(oe_cli_tests outdoor-editor)
 include(GoogleTest)
-gtest_discover_tests(oe_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
+gtest_discover_tests(oe_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli ENVIRONMENT "XDG_RUNTIME_DIR=/tmp")

@@ -130,10 +130,45 @@ TEST_F(Cli, CorruptAndMissingScenesAreRejected) {
   EXPECT_FALSE(fs::exists(path("o.obj")));
 }
 
+TEST_F(Cli, RenderWritesAPngOfTheRequestedSizeWithValidationOn) {
+  ASSERT_EQ(run("new " + path("r.oevox") + " --preset hills --size 64,64,64").code, 0);
+  Result r = run("render " + path("r.oevox") + " --out " + path("r.png") + " --size 96x54 --validation --fast " +
+                 "--camera=0,90,90:0,20,0 --sun 200,30 --brush 0,30,0,6");
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::ifstream f(path("r.png"), std::ios::binary);
+  unsigned char h[24] = {};
+  f.read(reinterpret_cast<char*>(h), 24);
+  EXPECT_EQ(h[1], 'P');  // PNG signature, then the IHDR width and height (big-endian)
+  EXPECT_EQ((h[16] << 24) | (h[17] << 16) | (h[18] << 8) | h[19], 96);
+  EXPECT_EQ((h[20] << 24) | (h[21] << 16) | (h[22] << 8) | h[23], 54);
+}
+
+TEST_F(Cli, RenderRejectsBadParameters) {
+  std::string out = " --out " + path("bad.png");
+  expectOneLineError(run("render" + out + " --size 0x10"), "--size");
+  expectOneLineError(run("render" + out + " --size 100"), "--size");
+  expectOneLineError(run("render" + out + " --fov 500"), "--fov");
+  expectOneLineError(run("render" + out + " --fov nan"), "fov");
+  expectOneLineError(run("render" + out + " --camera=1,1,1:1,1,1"), "--camera");
+  expectOneLineError(run("render" + out + " --camera=1,2,3"), "--camera");
+  expectOneLineError(run("render" + out + " --sun 10,100"), "--sun");
+  expectOneLineError(run("render" + out + " --brush nan,0,0,4"), "--brush");
+  expectOneLineError(run("render" + out + " --brush 0,0,0,-4"), "--brush");
+  expectOneLineError(run("render " + path("missing.oevox") + out), "cannot open");
+  EXPECT_FALSE(fs::exists(path("bad.png")));
+}
+
+TEST_F(Cli, MaterialsSheetHasSixteenSwatches) {
+  Result r = run("materials --out " + path("m.png"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("16 materials"), std::string::npos);
+  EXPECT_TRUE(fs::exists(path("m.png")));
+}
+
 TEST_F(Cli, UsageErrorsAreOneLineAndHelpWorksEverywhere) {
   expectOneLineError(run("frobnicate"), "error");
   expectOneLineError(run("new"), "OUT");
-  for (const char* cmd : {"", "new ", "info ", "export-mesh "}) {
+  for (const char* cmd : {"", "new ", "info ", "export-mesh ", "render ", "materials "}) {
     Result r = run(std::string(cmd) + "--help");
     EXPECT_EQ(r.code, 0) << cmd;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << cmd;

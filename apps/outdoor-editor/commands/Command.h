@@ -22,5 +22,6 @@ Runner addNewCommand(CLI::App& app);
 Runner addInfoCommand(CLI::App& app);
 Runner addExportMeshCommand(CLI::App& app);
 Runner addRenderCommand(CLI::App& app);
+Runner addMaterialsCommand(CLI::App& app);
 
 }  // namespace oe::cli

@@ -29,7 +29,7 @@ Runner addRenderCommand(CLI::App& app) {
   struct Opts {
     std::string scene, out, size = "1280x720", camera, sun = "135,40", brush;
     float fov = 60.0f;
-    bool noShadows = false, validation = false;
+    bool noShadows = false, validation = false, fast = false;
   };
   auto o = std::make_shared<Opts>();
   cmd->add_option("SCENE", o->scene, "Scene file (.oevox); omitted: the built-in default scene");
@@ -40,6 +40,7 @@ Runner addRenderCommand(CLI::App& app) {
   cmd->add_option("--sun", o->sun, "Sun azimuth and elevation AZ,EL in degrees (azimuth 0 = north, 90 = east)")->capture_default_str();
   cmd->add_option("--brush", o->brush, "Draw the brush ring at X,Y,Z with radius R");
   cmd->add_flag("--no-shadows", o->noShadows, "Turn sun shadows off");
+  cmd->add_flag("--fast", o->fast, "Use the interactive settings of this device instead of full quality (4x MSAA, full tri-planar)");
   cmd->add_flag("--validation", o->validation, "Enable the Vulkan validation layer; any message fails the command (exit 3)");
   return [o]() {
     auto size = parseFloats(o->size, 2, "--size", "x");
@@ -86,7 +87,10 @@ Runner addRenderCommand(CLI::App& app) {
     {
       TerrainMesh mesh(*world);
       auto changed = mesh.update(*world, MarchingCubes());
-      render::Renderer renderer(*ctx.value(), render::RendererOptions::forDevice(*ctx.value()));
+      // A still image is not frame-rate bound: full quality unless --fast asks for the device's
+      // interactive settings (which on CPU devices drop MSAA and most texture samples).
+      render::RendererOptions ro = o->fast ? render::RendererOptions::forDevice(*ctx.value()) : render::RendererOptions{};
+      render::Renderer renderer(*ctx.value(), ro);
       render::OffscreenTarget target(*ctx.value(), {uint32_t(size[0]), uint32_t(size[1])});
       renderer.updateChunks(*world, mesh, changed);
       auto t0 = std::chrono::steady_clock::now();
