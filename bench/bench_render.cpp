@@ -4,11 +4,14 @@
 // 240 fps at 1920x1080 on an H100).
 //   bench_render [--size WxH] [--msaa N] [--cheap 0|1] [--benchmark_* options]
 // (defaults: RendererOptions::forDevice)
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <memory>
 #include <string>
+
+#include <glm/geometric.hpp>
 
 #include "BenchUtil.h"
 #include "core/mesh/MarchingCubes.h"
@@ -90,18 +93,29 @@ void BM_FrameWithShadowUpdate(benchmark::State& state) {
 }
 BENCHMARK(BM_FrameWithShadowUpdate)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 
-// Re-uploading changed chunks (Arg: how many), as after an edit; time per call and per chunk.
+// Re-uploading changed chunks as after an edit: the Arg chunks nearest to a point on the meadow,
+// with the camera looking at it from 40 voxels away (Arg2 = 1), or seen from the far overview
+// (Arg2 = 0: they get simplified meshes too). Time per call; us/chunk per chunk.
 void BM_ChunkUpload(benchmark::State& state) {
   Scene& s = scene();
-  size_t n = std::min(size_t(state.range(0)), s.chunks.size());
+  glm::vec3 target(-51.0f, 40.0f, 51.0f);
+  oe::render::FrameParams p = s.params;
+  if (state.range(1)) p.camera = oe::Camera::lookAt(target + glm::vec3(0, 25, 32), target, 60.0f, 16.0f / 9.0f);
+  s.renderer->render(p, *s.target);  // the renderer now knows where the camera is
+  std::vector<std::pair<float, oe::ChunkCoord>> byDistance;
+  for (oe::ChunkCoord c : s.chunks)
+    if (!s.mesh->mesh(*s.world, c).empty())
+      byDistance.push_back({glm::length(glm::vec3(c.origin()) + glm::vec3(16.0f) - target), c});
+  std::sort(byDistance.begin(), byDistance.end(), [](auto& a, auto& b) { return a.first < b.first; });
   std::vector<oe::ChunkCoord> some;
-  for (size_t i = 0; i < s.chunks.size() && some.size() < n; ++i)
-    if (!s.mesh->mesh(*s.world, s.chunks[i]).empty()) some.push_back(s.chunks[i]);
+  for (size_t i = 0; i < byDistance.size() && some.size() < size_t(state.range(0)); ++i) some.push_back(byDistance[i].second);
   for (auto _ : state) s.renderer->updateChunks(*s.world, *s.mesh, some);
   state.counters["us/chunk"] = benchmark::Counter(double(some.size()) * 1e-6,
                                                   benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  s.renderer->render(s.params, *s.target);
+  s.renderer->updateChunks(*s.world, *s.mesh, s.chunks);  // restore simplified meshes everywhere
 }
-BENCHMARK(BM_ChunkUpload)->Arg(8)->Arg(64)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
+BENCHMARK(BM_ChunkUpload)->Args({8, 1})->Args({8, 0})->Args({64, 1})->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
 
 }  // namespace
 

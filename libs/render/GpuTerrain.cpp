@@ -21,7 +21,8 @@ void GpuTerrain::clear() {
   chunks_.clear();
 }
 
-void GpuTerrain::update(const World& world, const TerrainMesh& mesh, std::span<const ChunkCoord> coords) {
+void GpuTerrain::update(const World& world, const TerrainMesh& mesh, std::span<const ChunkCoord> coords,
+                        const glm::vec3* eye, float lodDistance) {
   struct Pending {
     const ChunkMesh* mesh;
     GpuChunk* gpu;
@@ -36,7 +37,13 @@ void GpuTerrain::update(const World& world, const TerrainMesh& mesh, std::span<c
     meshes.push_back(world.containsChunk(c) ? &mesh.mesh(world, c) : nullptr);
   if (lodScratch_.size() < meshes.size()) lodScratch_.resize(meshes.size());
   tbb::parallel_for(size_t(0), meshes.size(), [&](size_t i) {
-    if (meshes[i] && !meshes[i]->empty()) simplifyChunkMesh(*meshes[i], 0.4f, 0.5f, lodScratch_[i]);
+    lodScratch_[i].clear();
+    if (!meshes[i] || meshes[i]->empty()) return;
+    if (eye) {
+      glm::vec3 lo(coords[i].origin()), hi = lo + glm::vec3(float(kChunkEdge));
+      if (glm::length(glm::clamp(*eye, lo, hi) - *eye) < lodDistance) return;
+    }
+    simplifyChunkMesh(*meshes[i], 0.4f, 0.5f, lodScratch_[i]);
   });
   size_t k = 0;
   for (ChunkCoord c : coords) {

@@ -37,7 +37,10 @@ class GpuTerrain {
 
   // Uploads the current meshes of `chunks` (replacing or freeing their buffers). The caller makes
   // sure the GPU no longer uses the old buffers (the renderer waits for its frames first).
-  void update(const World& world, const TerrainMesh& mesh, std::span<const ChunkCoord> chunks);
+  // Simplified index buffers are built only for chunks at least lodDistance from eye (all when
+  // eye is null): edits happen near the camera, and there simplification would only cost time.
+  void update(const World& world, const TerrainMesh& mesh, std::span<const ChunkCoord> chunks,
+              const glm::vec3* eye = nullptr, float lodDistance = 0.0f);
   void clear();
 
   const std::unordered_map<ChunkCoord, GpuChunk, ChunkCoordHash>& chunks() const { return chunks_; }

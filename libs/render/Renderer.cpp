@@ -272,7 +272,7 @@ void Renderer::waitIdle() const { vkDeviceWaitIdle(ctx_.device()); }
 void Renderer::updateChunks(const World& world, const TerrainMesh& mesh, std::span<const ChunkCoord> changed) {
   if (changed.empty()) return;
   for (Frame& f : frames_) OE_VK(vkWaitForFences(ctx_.device(), 1, &f.fence, VK_TRUE, UINT64_MAX));
-  terrain_.update(world, mesh, changed);
+  terrain_.update(world, mesh, changed, hasEye_ ? &lastEye_ : nullptr, opt_.lodDistance * 0.8f);
   shadowDirty_ = true;
 }
 
@@ -347,6 +347,8 @@ bool Renderer::render(const FrameParams& p, RenderTarget& target) {
   FrameUniforms u{};
   Camera cam = p.camera;
   cam.aspect = float(e.width) / float(e.height);
+  lastEye_ = cam.position;
+  hasEye_ = true;
   u.viewProj = cam.viewProjection();
   u.invViewProj = glm::inverse(u.viewProj);
   u.lightViewProj = lightMatrix(sun);

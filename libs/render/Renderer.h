@@ -52,7 +52,8 @@ class Renderer {
   Renderer& operator=(const Renderer&) = delete;
 
   // Uploads the meshes of `changed` chunks; waits for frames in flight first. All of them appear
-  // together in the next frame.
+  // together in the next frame. Chunks near the last frame's eye get no simplified mesh (they are
+  // drawn in full detail until their next update).
   void updateChunks(const World& world, const TerrainMesh& mesh, std::span<const ChunkCoord> changed);
   void clearChunks();
 
@@ -97,6 +98,8 @@ class Renderer {
   FrameStats stats_;
   std::vector<std::pair<float, const GpuChunk*>> drawList_;  // reused every frame
   glm::vec4 materialAverage_[16];
+  glm::vec3 lastEye_{0.0f};  // where the last frame was seen from: uploads near it skip LODs
+  bool hasEye_ = false;
 };
 
 }  // namespace oe::render
