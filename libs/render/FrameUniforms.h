@@ -11,6 +11,7 @@ struct FrameUniforms {
   glm::mat4 viewProj;
   glm::mat4 lightViewProj;
   glm::mat4 invViewProj;
+  glm::mat4 skyViewProj;
   glm::vec4 cameraPos;
   glm::vec4 sunDir;
   glm::vec4 sunColor;
@@ -24,7 +25,7 @@ struct FrameUniforms {
   glm::vec4 materialScale[kMaterialLayers];
   glm::vec4 materialAverage[kMaterialLayers];
 };
-static_assert(sizeof(FrameUniforms) == 3 * 64 + 10 * 16 + 2 * kMaterialLayers * 16, "std140 layout");
-static_assert(offsetof(FrameUniforms, cameraPos) == 192 && offsetof(FrameUniforms, materialScale) == 352);
+static_assert(sizeof(FrameUniforms) == 4 * 64 + 10 * 16 + 2 * kMaterialLayers * 16, "std140 layout");
+static_assert(offsetof(FrameUniforms, cameraPos) == 256 && offsetof(FrameUniforms, materialScale) == 416);
 
 }  // namespace oe::render

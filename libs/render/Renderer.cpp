@@ -44,7 +44,7 @@ RendererOptions RendererOptions::forDevice(const vk::VulkanContext& ctx, VkForma
   if (ctx.properties().deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU) {
     o.msaa = VK_SAMPLE_COUNT_1_BIT;
     o.cheapSampling = true;
-    o.lodDistance = 110.0f;
+    o.lodDistance = 90.0f;
     o.shadowMapSize = 1024;  // 4 MiB instead of 16: shadow lookups stay in the CPU's caches
   }
   return o;
@@ -71,19 +71,23 @@ Renderer::Renderer(const vk::VulkanContext& ctx, const RendererOptions& opt) : c
   si.maxLod = 0.0f;
   OE_VK(vkCreateSampler(dev, &si, nullptr, &shadowSampler_));
 
-  VkDescriptorSetLayoutBinding b[3] = {};
+  VkDescriptorSetLayoutBinding b[4] = {};
   b[0] = {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
   b[1] = {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
   b[2] = {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
+  b[3] = {3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
   VkDescriptorSetLayoutCreateInfo li{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-  li.bindingCount = 3;
+  li.bindingCount = 4;
   li.pBindings = b;
   OE_VK(vkCreateDescriptorSetLayout(dev, &li, nullptr, &setLayout_));
   VkPipelineLayoutCreateInfo pli{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
   pli.setLayoutCount = 1;
   pli.pSetLayouts = &setLayout_;
+  VkPushConstantRange push{VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(glm::mat4)};  // depth passes' matrix
+  pli.pushConstantRangeCount = 1;
+  pli.pPushConstantRanges = &push;
   OE_VK(vkCreatePipelineLayout(dev, &pli, nullptr, &pipelineLayout_));
-  VkDescriptorPoolSize sizes[2] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 2}, {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 4}};
+  VkDescriptorPoolSize sizes[2] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 2}, {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 6}};
   VkDescriptorPoolCreateInfo dpi{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
   dpi.maxSets = 2;
   dpi.poolSizeCount = 2;
@@ -136,6 +140,8 @@ Renderer::Renderer(const vk::VulkanContext& ctx, const RendererOptions& opt) : c
   sd.usage = VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
   sd.aspect = VK_IMAGE_ASPECT_DEPTH_BIT;
   shadowMap_ = vk::createImage(ctx, sd);
+  sd.extent = {kSkyMapSize, kSkyMapSize};
+  skyMap_ = vk::createImage(ctx, sd);
   uploadTextures();
 
   for (Frame& f : frames_) {
@@ -156,9 +162,10 @@ Renderer::Renderer(const vk::VulkanContext& ctx, const RendererOptions& opt) : c
     VkDescriptorBufferInfo ub{f.uniforms.buffer, 0, sizeof(FrameUniforms)};
     VkDescriptorImageInfo tex{textureSampler_, textures_.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
     VkDescriptorImageInfo sh{shadowSampler_, shadowMap_.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-    VkWriteDescriptorSet w[3] = {{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET}, {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET},
-                                 {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET}};
-    for (uint32_t i = 0; i < 3; ++i) {
+    VkDescriptorImageInfo sk{shadowSampler_, skyMap_.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+    VkWriteDescriptorSet w[4] = {{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET}, {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET},
+                                 {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET}, {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET}};
+    for (uint32_t i = 0; i < 4; ++i) {
       w[i].dstSet = f.set;
       w[i].dstBinding = i;
       w[i].descriptorCount = 1;
@@ -167,7 +174,8 @@ Renderer::Renderer(const vk::VulkanContext& ctx, const RendererOptions& opt) : c
     w[0].pBufferInfo = &ub;
     w[1].pImageInfo = &tex;
     w[2].pImageInfo = &sh;
-    vkUpdateDescriptorSets(dev, 3, w, 0, nullptr);
+    w[3].pImageInfo = &sk;
+    vkUpdateDescriptorSets(dev, 4, w, 0, nullptr);
   }
 }
 
@@ -183,6 +191,7 @@ Renderer::~Renderer() {
   destroyTargets();
   vk::destroyImage(ctx_, textures_);
   vk::destroyImage(ctx_, shadowMap_);
+  vk::destroyImage(ctx_, skyMap_);
   vkDestroyPipeline(dev, terrainPipeline_, nullptr);
   vkDestroyPipeline(dev, shadowPipeline_, nullptr);
   vkDestroyPipeline(dev, skyPipeline_, nullptr);
@@ -234,13 +243,14 @@ void Renderer::uploadTextures() {
     vk::transition(cmd, textures_.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
                    VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, d.mipLevels, d.layers);
     // The shadow map starts cleared to "no occluder" so frames without shadows can sample it.
-    vk::transition(cmd, shadowMap_.image, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
-                   VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL);
-    VkClearDepthStencilValue one{1.0f, 0};
-    VkImageSubresourceRange range{VK_IMAGE_ASPECT_DEPTH_BIT, 0, 1, 0, 1};
-    vkCmdClearDepthStencilImage(cmd, shadowMap_.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &one, 1, &range);
-    vk::transition(cmd, shadowMap_.image, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                   VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+    for (VkImage im : {shadowMap_.image, skyMap_.image}) {
+      vk::transition(cmd, im, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL);
+      VkClearDepthStencilValue one{1.0f, 0};
+      VkImageSubresourceRange range{VK_IMAGE_ASPECT_DEPTH_BIT, 0, 1, 0, 1};
+      vkCmdClearDepthStencilImage(cmd, im, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &one, 1, &range);
+      vk::transition(cmd, im, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                     VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+    }
   });
   vk::destroyBuffer(ctx_, staging);
 }
@@ -273,13 +283,13 @@ void Renderer::updateChunks(const World& world, const TerrainMesh& mesh, std::sp
   if (changed.empty()) return;
   for (Frame& f : frames_) OE_VK(vkWaitForFences(ctx_.device(), 1, &f.fence, VK_TRUE, UINT64_MAX));
   terrain_.update(world, mesh, changed, hasEye_ ? &lastEye_ : nullptr, opt_.lodDistance * 0.8f);
-  shadowDirty_ = true;
+  shadowDirty_ = skyDirty_ = true;
 }
 
 void Renderer::clearChunks() {
   waitIdle();
   terrain_.clear();
-  shadowDirty_ = true;
+  shadowDirty_ = skyDirty_ = true;
 }
 
 glm::mat4 Renderer::lightMatrix(glm::vec3 sun) const {
@@ -298,6 +308,41 @@ glm::mat4 Renderer::lightMatrix(glm::vec3 sun) const {
   }
   glm::mat4 proj = glm::orthoRH_ZO(mn.x, mx.x, mn.y, mx.y, -mx.z - 1.0f, -mn.z + 1.0f);
   return proj * view;
+}
+
+void Renderer::renderDepthMap(VkCommandBuffer cmd, const vk::Image& map, const glm::mat4& viewProj) {
+  VkExtent2D e = map.desc.extent;
+  vk::transition(cmd, map.image, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL);
+  VkRenderingAttachmentInfo da{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+  da.imageView = map.view;
+  da.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+  da.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+  da.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+  da.clearValue.depthStencil = {1.0f, 0};
+  VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
+  ri.renderArea = {{0, 0}, e};
+  ri.layerCount = 1;
+  ri.pDepthAttachment = &da;
+  vkCmdBeginRendering(cmd, &ri);
+  VkViewport vp{0, 0, float(e.width), float(e.height), 0, 1};
+  VkRect2D sc{{0, 0}, e};
+  vkCmdSetViewport(cmd, 0, 1, &vp);
+  vkCmdSetScissor(cmd, 0, 1, &sc);
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, shadowPipeline_);
+  vkCmdPushConstants(cmd, pipelineLayout_, VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(glm::mat4), &viewProj);
+  drawChunks(cmd, nullptr, nullptr);
+  vkCmdEndRendering(cmd);
+  vk::transition(cmd, map.image, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
+                 VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+}
+
+glm::mat4 Renderer::skyMatrix() const {
+  glm::vec3 lo, hi;
+  terrain_.bounds(&lo, &hi);
+  glm::vec3 c = 0.5f * (lo + hi);
+  glm::mat4 view = glm::lookAtRH(glm::vec3(c.x, hi.y + 2.0f, c.z), glm::vec3(c.x, lo.y, c.z), glm::vec3(0, 0, -1));
+  float hx = 0.5f * (hi.x - lo.x) + 1.0f, hz = 0.5f * (hi.z - lo.z) + 1.0f;
+  return glm::orthoRH_ZO(-hx, hx, -hz, hz, 0.0f, hi.y - lo.y + 4.0f) * view;
 }
 
 void Renderer::drawChunks(VkCommandBuffer cmd, const Frustum* cull, const glm::vec3* eye) {
@@ -352,6 +397,7 @@ bool Renderer::render(const FrameParams& p, RenderTarget& target) {
   u.viewProj = cam.viewProjection();
   u.invViewProj = glm::inverse(u.viewProj);
   u.lightViewProj = lightMatrix(sun);
+  u.skyViewProj = skyMatrix();
   u.cameraPos = glm::vec4(cam.position, 1.0f);
   u.sunDir = glm::vec4(sun, p.shadows ? 1.0f : 0.0f);
   float warm = std::clamp(p.sunElevationDegrees / 30.0f, 0.0f, 1.0f);
@@ -363,7 +409,7 @@ bool Renderer::render(const FrameParams& p, RenderTarget& target) {
   u.brush = p.brush.value_or(glm::vec4(0.0f));
   u.brushColor = glm::vec4(0.9f, 0.05f, 0.03f, 0.35f);  // linear display colour after tone mapping
   // Normal offset covers the simplified meshes of distant chunks (up to 0.5 voxel off the surface).
-  u.shadowParams = glm::vec4(1.0f / float(opt_.shadowMapSize), 0.9f, 0.0f, 0.0f);
+  u.shadowParams = glm::vec4(1.0f / float(opt_.shadowMapSize), 0.9f, 0.0f, 1.0f / float(kSkyMapSize));
   for (int i = 0; i < kMaterialLayers; ++i) {
     u.materialScale[i] = glm::vec4(materialTiling(MaterialId(i)), 0, 0, 0);
     u.materialAverage[i] = materialAverage_[i];
@@ -378,35 +424,20 @@ bool Renderer::render(const FrameParams& p, RenderTarget& target) {
   VkCommandBuffer cmd = f.cmd;
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_, 0, 1, &f.set, 0, nullptr);
 
-  if (renderShadow) {
-    // Both frames in flight sample the shadow map: wait for the other one before overwriting it.
+  if (renderShadow || skyDirty_) {
+    // Both frames in flight sample these maps: wait for the other one before overwriting them.
     Frame& other = frames_[frameIndex_ ^ 1];
     OE_VK(vkWaitForFences(dev, 1, &other.fence, VK_TRUE, UINT64_MAX));
-    vk::transition(cmd, shadowMap_.image, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
-                   VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL);
-    VkRenderingAttachmentInfo da{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-    da.imageView = shadowMap_.view;
-    da.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
-    da.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-    da.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-    da.clearValue.depthStencil = {1.0f, 0};
-    VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
-    ri.renderArea = {{0, 0}, {opt_.shadowMapSize, opt_.shadowMapSize}};
-    ri.layerCount = 1;
-    ri.pDepthAttachment = &da;
-    vkCmdBeginRendering(cmd, &ri);
-    VkViewport vp{0, 0, float(opt_.shadowMapSize), float(opt_.shadowMapSize), 0, 1};
-    VkRect2D sc{{0, 0}, {opt_.shadowMapSize, opt_.shadowMapSize}};
-    vkCmdSetViewport(cmd, 0, 1, &vp);
-    vkCmdSetScissor(cmd, 0, 1, &sc);
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, shadowPipeline_);
-    drawChunks(cmd, nullptr, nullptr);
-    vkCmdEndRendering(cmd);
-    vk::transition(cmd, shadowMap_.image, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
-                   VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+  }
+  if (renderShadow) {
+    renderDepthMap(cmd, shadowMap_, u.lightViewProj);
     shadowDirty_ = false;
     shadowSun_ = sun;
     stats_.shadowMapRendered = true;
+  }
+  if (skyDirty_) {
+    renderDepthMap(cmd, skyMap_, u.skyViewProj);
+    skyDirty_ = false;
   }
 
   bool msaa = msaaColor_.image != VK_NULL_HANDLE;

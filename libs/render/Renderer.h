@@ -80,11 +80,14 @@ class Renderer {
   // Draws the uploaded chunks; with cull, only those in the frustum, sorted near to far from eye.
   void drawChunks(VkCommandBuffer cmd, const Frustum* cull, const glm::vec3* eye);
   glm::mat4 lightMatrix(glm::vec3 sunDir) const;
+  glm::mat4 skyMatrix() const;  // top-down orthographic view over the terrain
+  void renderDepthMap(VkCommandBuffer cmd, const vk::Image& map, const glm::mat4& viewProj);
+  static constexpr uint32_t kSkyMapSize = 1024;
 
   const vk::VulkanContext& ctx_;
   RendererOptions opt_;
   GpuTerrain terrain_;
-  vk::Image textures_, shadowMap_, msaaColor_, depth_;
+  vk::Image textures_, shadowMap_, skyMap_, msaaColor_, depth_;
   VkExtent2D targetExtent_{0, 0};
   VkSampler textureSampler_ = VK_NULL_HANDLE, shadowSampler_ = VK_NULL_HANDLE;
   VkDescriptorSetLayout setLayout_ = VK_NULL_HANDLE;
@@ -94,6 +97,7 @@ class Renderer {
   std::array<Frame, 2> frames_;
   uint32_t frameIndex_ = 0;
   bool shadowDirty_ = true;
+  bool skyDirty_ = true;
   glm::vec3 shadowSun_{0.0f};
   FrameStats stats_;
   std::vector<std::pair<float, const GpuChunk*>> drawList_;  // reused every frame

@@ -2,6 +2,7 @@
 // validation message fails the test.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 
@@ -158,6 +159,44 @@ TEST_F(RenderDefaultScene, SunDirectionChangesTheShadows) {
   long sumA = 0, sumC = 0;
   for (size_t i = 0; i < a.pixels.size(); i += 4) sumA += a.pixels[i + 1], sumC += c.pixels[i + 1];
   EXPECT_GT(sumC, sumA);
+}
+
+TEST_F(RenderDefaultScene, ThePlateauShadowsTheValleyBesideItsCliff) {
+  // Find the cliff along z = 0: the largest rise of the surface between neighbouring columns.
+  int cliffX = 0;
+  float rise = 0;
+  for (int x = -100; x < 100; ++x) {
+    float d = surfaceY(x + 1, 0) - surfaceY(x, 0);
+    if (d > rise) rise = d, cliffX = x;
+  }
+  ASSERT_GT(rise, 8.0f);
+  glm::vec3 valley(float(cliffX - 6), surfaceY(cliffX - 6, 0), 0.0f);  // at the foot, west of it
+  glm::vec3 top(float(cliffX + 14), surfaceY(cliffX + 14, 0), 0.0f);   // on the plateau
+  render::FrameParams p;
+  glm::vec3 mid = 0.5f * (valley + top);
+  p.camera = Camera::lookAt(mid + glm::vec3(-30, 70, 1), mid, 60.0f, 16.0f / 9.0f);
+  p.sunAzimuthDegrees = 90;  // from the east, low: the cliff's shadow falls west onto the valley
+  p.sunElevationDegrees = 25;
+  Image8 lit = render(p);
+  p.shadows = false;
+  Image8 unshadowed = render(p);
+  auto lum = [&](const Image8& im, glm::vec3 w) {
+    glm::vec4 c = p.camera.viewProjection() * glm::vec4(w, 1.0f);
+    Camera cam = p.camera;
+    cam.aspect = float(kSize.width) / float(kSize.height);
+    c = cam.viewProjection() * glm::vec4(w, 1.0f);
+    int x = int((c.x / c.w * 0.5f + 0.5f) * float(im.width)), y = int((c.y / c.w * 0.5f + 0.5f) * float(im.height));
+    EXPECT_TRUE(x >= 2 && y >= 2 && x < im.width - 2 && y < im.height - 2) << "point off screen";
+    double sum = 0;
+    for (int dy = -2; dy <= 2; ++dy)
+      for (int dx = -2; dx <= 2; ++dx) {
+        auto px = pixel(im, std::clamp(x + dx, 0, im.width - 1), std::clamp(y + dy, 0, im.height - 1));
+        sum += 0.2126 * px.r + 0.7152 * px.g + 0.0722 * px.b;
+      }
+    return sum / 25.0;
+  };
+  EXPECT_LT(lum(lit, valley), 0.75 * lum(unshadowed, valley)) << "the valley at the cliff's foot should be in shadow";
+  EXPECT_NEAR(lum(lit, top), lum(unshadowed, top), 0.1 * lum(unshadowed, top)) << "the plateau top is in the sun";
 }
 
 TEST_F(RenderDefaultScene, MatchesTheGoldenImage) {

@@ -3,6 +3,7 @@ layout(set = 0, binding = 0, std140) uniform Frame {
   mat4 viewProj;
   mat4 lightViewProj;
   mat4 invViewProj;
+  mat4 skyViewProj;   // top-down orthographic view of the terrain, for sky occlusion
   vec4 cameraPos;     // xyz
   vec4 sunDir;        // xyz: unit vector towards the sun; w: 1 when shadows are on
   vec4 sunColor;      // rgb, linear
@@ -12,7 +13,7 @@ layout(set = 0, binding = 0, std140) uniform Frame {
   vec4 fog;           // x: density per voxel, y: height falloff, z: exposure
   vec4 brush;         // xyz centre, w radius (<= 0: no brush)
   vec4 brushColor;    // rgb, a: ring width in voxels at distance 0
-  vec4 shadowParams;  // x: 1 / shadow map size, y: normal offset (voxels)
+  vec4 shadowParams;  // x: 1 / shadow map size, y: normal offset (voxels), w: 1 / sky map size
   vec4 materialScale[16];    // x: metres per texture repeat
   vec4 materialAverage[16];  // rgb: mean linear albedo of the layer (its last mip)
 } frame;

@@ -7,6 +7,7 @@ layout(constant_id = 0) const int kCheapSampling = 0;
 
 layout(set = 0, binding = 1) uniform sampler2DArray materials;
 layout(set = 0, binding = 2) uniform sampler2DShadow shadowMap;
+layout(set = 0, binding = 3) uniform sampler2DShadow skyMap;
 
 layout(location = 0) in vec3 inWorld;
 layout(location = 1) in vec3 inNormal;
@@ -51,6 +52,20 @@ float shadowFactor(vec3 p, vec3 n) {
   return sum * 0.25;
 }
 
+// How open the point is to the sky: 0 under a roof (a cave, an overhang), 1 in the open. Compares
+// the point, lifted a little along its normal, with the topmost surface seen from straight above.
+float skyOpenness(vec3 p, vec3 n) {
+  vec4 l = frame.skyViewProj * vec4(p + n * 1.2 + vec3(0.0, 0.6, 0.0), 1.0);
+  vec3 uvz = l.xyz / l.w;
+  vec2 uv = uvz.xy * 0.5 + 0.5;
+  if (any(lessThan(uv, vec2(0.0))) || any(greaterThan(uv, vec2(1.0)))) return 1.0;
+  if (kCheapSampling == 1) return texture(skyMap, vec3(uv, uvz.z));
+  float t = 8.0 * frame.shadowParams.w, sum = 0.0;  // taps about 2 voxels apart: a soft edge
+  for (int y = 0; y < 2; ++y)
+    for (int x = 0; x < 2; ++x) sum += texture(skyMap, vec3(uv + (vec2(x, y) - 0.5) * t, uvz.z));
+  return sum * 0.25;
+}
+
 void main() {
   vec3 n = normalize(inNormal);
   vec3 blend = n * n;
@@ -91,6 +106,7 @@ void main() {
   float ndl = max(dot(n, l), 0.0);
   float shadow = ndl > 0.0 ? shadowFactor(inWorld, n) : 0.0;
   vec3 ambient = mix(frame.groundColor.rgb, frame.skyZenith.rgb, n.y * 0.5 + 0.5) * 0.55;
+  ambient *= mix(0.3, 1.0, skyOpenness(inWorld, n));
   vec3 color = albedo * (frame.sunColor.rgb * ndl * shadow + ambient);
 
   // Distance fog towards the sky colour in the view direction.
