@@ -1,0 +1,59 @@
+#pragma once
+// One application of a brush: a shape and falloff (which voxels, with what weight), an operation
+// (what happens to them) and parameters. validateStroke checks untrusted strokes; applyStroke
+// changes the world.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include <glm/vec3.hpp>
+
+#include "core/util/Result.h"
+#include "core/voxel/World.h"
+
+namespace oe {
+
+enum class BrushShape : uint8_t { Sphere, Cube };
+// Weight by normalized distance t from the centre (0 at the centre, 1 at the radius):
+// Constant 1; Cosine 0.5 * (1 + cos(pi t)); Linear 1 - t.
+enum class Falloff : uint8_t { Constant, Cosine, Linear };
+enum class Operation : uint8_t { Add, Subtract, Paint, Smooth, Flatten, Noise };
+
+inline constexpr float kMinBrushRadius = 0.5f;
+inline constexpr float kMaxBrushRadius = 64.0f;
+inline constexpr float kDrillRadius = 1.5f;
+
+struct BrushStroke {
+  Operation operation = Operation::Add;
+  BrushShape shape = BrushShape::Sphere;
+  Falloff falloff = Falloff::Cosine;
+  glm::vec3 centre{0.0f};
+  float radius = 8.0f;        // voxels, kMinBrushRadius..kMaxBrushRadius
+  float strength = 1.0f;      // 0..1
+  MaterialId material = 0;    // Add: material of voxels that become solid; Paint: the paint
+  glm::vec3 planeNormal{0.0f, 1.0f, 0.0f};  // Flatten: the plane through centre (need not be unit)
+  uint32_t seed = 1;          // Noise
+};
+
+// Named brushes of the editor: "sphere-full" (sphere, constant), "sphere-smooth" (sphere, cosine),
+// "drill" (sphere, constant, radius kDrillRadius, subtract), "cube" (cube, constant),
+// "smooth", "flatten", "noise" (sphere, cosine with that operation). Unknown names: nullopt.
+std::optional<BrushStroke> brushPreset(std::string_view name);
+std::optional<Operation> operationByName(std::string_view name);
+
+// Finite numbers, radius and strength in range, a non-zero flatten normal. The message names the
+// offending parameter.
+Status validateStroke(const BrushStroke& s);
+
+// The voxels a stroke may change, before clipping: a box around the shape.
+Box strokeBounds(const BrushStroke& s);
+// Edits stay inside the world less its minimum-side faces, which are kept air so the terrain stays
+// a closed solid (see generateWorld). The part of strokeBounds that is edited:
+Box editableBox(const World& world, const Box& b);
+
+// Applies a valid stroke (asserted). Returns the box of voxels written (empty if the stroke lies
+// outside the editable world). Marks the affected chunks dirty.
+Box applyStroke(World& world, const BrushStroke& s);
+
+}  // namespace oe

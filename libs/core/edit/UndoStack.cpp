@@ -1,0 +1,86 @@
+#include "core/edit/UndoStack.h"
+
+#include <zstd.h>
+
+#include <cassert>
+
+namespace oe {
+
+std::vector<uint8_t> compressVoxels(const std::vector<Voxel>& v) {
+  // Planes compress better than interleaved pairs.
+  thread_local std::vector<uint8_t> raw;
+  raw.resize(v.size() * 2);
+  for (size_t i = 0; i < v.size(); ++i) {
+    raw[i] = uint8_t(v[i].density);
+    raw[v.size() + i] = v[i].material;
+  }
+  std::vector<uint8_t> out(ZSTD_compressBound(raw.size()));
+  size_t n = ZSTD_compress(out.data(), out.size(), raw.data(), raw.size(), 1);
+  assert(!ZSTD_isError(n));
+  out.resize(n);
+  out.shrink_to_fit();
+  return out;
+}
+
+bool decompressVoxels(const std::vector<uint8_t>& data, size_t count, std::vector<Voxel>& out) {
+  thread_local std::vector<uint8_t> raw;
+  raw.resize(count * 2);
+  size_t n = ZSTD_decompress(raw.data(), raw.size(), data.data(), data.size());
+  if (ZSTD_isError(n) || n != raw.size()) return false;
+  out.resize(count);
+  for (size_t i = 0; i < count; ++i) out[i] = {int8_t(raw[i]), raw[count + i]};
+  return true;
+}
+
+void UndoStack::record(std::string label, const Box& box, const std::vector<Voxel>& before, const World& after) {
+  assert(before.size() == size_t(box.volume()));
+  while (steps_.size() > next_) {
+    bytes_ -= steps_.back().before.size() + steps_.back().after.size();
+    steps_.pop_back();
+  }
+  std::vector<Voxel> now(before.size());
+  after.readVoxels(box, now.data());
+  Step s{std::move(label), box, compressVoxels(before), compressVoxels(now)};
+  bytes_ += s.before.size() + s.after.size();
+  steps_.push_back(std::move(s));
+  next_ = steps_.size();
+  trim();
+}
+
+void UndoStack::trim() {
+  while (bytes_ > budget_ && steps_.size() > 1) {  // the newest step always stays
+    bytes_ -= steps_.front().before.size() + steps_.front().after.size();
+    steps_.pop_front();
+    if (next_ > 0) --next_;
+  }
+}
+
+Box UndoStack::undo(World& world) {
+  if (!canUndo()) return {};
+  Step& s = steps_[--next_];
+  std::vector<Voxel> v;
+  bool ok = decompressVoxels(s.before, size_t(s.box.volume()), v);
+  assert(ok);
+  (void)ok;
+  world.writeVoxels(s.box, v.data());
+  return s.box;
+}
+
+Box UndoStack::redo(World& world) {
+  if (!canRedo()) return {};
+  Step& s = steps_[next_++];
+  std::vector<Voxel> v;
+  bool ok = decompressVoxels(s.after, size_t(s.box.volume()), v);
+  assert(ok);
+  (void)ok;
+  world.writeVoxels(s.box, v.data());
+  return s.box;
+}
+
+void UndoStack::clear() {
+  steps_.clear();
+  next_ = 0;
+  bytes_ = 0;
+}
+
+}  // namespace oe
