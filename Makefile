@@ -45,6 +45,7 @@ bench:
 	@cmake -S . -B $(BUILD_DIR) -G Ninja -DCMAKE_BUILD_TYPE=Release $(WERROR) >/dev/null
 	@cmake --build $(BUILD_DIR) -j $(JOBS)
 	@$(BUILD_DIR)/bench/bench_meshing
+	@$(BUILD_DIR)/bench/bench_edit
 	@XDG_RUNTIME_DIR=$${XDG_RUNTIME_DIR:-/tmp} $(BUILD_DIR)/bench/bench_render
 
 format:

@@ -15,3 +15,6 @@ endif()
 
 add_executable(bench_render bench_render.cpp)
 target_link_libraries(bench_render PRIVATE oe_core oe_render oe_warnings benchmark::benchmark)
+
+add_executable(bench_edit bench_edit.cpp)
+target_link_libraries(bench_edit PRIVATE oe_core oe_warnings benchmark::benchmark TBB::tbb)

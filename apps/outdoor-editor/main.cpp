@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   runners["export-mesh"] = addExportMeshCommand(app);
   runners["render"] = addRenderCommand(app);
   runners["materials"] = addMaterialsCommand(app);
+  runners["apply"] = addApplyCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -32,7 +33,7 @@ int main(int argc, char** argv) {
       if (app.got_subcommand(name)) return run();
     std::printf(
         "outdoor-editor: the editor window is not built yet. Headless commands work now:\n"
-        "  new, info, export-mesh, render, materials (see outdoor-editor --help)\n");
+        "  new, info, export-mesh, apply, render, materials (see outdoor-editor --help)\n");
     return 0;
   } catch (const UserError& e) {
     std::fprintf(stderr, "outdoor-editor: error: %s\n", e.what());

@@ -165,10 +165,69 @@ TEST_F(Cli, MaterialsSheetHasSixteenSwatches) {
   EXPECT_TRUE(fs::exists(path("m.png")));
 }
 
+std::string hashOf(const std::string& scene) {
+  return nlohmann::json::parse(run("info --json " + scene).out)["voxel_hash"].get<std::string>();
+}
+
+void writeText(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
+
+TEST_F(Cli, ApplyRunsStrokesPickedStrokesUndoAndRedo) {
+  ASSERT_EQ(run("new " + path("s.oevox") + " --preset flat --size 64,64,64").code, 0);
+  std::string original = hashOf(path("s.oevox"));
+  writeText(path("add.json"), R"({"version": 1, "operations": [
+    {"brush": "sphere-smooth", "operation": "add", "centre": [-10, 16.5, -10], "radius": 6, "strength": 1},
+    {"brush": "drill", "pixel": [320, 180], "camera": {"eye": [0, 50, 30], "target": [0, 16, 0], "fov": 60, "size": [640, 360]}},
+    {"brush": "sphere-full", "operation": "paint", "centre": [5, 16, 5], "radius": 4, "material": "rock"}]})");
+  Result r = run("apply " + path("s.oevox") + " " + path("add.json") + " --out " + path("t.oevox"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("applied 3 strokes"), std::string::npos) << r.out;
+  EXPECT_NE(hashOf(path("t.oevox")), original);
+  EXPECT_EQ(hashOf(path("s.oevox")), original);  // --out leaves the input alone
+  writeText(path("undo.json"), R"({"operations": [
+    {"brush": "sphere-full", "centre": [0, 16, 0], "radius": 5}, {"undo": 1}, {"redo": 1}, {"undo": 1}]})");
+  ASSERT_EQ(run("apply " + path("s.oevox") + " " + path("undo.json") + " --out " + path("u.oevox")).code, 0);
+  EXPECT_EQ(hashOf(path("u.oevox")), original);
+}
+
+TEST_F(Cli, ApplyNamesTheBadEntryAndChangesNothing) {
+  ASSERT_EQ(run("new " + path("s.oevox") + " --preset flat --size 64,64,64").code, 0);
+  std::string original = hashOf(path("s.oevox"));
+  const char* good = R"({"brush": "sphere-full", "centre": [0, 16, 0], "radius": 5})";
+  struct Case {
+    const char* entry;
+    const char* message;
+  } cases[] = {
+      {R"({"brush": "banana", "centre": [0, 16, 0]})", "unknown brush"},
+      {R"({"brush": "sphere-full", "centre": [0, 16, 0], "radius": 100})", "radius"},
+      {R"({"brush": "sphere-full", "centre": [0, 16, 0], "radius": "big"})", "radius"},
+      {R"({"brush": "sphere-full", "centre": [0, 16, 0], "strength": 3})", "strength"},
+      {R"({"brush": "sphere-full", "centre": [0, 16]})", "centre"},
+      {R"({"brush": "sphere-full", "centre": [0, 16, 0], "material": "cheese"})", "unknown material"},
+      {R"({"brush": "sphere-full"})", "centre"},
+      {R"({"brush": "sphere-full", "centre": [0, 16, 0], "colour": 3})", "unknown key"},
+      {R"({"undo": 5})", "nothing to undo"},
+      {R"({"brush": "drill", "pixel": [10, 10], "camera": {"eye": [0, 50, 0], "target": [0, 90, 0], "size": [64, 64]}})",
+       "does not hit"},
+  };
+  for (const Case& c : cases) {
+    writeText(path("bad.json"), std::string(R"({"operations": [)") + good + ", " + c.entry + "]}");
+    Result r = run("apply " + path("s.oevox") + " " + path("bad.json"));
+    expectOneLineError(r, "entry 2");
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << r.err;
+    EXPECT_EQ(hashOf(path("s.oevox")), original) << c.entry;
+  }
+  writeText(path("broken.json"), "{\"operations\": [\n  {\"brush\": ,}\n]}");
+  expectOneLineError(run("apply " + path("s.oevox") + " " + path("broken.json")), "line 2");
+  expectOneLineError(run("apply " + path("s.oevox") + " " + path("missing.json")), "cannot open");
+  writeText(path("huge.json"), R"({"operations": [{"brush": "sphere-full", "centre": [0, 1e999, 0]}]})");
+  expectOneLineError(run("apply " + path("s.oevox") + " " + path("huge.json")), "out of range");
+  EXPECT_EQ(hashOf(path("s.oevox")), original);
+}
+
 TEST_F(Cli, UsageErrorsAreOneLineAndHelpWorksEverywhere) {
   expectOneLineError(run("frobnicate"), "error");
   expectOneLineError(run("new"), "OUT");
-  for (const char* cmd : {"", "new ", "info ", "export-mesh ", "render ", "materials "}) {
+  for (const char* cmd : {"", "new ", "info ", "export-mesh ", "apply ", "render ", "materials "}) {
     Result r = run(std::string(cmd) + "--help");
     EXPECT_EQ(r.code, 0) << cmd;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << cmd;

@@ -23,5 +23,6 @@ Runner addInfoCommand(CLI::App& app);
 Runner addExportMeshCommand(CLI::App& app);
 Runner addRenderCommand(CLI::App& app);
 Runner addMaterialsCommand(CLI::App& app);
+Runner addApplyCommand(CLI::App& app);
 
 }  // namespace oe::cli

@@ -1,0 +1,227 @@
+// outdoor-editor apply SCENE SCRIPT.json [--out OUT]: applies a list of edits to a scene and saves
+// it. Script (version 1):
+//   {"version": 1, "operations": [
+//     {"brush": "sphere-smooth", "operation": "add", "centre": [x, y, z], "radius": 8, "strength": 0.5,
+//      "material": "rock", "falloff": "cosine", "shape": "sphere", "normal": [0, 1, 0], "seed": 7},
+//     {"brush": "drill", "pixel": [640, 360],
+//      "camera": {"eye": [x, y, z], "target": [x, y, z], "fov": 60, "size": [1280, 720]}},
+//     {"undo": 1}, {"redo": 1}]}
+// "pixel" + "camera" pick the terrain as a click would ("normal": "hit" then flattens along the
+// hit normal). Every entry is checked before the first one runs; any error names the entry and
+// leaves the scene file untouched.
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "commands/Command.h"
+#include "commands/SceneLoading.h"
+#include "core/edit/Sculpt.h"
+#include "core/mesh/MarchingCubes.h"
+#include "core/pick/TerrainPick.h"
+#include "core/voxel/Materials.h"
+
+namespace oe::cli {
+namespace {
+
+using nlohmann::json;
+
+struct Step {
+  BrushStroke stroke;
+  bool usePixel = false, hitNormal = false;
+  glm::vec2 pixel{0.0f};
+  Camera camera;
+  int width = 0, height = 0;
+  int undo = 0, redo = 0;
+};
+
+glm::vec3 vec3Of(const json& j, const char* what) {
+  if (!j.is_array() || j.size() != 3) throw UserError(std::string(what) + " must be an array of 3 numbers");
+  glm::vec3 v;
+  for (int i = 0; i < 3; ++i) {
+    if (!j[size_t(i)].is_number()) throw UserError(std::string(what) + " must be an array of 3 numbers");
+    v[i] = j[size_t(i)].get<float>();
+    if (!std::isfinite(v[i])) throw UserError(std::string(what) + " must be finite");
+  }
+  return v;
+}
+
+float numberOf(const json& j, const char* what) {
+  if (!j.is_number()) throw UserError(std::string(what) + " must be a number");
+  return j.get<float>();
+}
+
+Step parseStep(const json& e) {
+  Step s;
+  if (!e.is_object()) throw UserError("must be an object");
+  for (auto& [k, v] : e.items())
+    if (k != "brush" && k != "operation" && k != "centre" && k != "center" && k != "radius" && k != "strength" &&
+        k != "material" && k != "falloff" && k != "shape" && k != "normal" && k != "seed" && k != "pixel" &&
+        k != "camera" && k != "undo" && k != "redo")
+      throw UserError("unknown key '" + k + "'");
+  if (e.contains("undo") || e.contains("redo")) {
+    const char* key = e.contains("undo") ? "undo" : "redo";
+    if (!e[key].is_number_integer() || e[key].get<int>() < 0 || e[key].get<int>() > 1000000)
+      throw UserError(std::string(key) + " must be a whole number of steps");
+    (e.contains("undo") ? s.undo : s.redo) = e[key].get<int>();
+    return s;
+  }
+  if (!e.contains("brush") || !e["brush"].is_string()) throw UserError("needs a \"brush\" name");
+  auto preset = brushPreset(e["brush"].get<std::string>());
+  if (!preset)
+    throw UserError("unknown brush '" + e["brush"].get<std::string>() +
+                    "' (sphere-full, sphere-smooth, drill, cube, smooth, flatten, noise)");
+  s.stroke = *preset;
+  if (e.contains("operation")) {
+    if (!e["operation"].is_string()) throw UserError("operation must be a name");
+    auto op = operationByName(e["operation"].get<std::string>());
+    if (!op) throw UserError("unknown operation '" + e["operation"].get<std::string>() + "'");
+    s.stroke.operation = *op;
+  }
+  if (e.contains("radius")) s.stroke.radius = numberOf(e["radius"], "radius");
+  if (e.contains("strength")) s.stroke.strength = numberOf(e["strength"], "strength");
+  if (e.contains("material")) {
+    if (!e["material"].is_string()) throw UserError("material must be a name");
+    auto m = materialByName(e["material"].get<std::string>());
+    if (!m) throw UserError("unknown material '" + e["material"].get<std::string>() + "'");
+    s.stroke.material = *m;
+  }
+  if (e.contains("falloff")) {
+    std::string f = e["falloff"].is_string() ? e["falloff"].get<std::string>() : "";
+    if (f == "constant") s.stroke.falloff = Falloff::Constant;
+    else if (f == "cosine") s.stroke.falloff = Falloff::Cosine;
+    else if (f == "linear") s.stroke.falloff = Falloff::Linear;
+    else throw UserError("falloff must be constant, cosine or linear");
+  }
+  if (e.contains("shape")) {
+    std::string f = e["shape"].is_string() ? e["shape"].get<std::string>() : "";
+    if (f == "sphere") s.stroke.shape = BrushShape::Sphere;
+    else if (f == "cube") s.stroke.shape = BrushShape::Cube;
+    else throw UserError("shape must be sphere or cube");
+  }
+  if (e.contains("seed")) {
+    if (!e["seed"].is_number_unsigned() || e["seed"].get<uint64_t>() > 0xFFFFFFFFull)
+      throw UserError("seed must be a whole number from 0 to 4294967295");
+    s.stroke.seed = e["seed"].get<uint32_t>();
+  }
+  if (e.contains("normal")) {
+    if (e["normal"].is_string() && e["normal"] == "hit") s.hitNormal = true;
+    else s.stroke.planeNormal = vec3Of(e["normal"], "normal");
+  }
+  const json* centre = e.contains("centre") ? &e["centre"] : e.contains("center") ? &e["center"] : nullptr;
+  if (centre) {
+    s.stroke.centre = vec3Of(*centre, "centre");
+  } else if (e.contains("pixel") && e.contains("camera")) {
+    const json& p = e["pixel"];
+    if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number())
+      throw UserError("pixel must be [x, y]");
+    s.pixel = {p[0].get<float>(), p[1].get<float>()};
+    const json& c = e["camera"];
+    if (!c.is_object() || !c.contains("eye") || !c.contains("target") || !c.contains("size"))
+      throw UserError("camera needs eye, target and size");
+    glm::vec3 eye = vec3Of(c["eye"], "camera eye"), target = vec3Of(c["target"], "camera target");
+    if (glm::length(target - eye) < 1e-3f) throw UserError("camera eye and target must differ");
+    const json& sz = c["size"];
+    if (!sz.is_array() || sz.size() != 2 || !sz[0].is_number_integer() || !sz[1].is_number_integer() ||
+        sz[0].get<int>() < 1 || sz[1].get<int>() < 1 || sz[0].get<int>() > 16384 || sz[1].get<int>() > 16384)
+      throw UserError("camera size must be [width, height] in pixels");
+    s.width = sz[0].get<int>();
+    s.height = sz[1].get<int>();
+    float fov = c.contains("fov") ? numberOf(c["fov"], "camera fov") : 60.0f;
+    if (!(fov > 1.0f && fov < 179.0f)) throw UserError("camera fov must be between 1 and 179 degrees");
+    if (!(s.pixel.x >= 0 && s.pixel.y >= 0 && s.pixel.x < float(s.width) && s.pixel.y < float(s.height)))
+      throw UserError("pixel lies outside the camera image");
+    s.camera = Camera::lookAt(eye, target, fov, float(s.width) / float(s.height));
+    s.usePixel = true;
+  } else {
+    throw UserError("needs a \"centre\", or a \"pixel\" with a \"camera\"");
+  }
+  if (!s.usePixel)
+    if (Status st = validateStroke(s.stroke); !st) throw UserError(st.error());
+  return s;
+}
+
+}  // namespace
+
+Runner addApplyCommand(CLI::App& app) {
+  auto* cmd = app.add_subcommand("apply", "Apply an edit script (JSON: brush strokes, undo, redo) to a scene and save it");
+  struct Opts {
+    std::string scene, script, out;
+  };
+  auto o = std::make_shared<Opts>();
+  cmd->add_option("SCENE", o->scene, "Scene file (.oevox)")->required();
+  cmd->add_option("SCRIPT", o->script, "Edit script (JSON)")->required();
+  cmd->add_option("--out", o->out, "Where to save (default: over SCENE)");
+  return [o]() {
+    std::ifstream f(o->script);
+    if (!f) throw UserError("cannot open '" + o->script + "'");
+    std::stringstream ss;
+    ss << f.rdbuf();
+    std::string text = ss.str();
+    json doc;
+    try {
+      doc = json::parse(text);
+    } catch (const json::parse_error& e) {
+      size_t line = 1 + size_t(std::count(text.begin(), text.begin() + std::min(text.size(), size_t(e.byte)), '\n'));
+      throw UserError(o->script + ": line " + std::to_string(line) + ": not valid JSON");
+    } catch (const json::exception& e) {
+      throw UserError(o->script + ": not readable JSON (a number out of range?)");
+    }
+    if (!doc.is_object() || !doc.contains("operations") || !doc["operations"].is_array())
+      throw UserError(o->script + ": needs an \"operations\" array");
+    if (doc.contains("version") && (!doc["version"].is_number_integer() || doc["version"].get<int>() != 1))
+      throw UserError(o->script + ": unsupported script version (this program reads version 1)");
+    std::vector<Step> steps;
+    for (size_t i = 0; i < doc["operations"].size(); ++i) {
+      try {
+        steps.push_back(parseStep(doc["operations"][i]));
+      } catch (const UserError& e) {
+        throw UserError(o->script + ": entry " + std::to_string(i + 1) + ": " + e.what());
+      } catch (const json::exception&) {
+        throw UserError(o->script + ": entry " + std::to_string(i + 1) + ": a value has the wrong type");
+      }
+    }
+    VoxelFileContents sc = loadSceneOrThrow(o->scene);
+    World& w = *sc.world;
+    TerrainMesh mesh(w);
+    MarchingCubes mc;
+    mesh.update(w, mc);
+    UndoStack undo;
+    size_t strokes = 0;
+    for (size_t i = 0; i < steps.size(); ++i) {
+      Step& s = steps[i];
+      auto where = [&](const std::string& why) { return UserError(o->script + ": entry " + std::to_string(i + 1) + ": " + why); };
+      if (s.undo || s.redo) {
+        for (int k = 0; k < s.undo; ++k) {
+          if (!undo.canUndo()) throw where("nothing to undo");
+          undo.undo(w);
+        }
+        for (int k = 0; k < s.redo; ++k) {
+          if (!undo.canRedo()) throw where("nothing to redo");
+          undo.redo(w);
+        }
+        mesh.update(w, mc);
+        continue;
+      }
+      if (s.usePixel) {
+        auto hit = pickTerrain(w, mesh, s.camera.rayThroughPixel(s.pixel.x, s.pixel.y, s.width, s.height));
+        if (!hit) throw where("the pixel does not hit the terrain");
+        s.stroke.centre = hit->position;
+        if (s.hitNormal) s.stroke.planeNormal = hit->normal;
+      }
+      auto r = sculpt(w, undo, s.stroke, "entry " + std::to_string(i + 1));
+      if (!r) throw where(r.error());
+      mesh.update(w, mc);
+      ++strokes;
+    }
+    std::string out = o->out.empty() ? o->scene : o->out;
+    Status st = saveVoxelFile(out, w, sc.meta);
+    if (!st) throw UserError(st.error());
+    std::printf("applied %zu strokes (%zu undo steps left), wrote %s\n", strokes, undo.undoCount(), out.c_str());
+    return 0;
+  };
+}
+
+}  // namespace oe::cli

@@ -1,0 +1,94 @@
+// Edit latency: one sculpt stroke (sphere-smooth add, validated, voxels written, undo recorded) and
+// the remeshing of every chunk it touched, on a 512 x 128 x 512 default world, on one core.
+// Reports the median and the 99th percentile per radius (bar at radius 8: median < 2 ms,
+// p99 < 5 ms).
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <map>
+#include <memory>
+#include <random>
+#include <vector>
+
+#include <tbb/global_control.h>
+
+#include "BenchUtil.h"
+#include "core/edit/Sculpt.h"
+#include "core/mesh/MarchingCubes.h"
+#include "core/mesh/TerrainMesh.h"
+#include "core/voxel/generators/Generator.h"
+
+namespace {
+
+struct Scene {
+  std::unique_ptr<oe::World> world;
+  std::unique_ptr<oe::TerrainMesh> mesh;
+  oe::UndoStack undo{size_t(1) << 30};
+};
+
+Scene& scene() {
+  static Scene s = [] {
+    Scene sc;
+    oe::Box b = oe::presetBounds("default", {512, 128, 512});
+    sc.world = std::make_unique<oe::World>(b);
+    std::string err;
+    oe::generateWorld(*sc.world, *oe::makeGenerator("default", 1, b, &err));
+    sc.mesh = std::make_unique<oe::TerrainMesh>(*sc.world);
+    sc.mesh->update(*sc.world, oe::MarchingCubes());
+    return sc;
+  }();
+  return s;
+}
+
+float surfaceY(const oe::World& w, int x, int z) {
+  for (int y = w.bounds().max.y - 1; y > w.bounds().min.y; --y)
+    if (w.get({x, y, z}).solid()) return float(y);
+  return 0.0f;
+}
+
+std::map<int, std::pair<double, double>> gResults;  // radius -> (median ms, p99 ms)
+
+void BM_SculptStroke(benchmark::State& state) {
+  tbb::global_control oneCore(tbb::global_control::max_allowed_parallelism, 1);
+  Scene& s = scene();
+  float radius = float(state.range(0));
+  std::mt19937 rng(42);
+  std::uniform_int_distribution<int> ux(-240, 239);
+  oe::BrushStroke stroke = *oe::brushPreset("sphere-smooth");
+  stroke.radius = radius;
+  stroke.strength = 0.5f;
+  oe::MarchingCubes mc;
+  std::vector<double> ms;
+  for (auto _ : state) {
+    state.PauseTiming();
+    int x = ux(rng), z = ux(rng);
+    stroke.centre = {float(x), surfaceY(*s.world, x, z), float(z)};
+    state.ResumeTiming();
+    auto t0 = std::chrono::steady_clock::now();
+    auto r = oe::sculpt(*s.world, s.undo, stroke);
+    s.mesh->update(*s.world, mc);
+    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    benchmark::DoNotOptimize(r);
+  }
+  std::sort(ms.begin(), ms.end());
+  double median = ms[ms.size() / 2], p99 = ms[std::min(ms.size() - 1, size_t(double(ms.size()) * 0.99))];
+  state.counters["median_ms"] = median;
+  state.counters["p99_ms"] = p99;
+  gResults[int(radius)] = {median, p99};
+}
+BENCHMARK(BM_SculptStroke)->Arg(4)->Arg(8)->Arg(16)->Arg(32)->Iterations(400)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  oe::bench::RecordingReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  if (gResults.count(8)) {
+    auto [median, p99] = gResults[8];
+    std::printf("radius 8 on one core: median %.3f ms (bar < 2 ms: %s), p99 %.3f ms (bar < 5 ms: %s)\n", median,
+                median < 2.0 ? "PASS" : "FAIL", p99, p99 < 5.0 ? "PASS" : "FAIL");
+  }
+  benchmark::Shutdown();
+  return 0;
+}
