@@ -14,34 +14,6 @@ namespace {
 
 bool finite(glm::vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
-// Signed distance to the shape's surface (negative inside) and normalized distance for falloff.
-struct ShapeSample {
-  float sdf;  // voxels
-  float t;    // 0 at the centre, 1 at the radius (may exceed 1 outside)
-};
-
-ShapeSample sampleShape(BrushShape shape, glm::vec3 offset, float radius) {
-  if (shape == BrushShape::Cube) {
-    glm::vec3 a = glm::abs(offset);
-    float m = std::max(a.x, std::max(a.y, a.z));
-    glm::vec3 q = a - glm::vec3(radius);
-    float outside = glm::length(glm::max(q, glm::vec3(0.0f)));
-    return {outside + std::min(std::max(q.x, std::max(q.y, q.z)), 0.0f), m / radius};
-  }
-  float d = glm::length(offset);
-  return {d - radius, d / radius};
-}
-
-float falloffWeight(Falloff f, float t) {
-  if (t >= 1.0f) return 0.0f;
-  switch (f) {
-    case Falloff::Constant: return 1.0f;
-    case Falloff::Linear: return 1.0f - t;
-    case Falloff::Cosine: return 0.5f * (1.0f + std::cos(3.14159265f * t));
-  }
-  return 0.0f;
-}
-
 int clampDensity(float v) { return int(std::lround(std::clamp(v, float(kDensityAir), float(kDensitySolid)))); }
 
 // Deterministic dither threshold in [0, 1) per voxel, for soft paint edges.
@@ -127,60 +99,57 @@ Box applyStroke(World& world, const BrushStroke& s) {
     return in[size_t(x - src.min.x) + size_t(n.x) * (size_t(y - src.min.y) + size_t(n.y) * size_t(z - src.min.z))];
   };
   size_t o = 0;
-  for (int z = box.min.z; z < box.max.z; ++z)
-    for (int y = box.min.y; y < box.max.y; ++y)
-      for (int x = box.min.x; x < box.max.x; ++x, ++o) {
-        Voxel v = at(x, y, z);
-        glm::vec3 p{float(x), float(y), float(z)};
-        ShapeSample sh = sampleShape(s.shape, p - s.centre, s.radius);
-        float w = s.strength * falloffWeight(s.falloff, sh.t);
-        float d = float(v.density);
-        switch (s.operation) {
-          case Operation::Add:
-          case Operation::Subtract: {
-            bool add = s.operation == Operation::Add;
-            float nd;
-            if (s.falloff == Falloff::Constant) {
-              // Union with (or removal of) the shape itself: its signed distance keeps the surface smooth.
-              float shapeD = std::clamp(-sh.sdf * float(kDensityScale), float(kDensityAir), float(kDensitySolid));
-              float target = add ? std::max(d, shapeD) : std::min(d, -shapeD);
-              nd = d + (target - d) * s.strength;
-            } else {
-              nd = d + (add ? 1.0f : -1.0f) * w * kAddRate;
-            }
-            int q = clampDensity(nd);
-            if (add && q > kIsoValue && v.density <= kIsoValue) v.material = s.material;
-            v.density = int8_t(q);
-            break;
-          }
-          case Operation::Paint:
-            if (w > 0.0f && w > dither({x, y, z}, s.seed)) v.material = s.material;
-            break;
-          case Operation::Smooth: {
-            if (w <= 0.0f) break;
-            int sum = 0;
-            for (int dz = -1; dz <= 1; ++dz)
-              for (int dy = -1; dy <= 1; ++dy)
-                for (int dx = -1; dx <= 1; ++dx) sum += at(x + dx, y + dy, z + dz).density;
-            v.density = int8_t(clampDensity(d + (float(sum) / 27.0f - d) * w));
-            break;
-          }
-          case Operation::Flatten: {
-            if (w <= 0.0f) break;
-            float plane = -glm::dot(p - s.centre, normal) * float(kDensityScale);  // solid below the plane
-            float target = std::clamp(plane, float(kDensityAir), float(kDensitySolid));
-            v.density = int8_t(clampDensity(d + (target - d) * w));
-            break;
-          }
-          case Operation::Noise: {
-            if (w <= 0.0f) break;
-            float nz = noise::gradient3(p.x / 5.0f, p.y / 5.0f, p.z / 5.0f, s.seed);
-            v.density = int8_t(clampDensity(d + w * nz * 2.5f * float(kDensityScale)));
-            break;
-          }
+  forEachWeightedVoxel(s, box, [&](IVec3 ip, float w, const ShapeSample& sh) {
+    const int x = ip.x, y = ip.y, z = ip.z;
+    Voxel v = at(x, y, z);
+    glm::vec3 p{float(x), float(y), float(z)};
+    float d = float(v.density);
+    switch (s.operation) {
+      case Operation::Add:
+      case Operation::Subtract: {
+        bool add = s.operation == Operation::Add;
+        float nd;
+        if (s.falloff == Falloff::Constant) {
+          // Union with (or removal of) the shape itself: its signed distance keeps the surface smooth.
+          float shapeD = std::clamp(-sh.sdf * float(kDensityScale), float(kDensityAir), float(kDensitySolid));
+          float target = add ? std::max(d, shapeD) : std::min(d, -shapeD);
+          nd = d + (target - d) * s.strength;
+        } else {
+          nd = d + (add ? 1.0f : -1.0f) * w * kAddRate;
         }
-        out[o] = v;
+        int q = clampDensity(nd);
+        if (add && q > kIsoValue && v.density <= kIsoValue) v.material = s.material;
+        v.density = int8_t(q);
+        break;
       }
+      case Operation::Paint:
+        if (w > 0.0f && w > dither({x, y, z}, s.seed)) v.material = s.material;
+        break;
+      case Operation::Smooth: {
+        if (w <= 0.0f) break;
+        int sum = 0;
+        for (int dz = -1; dz <= 1; ++dz)
+          for (int dy = -1; dy <= 1; ++dy)
+            for (int dx = -1; dx <= 1; ++dx) sum += at(x + dx, y + dy, z + dz).density;
+        v.density = int8_t(clampDensity(d + (float(sum) / 27.0f - d) * w));
+        break;
+      }
+      case Operation::Flatten: {
+        if (w <= 0.0f) break;
+        float plane = -glm::dot(p - s.centre, normal) * float(kDensityScale);  // solid below the plane
+        float target = std::clamp(plane, float(kDensityAir), float(kDensitySolid));
+        v.density = int8_t(clampDensity(d + (target - d) * w));
+        break;
+      }
+      case Operation::Noise: {
+        if (w <= 0.0f) break;
+        float nz = noise::gradient3(p.x / 5.0f, p.y / 5.0f, p.z / 5.0f, s.seed);
+        v.density = int8_t(clampDensity(d + w * nz * 2.5f * float(kDensityScale)));
+        break;
+      }
+    }
+    out[o++] = v;
+  });
   world.writeVoxels(box, out.data());
   return box;
 }

@@ -9,15 +9,12 @@
 
 #include <glm/vec3.hpp>
 
+#include "core/edit/BrushShapes.h"
 #include "core/util/Result.h"
 #include "core/voxel/World.h"
 
 namespace oe {
 
-enum class BrushShape : uint8_t { Sphere, Cube };
-// Weight by normalized distance t from the centre (0 at the centre, 1 at the radius):
-// Constant 1; Cosine 0.5 * (1 + cos(pi t)); Linear 1 - t.
-enum class Falloff : uint8_t { Constant, Cosine, Linear };
 enum class Operation : uint8_t { Add, Subtract, Paint, Smooth, Flatten, Noise };
 
 inline constexpr float kMinBrushRadius = 0.5f;
@@ -51,6 +48,22 @@ Box strokeBounds(const BrushStroke& s);
 // Edits stay inside the world less its minimum-side faces, which are kept air so the terrain stays
 // a closed solid (see generateWorld). The part of strokeBounds that is edited:
 Box editableBox(const World& world, const Box& b);
+
+// The brush's footprint: calls f(voxel, weight, shape sample) for every voxel of box (x fastest),
+// weight = strength * falloff, 0 outside the shape. Operations are written on top of this.
+template <class F>
+void forEachWeightedVoxel(const BrushStroke& s, const Box& box, F&& f) {
+  const BrushShapeFn& shape = brushShape(s.shape);
+  const FalloffFn& fall = falloff(s.falloff);
+  for (int z = box.min.z; z < box.max.z; ++z)
+    for (int y = box.min.y; y < box.max.y; ++y)
+      for (int x = box.min.x; x < box.max.x; ++x) {
+        glm::vec3 p{float(x), float(y), float(z)};
+        ShapeSample sh = shape.sample(p - s.centre, s.radius);
+        float w = sh.t < 1.0f ? s.strength * fall.weight(sh.t) : 0.0f;
+        f(IVec3(x, y, z), w, sh);
+      }
+}
 
 // Applies a valid stroke (asserted). Returns the box of voxels written (empty if the stroke lies
 // outside the editable world). Marks the affected chunks dirty.
