@@ -62,17 +62,21 @@ TEST(Brush, TheFootprintGivesEachVoxelItsFalloffWeight) {
   s.radius = 4.0f;
   s.strength = 0.8f;
   std::map<std::array<int, 3>, float> w;
-  forEachWeightedVoxel(s, strokeBounds(s), [&](IVec3 p, float weight, const ShapeSample&) { w[{p.x, p.y, p.z}] = weight; });
-  EXPECT_FLOAT_EQ(w[{0, 0, 0}], 0.8f);
-  EXPECT_NEAR(w[{2, 0, 0}], 0.4f, 1e-5f);  // cosine falloff at half the radius
-  EXPECT_EQ(w[{4, 0, 0}], 0.0f);
-  EXPECT_EQ(w[{3, 3, 0}], 0.0f);  // outside the sphere
+  auto collect = [&] {
+    w.clear();
+    forEachWeightedVoxel(s, strokeBounds(s), [&](IVec3 p, float weight, const ShapeSample&) { w[{p.x, p.y, p.z}] = weight; });
+  };
+  auto at = [&](int x, int y, int z) { return w.at({x, y, z}); };
+  collect();
+  EXPECT_FLOAT_EQ(at(0, 0, 0), 0.8f);
+  EXPECT_NEAR(at(2, 0, 0), 0.4f, 1e-5f);  // cosine falloff at half the radius
+  EXPECT_EQ(at(4, 0, 0), 0.0f);
+  EXPECT_EQ(at(3, 3, 0), 0.0f);  // outside the sphere
   s.shape = BrushShape::Cube;
   s.falloff = Falloff::Linear;
-  w.clear();
-  forEachWeightedVoxel(s, strokeBounds(s), [&](IVec3 p, float weight, const ShapeSample&) { w[{p.x, p.y, p.z}] = weight; });
-  EXPECT_NEAR(w[{3, 3, 0}], 0.8f * 0.25f, 1e-5f);  // inside the cube; max-norm distance 3 of 4
-  EXPECT_NEAR(w[{2, -2, 2}], 0.4f, 1e-5f);
+  collect();
+  EXPECT_NEAR(at(3, 3, 0), 0.8f * 0.25f, 1e-5f);  // inside the cube; max-norm distance 3 of 4
+  EXPECT_NEAR(at(2, -2, 2), 0.4f, 1e-5f);
 }
 
 TEST(Brush, BadParametersAreRefusedAndChangeNothing) {
