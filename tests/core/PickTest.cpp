@@ -7,6 +7,7 @@
 
 #include "MeshTestUtil.h"
 #include "core/mesh/MarchingCubes.h"
+#include "core/pick/InstancePick.h"
 #include "core/pick/RayShapes.h"
 #include "core/pick/TerrainPick.h"
 #include "core/voxel/generators/Generator.h"
@@ -42,6 +43,21 @@ TEST(RayShapes, SphereBoxTriangle) {
   EXPECT_FALSE(intersectBox(ray({-5, 2, 0.5f}, {1, 0, 0}), {0, 0, 0}, {1, 1, 1}));
   EXPECT_NEAR(*intersectTriangle(ray({0.2f, 0.2f, 5}, {0, 0, -1}), {0, 0, 0}, {1, 0, 0}, {0, 1, 0}), 5.0f, 1e-5f);
   EXPECT_FALSE(intersectTriangle(ray({0.8f, 0.8f, 5}, {0, 0, -1}), {0, 0, 0}, {1, 0, 0}, {0, 1, 0}));
+}
+
+TEST(InstancePick, NearestBoundingShapeAlongTheRay) {
+  std::vector<PickBounds> b = {{{-1, 0, -11}, {1, 4, -9}, 0.0f},     // a tree-sized box 10 ahead
+                               {{-1, 0, -21}, {1, 4, -19}, 0.0f},    // another one behind it
+                               {{4, 0, -6}, {6, 2, -4}, 1.5f}};      // a rock as a sphere, off to the side
+  auto hit = pickInstance(b, ray({0, 2, 0}, {0, 0, -1}));
+  ASSERT_TRUE(hit);
+  EXPECT_EQ(hit->index, 0u);
+  EXPECT_NEAR(hit->distance, 9.0f, 1e-4f);
+  hit = pickInstance(b, ray({0, 1, 0}, {5, 0, -5}));
+  ASSERT_TRUE(hit);
+  EXPECT_EQ(hit->index, 2u);
+  EXPECT_FALSE(pickInstance(b, ray({0, 2, 0}, {0, 0, 1})));
+  EXPECT_FALSE(pickInstance(b, ray({0, 2, 0}, {0, 0, -1}), 5.0f));
 }
 
 TEST(TerrainPick, HitsAFlatGroundOnBothSidesOfZero) {
