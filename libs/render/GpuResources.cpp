@@ -1,7 +1,5 @@
 #include "render/GpuResources.h"
 
-#include <cstring>
-
 #include "render/VkCheck.h"
 
 namespace oe::vk {
@@ -91,16 +89,6 @@ void transition(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, V
   di.imageMemoryBarrierCount = 1;
   di.pImageMemoryBarriers = &b;
   vkCmdPipelineBarrier2(cmd, &di);
-}
-
-void uploadToBuffer(const VulkanContext& ctx, const Buffer& dst, const void* data, VkDeviceSize size) {
-  Buffer staging = createBuffer(ctx, size, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, true);
-  std::memcpy(staging.mapped, data, size_t(size));
-  ctx.submitAndWait([&](VkCommandBuffer cmd) {
-    VkBufferCopy region{0, 0, size};
-    vkCmdCopyBuffer(cmd, staging.buffer, dst.buffer, 1, &region);
-  });
-  destroyBuffer(ctx, staging);
 }
 
 }  // namespace oe::vk

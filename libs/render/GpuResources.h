@@ -42,7 +42,4 @@ void destroyImage(const VulkanContext& ctx, Image& im);
 void transition(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, VkImageLayout from, VkImageLayout to,
                 uint32_t mipLevels = 1, uint32_t layers = 1);
 
-// Copies bytes into a device-local buffer through a temporary staging buffer (waits).
-void uploadToBuffer(const VulkanContext& ctx, const Buffer& dst, const void* data, VkDeviceSize size);
-
 }  // namespace oe::vk

@@ -107,7 +107,6 @@ void GpuTerrain::update(const World& world, const TerrainMesh& mesh, std::span<c
       vkCmdCopyBuffer(cmd, staging_.buffer, p.gpu->buffer.buffer, 1, &region);
     }
   });
-  uploadedBytes_ += size_t(total);
 }
 
 bool facesAwayFrom(const GpuChunk& c, glm::vec3 eye) {

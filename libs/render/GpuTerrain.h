@@ -46,14 +46,12 @@ class GpuTerrain {
   const std::unordered_map<ChunkCoord, GpuChunk, ChunkCoordHash>& chunks() const { return chunks_; }
   // Bounds of everything uploaded (empty box when nothing is).
   void bounds(glm::vec3* lo, glm::vec3* hi) const;
-  size_t uploadedBytes() const { return uploadedBytes_; }
 
  private:
   const vk::VulkanContext& ctx_;
   std::unordered_map<ChunkCoord, GpuChunk, ChunkCoordHash> chunks_;
   vk::Buffer staging_;
   std::vector<std::vector<uint32_t>> lodScratch_;
-  size_t uploadedBytes_ = 0;
 };
 
 }  // namespace oe::render

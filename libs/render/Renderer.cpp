@@ -36,6 +36,13 @@ const uint32_t kSkyFrag[] = {
 
 constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
 
+void setViewportAndScissor(VkCommandBuffer cmd, VkExtent2D e) {
+  VkViewport vp{0, 0, float(e.width), float(e.height), 0, 1};
+  VkRect2D sc{{0, 0}, e};
+  vkCmdSetViewport(cmd, 0, 1, &vp);
+  vkCmdSetScissor(cmd, 0, 1, &sc);
+}
+
 }  // namespace
 
 RendererOptions RendererOptions::forDevice(const vk::VulkanContext& ctx, VkFormat targetFormat) {
@@ -324,10 +331,7 @@ void Renderer::renderDepthMap(VkCommandBuffer cmd, const vk::Image& map, const g
   ri.layerCount = 1;
   ri.pDepthAttachment = &da;
   vkCmdBeginRendering(cmd, &ri);
-  VkViewport vp{0, 0, float(e.width), float(e.height), 0, 1};
-  VkRect2D sc{{0, 0}, e};
-  vkCmdSetViewport(cmd, 0, 1, &vp);
-  vkCmdSetScissor(cmd, 0, 1, &sc);
+  setViewportAndScissor(cmd, e);
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, shadowPipeline_);
   vkCmdPushConstants(cmd, pipelineLayout_, VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(glm::mat4), &viewProj);
   drawChunks(cmd, nullptr, nullptr);
@@ -473,10 +477,7 @@ bool Renderer::render(const FrameParams& p, RenderTarget& target) {
   ri.pColorAttachments = &ca;
   ri.pDepthAttachment = &da;
   vkCmdBeginRendering(cmd, &ri);
-  VkViewport vp{0, 0, float(e.width), float(e.height), 0, 1};
-  VkRect2D sc{{0, 0}, e};
-  vkCmdSetViewport(cmd, 0, 1, &vp);
-  vkCmdSetScissor(cmd, 0, 1, &sc);
+  setViewportAndScissor(cmd, e);
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, terrainPipeline_);
   Frustum frustum(u.viewProj);
   drawChunks(cmd, &frustum, &cam.position);

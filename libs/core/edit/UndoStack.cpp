@@ -55,26 +55,28 @@ void UndoStack::trim() {
   }
 }
 
+namespace {
+// Writes one side (before or after) of a step back into the world.
+Box restore(World& world, const Box& box, const std::vector<uint8_t>& side) {
+  std::vector<Voxel> v;
+  bool ok = decompressVoxels(side, size_t(box.volume()), v);
+  assert(ok);  // the stack wrote these bytes itself
+  (void)ok;
+  world.writeVoxels(box, v.data());
+  return box;
+}
+}  // namespace
+
 Box UndoStack::undo(World& world) {
   if (!canUndo()) return {};
-  Step& s = steps_[--next_];
-  std::vector<Voxel> v;
-  bool ok = decompressVoxels(s.before, size_t(s.box.volume()), v);
-  assert(ok);
-  (void)ok;
-  world.writeVoxels(s.box, v.data());
-  return s.box;
+  const Step& s = steps_[--next_];
+  return restore(world, s.box, s.before);
 }
 
 Box UndoStack::redo(World& world) {
   if (!canRedo()) return {};
-  Step& s = steps_[next_++];
-  std::vector<Voxel> v;
-  bool ok = decompressVoxels(s.after, size_t(s.box.volume()), v);
-  assert(ok);
-  (void)ok;
-  world.writeVoxels(s.box, v.data());
-  return s.box;
+  const Step& s = steps_[next_++];
+  return restore(world, s.box, s.after);
 }
 
 void UndoStack::clear() {
