@@ -22,10 +22,10 @@ build: configure
 
 # Until the editor window exists, `run` builds the default scene headlessly, renders it and says so.
 run: build
-	@$(EDITOR) new $(BUILD_DIR)/default.oevox --preset default
-	@$(EDITOR) info $(BUILD_DIR)/default.oevox
-	@$(EDITOR) export-mesh $(BUILD_DIR)/default.oevox --out $(BUILD_DIR)/default.obj
-	@XDG_RUNTIME_DIR=$${XDG_RUNTIME_DIR:-/tmp} $(EDITOR) render $(BUILD_DIR)/default.oevox --out $(BUILD_DIR)/default.png
+	@$(EDITOR) new $(BUILD_DIR)/default.oescene --preset default
+	@$(EDITOR) info $(BUILD_DIR)/default.oescene
+	@$(EDITOR) export-mesh $(BUILD_DIR)/default.oescene --out $(BUILD_DIR)/default.obj
+	@XDG_RUNTIME_DIR=$${XDG_RUNTIME_DIR:-/tmp} $(EDITOR) render $(BUILD_DIR)/default.oescene --out $(BUILD_DIR)/default.png
 	@$(EDITOR)
 
 test: test-unit test-asan
@@ -46,6 +46,7 @@ bench:
 	@cmake --build $(BUILD_DIR) -j $(JOBS)
 	@$(BUILD_DIR)/bench/bench_meshing
 	@$(BUILD_DIR)/bench/bench_edit
+	@$(BUILD_DIR)/bench/bench_scenefile
 	@XDG_RUNTIME_DIR=$${XDG_RUNTIME_DIR:-/tmp} $(BUILD_DIR)/bench/bench_render
 
 format:

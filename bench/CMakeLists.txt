@@ -18,3 +18,6 @@ target_link_libraries(bench_render PRIVATE oe_core oe_render oe_warnings benchma
 
 add_executable(bench_edit bench_edit.cpp)
 target_link_libraries(bench_edit PRIVATE oe_core oe_warnings benchmark::benchmark TBB::tbb)
+
+add_executable(bench_scenefile bench_scenefile.cpp)
+target_link_libraries(bench_scenefile PRIVATE oe_core oe_warnings benchmark::benchmark)

@@ -189,6 +189,20 @@ TEST_F(Cli, ApplyRunsStrokesPickedStrokesUndoAndRedo) {
   EXPECT_EQ(hashOf(path("u.oevox")), original);
 }
 
+TEST_F(Cli, NativeSceneFilesWorkEverywhereAndSaveInPlace) {
+  ASSERT_EQ(run("new " + path("n.oescene") + " --preset hills --size 64,64,64").code, 0);
+  std::string h0 = hashOf(path("n.oescene"));
+  ASSERT_EQ(run("export-mesh " + path("n.oescene") + " --out " + path("n.obj")).code, 0);
+  writeText(path("e.json"), R"({"operations": [{"brush": "sphere-full", "centre": [0, 30, 0], "radius": 6}]})");
+  ASSERT_EQ(run("apply " + path("n.oescene") + " " + path("e.json")).code, 0);  // in place
+  std::string h1 = hashOf(path("n.oescene"));
+  EXPECT_NE(h1, h0);
+  writeText(path("u.json"), R"({"operations": [{"brush": "sphere-full", "operation": "subtract", "centre": [0, 30, 0], "radius": 3}]})");
+  ASSERT_EQ(run("apply " + path("n.oescene") + " " + path("u.json") + " --out " + path("m.oescene")).code, 0);
+  EXPECT_EQ(hashOf(path("n.oescene")), h1);
+  EXPECT_NE(hashOf(path("m.oescene")), h1);
+}
+
 TEST_F(Cli, ApplyNamesTheBadEntryAndChangesNothing) {
   ASSERT_EQ(run("new " + path("s.oevox") + " --preset flat --size 64,64,64").code, 0);
   std::string original = hashOf(path("s.oevox"));

@@ -217,7 +217,8 @@ Runner addApplyCommand(CLI::App& app) {
       ++strokes;
     }
     std::string out = o->out.empty() ? o->scene : o->out;
-    Status st = saveVoxelFile(out, w, sc.meta);
+    // In place, only the changed chunks are written (in one transaction); elsewhere, the whole scene.
+    Status st = saveAnyScene(out, w, sc.meta, out == o->scene ? SaveMode::ChangedChunks : SaveMode::Full);
     if (!st) throw UserError(st.error());
     std::printf("applied %zu strokes (%zu undo steps left), wrote %s\n", strokes, undo.undoCount(), out.c_str());
     return 0;

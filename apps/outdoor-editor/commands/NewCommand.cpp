@@ -5,7 +5,7 @@
 #include <cstdio>
 
 #include "commands/Command.h"
-#include "core/io/VoxelFile.h"
+#include "core/io/SceneFile.h"
 #include "core/voxel/generators/Generator.h"
 
 namespace oe::cli {
@@ -40,7 +40,7 @@ Runner addNewCommand(CLI::App& app) {
     std::string seed = "1";
   };
   auto o = std::make_shared<Opts>();
-  cmd->add_option("OUT", o->out, "Scene file to write (.oevox)")->required();
+  cmd->add_option("OUT", o->out, "Scene file to write (.oescene; .oevox for the provisional format)")->required();
   cmd->add_option("--preset", o->preset, "default | flat | hills | planet")->capture_default_str();
   cmd->add_option("--size", o->size, "World size in voxels X,Y,Z, multiples of 32 (default 256,128,256; planet 192,192,192)");
   cmd->add_option("--seed", o->seed, "Random seed, 0..4294967295")->capture_default_str();
@@ -62,7 +62,7 @@ Runner addNewCommand(CLI::App& app) {
     auto gen = makeGenerator(o->preset, uint32_t(seed), bounds, &err);
     if (!gen) throw UserError(err);
     generateWorld(world, *gen);
-    Status s = saveVoxelFile(o->out, world, {o->preset, uint32_t(seed)});
+    Status s = saveAnyScene(o->out, world, {o->preset, uint32_t(seed)}, SaveMode::Full);
     if (!s) throw UserError(s.error());
     double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     std::printf("wrote %s: preset %s, seed %llu, %d x %d x %d voxels (%.0f ms)\n", o->out.c_str(), o->preset.c_str(),

@@ -3,12 +3,12 @@
 #include <string>
 
 #include "commands/Command.h"
-#include "core/io/VoxelFile.h"
+#include "core/io/SceneFile.h"
 
 namespace oe::cli {
 
 inline VoxelFileContents loadSceneOrThrow(const std::string& path) {
-  auto r = loadVoxelFile(path);
+  auto r = loadAnyScene(path);
   if (!r) throw UserError(r.error());
   return std::move(r.value());
 }

@@ -25,6 +25,7 @@ World::World(const Box& bounds) : bounds_(bounds) {
   chunkBox_.max = bounds.max / kChunkEdge;
   chunks_.resize(size_t(chunkBox_.volume()));
   dirty_.assign(chunks_.size(), 1);
+  unsaved_.assign(chunks_.size(), 1);
 }
 
 ChunkCoord World::chunkAt(size_t index) const {
@@ -45,6 +46,7 @@ bool World::set(IVec3 p, Voxel v) {
   if (!bounds_.contains(p)) return false;
   IVec3 l = localOf(p);
   chunks_[slot(chunkOf(p))].set(l.x, l.y, l.z, v);
+  unsaved_[slot(chunkOf(p))] = 1;
   markDirty({p, p + IVec3(1)});
   return true;
 }
@@ -122,6 +124,7 @@ void World::writeVoxels(const Box& box, const Voxel* in) {
         for (int x = part.min.x; x < part.max.x; ++x) ch.set(x - o.x, y - o.y, z - o.z, *src++);
       }
     ch.compact();
+    unsaved_[slot(c)] = 1;
   });
   markDirty(box);
 }
@@ -140,6 +143,13 @@ void World::markAllDirty() { std::fill(dirty_.begin(), dirty_.end(), 1); }
 
 void World::clearDirty(ChunkCoord c) {
   if (containsChunk(c)) dirty_[slot(c)] = 0;
+}
+
+std::vector<ChunkCoord> World::unsavedChunks() const {
+  std::vector<ChunkCoord> out;
+  for (size_t i = 0; i < chunks_.size(); ++i)
+    if (unsaved_[i]) out.push_back(chunkAt(i));
+  return out;
 }
 
 std::vector<ChunkCoord> World::dirtyChunks() const {

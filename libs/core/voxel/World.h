@@ -1,6 +1,7 @@
 #pragma once
 // The voxel world: a chunk-aligned box of chunks stored densely by chunk coordinate.
 // Voxels outside the box read as air and writes outside it are clipped (ignored).
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -53,6 +54,13 @@ class World {
   void clearDirty(ChunkCoord c);
   std::vector<ChunkCoord> dirtyChunks() const;
 
+  // Unsaved chunks: their voxels changed since the scene file last stored them. Writes through
+  // set/writeVoxels mark them; a new or generated world has every chunk unsaved.
+  bool isUnsaved(ChunkCoord c) const { return containsChunk(c) && unsaved_[slot(c)]; }
+  std::vector<ChunkCoord> unsavedChunks() const;
+  void markAllUnsaved() { std::fill(unsaved_.begin(), unsaved_.end(), 1); }
+  void clearUnsaved() { std::fill(unsaved_.begin(), unsaved_.end(), 0); }
+
   // Compacts every dense chunk that is uniform. Returns how many were compacted.
   size_t compactAll();
 
@@ -76,6 +84,7 @@ class World {
   Box chunkBox_;
   std::vector<Chunk> chunks_;
   std::vector<uint8_t> dirty_;
+  std::vector<uint8_t> unsaved_;
 };
 
 // Checks user-supplied world bounds; returns an empty string if valid, else the reason.

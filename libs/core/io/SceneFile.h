@@ -1,0 +1,31 @@
+#pragma once
+// The native scene file (.oescene): one SQLite database. Specified in docs/formats/oescene.md.
+// Saving can write only the chunks changed since the scene was loaded from or last saved to the
+// same file, in one transaction, so an interrupted save leaves the previous scene intact.
+#include <string>
+
+#include "core/io/VoxelFile.h"
+
+namespace oe {
+
+inline constexpr int kSceneFormatVersion = 1;
+inline constexpr int32_t kSceneApplicationId = 0x4F455343;  // "OESC"
+
+enum class SaveMode {
+  Full,           // a new file, written beside the target and renamed over it
+  ChangedChunks,  // update the file in place: only chunks marked unsaved (the file must hold the rest)
+};
+
+// On success clears the world's unsaved marks. chunksWritten (optional) counts chunk rows written
+// or deleted.
+Status saveScene(const std::string& path, World& world, const VoxelFileMeta& meta, SaveMode mode,
+                 size_t* chunksWritten = nullptr);
+// The world comes back with no unsaved chunks. Nothing from the file is trusted.
+Result<VoxelFileContents> loadScene(const std::string& path);
+
+// Either format, told apart by the file's first bytes (SQLite or .oevox).
+Result<VoxelFileContents> loadAnyScene(const std::string& path);
+// .oevox paths get the provisional format; everything else the native one.
+Status saveAnyScene(const std::string& path, World& world, const VoxelFileMeta& meta, SaveMode mode);
+
+}  // namespace oe

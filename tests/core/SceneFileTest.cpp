@@ -1,0 +1,178 @@
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sqlite3.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "core/edit/Sculpt.h"
+#include "core/io/SceneFile.h"
+#include "core/util/Files.h"
+#include "core/voxel/generators/Generator.h"
+
+namespace oe {
+namespace {
+
+namespace fs = std::filesystem;
+
+class SceneFileTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("oe-scene-" + std::to_string(getpid()) + "-" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+    Box b = presetBounds("default", {128, 64, 128});
+    world_ = std::make_unique<World>(b);
+    std::string err;
+    generateWorld(*world_, *makeGenerator("default", 7, b, &err));
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string path(const char* n) const { return (dir_ / n).string(); }
+  fs::path dir_;
+  std::unique_ptr<World> world_;
+};
+
+TEST_F(SceneFileTest, RoundTripIsBitExactAndClearsUnsaved) {
+  EXPECT_FALSE(world_->unsavedChunks().empty());
+  ASSERT_TRUE(saveScene(path("a.oescene"), *world_, {"default", 7}, SaveMode::Full).ok());
+  EXPECT_TRUE(world_->unsavedChunks().empty());
+  auto r = loadScene(path("a.oescene"));
+  ASSERT_TRUE(r.ok()) << r.error();
+  EXPECT_EQ(r->world->contentHash(), world_->contentHash());
+  EXPECT_EQ(r->meta.generator, "default");
+  EXPECT_EQ(r->meta.seed, 7u);
+  EXPECT_TRUE(r->world->unsavedChunks().empty());
+  auto any = loadAnyScene(path("a.oescene"));
+  ASSERT_TRUE(any.ok());
+  ASSERT_TRUE(saveVoxelFile(path("b.oevox"), *world_, {"default", 7}).ok());
+  auto legacy = loadAnyScene(path("b.oevox"));  // the provisional format is still read
+  ASSERT_TRUE(legacy.ok()) << legacy.error();
+  EXPECT_EQ(legacy->world->contentHash(), world_->contentHash());
+}
+
+TEST_F(SceneFileTest, SavingAfterAnEditWritesOnlyTheChangedChunks) {
+  size_t all = 0, changed = 0;
+  ASSERT_TRUE(saveScene(path("a.oescene"), *world_, {"default", 7}, SaveMode::Full, &all).ok());
+  auto r = loadScene(path("a.oescene"));
+  ASSERT_TRUE(r.ok());
+  World& w = *r->world;
+  UndoStack undo;
+  BrushStroke s = *brushPreset("sphere-smooth");
+  s.centre = {5, 40, 5};
+  s.radius = 6;
+  ASSERT_TRUE(sculpt(w, undo, s).ok());
+  size_t unsaved = w.unsavedChunks().size();
+  EXPECT_GE(unsaved, 1u);
+  EXPECT_LE(unsaved, 8u);
+  ASSERT_TRUE(saveScene(path("a.oescene"), w, r->meta, SaveMode::ChangedChunks, &changed).ok());
+  EXPECT_EQ(changed, unsaved);
+  EXPECT_LT(changed, all / 4);
+  auto again = loadScene(path("a.oescene"));
+  ASSERT_TRUE(again.ok());
+  EXPECT_EQ(again->world->contentHash(), w.contentHash());
+  EXPECT_NE(w.contentHash(), world_->contentHash());
+}
+
+TEST_F(SceneFileTest, ASaveKilledAtAnyMomentLeavesTheOldOrTheNewScene) {
+  ASSERT_TRUE(saveScene(path("a.oescene"), *world_, {"default", 7}, SaveMode::Full).ok());
+  uint64_t before = world_->contentHash();
+  // The edit every child makes and then saves in place, touching most chunks.
+  auto edit = [&](World& w) {
+    UndoStack undo;
+    for (int i = 0; i < 40; ++i) {
+      BrushStroke s = *brushPreset("sphere-full");
+      s.centre = {float(i * 6 - 120), 30, float((i * 37) % 120 - 60)};
+      s.radius = 10;
+      (void)sculpt(w, undo, s);
+    }
+  };
+  World edited = *loadScene(path("a.oescene"))->world;
+  edit(edited);
+  uint64_t after = edited.contentHash();
+  int sawOld = 0, sawNew = 0;
+  // The child tells us (through a pipe) the moment it starts saving; we kill it at a growing delay
+  // after that, from before the transaction starts to after it has committed.
+  for (int delayUs : {0, 30, 100, 300, 600, 1000, 2000, 4000, 8000, 16000, 100000}) {
+    int fds[2];
+    ASSERT_EQ(pipe(fds), 0);
+    pid_t pid = fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+      close(fds[0]);
+      auto r = loadScene(path("a.oescene"));
+      if (!r.ok()) _exit(3);
+      edit(*r->world);
+      char go = 1;
+      if (write(fds[1], &go, 1) != 1) _exit(5);
+      _exit(saveScene(path("a.oescene"), *r->world, r->meta, SaveMode::ChangedChunks).ok() ? 0 : 4);
+    }
+    close(fds[1]);
+    char go = 0;
+    ASSERT_EQ(read(fds[0], &go, 1), 1);
+    close(fds[0]);
+    usleep(useconds_t(delayUs));
+    kill(pid, SIGKILL);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    auto r = loadScene(path("a.oescene"));
+    ASSERT_TRUE(r.ok()) << "after a kill at " << delayUs << " us: " << r.error();
+    uint64_t h = r->world->contentHash();
+    EXPECT_TRUE(h == before || h == after) << "a half-written scene after a kill at " << delayUs << " us";
+    sawOld += h == before;
+    sawNew += h == after;
+    if (h == after) {  // put the old scene back for the next round
+      ASSERT_TRUE(saveScene(path("a.oescene"), *world_, {"default", 7}, SaveMode::Full).ok());
+    }
+  }
+  EXPECT_GT(sawOld, 0);  // killed before the commit
+  EXPECT_GT(sawNew, 0);  // killed after it
+}
+
+TEST_F(SceneFileTest, ForeignNewerTruncatedAndDamagedFilesAreRefused) {
+  // An SQLite database that is not ours.
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open(path("other.db").c_str(), &db), SQLITE_OK);
+  sqlite3_exec(db, "CREATE TABLE t(x); INSERT INTO t VALUES(1);", nullptr, nullptr, nullptr);
+  sqlite3_close(db);
+  auto r = loadAnyScene(path("other.db"));
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error().find("not an Outdoor Editor scene"), std::string::npos) << r.error();
+  // A newer format version.
+  ASSERT_TRUE(saveScene(path("new.oescene"), *world_, {"default", 7}, SaveMode::Full).ok());
+  ASSERT_EQ(sqlite3_open(path("new.oescene").c_str(), &db), SQLITE_OK);
+  sqlite3_exec(db, "PRAGMA user_version = 9", nullptr, nullptr, nullptr);
+  sqlite3_close(db);
+  r = loadScene(path("new.oescene"));
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error().find("newer"), std::string::npos) << r.error();
+  // Truncations and flipped bytes: an error, or (for bytes SQLite never reads) the same world;
+  // never a different world or a crash.
+  ASSERT_TRUE(saveScene(path("good.oescene"), *world_, {"default", 7}, SaveMode::Full).ok());
+  auto bytes = readFileBytes(path("good.oescene"));
+  ASSERT_TRUE(bytes.ok());
+  uint64_t h = world_->contentHash();
+  auto check = [&](const std::vector<uint8_t>& data, const std::string& what) {
+    std::string p = path("bad.oescene");
+    fs::remove(p);
+    ASSERT_TRUE(writeFileAtomic(p, data.data(), data.size()).ok());
+    auto res = loadAnyScene(p);
+    if (res.ok()) EXPECT_EQ(res->world->contentHash(), h) << what;
+    else EXPECT_FALSE(res.error().empty());
+  };
+  for (size_t n : {size_t(0), size_t(10), size_t(100), size_t(4096), bytes->size() / 2, bytes->size() - 1}) {
+    std::vector<uint8_t> cut(bytes->begin(), bytes->begin() + long(n));
+    check(cut, "cut at " + std::to_string(n));
+  }
+  for (size_t i = 0; i < bytes->size(); i += bytes->size() / 97 + 1) {
+    std::vector<uint8_t> bad = bytes.value();
+    bad[i] ^= 0xA5;
+    check(bad, "flip at " + std::to_string(i));
+  }
+  EXPECT_FALSE(loadScene(path("missing.oescene")).ok());
+}
+
+}  // namespace
+}  // namespace oe
