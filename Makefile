@@ -31,6 +31,7 @@ run: build
 test: test-unit test-asan
 
 test-unit: build
+	@scripts/install-tools.sh
 	@ctest --test-dir $(BUILD_DIR) --output-on-failure -j $(JOBS)
 
 # The headless core and its tests again, under AddressSanitizer and UndefinedBehaviorSanitizer.

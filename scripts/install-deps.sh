@@ -12,7 +12,10 @@ packages=(
   libvulkan-dev glslc mesa-vulkan-drivers vulkan-validationlayers vulkan-tools
   libglfw3-dev libimgui-dev xvfb xauth xdotool
   libgtest-dev libgmock-dev libbenchmark-dev
+  nodejs
 )
+# Some nodejs builds bundle npm (and conflict with Debian's npm package); ask for it only if missing.
+command -v npm >/dev/null || packages+=(npm)
 if [[ "${1:-}" == "--bench" ]]; then
   packages+=(libvtk9-dev)
 fi

@@ -1,7 +1,7 @@
 find_package(GTest REQUIRED)
 add_executable(oe_cli_tests CliTest.cpp)
 target_link_libraries(oe_cli_tests PRIVATE oe_warnings GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
-target_compile_definitions(oe_cli_tests PRIVATE OE_EDITOR_EXE="$<TARGET_FILE:outdoor-editor>")
+target_compile_definitions(oe_cli_tests PRIVATE OE_EDITOR_EXE="$<TARGET_FILE:outdoor-editor>" OE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(oe_cli_tests outdoor-editor)
 include(GoogleTest)
 gtest_discover_tests(oe_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli ENVIRONMENT "XDG_RUNTIME_DIR=/tmp")

@@ -238,10 +238,30 @@ TEST_F(Cli, ApplyNamesTheBadEntryAndChangesNothing) {
   EXPECT_EQ(hashOf(path("s.oevox")), original);
 }
 
+TEST_F(Cli, GltfExportsPassTheKhronosValidator) {
+  ASSERT_EQ(run("new " + path("g.oescene") + " --preset default --size 96,64,96").code, 0);
+  for (const char* name : {"g.glb", "g.gltf"}) {
+    Result e = run("export " + path("g.oescene") + " --out " + path(name));
+    ASSERT_EQ(e.code, 0) << e.err;
+    std::string cmd = std::string("node ") + OE_SOURCE_DIR + "/tests/tools/validate-gltf.js " + path(name) + " 2>&1";
+    FILE* p = popen(cmd.c_str(), "r");
+    std::string out;
+    char buf[512];
+    while (fgets(buf, sizeof buf, p)) out += buf;
+    int status = pclose(p);
+    ASSERT_EQ(WEXITSTATUS(status), 0) << name << ": " << out;
+    auto report = nlohmann::json::parse(out);
+    EXPECT_EQ(report["errors"], 0) << out;
+  }
+  EXPECT_TRUE(fs::exists(path("g.bin")));
+  expectOneLineError(run("export " + path("g.oescene") + " --out " + path("g.fbx")), ".glb or .gltf");
+  expectOneLineError(run("export " + path("g.oescene") + " --out /nonexistent-dir/g.glb"), "cannot write");
+}
+
 TEST_F(Cli, UsageErrorsAreOneLineAndHelpWorksEverywhere) {
   expectOneLineError(run("frobnicate"), "error");
   expectOneLineError(run("new"), "OUT");
-  for (const char* cmd : {"", "new ", "info ", "export-mesh ", "apply ", "render ", "materials "}) {
+  for (const char* cmd : {"", "new ", "info ", "export ", "export-mesh ", "apply ", "render ", "materials "}) {
     Result r = run(std::string(cmd) + "--help");
     EXPECT_EQ(r.code, 0) << cmd;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << cmd;

@@ -24,5 +24,6 @@ Runner addExportMeshCommand(CLI::App& app);
 Runner addRenderCommand(CLI::App& app);
 Runner addMaterialsCommand(CLI::App& app);
 Runner addApplyCommand(CLI::App& app);
+Runner addExportCommand(CLI::App& app);
 
 }  // namespace oe::cli
