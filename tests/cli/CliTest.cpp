@@ -238,6 +238,16 @@ TEST_F(Cli, ApplyNamesTheBadEntryAndChangesNothing) {
   EXPECT_EQ(hashOf(path("s.oevox")), original);
 }
 
+TEST_F(Cli, JsonExportAndImportRoundTripBitExactly) {
+  ASSERT_EQ(run("new " + path("j.oescene") + " --preset hills --size 64,64,64 --seed 9").code, 0);
+  ASSERT_EQ(run("export-json " + path("j.oescene") + " --out " + path("j.json")).code, 0);
+  ASSERT_EQ(run("import-json " + path("j.json") + " --out " + path("k.oescene")).code, 0);
+  EXPECT_EQ(hashOf(path("k.oescene")), hashOf(path("j.oescene")));
+  writeText(path("bad.json"), R"({"format": "outdoor-editor-scene-json", "version": 7})");
+  expectOneLineError(run("import-json " + path("bad.json") + " --out " + path("x.oescene")), "newer");
+  EXPECT_FALSE(fs::exists(path("x.oescene")));
+}
+
 TEST_F(Cli, GltfExportsPassTheKhronosValidator) {
   ASSERT_EQ(run("new " + path("g.oescene") + " --preset default --size 96,64,96").code, 0);
   for (const char* name : {"g.glb", "g.gltf"}) {
@@ -261,7 +271,7 @@ TEST_F(Cli, GltfExportsPassTheKhronosValidator) {
 TEST_F(Cli, UsageErrorsAreOneLineAndHelpWorksEverywhere) {
   expectOneLineError(run("frobnicate"), "error");
   expectOneLineError(run("new"), "OUT");
-  for (const char* cmd : {"", "new ", "info ", "export ", "export-mesh ", "apply ", "render ", "materials "}) {
+  for (const char* cmd : {"", "new ", "info ", "export ", "export-mesh ", "export-json ", "import-json ", "apply ", "render ", "materials "}) {
     Result r = run(std::string(cmd) + "--help");
     EXPECT_EQ(r.code, 0) << cmd;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << cmd;

@@ -25,5 +25,7 @@ Runner addRenderCommand(CLI::App& app);
 Runner addMaterialsCommand(CLI::App& app);
 Runner addApplyCommand(CLI::App& app);
 Runner addExportCommand(CLI::App& app);
+Runner addExportJsonCommand(CLI::App& app);
+Runner addImportJsonCommand(CLI::App& app);
 
 }  // namespace oe::cli

@@ -1,0 +1,144 @@
+#include "core/io/SceneJson.h"
+
+#include <zstd.h>
+
+#include <nlohmann/json.hpp>
+
+#include "core/util/Base64.h"
+#include "core/util/Files.h"
+
+namespace oe {
+namespace {
+constexpr size_t kPayload = 2 * size_t(kChunkVoxels);
+constexpr const char* kFormat = "outdoor-editor-scene-json";
+}  // namespace
+
+std::string sceneToJson(const World& w, const VoxelFileMeta& meta) {
+  using nlohmann::json;
+  const Box& b = w.bounds();
+  json chunks = json::array();
+  ZSTD_CCtx* cctx = ZSTD_createCCtx();
+  ZSTD_CCtx_setParameter(cctx, ZSTD_c_compressionLevel, 3);
+  ZSTD_CCtx_setParameter(cctx, ZSTD_c_checksumFlag, 1);
+  std::vector<uint8_t> packed(ZSTD_compressBound(kPayload));
+  for (size_t i = 0; i < w.chunkCount(); ++i) {
+    ChunkCoord c = w.chunkAt(i);
+    const Chunk& ch = *w.chunk(c);
+    Voxel v;
+    if (ch.allEqual(&v)) {
+      if (v == kAirVoxel) continue;
+      chunks.push_back({{"c", {c.x, c.y, c.z}}, {"uniform", {v.density, v.material}}});
+      continue;
+    }
+    size_t n = ZSTD_compress2(cctx, packed.data(), packed.size(), ch.rawBytes(), kPayload);
+    chunks.push_back({{"c", {c.x, c.y, c.z}}, {"zstd", base64Encode(packed.data(), n)}});
+  }
+  ZSTD_freeCCtx(cctx);
+  json doc = {{"format", kFormat},
+              {"version", kSceneJsonVersion},
+              {"generator", meta.generator},
+              {"seed", meta.seed},
+              {"chunkEdge", kChunkEdge},
+              {"bounds", {{"min", {b.min.x, b.min.y, b.min.z}}, {"max", {b.max.x, b.max.y, b.max.z}}}},
+              {"chunks", chunks},
+              {"instances", json::array()},
+              {"modelRefs", json::array()}};
+  return doc.dump(1);
+}
+
+Result<VoxelFileContents> sceneFromJson(const std::string& text) {
+  using nlohmann::json;
+  auto fail = [](const std::string& why) { return Error{"not a valid scene JSON: " + why}; };
+  json doc = json::parse(text, nullptr, false);
+  if (doc.is_discarded()) return fail("the text is not JSON");
+  if (!doc.is_object() || doc.value("format", std::string()) != kFormat) return fail("no \"format\": \"" + std::string(kFormat) + "\"");
+  if (!doc.contains("version") || !doc["version"].is_number_integer()) return fail("no version");
+  if (doc["version"].get<int64_t>() > kSceneJsonVersion)
+    return Error{"scene JSON version " + std::to_string(doc["version"].get<int64_t>()) + " is newer than this program supports (" +
+                 std::to_string(kSceneJsonVersion) + "); update Outdoor Editor"};
+  if (doc["version"].get<int64_t>() < 1) return fail("version must be at least 1");
+  if (!doc.contains("chunkEdge") || doc["chunkEdge"] != kChunkEdge) return fail("chunkEdge must be 32");
+  auto ivec = [&](const json& j, IVec3* out) {
+    if (!j.is_array() || j.size() != 3) return false;
+    for (int i = 0; i < 3; ++i) {
+      if (!j[size_t(i)].is_number_integer()) return false;
+      int64_t v = j[size_t(i)].get<int64_t>();
+      if (v < -(int64_t(1) << 24) || v > (int64_t(1) << 24)) return false;
+      (*out)[i] = int(v);
+    }
+    return true;
+  };
+  Box b;
+  if (!doc.contains("bounds") || !doc["bounds"].is_object() || !doc["bounds"].contains("min") || !doc["bounds"].contains("max") ||
+      !ivec(doc["bounds"]["min"], &b.min) || !ivec(doc["bounds"]["max"], &b.max))
+    return fail("bounds must be {\"min\": [x, y, z], \"max\": [x, y, z]} in whole voxels");
+  if (const char* why = validateWorldBounds(b); *why) return fail(why);
+  VoxelFileMeta meta;
+  if (doc.contains("generator")) {
+    if (!doc["generator"].is_string()) return fail("generator must be text");
+    meta.generator = doc["generator"].get<std::string>().substr(0, 255);
+  }
+  if (doc.contains("seed")) {
+    if (!doc["seed"].is_number_unsigned() || doc["seed"].get<uint64_t>() > 0xFFFFFFFFull) return fail("seed must be 0..4294967295");
+    meta.seed = doc["seed"].get<uint32_t>();
+  }
+  if (!doc.contains("chunks") || !doc["chunks"].is_array()) return fail("no chunks array");
+  auto world = std::make_unique<World>(b);
+  std::vector<uint8_t> seen(world->chunkCount(), 0);
+  ZSTD_DCtx* dctx = ZSTD_createDCtx();
+  std::string err;
+  size_t index = 0;
+  for (const json& e : doc["chunks"]) {
+    ++index;
+    IVec3 c;
+    if (!e.is_object() || !e.contains("c") || !ivec(e["c"], &c)) err = "chunk " + std::to_string(index) + ": c must be [x, y, z]";
+    else if (!world->containsChunk({c.x, c.y, c.z})) err = "chunk " + std::to_string(index) + " lies outside the bounds";
+    else if (seen[world->chunkIndex({c.x, c.y, c.z})]++) err = "chunk " + std::to_string(index) + " is listed twice";
+    if (!err.empty()) break;
+    Chunk& ch = *world->chunk({c.x, c.y, c.z});
+    if (e.contains("uniform")) {
+      const json& u = e["uniform"];
+      if (!u.is_array() || u.size() != 2 || !u[0].is_number_integer() || !u[1].is_number_integer() ||
+          u[0].get<int64_t>() < kDensityAir || u[0].get<int64_t>() > kDensitySolid || u[1].get<int64_t>() < 0 ||
+          u[1].get<int64_t>() > 255) {
+        err = "chunk " + std::to_string(index) + ": uniform must be [density -127..127, material 0..255]";
+        break;
+      }
+      ch.fill({int8_t(u[0].get<int64_t>()), MaterialId(u[1].get<int64_t>())});
+    } else if (e.contains("zstd") && e["zstd"].is_string()) {
+      auto bytes = base64Decode(e["zstd"].get_ref<const std::string&>());
+      if (!bytes || bytes->empty() || ZSTD_getFrameContentSize(bytes->data(), bytes->size()) != kPayload) {
+        err = "chunk " + std::to_string(index) + ": zstd must be base64 of a 65536-byte zstd frame";
+        break;
+      }
+      size_t got = ZSTD_decompressDCtx(dctx, ch.mutableRawBytes(), kPayload, bytes->data(), bytes->size());
+      if (ZSTD_isError(got) || got != kPayload) {
+        err = "chunk " + std::to_string(index) + ": the payload is damaged";
+        break;
+      }
+      ch.compact();
+    } else {
+      err = "chunk " + std::to_string(index) + " has neither uniform nor zstd";
+      break;
+    }
+  }
+  ZSTD_freeDCtx(dctx);
+  if (!err.empty()) return fail(err);
+  world->markAllDirty();
+  return VoxelFileContents{std::move(world), std::move(meta)};
+}
+
+Status exportSceneJson(const std::string& path, const World& world, const VoxelFileMeta& meta) {
+  std::string text = sceneToJson(world, meta);
+  return writeFileAtomic(path, text.data(), text.size());
+}
+
+Result<VoxelFileContents> importSceneJson(const std::string& path) {
+  auto bytes = readFileBytes(path, uint64_t(2) << 30);
+  if (!bytes) return Error{bytes.error()};
+  auto r = sceneFromJson(std::string(bytes->begin(), bytes->end()));
+  if (!r) return Error{path + ": " + r.error()};
+  return r;
+}
+
+}  // namespace oe
