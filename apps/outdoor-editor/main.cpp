@@ -19,6 +19,8 @@ int main(int argc, char** argv) {
   runners["export"] = addExportCommand(app);
   runners["export-json"] = addExportJsonCommand(app);
   runners["import-json"] = addImportJsonCommand(app);
+  runners["import-heightmap"] = addImportHeightmapCommand(app);
+  runners["export-heightmap"] = addExportHeightmapCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -36,7 +38,7 @@ int main(int argc, char** argv) {
       if (app.got_subcommand(name)) return run();
     std::printf(
         "outdoor-editor: the editor window is not built yet. Headless commands work now:\n"
-        "  new, info, export, export-mesh, export-json, import-json, apply, render, materials (see outdoor-editor --help)\n");
+        "  new, info, export, export-mesh, export-json, import-json,\n  import-heightmap, export-heightmap, apply, render, materials (see outdoor-editor --help)\n");
     return 0;
   } catch (const UserError& e) {
     std::fprintf(stderr, "outdoor-editor: error: %s\n", e.what());

@@ -248,6 +248,20 @@ TEST_F(Cli, JsonExportAndImportRoundTripBitExactly) {
   EXPECT_FALSE(fs::exists(path("x.oescene")));
 }
 
+TEST_F(Cli, HeightmapsExportAndImport) {
+  ASSERT_EQ(run("new " + path("h.oescene") + " --preset hills --size 64,64,64").code, 0);
+  Result e = run("export-heightmap " + path("h.oescene") + " --out " + path("h.png"));
+  ASSERT_EQ(e.code, 0) << e.err;
+  EXPECT_TRUE(fs::exists(path("h-splat.png")));
+  Result i = run("import-heightmap " + path("h.png") + " --out " + path("i.oescene") + " --height 64 --cell 1");
+  ASSERT_EQ(i.code, 0) << i.err;
+  auto info = nlohmann::json::parse(run("info --json " + path("i.oescene")).out);
+  EXPECT_GT(info["triangles"].get<int>(), 1000);
+  expectOneLineError(run("import-heightmap " + path("h-splat.png") + " --out " + path("j.oescene") + " --height nan"), "height");
+  expectOneLineError(run("import-heightmap " + path("h.png") + " --out " + path("j.oescene") + " --raw-size 10x10"), "bytes");
+  EXPECT_FALSE(fs::exists(path("j.oescene")));
+}
+
 TEST_F(Cli, GltfExportsPassTheKhronosValidator) {
   ASSERT_EQ(run("new " + path("g.oescene") + " --preset default --size 96,64,96").code, 0);
   for (const char* name : {"g.glb", "g.gltf"}) {
@@ -271,7 +285,7 @@ TEST_F(Cli, GltfExportsPassTheKhronosValidator) {
 TEST_F(Cli, UsageErrorsAreOneLineAndHelpWorksEverywhere) {
   expectOneLineError(run("frobnicate"), "error");
   expectOneLineError(run("new"), "OUT");
-  for (const char* cmd : {"", "new ", "info ", "export ", "export-mesh ", "export-json ", "import-json ", "apply ", "render ", "materials "}) {
+  for (const char* cmd : {"", "new ", "info ", "export ", "export-mesh ", "export-json ", "import-json ", "import-heightmap ", "export-heightmap ", "apply ", "render ", "materials "}) {
     Result r = run(std::string(cmd) + "--help");
     EXPECT_EQ(r.code, 0) << cmd;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << cmd;

@@ -27,5 +27,7 @@ Runner addApplyCommand(CLI::App& app);
 Runner addExportCommand(CLI::App& app);
 Runner addExportJsonCommand(CLI::App& app);
 Runner addImportJsonCommand(CLI::App& app);
+Runner addImportHeightmapCommand(CLI::App& app);
+Runner addExportHeightmapCommand(CLI::App& app);
 
 }  // namespace oe::cli
