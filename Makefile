@@ -7,7 +7,11 @@ JOBS      ?= 2
 WERROR    := $(if $(filter true 1 yes,$(CI)),-DOE_WERROR=ON,-DOE_WERROR=OFF)
 EDITOR    := $(BUILD_DIR)/apps/outdoor-editor/outdoor-editor
 
-.PHONY: all deps configure build run test test-unit test-asan bench format clean
+FUZZ_DIR  ?= build-fuzz
+FUZZ_SECONDS ?= 30
+FUZZERS   := fuzz_voxelfile fuzz_scenefile fuzz_scene_json fuzz_heightmap
+
+.PHONY: all deps configure build run test test-unit test-asan bench fuzz format clean
 
 all: build
 
@@ -50,8 +54,23 @@ bench:
 	@$(BUILD_DIR)/bench/bench_scenefile
 	@XDG_RUNTIME_DIR=$${XDG_RUNTIME_DIR:-/tmp} $(BUILD_DIR)/bench/bench_render
 
+# Each loader's libFuzzer target for FUZZ_SECONDS, from its seed corpus (fuzz/corpus/<target>);
+# new inputs go to $(FUZZ_DIR)/corpus, crashes to $(FUZZ_DIR)/crash-*.
+fuzz: deps
+	@cmake -S . -B $(FUZZ_DIR) -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g" \
+	  -DCMAKE_CXX_COMPILER=clang++ -DOE_FUZZ=ON >/dev/null
+	@cmake --build $(FUZZ_DIR) -j $(JOBS)
+	@for f in $(FUZZERS); do \
+	  mkdir -p $(FUZZ_DIR)/corpus/$$f; \
+	  echo "fuzz: $$f for $(FUZZ_SECONDS) s"; \
+	  $(FUZZ_DIR)/fuzz/$$f -max_total_time=$(FUZZ_SECONDS) -rss_limit_mb=4096 -print_final_stats=0 \
+	    -artifact_prefix=$(FUZZ_DIR)/crash-$$f- $(FUZZ_DIR)/corpus/$$f fuzz/corpus/$$f 2>$(FUZZ_DIR)/$$f.log \
+	    || { tail -40 $(FUZZ_DIR)/$$f.log; exit 1; }; \
+	  grep -E "^#[0-9]+.*DONE" $(FUZZ_DIR)/$$f.log | tail -1; \
+	done
+
 format:
 	@find libs apps tests bench -name '*.h' -o -name '*.cpp' | xargs clang-format -i
 
 clean:
-	@rm -rf $(BUILD_DIR) $(ASAN_DIR)
+	@rm -rf $(BUILD_DIR) $(ASAN_DIR) $(FUZZ_DIR)

@@ -12,7 +12,7 @@ packages=(
   libvulkan-dev glslc mesa-vulkan-drivers vulkan-validationlayers vulkan-tools
   libglfw3-dev libimgui-dev xvfb xauth xdotool
   libgtest-dev libgmock-dev libbenchmark-dev
-  nodejs
+  nodejs clang libclang-rt-14-dev
 )
 # Some nodejs builds bundle npm (and conflict with Debian's npm package); ask for it only if missing.
 command -v npm >/dev/null || packages+=(npm)

@@ -74,23 +74,29 @@ Status writePngGray16(const std::string& path, const Gray16& im) {
   return writeFileAtomic(path, png.data(), png.size());
 }
 
-Result<Gray16> readPngGray(const std::string& path) {
-  auto bytes = readFileBytes(path, uint64_t(512) << 20);
-  if (!bytes) return Error{bytes.error()};
+Result<Gray16> decodePngGray(const uint8_t* data, size_t size) {
+  if (size > (size_t(512) << 20)) return Error{"the image is too large"};
   int w = 0, h = 0, c = 0;
-  if (!stbi_info_from_memory(bytes->data(), int(bytes->size()), &w, &h, &c))
-    return Error{"'" + path + "' is not a readable image: " + stbi_failure_reason()};
-  if (c != 1) return Error{"'" + path + "' has " + std::to_string(c) + " channels; a heightmap must be grayscale"};
-  if (w > 16384 || h > 16384) return Error{"'" + path + "' is larger than 16384 pixels on a side"};
+  if (!stbi_info_from_memory(data, int(size), &w, &h, &c)) return Error{std::string("not a readable image: ") + stbi_failure_reason()};
+  if (c != 1) return Error{"the image has " + std::to_string(c) + " channels; a heightmap must be grayscale"};
+  if (w > 16384 || h > 16384) return Error{"the image is larger than 16384 pixels on a side"};
   Gray16 g;
   g.width = w;
   g.height = h;
-  g.bits = stbi_is_16_bit_from_memory(bytes->data(), int(bytes->size())) ? 16 : 8;
+  g.bits = stbi_is_16_bit_from_memory(data, int(size)) ? 16 : 8;
   int n = 0;
-  stbi_us* p = stbi_load_16_from_memory(bytes->data(), int(bytes->size()), &w, &h, &n, 1);
-  if (!p) return Error{"'" + path + "' is not a readable PNG: " + stbi_failure_reason()};
+  stbi_us* p = stbi_load_16_from_memory(data, int(size), &w, &h, &n, 1);
+  if (!p) return Error{std::string("not a readable PNG: ") + stbi_failure_reason()};
   g.pixels.assign(p, p + size_t(w) * size_t(h));
   stbi_image_free(p);
+  return g;
+}
+
+Result<Gray16> readPngGray(const std::string& path) {
+  auto bytes = readFileBytes(path, uint64_t(512) << 20);
+  if (!bytes) return Error{bytes.error()};
+  auto g = decodePngGray(bytes->data(), bytes->size());
+  if (!g) return Error{"'" + path + "': " + g.error()};
   return g;
 }
 

@@ -26,5 +26,6 @@ struct Gray16 {
 Status writePngGray16(const std::string& path, const Gray16& image);
 // Fails unless the PNG is grayscale (one channel) of 8 or 16 bits.
 Result<Gray16> readPngGray(const std::string& path);
+Result<Gray16> decodePngGray(const uint8_t* data, size_t size);
 
 }  // namespace oe
