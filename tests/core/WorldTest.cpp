@@ -95,6 +95,9 @@ TEST(World, ValidatesBounds) {
   EXPECT_STRNE(validateWorldBounds({{0, 0, 0}, {0, 32, 32}}), "");
   EXPECT_STRNE(validateWorldBounds({{0, 0, 0}, {33, 32, 32}}), "");
   EXPECT_STRNE(validateWorldBounds({{0, 0, 0}, {4096, 4096, 4096}}), "");
+  // Found by fuzzing: sizes whose product overflows 64 bits must not pass as small.
+  EXPECT_STRNE(validateWorldBounds({{-(1 << 21), -(1 << 21), -(1 << 21)}, {1 << 21, 1 << 21, 1 << 21}}), "");
+  EXPECT_STRNE(validateWorldBounds({{0, 0, 0}, {1 << 24, 1 << 24, 1 << 24}}), "");
 }
 
 }  // namespace

@@ -15,7 +15,9 @@ const char* validateWorldBounds(const Box& b) {
       return "world bounds must be multiples of the chunk edge (32)";
     if (b.min[i] < -(1 << 24) || b.max[i] > (1 << 24)) return "world bounds exceed +-16777216 voxels";
   }
-  if (b.volume() > kMaxWorldVoxels) return "world has more than 2^30 voxels";
+  // In floating point: the product of three sizes of up to 2^25 overflows 64-bit integers.
+  IVec3 s = b.size();
+  if (double(s.x) * double(s.y) * double(s.z) > double(kMaxWorldVoxels)) return "world has more than 2^30 voxels";
   return "";
 }
 
