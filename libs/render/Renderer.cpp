@@ -211,15 +211,8 @@ Renderer::~Renderer() {
 
 void Renderer::uploadTextures() {
   TextureArray t = makeTerrainTextures(opt_.textureSize);
-  // Mean albedo per layer: the 1x1 mip, decoded from sRGB.
-  for (int layer = 0; layer < t.layers && layer < 16; ++layer) {
-    const uint8_t* p = t.mips.back().data() + size_t(layer) * 4;
-    auto lin = [](uint8_t v) {
-      float x = float(v) / 255.0f;
-      return x <= 0.04045f ? x / 12.92f : std::pow((x + 0.055f) / 1.055f, 2.4f);
-    };
-    materialAverage_[layer] = glm::vec4(lin(p[0]), lin(p[1]), lin(p[2]), 1.0f);
-  }
+  std::vector<glm::vec3> mean = meanAlbedo(t);
+  for (size_t layer = 0; layer < mean.size() && layer < 16; ++layer) materialAverage_[layer] = glm::vec4(mean[layer], 1.0f);
   vk::ImageDesc d;
   d.extent = {uint32_t(t.size), uint32_t(t.size)};
   d.format = VK_FORMAT_R8G8B8A8_SRGB;

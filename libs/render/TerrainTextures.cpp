@@ -166,6 +166,15 @@ float fromSrgb8(uint8_t v) {
 
 }  // namespace
 
+std::vector<glm::vec3> meanAlbedo(const TextureArray& t) {
+  std::vector<glm::vec3> out;
+  for (int layer = 0; layer < t.layers; ++layer) {
+    const uint8_t* p = t.mips.back().data() + size_t(layer) * 4;
+    out.push_back({fromSrgb8(p[0]), fromSrgb8(p[1]), fromSrgb8(p[2])});
+  }
+  return out;
+}
+
 float materialTiling(MaterialId m) {
   switch (Material(m)) {
     case Material::Rock:

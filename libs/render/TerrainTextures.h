@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <vector>
 
+#include <glm/vec3.hpp>
+
 #include "core/voxel/Materials.h"
 
 namespace oe::render {
@@ -18,6 +20,10 @@ struct TextureArray {
 
 // Deterministic: the same size gives the same bytes. size must be a power of two >= 8.
 TextureArray makeTerrainTextures(int size);
+
+// Each layer's mean linear albedo (its 1x1 mip, decoded from sRGB): what a material looks like from
+// far away; used for distant shading and exported vertex colours.
+std::vector<glm::vec3> meanAlbedo(const TextureArray& t);
 
 // Metres (voxels) per texture repeat for each material layer.
 float materialTiling(MaterialId m);

@@ -27,15 +27,7 @@ std::unique_ptr<World> makeWorld(std::string_view preset, IVec3 size, uint32_t s
   return w;
 }
 
-float surfaceY(const World& w, int x, int z) {
-  for (int y = w.bounds().max.y - 1; y > w.bounds().min.y; --y)
-    if (w.get({x, y, z}).solid()) {
-      // Sub-voxel: where the density crosses zero between y and y + 1.
-      float a = w.get({x, y, z}).density, b = w.get({x, y + 1, z}).density;
-      return float(y) + (a - 0.5f) / (a - b);
-    }
-  return float(w.bounds().min.y);
-}
+using test::surfaceY;
 
 BrushStroke stroke(const char* preset, glm::vec3 c, float r, Operation op) {
   BrushStroke s = *brushPreset(preset);

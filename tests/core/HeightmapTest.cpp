@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "MeshTestUtil.h"
 #include "core/io/Heightmap.h"
 #include "core/io/Png.h"
 #include "core/util/Files.h"
@@ -13,14 +14,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-float surfaceY(const World& w, int x, int z) {
-  for (int y = w.bounds().max.y - 1; y > w.bounds().min.y; --y)
-    if (w.get({x, y, z}).solid()) {
-      float a = w.get({x, y, z}).density, b = w.get({x, y + 1, z}).density;
-      return float(y) + (a - 0.5f) / (a - b);
-    }
-  return float(w.bounds().min.y);
-}
+using test::surfaceY;
 
 class HeightmapTest : public ::testing::Test {
  protected:

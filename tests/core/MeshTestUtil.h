@@ -56,4 +56,15 @@ inline WeldedMesh weld(const TerrainMesh& tm) {
   return out;
 }
 
+
+// Height where the surface of column (x, z) crosses, as the mesher places it (sub-voxel).
+inline float surfaceY(const World& w, int x, int z) {
+  for (int y = w.bounds().max.y - 1; y > w.bounds().min.y; --y)
+    if (w.get({x, y, z}).solid()) {
+      float a = w.get({x, y, z}).density, b = w.get({x, y + 1, z}).density;
+      return float(y) + (a - 0.5f) / (a - b);
+    }
+  return float(w.bounds().min.y);
+}
+
 }  // namespace oe::test

@@ -1,5 +1,4 @@
 // outdoor-editor export SCENE --out scene.glb|scene.gltf [--terrain-only] [--no-instancing]
-#include <cmath>
 #include <cstdio>
 #include <cstring>
 
@@ -35,15 +34,7 @@ Runner addExportCommand(CLI::App& app) {
     GltfOptions opt;
     opt.binary = ends(".glb");
     // Vertex colours: each material's mean albedo (the last mip of its generated texture).
-    render::TextureArray t = render::makeTerrainTextures(32);
-    for (int layer = 0; layer < t.layers; ++layer) {
-      const uint8_t* p = t.mips.back().data() + size_t(layer) * 4;
-      auto lin = [](uint8_t v) {
-        float x = float(v) / 255.0f;
-        return x <= 0.04045f ? x / 12.92f : std::pow((x + 0.055f) / 1.055f, 2.4f);
-      };
-      opt.materialColours.push_back({lin(p[0]), lin(p[1]), lin(p[2])});
-    }
+    opt.materialColours = render::meanAlbedo(render::makeTerrainTextures(32));
     Status s = exportGltf(o->out, *sc.world, mesh, opt);
     if (!s) throw UserError(s.error());
     std::printf("wrote %s: %zu triangles\n", o->out.c_str(), mesh.triangleCount());
