@@ -24,8 +24,9 @@ VkPipeline createGraphicsPipeline(VkDevice device, const PipelineDesc& d) {
   stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
   stages[1].module = fs;
   stages[1].pName = "main";
-  VkSpecializationMapEntry entry{0, 0, sizeof(int32_t)};
-  VkSpecializationInfo spec{1, &entry, sizeof(int32_t), &d.fragmentSpecialization};
+  VkSpecializationMapEntry entries[2] = {{0, 0, sizeof(int32_t)}, {1, sizeof(int32_t), sizeof(int32_t)}};
+  int32_t values[2] = {d.fragmentSpecialization, d.fragmentSpecialization1};
+  VkSpecializationInfo spec{d.fragmentSpecialization1 >= 0 ? 2u : 1u, entries, sizeof values, values};
   if (d.fragmentSpecialization >= 0) stages[1].pSpecializationInfo = &spec;
 
   VkPipelineVertexInputStateCreateInfo vi{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
@@ -48,12 +49,14 @@ VkPipeline createGraphicsPipeline(VkDevice device, const PipelineDesc& d) {
   rs.depthBiasSlopeFactor = d.depthBiasSlope;
   VkPipelineMultisampleStateCreateInfo ms{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
   ms.rasterizationSamples = d.samples;
+  ms.alphaToCoverageEnable = d.alphaToCoverage ? VK_TRUE : VK_FALSE;
   VkPipelineDepthStencilStateCreateInfo ds{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
   ds.depthTestEnable = VK_TRUE;
   ds.depthWriteEnable = d.depthWrite;
   ds.depthCompareOp = d.depthCompare;
   VkPipelineColorBlendAttachmentState att{};
-  att.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
+  att.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT |
+                       VK_COLOR_COMPONENT_A_BIT;
   VkPipelineColorBlendStateCreateInfo cb{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
   bool color = d.colorFormat != VK_FORMAT_UNDEFINED;
   cb.attachmentCount = color ? 1 : 0;

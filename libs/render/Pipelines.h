@@ -20,7 +20,9 @@ struct PipelineDesc {
   VkCullModeFlags cull = VK_CULL_MODE_BACK_BIT;
   bool depthWrite = true;
   VkCompareOp depthCompare = VK_COMPARE_OP_LESS;
-  int32_t fragmentSpecialization = -1;  // >= 0: value of the fragment shader's constant_id 0
+  int32_t fragmentSpecialization = -1;   // >= 0: value of the fragment shader's constant_id 0
+  int32_t fragmentSpecialization1 = -1;  // >= 0 (with the above): value of constant_id 1
+  bool alphaToCoverage = false;
   bool depthBias = false;
   float depthBiasConstant = 0.0f, depthBiasSlope = 0.0f;
 };

@@ -4,9 +4,9 @@
 #include <cmath>
 #include <cstring>
 
+#include <glm/common.hpp>
 #include <glm/ext/matrix_clip_space.hpp>
 #include <glm/ext/matrix_transform.hpp>
-#include <glm/common.hpp>
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 
@@ -33,6 +33,23 @@ const uint32_t kSkyVert[] = {
 const uint32_t kSkyFrag[] = {
 #include "sky.frag.inc"
 };
+const uint32_t kModelVert[] = {
+#include "model.vert.inc"
+};
+const uint32_t kModelFrag[] = {
+#include "model.frag.inc"
+};
+const uint32_t kBillboardVert[] = {
+#include "billboard.vert.inc"
+};
+const uint32_t kBillboardFrag[] = {
+#include "billboard.frag.inc"
+};
+const uint32_t kCutoutShadowFrag[] = {
+#include "cutout_shadow.frag.inc"
+};
+
+constexpr VkShaderStageFlags kPushStages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
 
 constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
 
@@ -53,6 +70,9 @@ RendererOptions RendererOptions::forDevice(const vk::VulkanContext& ctx, VkForma
     o.cheapSampling = true;
     o.lodDistance = 90.0f;
     o.shadowMapSize = 1024;  // 4 MiB instead of 16: shadow lookups stay in the CPU's caches
+    o.impostorDistance = 70.0f;
+    o.grassDistance = 55.0f;
+    o.modelDistance = 300.0f;
   }
   return o;
 }
@@ -62,7 +82,8 @@ glm::vec3 Renderer::sunDirection(float az, float el) {
   return glm::normalize(glm::vec3(std::sin(a) * std::cos(e), std::sin(e), -std::cos(a) * std::cos(e)));
 }
 
-Renderer::Renderer(const vk::VulkanContext& ctx, const RendererOptions& opt) : ctx_(ctx), opt_(opt), terrain_(ctx) {
+Renderer::Renderer(const vk::VulkanContext& ctx, const RendererOptions& opt)
+    : ctx_(ctx), opt_(opt), terrain_(ctx) {
   VkDevice dev = ctx.device();
   // Samplers: trilinear repeat for materials; comparison sampler for the shadow map.
   VkSamplerCreateInfo si{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
@@ -79,7 +100,8 @@ Renderer::Renderer(const vk::VulkanContext& ctx, const RendererOptions& opt) : c
   OE_VK(vkCreateSampler(dev, &si, nullptr, &shadowSampler_));
 
   VkDescriptorSetLayoutBinding b[4] = {};
-  b[0] = {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
+  b[0] = {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT,
+          nullptr};
   b[1] = {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
   b[2] = {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
   b[3] = {3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
@@ -87,14 +109,24 @@ Renderer::Renderer(const vk::VulkanContext& ctx, const RendererOptions& opt) : c
   li.bindingCount = 4;
   li.pBindings = b;
   OE_VK(vkCreateDescriptorSetLayout(dev, &li, nullptr, &setLayout_));
+  // Set 1: the models' texture array and the impostors.
+  VkDescriptorSetLayoutBinding mb[2] = {
+      {0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
+      {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}};
+  li.bindingCount = 2;
+  li.pBindings = mb;
+  OE_VK(vkCreateDescriptorSetLayout(dev, &li, nullptr, &modelSetLayout_));
+  VkDescriptorSetLayout layouts[2] = {setLayout_, modelSetLayout_};
   VkPipelineLayoutCreateInfo pli{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
-  pli.setLayoutCount = 1;
-  pli.pSetLayouts = &setLayout_;
-  VkPushConstantRange push{VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(glm::mat4)};  // depth passes' matrix
+  pli.setLayoutCount = 2;
+  pli.pSetLayouts = layouts;
+  // The depth passes' matrix, or a model draw's ModelPush.
+  VkPushConstantRange push{kPushStages, 0, sizeof(ModelPush)};
   pli.pushConstantRangeCount = 1;
   pli.pPushConstantRanges = &push;
   OE_VK(vkCreatePipelineLayout(dev, &pli, nullptr, &pipelineLayout_));
-  VkDescriptorPoolSize sizes[2] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 2}, {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 6}};
+  VkDescriptorPoolSize sizes[2] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 2},
+                                   {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 6}};
   VkDescriptorPoolCreateInfo dpi{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
   dpi.maxSets = 2;
   dpi.poolSizeCount = 2;
@@ -144,7 +176,8 @@ Renderer::Renderer(const vk::VulkanContext& ctx, const RendererOptions& opt) : c
   vk::ImageDesc sd;
   sd.extent = {opt.shadowMapSize, opt.shadowMapSize};
   sd.format = kDepthFormat;
-  sd.usage = VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+  sd.usage = VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT |
+             VK_IMAGE_USAGE_TRANSFER_DST_BIT;
   sd.aspect = VK_IMAGE_ASPECT_DEPTH_BIT;
   shadowMap_ = vk::createImage(ctx, sd);
   sd.extent = {kSkyMapSize, kSkyMapSize};
@@ -170,13 +203,16 @@ Renderer::Renderer(const vk::VulkanContext& ctx, const RendererOptions& opt) : c
     VkDescriptorImageInfo tex{textureSampler_, textures_.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
     VkDescriptorImageInfo sh{shadowSampler_, shadowMap_.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
     VkDescriptorImageInfo sk{shadowSampler_, skyMap_.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-    VkWriteDescriptorSet w[4] = {{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET}, {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET},
-                                 {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET}, {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET}};
+    VkWriteDescriptorSet w[4] = {{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET},
+                                 {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET},
+                                 {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET},
+                                 {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET}};
     for (uint32_t i = 0; i < 4; ++i) {
       w[i].dstSet = f.set;
       w[i].dstBinding = i;
       w[i].descriptorCount = 1;
-      w[i].descriptorType = i == 0 ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER : VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+      w[i].descriptorType =
+          i == 0 ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER : VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
     }
     w[0].pBufferInfo = &ub;
     w[1].pImageInfo = &tex;
@@ -184,17 +220,80 @@ Renderer::Renderer(const vk::VulkanContext& ctx, const RendererOptions& opt) : c
     w[3].pImageInfo = &sk;
     vkUpdateDescriptorSets(dev, 4, w, 0, nullptr);
   }
+  models_ = std::make_unique<GpuModels>(ctx, modelSetLayout_, pipelineLayout_, frames_[0].set);
+  createModelPipelines();
+}
+
+void Renderer::createModelPipelines() {
+  VkDevice dev = ctx_.device();
+  vk::PipelineDesc m;
+  m.vertexSpirv = kModelVert;
+  m.fragmentSpirv = kModelFrag;
+  m.bindings = {{0, sizeof(ModelGpuVertex), VK_VERTEX_INPUT_RATE_VERTEX},
+                {1, sizeof(GpuInstance), VK_VERTEX_INPUT_RATE_INSTANCE}};
+  std::vector<VkVertexInputAttributeDescription> inst = {
+      {4, 1, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(GpuInstance, posScale)},
+      {5, 1, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(GpuInstance, rotation)},
+      {6, 1, VK_FORMAT_R32G32B32A32_UINT, offsetof(GpuInstance, extra)}};
+  m.attributes = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(ModelGpuVertex, position)},
+                  {1, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(ModelGpuVertex, normal)},
+                  {2, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(ModelGpuVertex, uv)},
+                  {3, 0, VK_FORMAT_R32_UINT, offsetof(ModelGpuVertex, card)}};
+  m.attributes.insert(m.attributes.end(), inst.begin(), inst.end());
+  m.layout = pipelineLayout_;
+  m.colorFormat = opt_.targetFormat;
+  m.depthFormat = kDepthFormat;
+  m.samples = opt_.msaa;
+  bool a2c = opt_.msaa != VK_SAMPLE_COUNT_1_BIT;
+  m.fragmentSpecialization = opt_.cheapSampling ? 1 : 0;
+  m.fragmentSpecialization1 = a2c ? 1 : 0;
+  modelOpaque_ = vk::createGraphicsPipeline(dev, m);
+  m.cull = VK_CULL_MODE_NONE;  // cards are seen from both sides
+  m.alphaToCoverage = a2c;
+  modelCutout_ = vk::createGraphicsPipeline(dev, m);
+
+  vk::PipelineDesc b = m;
+  b.vertexSpirv = kBillboardVert;
+  b.fragmentSpirv = kBillboardFrag;
+  b.bindings = {{1, sizeof(GpuInstance), VK_VERTEX_INPUT_RATE_INSTANCE}};
+  b.attributes = inst;
+  billboard_ = vk::createGraphicsPipeline(dev, b);
+
+  // Shadow map: depth only; cutouts and billboards keep their alpha test.
+  vk::PipelineDesc sm = m;
+  sm.fragmentSpirv = {};
+  sm.colorFormat = VK_FORMAT_UNDEFINED;
+  sm.samples = VK_SAMPLE_COUNT_1_BIT;
+  sm.alphaToCoverage = false;
+  sm.fragmentSpecialization = sm.fragmentSpecialization1 = -1;
+  sm.cull = VK_CULL_MODE_NONE;
+  sm.depthBias = true;
+  sm.depthBiasConstant = 1.5f;
+  sm.depthBiasSlope = 2.0f;
+  shadowModel_ = vk::createGraphicsPipeline(dev, sm);
+  sm.fragmentSpirv = kCutoutShadowFrag;
+  shadowCutout_ = vk::createGraphicsPipeline(dev, sm);
+  vk::PipelineDesc sb = sm;
+  sb.vertexSpirv = kBillboardVert;
+  sb.bindings = b.bindings;
+  sb.attributes = inst;
+  shadowBillboard_ = vk::createGraphicsPipeline(dev, sb);
 }
 
 Renderer::~Renderer() {
   VkDevice dev = ctx_.device();
   vkDeviceWaitIdle(dev);
   terrain_.clear();
+  models_.reset();
   for (Frame& f : frames_) {
     vkDestroyFence(dev, f.fence, nullptr);
     vkFreeCommandBuffers(dev, ctx_.commandPool(), 1, &f.cmd);
     vk::destroyBuffer(ctx_, f.uniforms);
+    vk::destroyBuffer(ctx_, f.stream);
   }
+  for (VkPipeline p : {modelOpaque_, modelCutout_, billboard_, shadowModel_, shadowCutout_, shadowBillboard_})
+    vkDestroyPipeline(dev, p, nullptr);
+  vkDestroyDescriptorSetLayout(dev, modelSetLayout_, nullptr);
   destroyTargets();
   vk::destroyImage(ctx_, textures_);
   vk::destroyImage(ctx_, shadowMap_);
@@ -212,7 +311,8 @@ Renderer::~Renderer() {
 void Renderer::uploadTextures() {
   TextureArray t = makeTerrainTextures(opt_.textureSize);
   std::vector<glm::vec3> mean = meanAlbedo(t);
-  for (size_t layer = 0; layer < mean.size() && layer < 16; ++layer) materialAverage_[layer] = glm::vec4(mean[layer], 1.0f);
+  for (size_t layer = 0; layer < mean.size() && layer < 16; ++layer)
+    materialAverage_[layer] = glm::vec4(mean[layer], 1.0f);
   vk::ImageDesc d;
   d.extent = {uint32_t(t.size), uint32_t(t.size)};
   d.format = VK_FORMAT_R8G8B8A8_SRGB;
@@ -226,7 +326,8 @@ void Renderer::uploadTextures() {
   std::vector<VkBufferImageCopy> regions;
   VkDeviceSize off = 0;
   for (int level = 0; level < t.mipLevels; ++level) {
-    std::memcpy(static_cast<uint8_t*>(staging.mapped) + off, t.mips[size_t(level)].data(), t.mips[size_t(level)].size());
+    std::memcpy(static_cast<uint8_t*>(staging.mapped) + off, t.mips[size_t(level)].data(),
+                t.mips[size_t(level)].size());
     VkBufferImageCopy r{};
     r.bufferOffset = off;
     r.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, uint32_t(level), 0, uint32_t(t.layers)};
@@ -244,7 +345,8 @@ void Renderer::uploadTextures() {
                    VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, d.mipLevels, d.layers);
     // The shadow map starts cleared to "no occluder" so frames without shadows can sample it.
     for (VkImage im : {shadowMap_.image, skyMap_.image}) {
-      vk::transition(cmd, im, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL);
+      vk::transition(cmd, im, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                     VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL);
       VkClearDepthStencilValue one{1.0f, 0};
       VkImageSubresourceRange range{VK_IMAGE_ASPECT_DEPTH_BIT, 0, 1, 0, 1};
       vkCmdClearDepthStencilImage(cmd, im, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &one, 1, &range);
@@ -277,13 +379,143 @@ void Renderer::destroyTargets() {
   targetExtent_ = {0, 0};
 }
 
-void Renderer::waitIdle() const { vkDeviceWaitIdle(ctx_.device()); }
+void Renderer::waitIdle() const {
+  vkDeviceWaitIdle(ctx_.device());
+}
 
-void Renderer::updateChunks(const World& world, const TerrainMesh& mesh, std::span<const ChunkCoord> changed) {
+void Renderer::updateChunks(const World& world, const TerrainMesh& mesh,
+                            std::span<const ChunkCoord> changed) {
   if (changed.empty()) return;
   for (Frame& f : frames_) OE_VK(vkWaitForFences(ctx_.device(), 1, &f.fence, VK_TRUE, UINT64_MAX));
   terrain_.update(world, mesh, changed, hasEye_ ? &lastEye_ : nullptr, opt_.lodDistance * 0.8f);
   shadowDirty_ = skyDirty_ = true;
+}
+
+void Renderer::updateInstances(const InstanceSet& set, ModelLibrary& library,
+                               const std::set<uint32_t>& changed) {
+  if (changed.empty()) return;
+  for (Frame& f : frames_) OE_VK(vkWaitForFences(ctx_.device(), 1, &f.fence, VK_TRUE, UINT64_MAX));
+  models_->uploadTypes(library, changed);
+  models_->updateInstances(set, library.catalog(), changed);
+  shadowDirty_ = true;
+}
+
+void Renderer::clearInstances() {
+  waitIdle();
+  models_->clearInstances();
+  shadowDirty_ = true;
+}
+
+void Renderer::prepareModelDraws(const Frustum& frustum, glm::vec3 eye, const glm::mat4& viewProj,
+                                 bool shadowPass, const glm::mat4& lightViewProj) {
+  stream_.clear();
+  mainDraws_.clear();
+  shadowDraws_.clear();
+  const auto& types = models_->types();
+  std::vector<uint32_t> near, far;  // cell indices
+  for (const GpuModelType& g : types) {
+    if (!g.uploaded || g.instances.empty()) continue;
+    bool isBillboard = g.billboard.has_value();
+    // Shadow casters: every instance but grass and flowers; trees through their impostor turned to
+    // the sun (a silhouette of the tree), the rest through their meshes.
+    if (shadowPass && !isBillboard) {
+      uint32_t first = uint32_t(stream_.size());
+      stream_.insert(stream_.end(), g.instances.begin(), g.instances.end());
+      uint32_t n = uint32_t(g.instances.size());
+      if (g.impostor) {
+        ModelPush p{lightViewProj, glm::vec4(g.impostorLayer, 0, 0, 0),
+                    glm::vec4(flags::kImpostor + flags::kShadowPass, g.impostorSize, float(kImpostorViews))};
+        shadowDraws_.push_back({shadowBillboard_, p, 6, 0, 0, false, n, first});
+      } else {
+        for (const GpuPart& part : g.parts) {
+          ModelPush p{lightViewProj, glm::vec4(part.layer, g.leafCutoff, 0, 0),
+                      glm::vec4(flags::kShadowPass + (part.cutout ? flags::kCutout : 0.0f), 0, 0, 0)};
+          shadowDraws_.push_back({part.cutout ? shadowCutout_ : shadowModel_, p, part.indexCount,
+                                  part.firstIndex, part.vertexOffset, true, n, first});
+        }
+      }
+    }
+    float end = isBillboard ? opt_.grassDistance : g.impostor ? opt_.impostorDistance : opt_.modelDistance;
+    float start = end * (isBillboard ? 0.7f : 0.8f);
+    near.clear(), far.clear();
+    for (uint32_t c = 0; c < g.cells.size(); ++c) {
+      const InstanceCell& cell = g.cells[c];
+      if (!frustum.intersectsBox(cell.lo, cell.hi)) continue;
+      float dNear = glm::length(glm::clamp(eye, cell.lo, cell.hi) - eye);
+      glm::vec3 farCorner =
+          glm::mix(cell.lo, cell.hi, glm::vec3(glm::greaterThan(glm::vec3(0.5f) * (cell.lo + cell.hi), eye)));
+      float dFar = glm::length(farCorner - eye);
+      if (dNear < end) near.push_back(c);
+      if (g.impostor && dFar > start) far.push_back(c);
+    }
+    auto append = [&](const std::vector<uint32_t>& cells) {
+      uint32_t first = uint32_t(stream_.size());
+      for (uint32_t c : cells) {
+        const InstanceCell& cell = g.cells[c];
+        stream_.insert(stream_.end(), g.instances.begin() + cell.first,
+                       g.instances.begin() + cell.first + cell.count);
+      }
+      return std::pair<uint32_t, uint32_t>(first, uint32_t(stream_.size()) - first);
+    };
+    if (!near.empty()) {
+      auto [first, n] = append(near);
+      if (isBillboard) {
+        ModelPush p{viewProj, glm::vec4(g.billboardLayer, 0, start, end),
+                    glm::vec4(flags::kCutout + flags::kFadeOut, *g.billboard, 0)};
+        mainDraws_.push_back({billboard_, p, 6, 0, 0, false, n, first});
+        stats_.billboardsDrawn += n;
+      } else {
+        for (const GpuPart& part : g.parts) {
+          ModelPush p{viewProj, glm::vec4(part.layer, g.leafCutoff, start, end),
+                      glm::vec4(part.cutout ? flags::kCutout : 0.0f, 0, 0, 0)};
+          mainDraws_.push_back({part.cutout ? modelCutout_ : modelOpaque_, p, part.indexCount,
+                                part.firstIndex, part.vertexOffset, true, n, first});
+        }
+        stats_.instancesDrawn += n;
+        stats_.modelTriangles += size_t(n) * g.triangles;
+      }
+    }
+    if (!far.empty()) {
+      auto [first, n] = append(far);
+      ModelPush p{viewProj, glm::vec4(g.impostorLayer, 0, start, end),
+                  glm::vec4(flags::kImpostor + flags::kCutout, g.impostorSize, float(kImpostorViews))};
+      mainDraws_.push_back({billboard_, p, 6, 0, 0, false, n, first});
+      stats_.impostorsDrawn += n;
+    }
+  }
+  stats_.modelDrawCalls = mainDraws_.size();
+}
+
+void Renderer::streamInstances(Frame& f) {
+  VkDeviceSize bytes = stream_.size() * sizeof(GpuInstance);
+  if (bytes == 0) return;
+  if (f.stream.size < bytes) {
+    vk::destroyBuffer(ctx_, f.stream);  // this frame's fence was waited for: the GPU is done with it
+    f.stream = vk::createBuffer(ctx_, std::max<VkDeviceSize>(bytes + bytes / 2, VkDeviceSize(1) << 16),
+                                VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, true);
+  }
+  std::memcpy(f.stream.mapped, stream_.data(), size_t(bytes));
+}
+
+void Renderer::recordModelDraws(VkCommandBuffer cmd, const Frame& f, const std::vector<ModelDraw>& draws) {
+  if (draws.empty()) return;
+  VkBuffer vbs[2] = {models_->vertexBuffer(), f.stream.buffer};
+  VkDeviceSize offs[2] = {0, 0};
+  if (vbs[0] != VK_NULL_HANDLE) {
+    vkCmdBindVertexBuffers(cmd, 0, 2, vbs, offs);
+    vkCmdBindIndexBuffer(cmd, models_->indexBuffer(), 0, VK_INDEX_TYPE_UINT32);
+  } else {
+    vkCmdBindVertexBuffers(cmd, 1, 1, &vbs[1], offs);
+  }
+  VkPipeline bound = VK_NULL_HANDLE;
+  for (const ModelDraw& d : draws) {
+    if (d.pipeline != bound) vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, bound = d.pipeline);
+    vkCmdPushConstants(cmd, pipelineLayout_, kPushStages, 0, sizeof(ModelPush), &d.push);
+    if (d.indexed)
+      vkCmdDrawIndexed(cmd, d.count, d.instances, d.firstIndex, d.vertexOffset, d.firstInstance);
+    else
+      vkCmdDraw(cmd, d.count, d.instances, 0, d.firstInstance);
+  }
 }
 
 void Renderer::clearChunks() {
@@ -312,7 +544,8 @@ glm::mat4 Renderer::lightMatrix(glm::vec3 sun) const {
 
 void Renderer::renderDepthMap(VkCommandBuffer cmd, const vk::Image& map, const glm::mat4& viewProj) {
   VkExtent2D e = map.desc.extent;
-  vk::transition(cmd, map.image, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL);
+  vk::transition(cmd, map.image, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                 VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL);
   VkRenderingAttachmentInfo da{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
   da.imageView = map.view;
   da.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
@@ -326,8 +559,10 @@ void Renderer::renderDepthMap(VkCommandBuffer cmd, const vk::Image& map, const g
   vkCmdBeginRendering(cmd, &ri);
   setViewportAndScissor(cmd, e);
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, shadowPipeline_);
-  vkCmdPushConstants(cmd, pipelineLayout_, VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(glm::mat4), &viewProj);
+  ModelPush push{viewProj, glm::vec4(0.0f), glm::vec4(0.0f)};
+  vkCmdPushConstants(cmd, pipelineLayout_, kPushStages, 0, sizeof push, &push);
   drawChunks(cmd, nullptr, nullptr);
+  if (&map == &shadowMap_) recordModelDraws(cmd, frames_[frameIndex_], shadowDraws_);
   vkCmdEndRendering(cmd);
   vk::transition(cmd, map.image, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
                  VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
@@ -337,7 +572,8 @@ glm::mat4 Renderer::skyMatrix() const {
   glm::vec3 lo, hi;
   terrain_.bounds(&lo, &hi);
   glm::vec3 c = 0.5f * (lo + hi);
-  glm::mat4 view = glm::lookAtRH(glm::vec3(c.x, hi.y + 2.0f, c.z), glm::vec3(c.x, lo.y, c.z), glm::vec3(0, 0, -1));
+  glm::mat4 view =
+      glm::lookAtRH(glm::vec3(c.x, hi.y + 2.0f, c.z), glm::vec3(c.x, lo.y, c.z), glm::vec3(0, 0, -1));
   float hx = 0.5f * (hi.x - lo.x) + 1.0f, hz = 0.5f * (hi.z - lo.z) + 1.0f;
   return glm::orthoRH_ZO(-hx, hx, -hz, hz, 0.0f, hi.y - lo.y + 4.0f) * view;
 }
@@ -354,7 +590,9 @@ void Renderer::drawChunks(VkCommandBuffer cmd, const Frustum* cull, const glm::v
     float d = eye ? glm::length(glm::clamp(*eye, g.lo, g.hi) - *eye) : 0.0f;
     drawList_.push_back({d, &g});
   }
-  if (eye) std::sort(drawList_.begin(), drawList_.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  if (eye)
+    std::sort(drawList_.begin(), drawList_.end(),
+              [](const auto& a, const auto& b) { return a.first < b.first; });
   for (auto& [dist, gp] : drawList_) {
     const GpuChunk& g = *gp;
     VkDeviceSize zero = 0;
@@ -412,6 +650,9 @@ bool Renderer::render(const FrameParams& p, RenderTarget& target) {
     u.materialAverage[i] = materialAverage_[i];
   }
   std::memcpy(f.uniforms.mapped, &u, sizeof u);
+  Frustum frustum(u.viewProj);
+  prepareModelDraws(frustum, cam.position, u.viewProj, renderShadow, u.lightViewProj);
+  streamInstances(f);
 
   OE_VK(vkResetFences(dev, 1, &f.fence));
   OE_VK(vkResetCommandBuffer(f.cmd, 0));
@@ -419,7 +660,8 @@ bool Renderer::render(const FrameParams& p, RenderTarget& target) {
   bi.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
   OE_VK(vkBeginCommandBuffer(f.cmd, &bi));
   VkCommandBuffer cmd = f.cmd;
-  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_, 0, 1, &f.set, 0, nullptr);
+  VkDescriptorSet sets[2] = {f.set, models_->set()};
+  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_, 0, 2, sets, 0, nullptr);
 
   if (renderShadow || skyDirty_) {
     // Both frames in flight sample these maps: wait for the other one before overwriting them.
@@ -443,7 +685,8 @@ bool Renderer::render(const FrameParams& p, RenderTarget& target) {
                    VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
   vk::transition(cmd, depth_.image, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                  VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL);
-  vk::transition(cmd, ti.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
+  vk::transition(cmd, ti.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                 VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
   VkRenderingAttachmentInfo ca{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
   ca.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
   ca.loadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;  // the sky covers every pixel the terrain does not
@@ -472,12 +715,13 @@ bool Renderer::render(const FrameParams& p, RenderTarget& target) {
   vkCmdBeginRendering(cmd, &ri);
   setViewportAndScissor(cmd, e);
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, terrainPipeline_);
-  Frustum frustum(u.viewProj);
   drawChunks(cmd, &frustum, &cam.position);
+  recordModelDraws(cmd, f, mainDraws_);
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, skyPipeline_);
   vkCmdDraw(cmd, 3, 1, 0, 0);
   vkCmdEndRendering(cmd);
-  vk::transition(cmd, ti.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, ti.finalLayout);
+  vk::transition(cmd, ti.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                 ti.finalLayout);
   OE_VK(vkEndCommandBuffer(cmd));
 
   VkPipelineStageFlags waitStage = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;

@@ -4,6 +4,7 @@
 #include <array>
 #include <memory>
 #include <optional>
+#include <set>
 #include <span>
 
 #include <glm/vec4.hpp>
@@ -11,6 +12,9 @@
 #include "core/mesh/TerrainMesh.h"
 #include "core/pick/Camera.h"
 #include "core/pick/Frustum.h"
+#include "core/scene/InstanceSet.h"
+#include "core/scene/ModelLibrary.h"
+#include "render/GpuModels.h"
 #include "render/GpuResources.h"
 #include "render/GpuTerrain.h"
 #include "render/RenderTarget.h"
@@ -22,26 +26,31 @@ struct RendererOptions {
   VkSampleCountFlagBits msaa = VK_SAMPLE_COUNT_4_BIT;
   uint32_t shadowMapSize = 2048;
   int textureSize = 256;
-  bool cheapSampling = false;  // one material sample per pixel (dominant axis), one shadow tap
-  float lodDistance = 160.0f;  // chunks farther than this (voxels) draw their simplified mesh
+  bool cheapSampling = false;       // one material sample per pixel (dominant axis), one shadow tap
+  float lodDistance = 160.0f;       // chunks farther than this (voxels) draw their simplified mesh
+  float impostorDistance = 110.0f;  // trees beyond this are impostors (cross-fading over the last 20%)
+  float grassDistance = 90.0f;      // grass and flowers thin out over the last 30% of this
+  float modelDistance = 500.0f;     // other models fade out over the last 20% of this
 
   // Defaults for this device: GPUs get the above; CPU devices (lavapipe), where every texture
   // sample is expensive and both sides of a branch run, get no MSAA, cheap sampling, a nearer
   // LOD distance and a smaller shadow map.
-  static RendererOptions forDevice(const vk::VulkanContext& ctx, VkFormat targetFormat = VK_FORMAT_R8G8B8A8_SRGB);
+  static RendererOptions forDevice(const vk::VulkanContext& ctx,
+                                   VkFormat targetFormat = VK_FORMAT_R8G8B8A8_SRGB);
 };
 
 struct FrameParams {
   Camera camera;
   float sunAzimuthDegrees = 135.0f;  // compass direction the sun shines from: 0 = -z (north), 90 = +x
   float sunElevationDegrees = 40.0f;
-  std::optional<glm::vec4> brush;    // xyz centre, w radius (voxels)
+  std::optional<glm::vec4> brush;  // xyz centre, w radius (voxels)
   bool shadows = true;
 };
 
 struct FrameStats {
   size_t chunksDrawn = 0, chunksCulled = 0, trianglesDrawn = 0, chunksSimplified = 0;
   bool shadowMapRendered = false;
+  size_t instancesDrawn = 0, impostorsDrawn = 0, billboardsDrawn = 0, modelDrawCalls = 0, modelTriangles = 0;
 };
 
 class Renderer {
@@ -56,6 +65,12 @@ class Renderer {
   // drawn in full detail until their next update).
   void updateChunks(const World& world, const TerrainMesh& mesh, std::span<const ChunkCoord> changed);
   void clearChunks();
+
+  // Uploads the models of the types in `changedTypes` (the first time each is seen, through the
+  // library) and those types' instances. Waits for frames in flight first.
+  void updateInstances(const InstanceSet& set, ModelLibrary& library, const std::set<uint32_t>& changedTypes);
+  void clearInstances();
+  const GpuModels& models() const { return *models_; }
 
   // Records and submits one frame. Returns false (drawing nothing) when the target is out of date.
   bool render(const FrameParams& params, RenderTarget& target);
@@ -73,7 +88,23 @@ class Renderer {
     VkFence fence = VK_NULL_HANDLE;
     vk::Buffer uniforms;
     VkDescriptorSet set = VK_NULL_HANDLE;
+    vk::Buffer stream;  // this frame's visible instances
   };
+  // One instanced draw of models, billboards or impostors, prepared before recording.
+  struct ModelDraw {
+    VkPipeline pipeline;
+    ModelPush push;
+    uint32_t count;  // indices (indexed) or vertices
+    uint32_t firstIndex = 0;
+    int32_t vertexOffset = 0;
+    bool indexed;
+    uint32_t instances, firstInstance;
+  };
+  void prepareModelDraws(const Frustum& frustum, glm::vec3 eye, const glm::mat4& viewProj, bool shadowPass,
+                         const glm::mat4& lightViewProj);
+  void streamInstances(Frame& f);
+  void recordModelDraws(VkCommandBuffer cmd, const Frame& f, const std::vector<ModelDraw>& draws);
+  void createModelPipelines();
   void createTargets(VkExtent2D extent);
   void destroyTargets();
   void uploadTextures();
@@ -90,10 +121,16 @@ class Renderer {
   vk::Image textures_, shadowMap_, skyMap_, msaaColor_, depth_;
   VkExtent2D targetExtent_{0, 0};
   VkSampler textureSampler_ = VK_NULL_HANDLE, shadowSampler_ = VK_NULL_HANDLE;
-  VkDescriptorSetLayout setLayout_ = VK_NULL_HANDLE;
+  VkDescriptorSetLayout setLayout_ = VK_NULL_HANDLE, modelSetLayout_ = VK_NULL_HANDLE;
   VkDescriptorPool descriptorPool_ = VK_NULL_HANDLE;
   VkPipelineLayout pipelineLayout_ = VK_NULL_HANDLE;
-  VkPipeline terrainPipeline_ = VK_NULL_HANDLE, shadowPipeline_ = VK_NULL_HANDLE, skyPipeline_ = VK_NULL_HANDLE;
+  VkPipeline terrainPipeline_ = VK_NULL_HANDLE, shadowPipeline_ = VK_NULL_HANDLE,
+             skyPipeline_ = VK_NULL_HANDLE;
+  VkPipeline modelOpaque_ = VK_NULL_HANDLE, modelCutout_ = VK_NULL_HANDLE, billboard_ = VK_NULL_HANDLE;
+  VkPipeline shadowModel_ = VK_NULL_HANDLE, shadowCutout_ = VK_NULL_HANDLE, shadowBillboard_ = VK_NULL_HANDLE;
+  std::unique_ptr<GpuModels> models_;
+  std::vector<GpuInstance> stream_;  // instances of this frame's draws, copied into Frame::stream
+  std::vector<ModelDraw> mainDraws_, shadowDraws_;
   std::array<Frame, 2> frames_;
   uint32_t frameIndex_ = 0;
   bool shadowDirty_ = true;

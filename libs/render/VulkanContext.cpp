@@ -114,6 +114,7 @@ Result<std::unique_ptr<VulkanContext>> VulkanContext::create(const ContextOption
     VkPhysicalDeviceVulkan13Features f13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
     f13.dynamicRendering = VK_TRUE;
     f13.synchronization2 = VK_TRUE;
+    f13.maintenance4 = VK_TRUE;  // core in 1.3: lets a pass ignore outputs its fragment shader does not read
     VkPhysicalDeviceFeatures2 f2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &f13};
     f2.features.samplerAnisotropy = supported.samplerAnisotropy;
     std::vector<const char*> devExts;

@@ -100,8 +100,8 @@ TEST_F(Cli, ExportMeshWritesAnObjWithAllTriangles) {
 }
 
 TEST_F(Cli, BadSizesAreRejectedWithoutWritingAFile) {
-  for (const char* size : {"0,64,64", "-32,64,64", "64,64", "abc", "33,64,64", "64,64,64,64", "8192,8192,8192",
-                           "99999999999,1,1"}) {
+  for (const char* size : {"0,64,64", "-32,64,64", "64,64", "abc", "33,64,64", "64,64,64,64",
+                           "8192,8192,8192", "99999999999,1,1"}) {
     Result r = run("new " + path("bad.oevox") + " --size " + size);
     expectOneLineError(r, "size");
     EXPECT_FALSE(fs::exists(path("bad.oevox"))) << size;
@@ -132,8 +132,9 @@ TEST_F(Cli, CorruptAndMissingScenesAreRejected) {
 
 TEST_F(Cli, RenderWritesAPngOfTheRequestedSizeWithValidationOn) {
   ASSERT_EQ(run("new " + path("r.oevox") + " --preset hills --size 64,64,64").code, 0);
-  Result r = run("render " + path("r.oevox") + " --out " + path("r.png") + " --size 96x54 --validation --fast " +
-                 "--camera=0,90,90:0,20,0 --sun 200,30 --brush 0,30,0,6");
+  Result r =
+      run("render " + path("r.oevox") + " --out " + path("r.png") + " --size 96x54 --validation --fast " +
+          "--camera=0,90,90:0,20,0 --sun 200,30 --brush 0,30,0,6");
   ASSERT_EQ(r.code, 0) << r.err;
   std::ifstream f(path("r.png"), std::ios::binary);
   unsigned char h[24] = {};
@@ -169,7 +170,9 @@ std::string hashOf(const std::string& scene) {
   return nlohmann::json::parse(run("info --json " + scene).out)["voxel_hash"].get<std::string>();
 }
 
-void writeText(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
+void writeText(const std::string& path, const std::string& text) {
+  std::ofstream(path) << text;
+}
 
 TEST_F(Cli, ApplyRunsStrokesPickedStrokesUndoAndRedo) {
   ASSERT_EQ(run("new " + path("s.oevox") + " --preset flat --size 64,64,64").code, 0);
@@ -189,15 +192,60 @@ TEST_F(Cli, ApplyRunsStrokesPickedStrokesUndoAndRedo) {
   EXPECT_EQ(hashOf(path("u.oevox")), original);
 }
 
+TEST_F(Cli, ApplyPlacesScattersAndErasesModels) {
+  ASSERT_EQ(run("new " + path("m.oescene") + " --preset flat --size 96,64,96").code, 0);
+  writeText(path("models.json"), R"({"operations": [
+    {"place": "stag", "at": [0, 17, 0], "view": [1, 0, 0]},
+    {"place": "broadleaf", "pixel": [320, 180], "camera": {"eye": [20, 40, 30], "target": [20, 16, 0], "size": [640, 360]}},
+    {"scatter": "grass", "centre": [0, 16, 0], "radius": 20, "density": 0.5, "spacing": 0.6, "seed": 4},
+    {"erase": "grass", "centre": [0, 16, 0], "radius": 6},
+    {"erase": true, "centre": [0, 16, 0], "radius": 3},
+    {"undo": 1}]})");
+  Result r = run("apply " + path("m.oescene") + " " + path("models.json"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  Result info = run("info --json " + path("m.oescene"));
+  ASSERT_EQ(info.code, 0);
+  auto j = nlohmann::json::parse(info.out);
+  EXPECT_EQ(j["instances_by_type"]["stag"], 1);  // its erase was undone
+  EXPECT_EQ(j["instances_by_type"]["broadleaf"], 1);
+  size_t grass = j["instances_by_type"]["grass"];
+  EXPECT_GT(grass, 300u);
+  EXPECT_LT(grass, 629u);  // some were erased
+  EXPECT_EQ(j["instances"], grass + 2);
+  // Rendering the scene draws them (validation on).
+  Result shot =
+      run("render " + path("m.oescene") + " --out " + path("m.png") + " --size 160x90 --validation");
+  ASSERT_EQ(shot.code, 0) << shot.err;
+  EXPECT_NE(shot.out.find("billboards"), std::string::npos);
+  // Bad model entries are refused before anything runs; terrain-only files refuse models.
+  std::string h = hashOf(path("m.oescene"));
+  writeText(
+      path("bad.json"),
+      R"({"operations": [{"place": "stag", "at": [0, 17, 0]}, {"scatter": "palm", "centre": [0, 16, 0]}]})");
+  expectOneLineError(run("apply " + path("m.oescene") + " " + path("bad.json")), "unknown model type 'palm'");
+  writeText(path("bad.json"),
+            R"({"operations": [{"scatter": "grass", "centre": [0, 16, 0], "radius": 8, "density": 1e9}]})");
+  expectOneLineError(run("apply " + path("m.oescene") + " " + path("bad.json")), "density");
+  writeText(path("bad.json"), R"({"operations": [{"place": "stag", "at": [0, 60, 0]}]})");
+  expectOneLineError(run("apply " + path("m.oescene") + " " + path("bad.json")), "no ground");
+  EXPECT_EQ(hashOf(path("m.oescene")), h);
+  writeText(path("one.json"), R"({"operations": [{"place": "stag", "at": [0, 17, 0]}]})");
+  ASSERT_EQ(run("new " + path("t.oevox") + " --preset flat --size 64,64,64").code, 0);
+  expectOneLineError(run("apply " + path("t.oevox") + " " + path("one.json")), "oevox");
+}
+
 TEST_F(Cli, NativeSceneFilesWorkEverywhereAndSaveInPlace) {
   ASSERT_EQ(run("new " + path("n.oescene") + " --preset hills --size 64,64,64").code, 0);
   std::string h0 = hashOf(path("n.oescene"));
   ASSERT_EQ(run("export-mesh " + path("n.oescene") + " --out " + path("n.obj")).code, 0);
-  writeText(path("e.json"), R"({"operations": [{"brush": "sphere-full", "centre": [0, 30, 0], "radius": 6}]})");
+  writeText(path("e.json"),
+            R"({"operations": [{"brush": "sphere-full", "centre": [0, 30, 0], "radius": 6}]})");
   ASSERT_EQ(run("apply " + path("n.oescene") + " " + path("e.json")).code, 0);  // in place
   std::string h1 = hashOf(path("n.oescene"));
   EXPECT_NE(h1, h0);
-  writeText(path("u.json"), R"({"operations": [{"brush": "sphere-full", "operation": "subtract", "centre": [0, 30, 0], "radius": 3}]})");
+  writeText(
+      path("u.json"),
+      R"({"operations": [{"brush": "sphere-full", "operation": "subtract", "centre": [0, 30, 0], "radius": 3}]})");
   ASSERT_EQ(run("apply " + path("n.oescene") + " " + path("u.json") + " --out " + path("m.oescene")).code, 0);
   EXPECT_EQ(hashOf(path("n.oescene")), h1);
   EXPECT_NE(hashOf(path("m.oescene")), h1);
@@ -253,12 +301,17 @@ TEST_F(Cli, HeightmapsExportAndImport) {
   Result e = run("export-heightmap " + path("h.oescene") + " --out " + path("h.png"));
   ASSERT_EQ(e.code, 0) << e.err;
   EXPECT_TRUE(fs::exists(path("h-splat.png")));
-  Result i = run("import-heightmap " + path("h.png") + " --out " + path("i.oescene") + " --height 64 --cell 1");
+  Result i =
+      run("import-heightmap " + path("h.png") + " --out " + path("i.oescene") + " --height 64 --cell 1");
   ASSERT_EQ(i.code, 0) << i.err;
   auto info = nlohmann::json::parse(run("info --json " + path("i.oescene")).out);
   EXPECT_GT(info["triangles"].get<int>(), 1000);
-  expectOneLineError(run("import-heightmap " + path("h-splat.png") + " --out " + path("j.oescene") + " --height nan"), "height");
-  expectOneLineError(run("import-heightmap " + path("h.png") + " --out " + path("j.oescene") + " --raw-size 10x10"), "bytes");
+  expectOneLineError(
+      run("import-heightmap " + path("h-splat.png") + " --out " + path("j.oescene") + " --height nan"),
+      "height");
+  expectOneLineError(
+      run("import-heightmap " + path("h.png") + " --out " + path("j.oescene") + " --raw-size 10x10"),
+      "bytes");
   EXPECT_FALSE(fs::exists(path("j.oescene")));
 }
 
@@ -267,7 +320,8 @@ TEST_F(Cli, GltfExportsPassTheKhronosValidator) {
   for (const char* name : {"g.glb", "g.gltf"}) {
     Result e = run("export " + path("g.oescene") + " --out " + path(name));
     ASSERT_EQ(e.code, 0) << e.err;
-    std::string cmd = std::string("node ") + OE_SOURCE_DIR + "/tests/tools/validate-gltf.js " + path(name) + " 2>&1";
+    std::string cmd =
+        std::string("node ") + OE_SOURCE_DIR + "/tests/tools/validate-gltf.js " + path(name) + " 2>&1";
     FILE* p = popen(cmd.c_str(), "r");
     std::string out;
     char buf[512];
@@ -285,7 +339,8 @@ TEST_F(Cli, GltfExportsPassTheKhronosValidator) {
 TEST_F(Cli, UsageErrorsAreOneLineAndHelpWorksEverywhere) {
   expectOneLineError(run("frobnicate"), "error");
   expectOneLineError(run("new"), "OUT");
-  for (const char* cmd : {"", "new ", "info ", "export ", "export-mesh ", "export-json ", "import-json ", "import-heightmap ", "export-heightmap ", "apply ", "render ", "materials "}) {
+  for (const char* cmd : {"", "new ", "info ", "export ", "export-mesh ", "export-json ", "import-json ",
+                          "import-heightmap ", "export-heightmap ", "apply ", "render ", "materials "}) {
     Result r = run(std::string(cmd) + "--help");
     EXPECT_EQ(r.code, 0) << cmd;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << cmd;

@@ -10,6 +10,8 @@
 
 #include "core/edit/Sculpt.h"
 #include "core/io/SceneFile.h"
+#include "core/scene/InstanceRotation.h"
+#include "core/scene/Placement.h"
 #include "core/util/Files.h"
 #include "core/voxel/generators/Generator.h"
 
@@ -159,8 +161,10 @@ TEST_F(SceneFileTest, ForeignNewerTruncatedAndDamagedFilesAreRefused) {
     fs::remove(p);
     ASSERT_TRUE(writeFileAtomic(p, data.data(), data.size()).ok());
     auto res = loadAnyScene(p);
-    if (res.ok()) EXPECT_EQ(res->world->contentHash(), h) << what;
-    else EXPECT_FALSE(res.error().empty());
+    if (res.ok())
+      EXPECT_EQ(res->world->contentHash(), h) << what;
+    else
+      EXPECT_FALSE(res.error().empty());
   };
   for (size_t n : {size_t(0), size_t(10), size_t(100), size_t(4096), bytes->size() / 2, bytes->size() - 1}) {
     std::vector<uint8_t> cut(bytes->begin(), bytes->begin() + long(n));
@@ -172,6 +176,88 @@ TEST_F(SceneFileTest, ForeignNewerTruncatedAndDamagedFilesAreRefused) {
     check(bad, "flip at " + std::to_string(i));
   }
   EXPECT_FALSE(loadScene(path("missing.oescene")).ok());
+}
+
+TEST_F(SceneFileTest, InstancesAndUserTypesRoundTrip) {
+  Catalog catalog = Catalog::builtIn();
+  ASSERT_TRUE(catalog.addJson(
+      R"({"types": [{"name": "tall oak", "source": {"procedural": "broadleaf", "seed": 4}, "scale": 1.5}]})"));
+  InstanceSet set;
+  UndoStack undo;
+  SceneRefs refs{*world_, set, catalog, undo};
+  glm::vec3 c = 0.5f * (glm::vec3(world_->bounds().min) + glm::vec3(world_->bounds().max));
+  ScatterParams p;
+  p.type = *catalog.indexOf("grass");
+  p.centre = c;
+  p.radius = 20;
+  p.density = 0.3f;
+  ASSERT_TRUE(scatter(refs, p));
+  p.type = *catalog.indexOf("tall oak");
+  p.density = 0.02f;
+  p.spacing = 5;
+  ASSERT_TRUE(scatter(refs, p));
+  ASSERT_TRUE(placeModel(refs, {*catalog.indexOf("stag"), c, {0.3f, 1, 0}, {1, 0, 0}, 3}));
+  ASSERT_GT(set.size(), 50u);
+  SceneObjects objects{catalog, set};
+  ASSERT_TRUE(saveScene(path("m.oescene"), *world_, {"default", 7}, SaveMode::Full, nullptr, &objects).ok());
+  auto back = loadScene(path("m.oescene"));
+  ASSERT_TRUE(back) << back.error();
+  ASSERT_TRUE(back.value().catalog.find("tall oak"));
+  EXPECT_EQ(back.value().catalog.find("tall oak")->baseScale, 1.5f);
+  ASSERT_EQ(back.value().instances.size(), set.size());
+  for (const Instance& i : set.all()) {
+    const Instance* j = back.value().instances.find(i.id);
+    ASSERT_TRUE(j);
+    EXPECT_EQ(back.value().catalog[j->type].name, catalog[i.type].name);
+    EXPECT_NEAR(glm::length(j->position - i.position), 0.0f, 1e-4f);
+    EXPECT_GT(std::fabs(glm::dot(j->rotation, i.rotation)), 0.99999f);
+    EXPECT_FLOAT_EQ(j->scale, i.scale);
+    EXPECT_EQ(j->seed, i.seed);
+  }
+  // In place: erase some and save only what changed; the file follows.
+  ASSERT_TRUE(eraseInstances(refs, {c, 6.0f, std::nullopt}));
+  ASSERT_TRUE(
+      saveScene(path("m.oescene"), *world_, {"default", 7}, SaveMode::ChangedChunks, nullptr, &objects).ok());
+  EXPECT_EQ(loadScene(path("m.oescene")).value().instances.size(), set.size());
+  // A terrain-only format refuses to drop the models.
+  EXPECT_FALSE(saveAnyScene(path("m.oevox"), *world_, {"default", 7}, SaveMode::Full, &objects));
+  EXPECT_FALSE(fs::exists(path("m.oevox")));
+}
+
+TEST_F(SceneFileTest, DamagedInstanceRowsAreRefused) {
+  Catalog catalog = Catalog::builtIn();
+  InstanceSet set;
+  Instance i;
+  i.position = {10, 20, 30};
+  i.type = 2;
+  set.add(i);
+  SceneObjects objects{catalog, set};
+  ASSERT_TRUE(saveScene(path("d.oescene"), *world_, {"default", 7}, SaveMode::Full, nullptr, &objects).ok());
+  const char* damage[] = {
+      "UPDATE instances SET type = 'palm'", "UPDATE instances SET x = 1e30",
+      "UPDATE instances SET scale = -1",    "UPDATE instances SET yaw = 'abc'",
+      "UPDATE instances SET id = 0",        "UPDATE meta SET value = '{\"types\": 5}' WHERE key = 'catalog'"};
+  for (const char* sql : damage) {
+    fs::copy_file(path("d.oescene"), path("e.oescene"), fs::copy_options::overwrite_existing);
+    sqlite3* db = nullptr;
+    ASSERT_EQ(sqlite3_open(path("e.oescene").c_str(), &db), SQLITE_OK);
+    ASSERT_EQ(sqlite3_exec(db, sql, nullptr, nullptr, nullptr), SQLITE_OK) << sql;
+    sqlite3_close(db);
+    auto r = loadScene(path("e.oescene"));
+    EXPECT_FALSE(r) << sql;
+    if (!r) {
+      EXPECT_NE(r.error().find("not a valid .oescene"), std::string::npos) << r.error();
+    }
+  }
+}
+
+TEST(InstanceRotation, EulerRoundTrip) {
+  for (int k = 0; k < 500; ++k) {
+    glm::vec3 d(float(k * 37 % 360) - 180.0f, float(k * 53 % 180) - 90.0f, float(k * 71 % 360) - 180.0f);
+    glm::quat q = instanceRotation(d);
+    glm::quat back = instanceRotation(instanceEuler(q));
+    EXPECT_GT(std::fabs(glm::dot(q, back)), 0.99999f) << k;
+  }
 }
 
 }  // namespace

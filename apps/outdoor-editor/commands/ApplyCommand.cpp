@@ -5,9 +5,14 @@
 //      "material": "rock", "falloff": "cosine", "shape": "sphere", "normal": [0, 1, 0], "seed": 7},
 //     {"brush": "drill", "pixel": [640, 360],
 //      "camera": {"eye": [x, y, z], "target": [x, y, z], "fov": 60, "size": [1280, 720]}},
+//     {"place": "stag", "at": [x, y, z], "view": [dx, dy, dz], "seed": 3},
+//     {"scatter": "grass", "centre": [x, y, z], "radius": 10, "density": 1.5, "spacing": 0.5,
+//      "slope": [0, 30], "height": [10, 60], "materials": ["grass"], "seed": 1},
+//     {"erase": "grass", "centre": [x, y, z], "radius": 5},   ("erase": true erases every type)
 //     {"undo": 1}, {"redo": 1}]}
 // "pixel" + "camera" pick the terrain as a click would ("normal": "hit" then flattens along the
-// hit normal). Every entry is checked before the first one runs; any error names the entry and
+// hit normal; "place" then faces along the click's ray). "place" stands the model on the ground
+// nearest "at". Every entry is checked before the first one runs; any error names the entry and
 // leaves the scene file untouched.
 #include <cmath>
 #include <cstdio>
@@ -21,6 +26,9 @@
 #include "core/edit/Sculpt.h"
 #include "core/mesh/MarchingCubes.h"
 #include "core/pick/TerrainPick.h"
+#include "core/scene/GroundProbe.h"
+#include "core/scene/Placement.h"
+#include "core/scene/Resnap.h"
 #include "core/voxel/Materials.h"
 
 namespace oe::cli {
@@ -29,6 +37,11 @@ namespace {
 using nlohmann::json;
 
 struct Step {
+  enum class Kind { Stroke, History, Place, Scatter, Erase } kind = Kind::Stroke;
+  std::string model;  // Place, Scatter, Erase (empty: every type)
+  ScatterParams scatter;
+  glm::vec3 view{0.0f, 0.0f, -1.0f};
+  bool hasView = false;
   BrushStroke stroke;
   bool usePixel = false, hitNormal = false;
   glm::vec2 pixel{0.0f};
@@ -53,21 +66,89 @@ float numberOf(const json& j, const char* what) {
   return j.get<float>();
 }
 
+void parseCentre(const json& e, Step& s, glm::vec3& centre);
+
+// place / scatter / erase entries.
+Step parseModelStep(const json& e) {
+  Step s;
+  int kinds = int(e.contains("place")) + int(e.contains("scatter")) + int(e.contains("erase"));
+  if (kinds != 1 || e.contains("brush")) throw UserError("needs exactly one of brush, place, scatter, erase");
+  const char* key = e.contains("place") ? "place" : e.contains("scatter") ? "scatter" : "erase";
+  s.kind = e.contains("place")     ? Step::Kind::Place
+           : e.contains("scatter") ? Step::Kind::Scatter
+                                   : Step::Kind::Erase;
+  const json& m = e[key];
+  if (s.kind == Step::Kind::Erase && m.is_boolean() && m.get<bool>())
+    s.model.clear();
+  else if (m.is_string())
+    s.model = m.get<std::string>();
+  else
+    throw UserError(std::string(key) + " must name a model type");
+  if (s.kind == Step::Kind::Place) {
+    if (e.contains("at"))
+      s.stroke.centre = vec3Of(e["at"], "at");
+    else
+      parseCentre(e, s, s.stroke.centre);
+    if (e.contains("view")) {
+      s.view = vec3Of(e["view"], "view");
+      s.hasView = true;
+      if (glm::length(s.view) < 1e-6f) throw UserError("view must not be zero");
+    }
+  } else {
+    parseCentre(e, s, s.scatter.centre);
+    s.scatter.radius = e.contains("radius") ? numberOf(e["radius"], "radius") : 8.0f;
+    if (!(s.scatter.radius > 0.0f && s.scatter.radius <= 512.0f))
+      throw UserError("radius must be in (0, 512]");
+  }
+  if (s.kind == Step::Kind::Scatter) {
+    ScatterParams& p = s.scatter;
+    if (e.contains("density")) p.density = numberOf(e["density"], "density");
+    if (e.contains("spacing")) p.spacing = numberOf(e["spacing"], "spacing");
+    auto range = [&](const char* k, float& lo, float& hi) {
+      if (!e.contains(k)) return;
+      const json& r = e[k];
+      if (!r.is_array() || r.size() != 2 || !r[0].is_number() || !r[1].is_number())
+        throw UserError(std::string(k) + " must be [min, max]");
+      lo = r[0].get<float>(), hi = r[1].get<float>();
+    };
+    range("slope", p.slopeMinDegrees, p.slopeMaxDegrees);
+    range("height", p.heightMin, p.heightMax);
+    if (e.contains("materials")) {
+      if (!e["materials"].is_array()) throw UserError("materials must be an array of names");
+      for (const json& n : e["materials"]) {
+        auto id = n.is_string() ? materialByName(n.get<std::string>()) : std::nullopt;
+        if (!id) throw UserError("unknown material " + n.dump());
+        p.materialMask |= 1u << (*id & 31);
+      }
+    }
+  }
+  if (e.contains("seed")) {
+    if (!e["seed"].is_number_unsigned() || e["seed"].get<uint64_t>() > 0xFFFFFFFFull)
+      throw UserError("seed must be a whole number from 0 to 4294967295");
+    s.scatter.seed = s.stroke.seed = e["seed"].get<uint32_t>();
+  }
+  return s;
+}
+
 Step parseStep(const json& e) {
   Step s;
   if (!e.is_object()) throw UserError("must be an object");
   for (auto& [k, v] : e.items())
-    if (k != "brush" && k != "operation" && k != "centre" && k != "center" && k != "radius" && k != "strength" &&
-        k != "material" && k != "falloff" && k != "shape" && k != "normal" && k != "seed" && k != "pixel" &&
-        k != "camera" && k != "undo" && k != "redo")
+    if (k != "brush" && k != "operation" && k != "centre" && k != "center" && k != "radius" &&
+        k != "strength" && k != "material" && k != "falloff" && k != "shape" && k != "normal" &&
+        k != "seed" && k != "pixel" && k != "camera" && k != "undo" && k != "redo" && k != "place" &&
+        k != "scatter" && k != "erase" && k != "at" && k != "view" && k != "density" && k != "spacing" &&
+        k != "slope" && k != "height" && k != "materials")
       throw UserError("unknown key '" + k + "'");
   if (e.contains("undo") || e.contains("redo")) {
     const char* key = e.contains("undo") ? "undo" : "redo";
     if (!e[key].is_number_integer() || e[key].get<int>() < 0 || e[key].get<int>() > 1000000)
       throw UserError(std::string(key) + " must be a whole number of steps");
     (e.contains("undo") ? s.undo : s.redo) = e[key].get<int>();
+    s.kind = Step::Kind::History;
     return s;
   }
+  if (e.contains("place") || e.contains("scatter") || e.contains("erase")) return parseModelStep(e);
   if (!e.contains("brush") || !e["brush"].is_string()) throw UserError("needs a \"brush\" name");
   auto preset = brushPreset(e["brush"].get<std::string>());
   if (!preset)
@@ -90,16 +171,23 @@ Step parseStep(const json& e) {
   }
   if (e.contains("falloff")) {
     std::string f = e["falloff"].is_string() ? e["falloff"].get<std::string>() : "";
-    if (f == "constant") s.stroke.falloff = Falloff::Constant;
-    else if (f == "cosine") s.stroke.falloff = Falloff::Cosine;
-    else if (f == "linear") s.stroke.falloff = Falloff::Linear;
-    else throw UserError("falloff must be constant, cosine or linear");
+    if (f == "constant")
+      s.stroke.falloff = Falloff::Constant;
+    else if (f == "cosine")
+      s.stroke.falloff = Falloff::Cosine;
+    else if (f == "linear")
+      s.stroke.falloff = Falloff::Linear;
+    else
+      throw UserError("falloff must be constant, cosine or linear");
   }
   if (e.contains("shape")) {
     std::string f = e["shape"].is_string() ? e["shape"].get<std::string>() : "";
-    if (f == "sphere") s.stroke.shape = BrushShape::Sphere;
-    else if (f == "cube") s.stroke.shape = BrushShape::Cube;
-    else throw UserError("shape must be sphere or cube");
+    if (f == "sphere")
+      s.stroke.shape = BrushShape::Sphere;
+    else if (f == "cube")
+      s.stroke.shape = BrushShape::Cube;
+    else
+      throw UserError("shape must be sphere or cube");
   }
   if (e.contains("seed")) {
     if (!e["seed"].is_number_unsigned() || e["seed"].get<uint64_t>() > 0xFFFFFFFFull)
@@ -107,12 +195,23 @@ Step parseStep(const json& e) {
     s.stroke.seed = e["seed"].get<uint32_t>();
   }
   if (e.contains("normal")) {
-    if (e["normal"].is_string() && e["normal"] == "hit") s.hitNormal = true;
-    else s.stroke.planeNormal = vec3Of(e["normal"], "normal");
+    if (e["normal"].is_string() && e["normal"] == "hit")
+      s.hitNormal = true;
+    else
+      s.stroke.planeNormal = vec3Of(e["normal"], "normal");
   }
-  const json* centre = e.contains("centre") ? &e["centre"] : e.contains("center") ? &e["center"] : nullptr;
-  if (centre) {
-    s.stroke.centre = vec3Of(*centre, "centre");
+  parseCentre(e, s, s.stroke.centre);
+  if (!s.usePixel)
+    if (Status st = validateStroke(s.stroke); !st) throw UserError(st.error());
+  return s;
+}
+
+void parseCentre(const json& e, Step& s, glm::vec3& centre) {
+  const json* centreJson = e.contains("centre")   ? &e["centre"]
+                           : e.contains("center") ? &e["center"]
+                                                  : nullptr;
+  if (centreJson) {
+    centre = vec3Of(*centreJson, "centre");
   } else if (e.contains("pixel") && e.contains("camera")) {
     const json& p = e["pixel"];
     if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number())
@@ -138,15 +237,13 @@ Step parseStep(const json& e) {
   } else {
     throw UserError("needs a \"centre\", or a \"pixel\" with a \"camera\"");
   }
-  if (!s.usePixel)
-    if (Status st = validateStroke(s.stroke); !st) throw UserError(st.error());
-  return s;
 }
 
 }  // namespace
 
 Runner addApplyCommand(CLI::App& app) {
-  auto* cmd = app.add_subcommand("apply", "Apply an edit script (JSON: brush strokes, undo, redo) to a scene and save it");
+  auto* cmd = app.add_subcommand(
+      "apply", "Apply an edit script (JSON: brush strokes, undo, redo) to a scene and save it");
   struct Opts {
     std::string scene, script, out;
   };
@@ -164,7 +261,8 @@ Runner addApplyCommand(CLI::App& app) {
     try {
       doc = json::parse(text);
     } catch (const json::parse_error& e) {
-      size_t line = 1 + size_t(std::count(text.begin(), text.begin() + std::min(text.size(), size_t(e.byte)), '\n'));
+      size_t line =
+          1 + size_t(std::count(text.begin(), text.begin() + std::min(text.size(), size_t(e.byte)), '\n'));
       throw UserError(o->script + ": line " + std::to_string(line) + ": not valid JSON");
     } catch (const json::exception& e) {
       throw UserError(o->script + ": not readable JSON (a number out of range?)");
@@ -185,42 +283,89 @@ Runner addApplyCommand(CLI::App& app) {
     }
     VoxelFileContents sc = loadSceneOrThrow(o->scene);
     World& w = *sc.world;
+    // Model types are checked against the scene's catalog before anything runs.
+    std::vector<std::optional<uint32_t>> types(steps.size());
+    for (size_t i = 0; i < steps.size(); ++i) {
+      if (steps[i].kind != Step::Kind::Place && steps[i].kind != Step::Kind::Scatter &&
+          steps[i].kind != Step::Kind::Erase)
+        continue;
+      if (steps[i].model.empty()) continue;
+      types[i] = sc.catalog.indexOf(steps[i].model);
+      if (!types[i])
+        throw UserError(o->script + ": entry " + std::to_string(i + 1) + ": unknown model type '" +
+                        steps[i].model + "'");
+    }
     TerrainMesh mesh(w);
     MarchingCubes mc;
     mesh.update(w, mc);
     UndoStack undo;
-    size_t strokes = 0;
+    SceneRefs refs{w, sc.instances, sc.catalog, undo};
+    size_t strokes = 0, placed = 0, erased = 0;
     for (size_t i = 0; i < steps.size(); ++i) {
       Step& s = steps[i];
-      auto where = [&](const std::string& why) { return UserError(o->script + ": entry " + std::to_string(i + 1) + ": " + why); };
-      if (s.undo || s.redo) {
+      auto where = [&](const std::string& why) {
+        return UserError(o->script + ": entry " + std::to_string(i + 1) + ": " + why);
+      };
+      if (s.kind == Step::Kind::History) {
         for (int k = 0; k < s.undo; ++k) {
           if (!undo.canUndo()) throw where("nothing to undo");
-          undo.undo(w);
+          undoScene(refs);
         }
         for (int k = 0; k < s.redo; ++k) {
           if (!undo.canRedo()) throw where("nothing to redo");
-          undo.redo(w);
+          redoScene(refs);
         }
         mesh.update(w, mc);
         continue;
       }
+      glm::vec3 hitNormal(0, 1, 0);
       if (s.usePixel) {
-        auto hit = pickTerrain(w, mesh, s.camera.rayThroughPixel(s.pixel.x, s.pixel.y, s.width, s.height));
+        Ray ray = s.camera.rayThroughPixel(s.pixel.x, s.pixel.y, s.width, s.height);
+        auto hit = pickTerrain(w, mesh, ray);
         if (!hit) throw where("the pixel does not hit the terrain");
-        s.stroke.centre = hit->position;
+        s.stroke.centre = s.scatter.centre = hit->position;
+        hitNormal = hit->normal;
         if (s.hitNormal) s.stroke.planeNormal = hit->normal;
+        if (!s.hasView) s.view = ray.direction;
       }
-      auto r = sculpt(w, undo, s.stroke, "entry " + std::to_string(i + 1));
+      if (s.kind == Step::Kind::Place) {
+        glm::vec3 at = s.stroke.centre;
+        auto g = probeGround(w, at.x, at.z, at.y, at.y - 8.0f, at.y + 8.0f);
+        if (!g) throw where("there is no ground within 8 m of the point");
+        auto r = placeModel(refs,
+                            {*types[i], g->point, s.usePixel ? hitNormal : g->normal, s.view, s.stroke.seed});
+        if (!r) throw where(r.error());
+        ++placed;
+        continue;
+      }
+      if (s.kind == Step::Kind::Scatter) {
+        s.scatter.type = *types[i];
+        auto r = scatter(refs, s.scatter);
+        if (!r) throw where(r.error());
+        placed += r.value();
+        continue;
+      }
+      if (s.kind == Step::Kind::Erase) {
+        auto r = eraseInstances(refs, {s.scatter.centre, s.scatter.radius, types[i]});
+        if (!r) throw where(r.error());
+        erased += r.value();
+        continue;
+      }
+      auto r = sculptScene(refs, s.stroke, "entry " + std::to_string(i + 1));
       if (!r) throw where(r.error());
       mesh.update(w, mc);
       ++strokes;
     }
     std::string out = o->out.empty() ? o->scene : o->out;
     // In place, only the changed chunks are written (in one transaction); elsewhere, the whole scene.
-    Status st = saveAnyScene(out, w, sc.meta, out == o->scene ? SaveMode::ChangedChunks : SaveMode::Full);
+    SceneObjects objects{sc.catalog, sc.instances};
+    Status st =
+        saveAnyScene(out, w, sc.meta, out == o->scene ? SaveMode::ChangedChunks : SaveMode::Full, &objects);
     if (!st) throw UserError(st.error());
-    std::printf("applied %zu strokes (%zu undo steps left), wrote %s\n", strokes, undo.undoCount(), out.c_str());
+    std::printf(
+        "applied %zu strokes, placed %zu and erased %zu models (%zu undo steps left; %zu models in the "
+        "scene), wrote %s\n",
+        strokes, placed, erased, undo.undoCount(), sc.instances.size(), out.c_str());
     return 0;
   };
 }

@@ -1,6 +1,7 @@
 // outdoor-editor info SCENE [--json]
 #include <cinttypes>
 #include <cstdio>
+#include <map>
 
 #include <nlohmann/json.hpp>
 
@@ -12,7 +13,8 @@
 namespace oe::cli {
 
 Runner addInfoCommand(CLI::App& app) {
-  auto* cmd = app.add_subcommand("info", "Print a scene's size, chunk and memory statistics, mesh size and voxel hash");
+  auto* cmd = app.add_subcommand(
+      "info", "Print a scene's size, chunk and memory statistics, mesh size and voxel hash");
   struct Opts {
     std::string scene;
     bool json = false;
@@ -32,6 +34,9 @@ Runner addInfoCommand(CLI::App& app) {
     char hash[17];
     std::snprintf(hash, sizeof hash, "%016" PRIx64, w.contentHash());
     double bytesPerVoxel = double(st.memoryBytes) / double(w.bounds().volume());
+    std::map<std::string, size_t> perType;
+    for (const Instance& i : sc.instances.all()) perType[sc.catalog[i.type].name]++;
+    size_t userTypes = sc.catalog.size() - Catalog::builtIn().size();
     if (o->json) {
       nlohmann::json j = {
           {"file", o->scene},
@@ -49,18 +54,25 @@ Runner addInfoCommand(CLI::App& app) {
           {"triangles", mesh.triangleCount()},
           {"vertices", mesh.vertexCount()},
           {"voxel_hash", hash},
+          {"instances", sc.instances.size()},
+          {"instances_by_type", perType},
+          {"user_model_types", userTypes},
       };
       std::printf("%s\n", j.dump(2).c_str());
     } else {
       std::printf("scene          %s\n", o->scene.c_str());
       std::printf("generator      %s (seed %u)\n", sc.meta.generator.c_str(), sc.meta.seed);
-      std::printf("size           %d x %d x %d voxels, from (%d, %d, %d)\n", size.x, size.y, size.z, w.bounds().min.x,
-                  w.bounds().min.y, w.bounds().min.z);
-      std::printf("chunks         %zu stored, %zu uniform, %zu dense, %zu with surface\n", st.chunks, st.uniformChunks,
-                  st.denseChunks, surfaceChunks);
+      std::printf("size           %d x %d x %d voxels, from (%d, %d, %d)\n", size.x, size.y, size.z,
+                  w.bounds().min.x, w.bounds().min.y, w.bounds().min.z);
+      std::printf("chunks         %zu stored, %zu uniform, %zu dense, %zu with surface\n", st.chunks,
+                  st.uniformChunks, st.denseChunks, surfaceChunks);
       std::printf("voxel memory   %zu bytes (%.3f bytes/voxel)\n", st.memoryBytes, bytesPerVoxel);
       std::printf("mesh           %zu triangles, %zu vertices\n", mesh.triangleCount(), mesh.vertexCount());
       std::printf("voxel hash     %s\n", hash);
+      std::printf("models         %zu placed", sc.instances.size());
+      for (auto& [name, n] : perType)
+        std::printf("%s %zu %s", &name == &perType.begin()->first ? ":" : ",", n, name.c_str());
+      std::printf("; %zu user model types\n", userTypes);
     }
     return 0;
   };

@@ -3,6 +3,8 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
+#include <set>
 
 #include "commands/Command.h"
 #include "commands/Parse.h"
@@ -25,7 +27,8 @@ Camera defaultCamera(const World& w, float fov, float aspect) {
 }
 
 Runner addRenderCommand(CLI::App& app) {
-  auto* cmd = app.add_subcommand("render", "Render a scene (the default scene when none is given) to a PNG, without a display");
+  auto* cmd = app.add_subcommand(
+      "render", "Render a scene (the default scene when none is given) to a PNG, without a display");
   struct Opts {
     std::string scene, out, size = "1280x720", camera, sun = "135,40", brush;
     float fov = 60.0f;
@@ -37,28 +40,36 @@ Runner addRenderCommand(CLI::App& app) {
   cmd->add_option("--size", o->size, "Image size WxH")->capture_default_str();
   cmd->add_option("--camera", o->camera, "Eye and target EX,EY,EZ:TX,TY,TZ (default: an overview)");
   cmd->add_option("--fov", o->fov, "Vertical field of view, degrees")->capture_default_str();
-  cmd->add_option("--sun", o->sun, "Sun azimuth and elevation AZ,EL in degrees (azimuth 0 = north, 90 = east)")->capture_default_str();
+  cmd->add_option("--sun", o->sun,
+                  "Sun azimuth and elevation AZ,EL in degrees (azimuth 0 = north, 90 = east)")
+      ->capture_default_str();
   cmd->add_option("--brush", o->brush, "Draw the brush ring at X,Y,Z with radius R");
   cmd->add_flag("--no-shadows", o->noShadows, "Turn sun shadows off");
-  cmd->add_flag("--fast", o->fast, "Use the interactive settings of this device instead of full quality (4x MSAA, full tri-planar)");
-  cmd->add_flag("--validation", o->validation, "Enable the Vulkan validation layer; any message fails the command (exit 3)");
+  cmd->add_flag(
+      "--fast", o->fast,
+      "Use the interactive settings of this device instead of full quality (4x MSAA, full tri-planar)");
+  cmd->add_flag("--validation", o->validation,
+                "Enable the Vulkan validation layer; any message fails the command (exit 3)");
   return [o]() {
     auto size = parseFloats(o->size, 2, "--size", "x");
-    if (size[0] < 1 || size[1] < 1 || size[0] > 8192 || size[1] > 8192 || size[0] != std::floor(size[0]) || size[1] != std::floor(size[1]))
+    if (size[0] < 1 || size[1] < 1 || size[0] > 8192 || size[1] > 8192 || size[0] != std::floor(size[0]) ||
+        size[1] != std::floor(size[1]))
       throw UserError("--size must be WxH with whole numbers from 1 to 8192 (got '" + o->size + "')");
     if (!(o->fov > 1.0f && o->fov < 179.0f)) throw UserError("--fov must be between 1 and 179 degrees");
     auto sun = parseFloats(o->sun, 2, "--sun");
     if (sun[1] < -90 || sun[1] > 90) throw UserError("--sun elevation must be between -90 and 90 degrees");
 
-    std::unique_ptr<World> world;
+    VoxelFileContents scene;
     if (o->scene.empty()) {
       Box b = presetBounds("default", {256, 128, 256});
-      world = std::make_unique<World>(b);
+      scene.world = std::make_unique<World>(b);
       std::string err;
-      generateWorld(*world, *makeGenerator("default", 1, b, &err));
+      generateWorld(*scene.world, *makeGenerator("default", 1, b, &err));
     } else {
-      world = std::move(loadSceneOrThrow(o->scene).world);
+      scene = loadSceneOrThrow(o->scene);
     }
+    std::unique_ptr<World>& world = scene.world;
+    ModelLibrary library(scene.catalog, {std::filesystem::path(o->scene).parent_path()});
     float aspect = size[0] / size[1];
     Camera cam = defaultCamera(*world, o->fov, aspect);
     if (!o->camera.empty()) {
@@ -89,19 +100,31 @@ Runner addRenderCommand(CLI::App& app) {
       auto changed = mesh.update(*world, MarchingCubes());
       // A still image is not frame-rate bound: full quality unless --fast asks for the device's
       // interactive settings (which on CPU devices drop MSAA and most texture samples).
-      render::RendererOptions ro = o->fast ? render::RendererOptions::forDevice(*ctx.value()) : render::RendererOptions{};
+      render::RendererOptions ro =
+          o->fast ? render::RendererOptions::forDevice(*ctx.value()) : render::RendererOptions{};
       render::Renderer renderer(*ctx.value(), ro);
       render::OffscreenTarget target(*ctx.value(), {uint32_t(size[0]), uint32_t(size[1])});
       renderer.updateChunks(*world, mesh, changed);
+      std::set<uint32_t> types;
+      for (const Instance& i : scene.instances.all()) types.insert(i.type);
+      renderer.updateInstances(scene.instances, library, types);
+      for (uint32_t t : types)
+        if (!library.model(t))
+          std::fprintf(stderr, "outdoor-editor: warning: %s (its models are not drawn)\n",
+                       library.error(t).c_str());
       auto t0 = std::chrono::steady_clock::now();
       renderer.render(fp, target);
       Image8 im = target.readPixels();
       double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
       Status s = writePng(o->out, im);
       if (!s) throw UserError(s.error());
-      std::printf("wrote %s: %dx%d on %s, %zu chunks drawn (%zu culled), %zu triangles, %.0f ms\n", o->out.c_str(),
-                  im.width, im.height, ctx.value()->deviceName().c_str(), renderer.lastFrame().chunksDrawn,
-                  renderer.lastFrame().chunksCulled, renderer.lastFrame().trianglesDrawn, ms);
+      const render::FrameStats& st = renderer.lastFrame();
+      std::printf(
+          "wrote %s: %dx%d on %s, %zu chunks drawn (%zu culled), %zu triangles, %zu models + %zu impostors + "
+          "%zu billboards in %zu draws, %.0f ms\n",
+          o->out.c_str(), im.width, im.height, ctx.value()->deviceName().c_str(), st.chunksDrawn,
+          st.chunksCulled, st.trianglesDrawn, st.instancesDrawn, st.impostorsDrawn, st.billboardsDrawn,
+          st.modelDrawCalls, ms);
     }
     messages = ctx.value()->validationMessageCount();
     ctx.value().reset();  // the validation layer reports leaks when the device is destroyed

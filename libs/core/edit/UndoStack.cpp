@@ -4,6 +4,8 @@
 
 #include <cassert>
 
+#include "core/scene/InstanceSet.h"
+
 namespace oe {
 
 std::vector<uint8_t> compressVoxels(const std::vector<Voxel>& v) {
@@ -32,16 +34,24 @@ bool decompressVoxels(const std::vector<uint8_t>& data, size_t count, std::vecto
   return true;
 }
 
-void UndoStack::record(std::string label, const Box& box, const std::vector<Voxel>& before, const World& after) {
+void UndoStack::record(std::string label, const Box& box, const std::vector<Voxel>& before,
+                       const World& after, InstanceDelta delta) {
   assert(before.size() == size_t(box.volume()));
-  while (steps_.size() > next_) {
-    bytes_ -= steps_.back().before.size() + steps_.back().after.size();
-    steps_.pop_back();
-  }
   std::vector<Voxel> now(before.size());
   after.readVoxels(box, now.data());
-  Step s{std::move(label), box, compressVoxels(before), compressVoxels(now)};
-  bytes_ += s.before.size() + s.after.size();
+  push(Step{std::move(label), box, compressVoxels(before), compressVoxels(now), std::move(delta)});
+}
+
+void UndoStack::recordInstances(std::string label, InstanceDelta delta) {
+  push(Step{std::move(label), Box{}, {}, {}, std::move(delta)});
+}
+
+void UndoStack::push(Step s) {
+  while (steps_.size() > next_) {
+    bytes_ -= steps_.back().bytes();
+    steps_.pop_back();
+  }
+  bytes_ += s.bytes();
   steps_.push_back(std::move(s));
   next_ = steps_.size();
   trim();
@@ -49,7 +59,7 @@ void UndoStack::record(std::string label, const Box& box, const std::vector<Voxe
 
 void UndoStack::trim() {
   while (bytes_ > budget_ && steps_.size() > 1) {  // the newest step always stays
-    bytes_ -= steps_.front().before.size() + steps_.front().after.size();
+    bytes_ -= steps_.front().bytes();
     steps_.pop_front();
     if (next_ > 0) --next_;
   }
@@ -58,6 +68,7 @@ void UndoStack::trim() {
 namespace {
 // Writes one side (before or after) of a step back into the world.
 Box restore(World& world, const Box& box, const std::vector<uint8_t>& side) {
+  if (box.empty()) return {};
   std::vector<Voxel> v;
   bool ok = decompressVoxels(side, size_t(box.volume()), v);
   assert(ok);  // the stack wrote these bytes itself
@@ -67,15 +78,17 @@ Box restore(World& world, const Box& box, const std::vector<uint8_t>& side) {
 }
 }  // namespace
 
-Box UndoStack::undo(World& world) {
+Box UndoStack::undo(World& world, InstanceSet* instances) {
   if (!canUndo()) return {};
   const Step& s = steps_[--next_];
+  if (instances) instances->revert(s.instances);
   return restore(world, s.box, s.before);
 }
 
-Box UndoStack::redo(World& world) {
+Box UndoStack::redo(World& world, InstanceSet* instances) {
   if (!canRedo()) return {};
   const Step& s = steps_[next_++];
+  if (instances) instances->apply(s.instances);
   return restore(world, s.box, s.after);
 }
 

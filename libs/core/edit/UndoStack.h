@@ -1,28 +1,36 @@
 #pragma once
 // Undo and redo of edits, each stored as the compressed voxels of the box it changed, before and
-// after. Memory is bounded by a budget: the oldest steps are dropped first.
+// after, and what it did to placed models. Memory is bounded by a budget: the oldest steps are
+// dropped first.
 #include <cstddef>
 #include <deque>
 #include <string>
 #include <vector>
 
+#include "core/scene/Instance.h"
 #include "core/voxel/World.h"
 
 namespace oe {
+
+class InstanceSet;
 
 class UndoStack {
  public:
   explicit UndoStack(size_t budgetBytes = size_t(256) << 20) : budget_(budgetBytes) {}
 
   // Records that `box` changed from `before` (box.volume() voxels, x fastest) to what the world
-  // holds now. Clears the redo steps.
-  void record(std::string label, const Box& box, const std::vector<Voxel>& before, const World& after);
+  // holds now, and that instances changed by `delta` in the same step. Clears the redo steps.
+  void record(std::string label, const Box& box, const std::vector<Voxel>& before, const World& after,
+              InstanceDelta delta = {});
+  // A step that changed only instances (placing, scattering, erasing).
+  void recordInstances(std::string label, InstanceDelta delta);
 
   bool canUndo() const { return next_ > 0; }
   bool canRedo() const { return next_ < steps_.size(); }
-  // Restores the world before / after the step; returns the box written (empty if nothing to do).
-  Box undo(World& world);
-  Box redo(World& world);
+  // Restores the world (and instances, if given) before / after the step; returns the box of
+  // voxels written (empty if the step changed none or there is nothing to do).
+  Box undo(World& world, InstanceSet* instances = nullptr);
+  Box redo(World& world, InstanceSet* instances = nullptr);
 
   size_t size() const { return steps_.size(); }
   size_t undoCount() const { return next_; }
@@ -35,7 +43,10 @@ class UndoStack {
     std::string label;
     Box box;
     std::vector<uint8_t> before, after;  // zstd frames of densities then materials
+    InstanceDelta instances;
+    size_t bytes() const { return before.size() + after.size() + instances.bytes(); }
   };
+  void push(Step s);
   void trim();
   std::deque<Step> steps_;
   size_t next_ = 0;  // steps_[0, next_) can be undone

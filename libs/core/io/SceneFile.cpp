@@ -1,9 +1,13 @@
 #include "core/io/SceneFile.h"
 
+#include "core/scene/InstanceRotation.h"
+
 #include <sqlite3.h>
 #include <unistd.h>
 #include <zstd.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <memory>
@@ -22,7 +26,9 @@ struct StmtFinalizer {
 };
 using Stmt = std::unique_ptr<sqlite3_stmt, StmtFinalizer>;
 
-std::string dbError(sqlite3* db, const std::string& what) { return what + ": " + (db ? sqlite3_errmsg(db) : "no database"); }
+std::string dbError(sqlite3* db, const std::string& what) {
+  return what + ": " + (db ? sqlite3_errmsg(db) : "no database");
+}
 
 bool exec(sqlite3* db, const char* sql, std::string* err) {
   char* msg = nullptr;
@@ -55,7 +61,9 @@ CREATE TABLE IF NOT EXISTS model_refs(name TEXT PRIMARY KEY, path TEXT NOT NULL)
 
 Status writeChunks(sqlite3* db, World& world, bool onlyUnsaved, size_t* written) {
   std::string err;
-  Stmt put = prepare(db, "INSERT OR REPLACE INTO chunks(cx, cy, cz, kind, density, material, payload) VALUES(?,?,?,?,?,?,?)");
+  Stmt put = prepare(
+      db,
+      "INSERT OR REPLACE INTO chunks(cx, cy, cz, kind, density, material, payload) VALUES(?,?,?,?,?,?,?)");
   Stmt del = prepare(db, "DELETE FROM chunks WHERE cx = ? AND cy = ? AND cz = ?");
   if (!put || !del) return Error{dbError(db, "cannot prepare the chunk statements")};
   ZSTD_CCtx* cctx = ZSTD_createCCtx();
@@ -112,13 +120,106 @@ Status writeMeta(sqlite3* db, const World& w, const VoxelFileMeta& meta) {
   };
   const Box& b = w.bounds();
   bool ok = putInt("format_version", kSceneFormatVersion) && putText("generator", meta.generator) &&
-            putInt("seed", meta.seed) && putInt("min_x", b.min.x) && putInt("min_y", b.min.y) && putInt("min_z", b.min.z) &&
-            putInt("max_x", b.max.x) && putInt("max_y", b.max.y) && putInt("max_z", b.max.z) &&
-            putInt("chunk_edge", kChunkEdge);
+            putInt("seed", meta.seed) && putInt("min_x", b.min.x) && putInt("min_y", b.min.y) &&
+            putInt("min_z", b.min.z) && putInt("max_x", b.max.x) && putInt("max_y", b.max.y) &&
+            putInt("max_z", b.max.z) && putInt("chunk_edge", kChunkEdge);
   return ok ? Status{} : Status{Error{dbError(db, "cannot write the scene settings")}};
 }
 
-Status writeAll(const std::string& path, World& world, const VoxelFileMeta& meta, size_t* written) {
+// Instances as rows (type by name, rotation as yaw, pitch, roll in degrees: R = Ry Rx Rz), and the
+// user model types as catalog JSON in meta plus their files in model_refs.
+Status writeObjects(sqlite3* db, const SceneObjects& o) {
+  std::string err;
+  if (!exec(db, "DELETE FROM instances; DELETE FROM model_refs;", &err))
+    return Error{"cannot write the models: " + err};
+  Stmt put = prepare(
+      db,
+      "INSERT INTO instances(id, type, x, y, z, yaw, pitch, roll, scale, seed) VALUES(?,?,?,?,?,?,?,?,?,?)");
+  Stmt ref = prepare(db, "INSERT OR REPLACE INTO model_refs(name, path) VALUES(?, ?)");
+  Stmt meta = prepare(db, "INSERT OR REPLACE INTO meta(key, value) VALUES('catalog', ?)");
+  if (!put || !ref || !meta) return Error{dbError(db, "cannot prepare the model statements")};
+  std::string catalog = o.catalog.toJson(true);
+  sqlite3_bind_text(meta.get(), 1, catalog.c_str(), int(catalog.size()), SQLITE_TRANSIENT);
+  if (sqlite3_step(meta.get()) != SQLITE_DONE) return Error{dbError(db, "cannot write the model catalog")};
+  for (const ModelType& t : o.catalog.types()) {
+    if (t.source.kind != ModelSourceSpec::Kind::File) continue;
+    sqlite3_reset(ref.get());
+    sqlite3_bind_text(ref.get(), 1, t.name.c_str(), -1, SQLITE_TRANSIENT);
+    sqlite3_bind_text(ref.get(), 2, t.source.path.c_str(), -1, SQLITE_TRANSIENT);
+    if (sqlite3_step(ref.get()) != SQLITE_DONE) return Error{dbError(db, "cannot write a model reference")};
+  }
+  for (const Instance& i : o.instances.all()) {
+    glm::vec3 e = instanceEuler(i.rotation);
+    sqlite3_reset(put.get());
+    sqlite3_bind_int64(put.get(), 1, i.id);
+    const std::string& name = o.catalog[i.type].name;
+    sqlite3_bind_text(put.get(), 2, name.c_str(), int(name.size()), SQLITE_STATIC);
+    sqlite3_bind_double(put.get(), 3, i.position.x);
+    sqlite3_bind_double(put.get(), 4, i.position.y);
+    sqlite3_bind_double(put.get(), 5, i.position.z);
+    sqlite3_bind_double(put.get(), 6, e.x);
+    sqlite3_bind_double(put.get(), 7, e.y);
+    sqlite3_bind_double(put.get(), 8, e.z);
+    sqlite3_bind_double(put.get(), 9, i.scale);
+    sqlite3_bind_int64(put.get(), 10, i.seed);
+    if (sqlite3_step(put.get()) != SQLITE_DONE) return Error{dbError(db, "cannot write an instance")};
+  }
+  return {};
+}
+
+// Reads what writeObjects wrote into `out`; nothing is trusted.
+std::string readObjects(sqlite3* db, const Box& bounds, VoxelFileContents& out) {
+  Stmt m = prepare(db, "SELECT value FROM meta WHERE key = 'catalog'");
+  if (!m) return sqlite3_errmsg(db);
+  if (sqlite3_step(m.get()) == SQLITE_ROW) {
+    if (sqlite3_column_type(m.get(), 0) != SQLITE_TEXT) return "the model catalog is not text";
+    std::string text(reinterpret_cast<const char*>(sqlite3_column_text(m.get(), 0)),
+                     size_t(sqlite3_column_bytes(m.get(), 0)));
+    if (Status s = out.catalog.addJson(text); !s) return "its model catalog: " + s.error();
+  }
+  Stmt q = prepare(db, "SELECT id, type, x, y, z, yaw, pitch, roll, scale, seed FROM instances");
+  if (!q) return sqlite3_errmsg(db);
+  glm::vec3 lo = glm::vec3(bounds.min) - 64.0f, hi = glm::vec3(bounds.max) + 64.0f;
+  std::vector<std::string> names;
+  for (const ModelType& t : out.catalog.types()) names.push_back(t.name);
+  int rc;
+  while ((rc = sqlite3_step(q.get())) == SQLITE_ROW) {
+    if (out.instances.size() >= kMaxSceneInstances) return "more than 20 million instances";
+    for (int c = 2; c <= 8; ++c)
+      if (sqlite3_column_type(q.get(), c) != SQLITE_FLOAT &&
+          sqlite3_column_type(q.get(), c) != SQLITE_INTEGER)
+        return "an instance has a non-numeric field";
+    int64_t id = sqlite3_column_int64(q.get(), 0), seed = sqlite3_column_int64(q.get(), 9);
+    if (id < 1 || id >= (int64_t(1) << 31)) return "an instance id is out of range";
+    if (out.instances.find(uint32_t(id))) return "two instances have the same id";
+    const unsigned char* tn = sqlite3_column_text(q.get(), 1);
+    std::string type = tn ? reinterpret_cast<const char*>(tn) : "";
+    auto it = std::find(names.begin(), names.end(), type);
+    if (it == names.end()) return "an instance refers to the unknown model type '" + type.substr(0, 64) + "'";
+    double v[7];
+    for (int k = 0; k < 7; ++k) v[k] = sqlite3_column_double(q.get(), 2 + k);
+    Instance inst;
+    inst.id = uint32_t(id);
+    inst.type = uint32_t(it - names.begin());
+    inst.position = {float(v[0]), float(v[1]), float(v[2])};
+    for (int k = 0; k < 3; ++k)
+      if (!std::isfinite(v[k]) || inst.position[k] < lo[k] || inst.position[k] > hi[k])
+        return "an instance lies outside the world";
+    for (int k = 3; k < 6; ++k)
+      if (!std::isfinite(v[k]) || std::fabs(v[k]) > 1e6) return "an instance has an invalid rotation";
+    if (!(v[6] > 0.0 && v[6] <= 1e4)) return "an instance has an invalid scale";
+    inst.rotation = instanceRotation({float(v[3]), float(v[4]), float(v[5])});
+    inst.scale = float(v[6]);
+    inst.seed = uint32_t(uint64_t(seed));
+    out.instances.add(inst);
+  }
+  if (rc != SQLITE_DONE) return sqlite3_errmsg(db);
+  out.instances.takeChangedTypes();
+  return "";
+}
+
+Status writeAll(const std::string& path, World& world, const VoxelFileMeta& meta, size_t* written,
+                const SceneObjects* objects) {
   std::string tmp = path + ".tmp-" + std::to_string(::getpid());
   std::remove(tmp.c_str());
   sqlite3* raw = nullptr;
@@ -130,26 +231,31 @@ Status writeAll(const std::string& path, World& world, const VoxelFileMeta& meta
   Db db(raw);
   std::string err;
   std::string pragmas = "PRAGMA application_id = " + std::to_string(kSceneApplicationId) +
-                        "; PRAGMA user_version = " + std::to_string(kSceneFormatVersion) + "; PRAGMA journal_mode = DELETE;";
+                        "; PRAGMA user_version = " + std::to_string(kSceneFormatVersion) +
+                        "; PRAGMA journal_mode = DELETE;";
   Status st;
-  if (!exec(db.get(), pragmas.c_str(), &err) || !exec(db.get(), "BEGIN", &err) || !exec(db.get(), kSchema, &err))
+  if (!exec(db.get(), pragmas.c_str(), &err) || !exec(db.get(), "BEGIN", &err) ||
+      !exec(db.get(), kSchema, &err))
     st = Error{"cannot write '" + path + "': " + err};
   if (st.ok()) st = writeMeta(db.get(), world, meta);
   if (st.ok()) st = writeChunks(db.get(), world, false, written);
+  if (st.ok() && objects) st = writeObjects(db.get(), *objects);
   if (st.ok() && !exec(db.get(), "COMMIT", &err)) st = Error{"cannot write '" + path + "': " + err};
   db.reset();
-  if (st.ok() && std::rename(tmp.c_str(), path.c_str()) != 0) st = Error{"cannot write '" + path + "': " + std::strerror(errno)};
+  if (st.ok() && std::rename(tmp.c_str(), path.c_str()) != 0)
+    st = Error{"cannot write '" + path + "': " + std::strerror(errno)};
   if (!st.ok()) std::remove(tmp.c_str());
   return st;
 }
 
 }  // namespace
 
-Status saveScene(const std::string& path, World& world, const VoxelFileMeta& meta, SaveMode mode, size_t* written) {
+Status saveScene(const std::string& path, World& world, const VoxelFileMeta& meta, SaveMode mode,
+                 size_t* written, const SceneObjects* objects) {
   Status st;
   if (written) *written = 0;
   if (mode == SaveMode::Full) {
-    st = writeAll(path, world, meta, written);
+    st = writeAll(path, world, meta, written, objects);
   } else {
     sqlite3* raw = nullptr;
     if (sqlite3_open_v2(path.c_str(), &raw, SQLITE_OPEN_READWRITE, nullptr) != SQLITE_OK) {
@@ -164,6 +270,7 @@ Status saveScene(const std::string& path, World& world, const VoxelFileMeta& met
     if (!exec(db.get(), "BEGIN IMMEDIATE", &err)) return Error{"cannot save '" + path + "': " + err};
     st = writeMeta(db.get(), world, meta);
     if (st.ok()) st = writeChunks(db.get(), world, true, written);
+    if (st.ok() && objects) st = writeObjects(db.get(), *objects);
     if (st.ok() && !exec(db.get(), "COMMIT", &err)) st = Error{"cannot save '" + path + "': " + err};
     if (!st.ok()) exec(db.get(), "ROLLBACK", &err);
   }
@@ -198,8 +305,9 @@ Result<VoxelFileContents> loadScene(const std::string& path) {
   if (appId != kSceneApplicationId) return fail("an SQLite database that is not an Outdoor Editor scene");
   if (!intPragma("PRAGMA user_version", &version)) return fail(sqlite3_errmsg(db.get()));
   if (version > kSceneFormatVersion)
-    return Error{path + ": scene format version " + std::to_string(version) + " is newer than this program supports (" +
-                 std::to_string(kSceneFormatVersion) + "); update Outdoor Editor"};
+    return Error{path + ": scene format version " + std::to_string(version) +
+                 " is newer than this program supports (" + std::to_string(kSceneFormatVersion) +
+                 "); update Outdoor Editor"};
   if (version < 1) return fail("format version " + std::to_string(version));
 
   // Settings.
@@ -212,7 +320,8 @@ Result<VoxelFileContents> loadScene(const std::string& path) {
   const char* names[6] = {"min_x", "min_y", "min_z", "max_x", "max_y", "max_z"};
   int rc;
   while ((rc = sqlite3_step(m.get())) == SQLITE_ROW) {
-    std::string key = reinterpret_cast<const char*>(sqlite3_column_text(m.get(), 0) ? sqlite3_column_text(m.get(), 0) : (const unsigned char*)"");
+    std::string key = reinterpret_cast<const char*>(
+        sqlite3_column_text(m.get(), 0) ? sqlite3_column_text(m.get(), 0) : (const unsigned char*)"");
     for (int i = 0; i < 6; ++i)
       if (key == names[i]) {
         if (sqlite3_column_type(m.get(), 1) != SQLITE_INTEGER) return fail(key + " is not an integer");
@@ -238,7 +347,8 @@ Result<VoxelFileContents> loadScene(const std::string& path) {
   ZSTD_DCtx* dctx = ZSTD_createDCtx();
   std::string err;
   while (err.empty() && (rc = sqlite3_step(c.get())) == SQLITE_ROW) {
-    int64_t x = sqlite3_column_int64(c.get(), 0), y = sqlite3_column_int64(c.get(), 1), z = sqlite3_column_int64(c.get(), 2);
+    int64_t x = sqlite3_column_int64(c.get(), 0), y = sqlite3_column_int64(c.get(), 1),
+            z = sqlite3_column_int64(c.get(), 2);
     if (x < INT32_MIN || x > INT32_MAX || y < INT32_MIN || y > INT32_MAX || z < INT32_MIN || z > INT32_MAX ||
         !world->containsChunk({int(x), int(y), int(z)})) {
       err = "a chunk lies outside the world bounds";
@@ -248,8 +358,10 @@ Result<VoxelFileContents> loadScene(const std::string& path) {
     int64_t kind = sqlite3_column_int64(c.get(), 3);
     if (kind == 0) {
       int64_t d = sqlite3_column_int64(c.get(), 4), mat = sqlite3_column_int64(c.get(), 5);
-      if (d < kDensityAir || d > kDensitySolid || mat < 0 || mat > 255) err = "a uniform chunk has an invalid value";
-      else ch.fill({int8_t(d), MaterialId(mat)});
+      if (d < kDensityAir || d > kDensitySolid || mat < 0 || mat > 255)
+        err = "a uniform chunk has an invalid value";
+      else
+        ch.fill({int8_t(d), MaterialId(mat)});
     } else if (kind == 1) {
       const void* p = sqlite3_column_blob(c.get(), 6);
       int n = sqlite3_column_bytes(c.get(), 6);
@@ -269,7 +381,9 @@ Result<VoxelFileContents> loadScene(const std::string& path) {
   if (rc != SQLITE_DONE) return fail(sqlite3_errmsg(db.get()));
   world->markAllDirty();
   world->clearUnsaved();
-  return VoxelFileContents{std::move(world), std::move(meta)};
+  VoxelFileContents out{std::move(world), std::move(meta)};
+  if (std::string why = readObjects(db.get(), b, out); !why.empty()) return fail(why);
+  return out;
 }
 
 Result<VoxelFileContents> loadAnyScene(const std::string& path) {
@@ -283,13 +397,18 @@ Result<VoxelFileContents> loadAnyScene(const std::string& path) {
   return Error{"cannot open '" + path + "': " + std::strerror(errno)};
 }
 
-Status saveAnyScene(const std::string& path, World& world, const VoxelFileMeta& meta, SaveMode mode) {
+Status saveAnyScene(const std::string& path, World& world, const VoxelFileMeta& meta, SaveMode mode,
+                    const SceneObjects* objects) {
   if (path.size() >= 6 && path.compare(path.size() - 6, 6, ".oevox") == 0) {
+    if (objects && (objects->instances.size() > 0 || objects->catalog.size() > Catalog::builtIn().size()))
+      return Error{
+          "'" + path +
+          "': the .oevox format holds terrain only and would lose the placed models; save as .oescene"};
     Status s = saveVoxelFile(path, world, meta);
     if (s.ok()) world.clearUnsaved();
     return s;
   }
-  return saveScene(path, world, meta, mode);
+  return saveScene(path, world, meta, mode, nullptr, objects);
 }
 
 }  // namespace oe

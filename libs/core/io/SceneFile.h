@@ -16,16 +16,26 @@ enum class SaveMode {
   ChangedChunks,  // update the file in place: only chunks marked unsaved (the file must hold the rest)
 };
 
+// The placed models of a scene and the catalog their types come from (its user types are saved).
+struct SceneObjects {
+  const Catalog& catalog;
+  const InstanceSet& instances;
+};
+inline constexpr size_t kMaxSceneInstances = 20'000'000;
+
 // On success clears the world's unsaved marks. chunksWritten (optional) counts chunk rows written
-// or deleted.
+// or deleted. With objects, the instances and user model types are (re)written too; without,
+// a full save writes none and an in-place save leaves the file's as they are.
 Status saveScene(const std::string& path, World& world, const VoxelFileMeta& meta, SaveMode mode,
-                 size_t* chunksWritten = nullptr);
+                 size_t* chunksWritten = nullptr, const SceneObjects* objects = nullptr);
 // The world comes back with no unsaved chunks. Nothing from the file is trusted.
 Result<VoxelFileContents> loadScene(const std::string& path);
 
 // Either format, told apart by the file's first bytes (SQLite or .oevox).
 Result<VoxelFileContents> loadAnyScene(const std::string& path);
 // .oevox paths get the provisional format; everything else the native one.
-Status saveAnyScene(const std::string& path, World& world, const VoxelFileMeta& meta, SaveMode mode);
+// Refuses to save placed models or user model types to .oevox (it holds terrain only).
+Status saveAnyScene(const std::string& path, World& world, const VoxelFileMeta& meta, SaveMode mode,
+                    const SceneObjects* objects = nullptr);
 
 }  // namespace oe

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "core/scene/Catalog.h"
+#include "core/scene/InstanceSet.h"
 #include "core/util/Result.h"
 #include "core/voxel/World.h"
 
@@ -18,8 +20,13 @@ struct VoxelFileMeta {
 };
 
 struct VoxelFileContents {
+  VoxelFileContents() = default;
+  VoxelFileContents(std::unique_ptr<World> w, VoxelFileMeta m) : world(std::move(w)), meta(std::move(m)) {}
   std::unique_ptr<World> world;
   VoxelFileMeta meta;
+  // Only the native scene file holds these; other formats give the built-in kit and no instances.
+  Catalog catalog = Catalog::builtIn();
+  InstanceSet instances;
 };
 
 // Serializes to bytes / parses bytes. decode fails with a message on any malformed input.

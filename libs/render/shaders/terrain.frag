@@ -6,8 +6,7 @@
 layout(constant_id = 0) const int kCheapSampling = 0;
 
 layout(set = 0, binding = 1) uniform sampler2DArray materials;
-layout(set = 0, binding = 2) uniform sampler2DShadow shadowMap;
-layout(set = 0, binding = 3) uniform sampler2DShadow skyMap;
+#include "lighting.glsl"
 
 layout(location = 0) in vec3 inWorld;
 layout(location = 1) in vec3 inNormal;
@@ -36,34 +35,6 @@ vec4 triplanar(uint layer, vec3 p, vec3 blend) {
   if (blend.y > 0.02) c += blend.y * texture(materials, vec3(p.xz * s, float(layer)));
   if (blend.z > 0.02) c += blend.z * texture(materials, vec3(p.xy * s, float(layer)));
   return c;
-}
-
-float shadowFactor(vec3 p, vec3 n) {
-  if (frame.sunDir.w < 0.5) return 1.0;
-  vec4 l = frame.lightViewProj * vec4(p + n * frame.shadowParams.y, 1.0);
-  vec3 uvz = l.xyz / l.w;
-  vec2 uv = uvz.xy * 0.5 + 0.5;
-  if (any(lessThan(uv, vec2(0.0))) || any(greaterThan(uv, vec2(1.0)))) return 1.0;
-  // Four bilinear comparison taps (each already a 2x2 percentage-closer filter).
-  if (kCheapSampling == 1) return texture(shadowMap, vec3(uv, uvz.z));  // one bilinear comparison tap
-  float t = frame.shadowParams.x, sum = 0.0;
-  for (int y = 0; y < 2; ++y)
-    for (int x = 0; x < 2; ++x) sum += texture(shadowMap, vec3(uv + (vec2(x, y) - 0.5) * t, uvz.z));
-  return sum * 0.25;
-}
-
-// How open the point is to the sky: 0 under a roof (a cave, an overhang), 1 in the open. Compares
-// the point, lifted a little along its normal, with the topmost surface seen from straight above.
-float skyOpenness(vec3 p, vec3 n) {
-  vec4 l = frame.skyViewProj * vec4(p + n * 1.2 + vec3(0.0, 0.6, 0.0), 1.0);
-  vec3 uvz = l.xyz / l.w;
-  vec2 uv = uvz.xy * 0.5 + 0.5;
-  if (any(lessThan(uv, vec2(0.0))) || any(greaterThan(uv, vec2(1.0)))) return 1.0;
-  if (kCheapSampling == 1) return texture(skyMap, vec3(uv, uvz.z));
-  float t = 8.0 * frame.shadowParams.w, sum = 0.0;  // taps about 2 voxels apart: a soft edge
-  for (int y = 0; y < 2; ++y)
-    for (int x = 0; x < 2; ++x) sum += texture(skyMap, vec3(uv + (vec2(x, y) - 0.5) * t, uvz.z));
-  return sum * 0.25;
 }
 
 void main() {

@@ -1,0 +1,49 @@
+#version 450
+#include "frame.glsl"
+#include "instance.glsl"
+
+layout(constant_id = 0) const int kCheapSampling = 0;
+layout(constant_id = 1) const int kAlphaToCoverage = 0;
+
+#include "lighting.glsl"
+
+layout(set = 1, binding = 0) uniform sampler2DArray modelTextures;
+layout(set = 1, binding = 1) uniform sampler2DArray impostors;
+
+layout(location = 0) in vec3 inWorld;
+layout(location = 1) in vec3 inNormal;
+layout(location = 2) in vec2 inUv;
+layout(location = 3) flat in vec3 inInstance;
+layout(location = 4) flat in float inLayer;
+layout(location = 5) flat in float inTint;
+
+layout(location = 0) out vec4 outColor;
+
+void main() {
+  vec4 tex = hasFlag(kImpostor) ? texture(impostors, vec3(inUv, inLayer)) : texture(modelTextures, vec3(inUv, inLayer));
+  float alpha = 1.0;
+  if (kAlphaToCoverage == 1 && !hasFlag(kShadowPass)) {
+    alpha = clamp((tex.a - 0.5) / max(fwidth(tex.a), 1e-4) + 0.5, 0.0, 1.0);
+    if (alpha <= 0.0) discard;
+  } else if (tex.a < 0.5) {
+    discard;
+  }
+  if (!hasFlag(kShadowPass)) {
+    float f = fadeAmount(inInstance);
+    // Impostors fill in across the band; grass and flowers thin out beyond theirs.
+    bool hide = hasFlag(kFadeOut) ? bayer4(gl_FragCoord.xy) < f : bayer4(gl_FragCoord.xy) >= f;
+    if (hide) discard;
+  }
+  if (hasFlag(kShadowPass)) {
+    outColor = vec4(0.0);
+    return;
+  }
+  vec3 n = normalize(inNormal);
+  vec3 l = frame.sunDir.xyz;
+  float ndl = clamp(dot(n, l) * 0.6 + 0.4, 0.0, 1.0);
+  float shadow = shadowFactor(inWorld + vec3(0.0, 0.3, 0.0), vec3(0.0, 1.0, 0.0));
+  vec3 ambient = mix(frame.groundColor.rgb, frame.skyZenith.rgb, n.y * 0.5 + 0.5) * 0.55;
+  ambient *= mix(0.35, 1.0, skyOpenness(inWorld, vec3(0.0, 1.0, 0.0)));
+  vec3 color = tex.rgb * (hasFlag(kImpostor) ? 1.0 : inTint) * (frame.sunColor.rgb * ndl * shadow + ambient);
+  outColor = vec4(fogAndTonemap(color, inWorld), alpha);
+}

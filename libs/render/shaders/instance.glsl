@@ -1,0 +1,33 @@
+// Per-instance data and per-draw constants of the model, billboard and impostor passes.
+// Mirrors GpuInstance and ModelPush in render/GpuModels.h.
+layout(push_constant) uniform ModelPush {
+  mat4 viewProj;  // the camera's, the sun's (shadow map) or a capture view's (impostors)
+  vec4 draw;      // x: texture layer, y: leaf cut-off ratio, z: fade start, w: fade end (metres; w <= z: none)
+  vec4 shape;     // x: flags (1 cutout, 2 unlit capture, 4 shadow pass, 8 fade out beyond the band,
+                  //    16 impostor), yz: billboard width and height, w: impostor views
+} pc;
+
+const uint kCutout = 1u, kUnlit = 2u, kShadowPass = 4u, kFadeOut = 8u, kImpostor = 16u;
+
+bool hasFlag(uint f) { return (uint(pc.shape.x) & f) != 0u; }
+
+vec3 rotateByQuat(vec4 q, vec3 v) { return v + 2.0 * cross(q.xyz, cross(q.xyz, v) + q.w * v); }
+
+// Same function as oe::leafCardHash (core/scene/Model.cpp).
+uint leafCardHash(uint seed, uint card) {
+  uint h = seed ^ (card * 0x9E3779B9u);
+  h = h * 747796405u + 2891336453u;
+  h = ((h >> ((h >> 28u) + 4u)) ^ h) * 277803737u;
+  return (h >> 22u) ^ h;
+}
+
+bool keepLeafCard(uint seed, uint card, float cutoff) {
+  if (card == 0u) return true;
+  return float(leafCardHash(seed, card) >> 8u) * (1.0 / 16777216.0) >= cutoff;
+}
+
+// 0 before the fade band, 1 beyond it.
+float fadeAmount(vec3 instancePos) {
+  if (pc.draw.w <= pc.draw.z) return 0.0;
+  return clamp((distance(instancePos, frame.cameraPos.xyz) - pc.draw.z) / (pc.draw.w - pc.draw.z), 0.0, 1.0);
+}

@@ -1,0 +1,56 @@
+#version 450
+#include "frame.glsl"
+#include "instance.glsl"
+
+layout(constant_id = 0) const int kCheapSampling = 0;
+// 1 when the pass is multisampled: cutout edges go through alpha-to-coverage instead of a hard test.
+layout(constant_id = 1) const int kAlphaToCoverage = 0;
+
+#include "lighting.glsl"
+
+layout(set = 1, binding = 0) uniform sampler2DArray modelTextures;
+
+layout(location = 0) in vec3 inWorld;
+layout(location = 1) in vec3 inNormal;
+layout(location = 2) in vec2 inUv;
+layout(location = 3) flat in vec3 inInstance;
+layout(location = 4) flat in float inLayer;
+
+layout(location = 0) out vec4 outColor;
+
+void main() {
+  vec4 tex = texture(modelTextures, vec3(inUv, inLayer));
+  float alpha = 1.0;
+  if (hasFlag(kCutout)) {
+    if (kAlphaToCoverage == 1 && !hasFlag(kShadowPass | kUnlit)) {
+      // Sharpened alpha (Golus): a crisp edge a pixel wide, then coverage antialiases it.
+      alpha = clamp((tex.a - 0.5) / max(fwidth(tex.a), 1e-4) + 0.5, 0.0, 1.0);
+      if (alpha <= 0.0) discard;
+    } else if (tex.a < 0.5) {
+      discard;
+    }
+  }
+  // Dithered cross-fade towards the impostor: this level thins out as the impostor fills in.
+  if (!hasFlag(kShadowPass) && bayer4(gl_FragCoord.xy) < fadeAmount(inInstance)) discard;
+  if (hasFlag(kShadowPass)) {
+    outColor = vec4(0.0);
+    return;
+  }
+  vec3 albedo = tex.rgb;
+  vec3 n = normalize(inNormal);
+  if (!gl_FrontFacing) n = -n;  // cards are double-sided
+  if (hasFlag(kUnlit)) {
+    // Impostor capture: albedo plus a coarse normal in alpha-free form (lit again when drawn).
+    outColor = vec4(albedo, 1.0);
+    return;
+  }
+  vec3 l = frame.sunDir.xyz;
+  float ndl = dot(n, l);
+  // Leaves pass some light through: a wrapped diffuse term instead of a hard terminator.
+  ndl = hasFlag(kCutout) ? clamp(ndl * 0.6 + 0.4, 0.0, 1.0) : max(ndl, 0.0);
+  float shadow = ndl > 0.0 ? shadowFactor(inWorld, n) : 0.0;
+  vec3 ambient = mix(frame.groundColor.rgb, frame.skyZenith.rgb, n.y * 0.5 + 0.5) * 0.55;
+  ambient *= mix(0.35, 1.0, skyOpenness(inWorld, n));
+  vec3 color = albedo * (frame.sunColor.rgb * ndl * shadow + ambient);
+  outColor = vec4(fogAndTonemap(color, inWorld), alpha);
+}
