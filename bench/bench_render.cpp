@@ -1,5 +1,5 @@
 // Frame time of the default scene (256 x 128 x 256, with its shadow map cached and re-rendered),
-// and chunk upload cost. Runs on whatever Vulkan device there is: lavapipe here, an H100 through
+// with 20,000 trees and 200,000 grass billboards on it, and chunk upload cost. Runs on whatever Vulkan device there is: lavapipe here, an H100 through
 // the device tool. Prints frames per second against the bars (10 fps at 1280x720 on lavapipe,
 // 240 fps at 1920x1080 on an H100).
 //   bench_render [--size WxH] [--msaa N] [--cheap 0|1] [--benchmark_* options]
@@ -15,6 +15,9 @@
 
 #include "BenchUtil.h"
 #include "core/mesh/MarchingCubes.h"
+#include "core/scene/GroundProbe.h"
+#include "core/scene/Placement.h"
+#include "core/util/Random.h"
 #include "core/voxel/generators/Generator.h"
 #include "render/OffscreenTarget.h"
 #include "render/Renderer.h"
@@ -117,6 +120,68 @@ void BM_ChunkUpload(benchmark::State& state) {
 }
 BENCHMARK(BM_ChunkUpload)->Args({8, 1})->Args({8, 0})->Args({64, 1})->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
 
+// The nature load: 20,000 trees (broadleaf, conifer, birch) and 200,000 grass billboards
+// on the default scene, placed at random on the ground, seen from the overview (Arg 0) or from
+// the ground inside the forest (Arg 1).
+struct Nature {
+  oe::Catalog catalog = oe::Catalog::builtIn();
+  oe::InstanceSet instances;
+  std::unique_ptr<oe::ModelLibrary> library;
+};
+
+Nature& nature() {
+  static Nature n = [] {
+    Nature nt;
+    Scene& s = scene();
+    const oe::Box& b = s.world->bounds();
+    oe::Random rng(7);
+    auto scatterType = [&](const char* name, size_t count) {
+      uint32_t t = *nt.catalog.indexOf(name);
+      size_t placed = 0;
+      while (placed < count) {
+        float x = rng.uniform(float(b.min.x) + 2, float(b.max.x) - 2), z = rng.uniform(float(b.min.z) + 2, float(b.max.z) - 2);
+        auto g = oe::probeGround(*s.world, x, z, float(b.max.y), float(b.min.y), float(b.max.y));
+        uint32_t seed = rng.next32();
+        if (!g || g->normal.y < 0.75f) continue;
+        nt.instances.add(oe::makeInstance(nt.catalog[t], t, g->point, g->normal, {0, 0, -1}, seed));
+        ++placed;
+      }
+    };
+    scatterType("broadleaf", 8000);
+    scatterType("conifer", 7000);
+    scatterType("birch", 5000);
+    scatterType("grass", 200000);
+    nt.library = std::make_unique<oe::ModelLibrary>(nt.catalog, oe::ModelLoadContext{});
+    return nt;
+  }();
+  return n;
+}
+
+void BM_FrameNature(benchmark::State& state) {
+  Scene& s = scene();
+  Nature& n = nature();
+  s.renderer->updateInstances(n.instances, *n.library, n.instances.takeChangedTypes());
+  oe::render::FrameParams p = s.params;
+  if (state.range(0) == 1) {
+    const oe::Box& b = s.world->bounds();
+    glm::vec3 c = 0.5f * (glm::vec3(b.min) + glm::vec3(b.max));
+    auto g = oe::probeGround(*s.world, c.x - 60, c.z + 40, float(b.max.y), float(b.min.y), float(b.max.y));
+    glm::vec3 eye = g->point + glm::vec3(0, 3, 0);
+    p.camera = oe::Camera::lookAt(eye, eye + glm::vec3(40, -2, -60), 60.0f, 16.0f / 9.0f);
+  }
+  for (int i = 0; i < 3; ++i) s.renderer->render(p, *s.target);
+  s.renderer->waitIdle();
+  for (auto _ : state) s.renderer->render(p, *s.target);
+  s.renderer->waitIdle();
+  const oe::render::FrameStats& st = s.renderer->lastFrame();
+  state.counters["fps"] = benchmark::Counter(1.0, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["meshes"] = double(st.instancesDrawn);
+  state.counters["impostors"] = double(st.impostorsDrawn);
+  state.counters["grass"] = double(st.billboardsDrawn);
+  state.counters["draws"] = double(st.modelDrawCalls);
+}
+BENCHMARK(BM_FrameNature)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -141,8 +206,7 @@ int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   oe::bench::RecordingReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
-  double frame = reporter.find("BM_Frame/");
-  if (frame <= 0) frame = reporter.find("BM_Frame");
+  double frame = reporter.find("BM_Frame/min_time");
   double shadow = reporter.find("BM_FrameWithShadowUpdate");
   std::string dev = scene().ctx->deviceName();
   bool cpu = dev.find("llvmpipe") != std::string::npos;
@@ -151,6 +215,13 @@ int main(int argc, char** argv) {
     std::printf("default scene %ux%u on %s: %.1f fps steady (bar %.0f fps: %s, %.2fx), %.1f fps with shadow update\n",
                 gSize.width, gSize.height, dev.c_str(), 1.0 / frame, bar, 1.0 / frame >= bar ? "PASS" : "FAIL",
                 (1.0 / frame) / bar, shadow > 0 ? 1.0 / shadow : 0.0);
+  for (int view = 0; view < 2; ++view) {
+    double t = reporter.find(view ? "BM_FrameNature/1" : "BM_FrameNature/0");
+    if (t > 0)
+      std::printf("20,000 trees + 200,000 grass, %s, %ux%u on %s: %.1f fps (bar %.0f fps: %s, %.2fx)\n",
+                  view ? "ground view in the forest" : "overview", gSize.width, gSize.height, dev.c_str(), 1.0 / t, bar,
+                  1.0 / t >= bar ? "PASS" : "FAIL", (1.0 / t) / bar);
+  }
   scene().renderer.reset();
   scene().target.reset();
   scene().ctx.reset();

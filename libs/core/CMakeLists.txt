@@ -18,3 +18,5 @@ find_package(meshoptimizer REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(assimp REQUIRED)
 target_link_libraries(oe_core PUBLIC glm::glm TBB::tbb PRIVATE PkgConfig::ZSTD PkgConfig::STB PkgConfig::SQLITE meshoptimizer::meshoptimizer nlohmann_json::nlohmann_json assimp::assimp oe_warnings)
+# The procedural kit must give the same models on every compiler and CPU: no fused multiply-adds.
+set_source_files_properties(${OE_CORE_SOURCES} PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")

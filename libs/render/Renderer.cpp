@@ -412,7 +412,7 @@ void Renderer::prepareModelDraws(const Frustum& frustum, glm::vec3 eye, const gl
   mainDraws_.clear();
   shadowDraws_.clear();
   const auto& types = models_->types();
-  std::vector<uint32_t> near, far;  // cell indices
+  std::vector<GpuInstance> far;  // impostors, appended after the meshes of their type
   for (const GpuModelType& g : types) {
     if (!g.uploaded || g.instances.empty()) continue;
     bool isBillboard = g.billboard.has_value();
@@ -437,28 +437,37 @@ void Renderer::prepareModelDraws(const Frustum& frustum, glm::vec3 eye, const gl
     }
     float end = isBillboard ? opt_.grassDistance : g.impostor ? opt_.impostorDistance : opt_.modelDistance;
     float start = end * (isBillboard ? 0.7f : 0.8f);
-    near.clear(), far.clear();
-    for (uint32_t c = 0; c < g.cells.size(); ++c) {
-      const InstanceCell& cell = g.cells[c];
+    // Whole cells where they lie entirely on one side of a distance limit; instance by instance in
+    // cells that straddle one (the shaders' fades make the rest invisible), so no more meshes are
+    // drawn than the limits allow.
+    far.clear();
+    uint32_t nearFirst = uint32_t(stream_.size());
+    for (const InstanceCell& cell : g.cells) {
       if (!frustum.intersectsBox(cell.lo, cell.hi)) continue;
       float dNear = glm::length(glm::clamp(eye, cell.lo, cell.hi) - eye);
-      glm::vec3 farCorner =
-          glm::mix(cell.lo, cell.hi, glm::vec3(glm::greaterThan(glm::vec3(0.5f) * (cell.lo + cell.hi), eye)));
+      glm::vec3 farCorner = glm::mix(cell.lo, cell.hi, glm::vec3(glm::lessThan(eye, 0.5f * (cell.lo + cell.hi))));
       float dFar = glm::length(farCorner - eye);
-      if (dNear < end) near.push_back(c);
-      if (g.impostor && dFar > start) far.push_back(c);
-    }
-    auto append = [&](const std::vector<uint32_t>& cells) {
-      uint32_t first = uint32_t(stream_.size());
-      for (uint32_t c : cells) {
-        const InstanceCell& cell = g.cells[c];
-        stream_.insert(stream_.end(), g.instances.begin() + cell.first,
-                       g.instances.begin() + cell.first + cell.count);
+      const GpuInstance* first = g.instances.data() + cell.first;
+      if (dFar < end) {
+        stream_.insert(stream_.end(), first, first + cell.count);
+      } else if (dNear < end) {
+        for (const GpuInstance* i = first; i != first + cell.count; ++i)
+          if (glm::length(glm::vec3(i->posScale) - eye) < end) stream_.push_back(*i);  // beyond: faded out
       }
-      return std::pair<uint32_t, uint32_t>(first, uint32_t(stream_.size()) - first);
-    };
-    if (!near.empty()) {
-      auto [first, n] = append(near);
+      if (!g.impostor) continue;
+      if (dNear > start) {
+        far.insert(far.end(), first, first + cell.count);
+      } else if (dFar > start) {
+        for (const GpuInstance* i = first; i != first + cell.count; ++i)
+          if (glm::length(glm::vec3(i->posScale) - eye) > start) far.push_back(*i);  // nearer: not faded in
+      }
+    }
+    uint32_t nearCount = uint32_t(stream_.size()) - nearFirst;
+    uint32_t farFirst = uint32_t(stream_.size());
+    stream_.insert(stream_.end(), far.begin(), far.end());
+    uint32_t farCount = uint32_t(far.size());
+    if (nearCount) {
+      uint32_t first = nearFirst, n = nearCount;
       if (isBillboard) {
         ModelPush p{viewProj, glm::vec4(g.billboardLayer, 0, start, end),
                     glm::vec4(flags::kCutout + flags::kFadeOut, *g.billboard, 0)};
@@ -475,8 +484,8 @@ void Renderer::prepareModelDraws(const Frustum& frustum, glm::vec3 eye, const gl
         stats_.modelTriangles += size_t(n) * g.triangles;
       }
     }
-    if (!far.empty()) {
-      auto [first, n] = append(far);
+    if (farCount) {
+      uint32_t first = farFirst, n = farCount;
       ModelPush p{viewProj, glm::vec4(g.impostorLayer, 0, start, end),
                   glm::vec4(flags::kImpostor + flags::kCutout, g.impostorSize, float(kImpostorViews))};
       mainDraws_.push_back({billboard_, p, 6, 0, 0, false, n, first});

@@ -28,7 +28,7 @@ struct RendererOptions {
   int textureSize = 256;
   bool cheapSampling = false;       // one material sample per pixel (dominant axis), one shadow tap
   float lodDistance = 160.0f;       // chunks farther than this (voxels) draw their simplified mesh
-  float impostorDistance = 110.0f;  // trees beyond this are impostors (cross-fading over the last 20%)
+  float impostorDistance = 80.0f;   // trees beyond this are impostors (cross-fading over the last 20%)
   float grassDistance = 90.0f;      // grass and flowers thin out over the last 30% of this
   float modelDistance = 500.0f;     // other models fade out over the last 20% of this
 

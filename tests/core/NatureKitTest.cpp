@@ -10,6 +10,7 @@
 #include <glm/geometric.hpp>
 
 #include "core/scene/kit/KitTextures.h"
+#include "core/scene/kit/MeshBuilder.h"
 #include "core/scene/kit/NatureKit.h"
 
 namespace oe {
@@ -368,7 +369,8 @@ TEST(NatureKit, CoverageMipsKeepAlphaTestedCoverage) {
     for (size_t i = 0; i < m4.pixels.size(); i += 4)
       ASSERT_GT(std::max({m4.pixels[i], m4.pixels[i + 1], m4.pixels[i + 2]}), 30);
   }
-  // Plain box filtering would thin the needles out; the scaled chain keeps them.
+  // One opaque texel among three transparent black ones: its colour survives the filter, and the 1x1
+  // level stays covered as level 0 was (a quarter: rounds to no texel, so alpha stays below 0.5).
   Image8 tiny;
   tiny.width = tiny.height = 2, tiny.channels = 4;
   tiny.pixels = {10, 200, 10, 255, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0};
@@ -376,6 +378,66 @@ TEST(NatureKit, CoverageMipsKeepAlphaTestedCoverage) {
   ASSERT_EQ(chain.size(), 2u);
   EXPECT_EQ(chain[1].pixels[0], 10);  // colour weighted by alpha: the transparent black does not darken it
   EXPECT_EQ(chain[1].pixels[1], 200);
+  EXPECT_LE(chain[1].pixels[3], 128);
+}
+
+Model modelOf(ModelPart part) {
+  Model m;
+  m.parts.push_back(std::move(part));
+  return m;
+}
+
+TEST(NatureKitMeshBuilder, ClosedShapesAreWatertightAndFaceOutwards) {
+  using namespace kit;
+  double volume = 0.0;
+  std::string why;
+
+  ModelPart box;
+  appendBox(box, {1, 2, 3}, {0.5f, 1.0f, 1.5f}, glm::normalize(glm::vec3(1, 0, 1)), {0, 1, 0}, 1.0f);
+  EXPECT_TRUE(closedAndOriented(modelOf(box), &volume, &why)) << why;
+  EXPECT_NEAR(volume, 8.0 * 0.5 * 1.0 * 1.5, 1e-4);
+  computeSmoothNormals(box);  // right angles are creases: faces stay flat
+  for (size_t t = 0; t < box.indices.size(); t += 3) {
+    glm::vec3 a = box.vertices[box.indices[t]].position, b = box.vertices[box.indices[t + 1]].position,
+              c = box.vertices[box.indices[t + 2]].position;
+    glm::vec3 n = glm::normalize(glm::cross(b - a, c - a));
+    for (int k = 0; k < 3; ++k) EXPECT_GT(glm::dot(box.vertices[box.indices[t + k]].normal, n), 0.999f);
+  }
+
+  ModelPart tube;
+  std::vector<TubeRing> rings = {
+      {{0, 0, 0}, 0.3f}, {{0.2f, 1, 0}, 0.25f}, {{0.8f, 1.8f, 0.3f}, 0.2f}, {{1.5f, 2, 0.5f}, 0.1f}};
+  TubeOptions o;
+  o.sides = 9, o.capStart = true, o.capEnd = true, o.capBulge = 0.5f;
+  appendTube(tube, rings, o);
+  EXPECT_TRUE(closedAndOriented(modelOf(tube), &volume, &why)) << why;
+  EXPECT_GT(volume, 0.05);
+  computeSmoothNormals(tube);
+  // Unit normals everywhere, caps included.
+  for (const ModelVertex& v : tube.vertices) EXPECT_NEAR(glm::length(v.normal), 1.0f, 1e-4f);
+
+  ModelPart cone;
+  appendCone(cone, {0, 0, 0}, {0, 2, 0}, 0.5f, 24, [](glm::vec3, float) { return glm::vec2(0.0f); });
+  EXPECT_TRUE(closedAndOriented(modelOf(cone), &volume, &why)) << why;
+  EXPECT_NEAR(volume, 3.14159 * 0.25 * 2.0 / 3.0, 0.03);
+
+  ModelPart blob;
+  appendBlob(blob, 32, 20, [](glm::vec3 d) { return d; }, {1, 1});
+  EXPECT_TRUE(closedAndOriented(modelOf(blob), &volume, &why)) << why;
+  EXPECT_NEAR(volume, 4.18879, 0.15);
+}
+
+TEST(NatureKitMeshBuilder, CardFacesCrossOfItsAxesAndCarriesItsIndex) {
+  ModelPart part;
+  kit::appendCard(part, {0, 1, 0}, {0.5f, 0, 0}, {0, 0.5f, 0}, {0, 0, 1}, {0, 0, 1, 1}, 7);
+  ASSERT_EQ(part.vertices.size(), 4u);
+  ASSERT_EQ(part.indices.size(), 6u);
+  for (const ModelVertex& v : part.vertices) EXPECT_EQ(v.card, 7u);
+  glm::vec3 a = part.vertices[part.indices[0]].position, b = part.vertices[part.indices[1]].position,
+            c = part.vertices[part.indices[2]].position;
+  EXPECT_GT(glm::cross(b - a, c - a).z, 0.0f);  // counter-clockwise seen from +z
+  // The image's top row (v = 0) is at the top of the card.
+  for (const ModelVertex& v : part.vertices) EXPECT_EQ(v.uv.y, v.position.y > 1.0f ? 0.0f : 1.0f);
 }
 
 }  // namespace

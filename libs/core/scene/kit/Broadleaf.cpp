@@ -145,13 +145,15 @@ Model buildBroadleaf(uint32_t seed) {
 
   // A cap of cards over the leader's tip: Fibonacci points thin out at the top of the envelope.
   const BranchRings& leader = primaries.back();
-  for (int k = 0; k < 8; ++k) {
-    float az = kTwoPi * (float(k) + rng.uniform()) / 8.0f, elev = rng.range(1.0f, 1.35f);
+  for (int k = 0; k < 10; ++k) {
+    float az = kTwoPi * (float(k) + rng.uniform()) / 10.0f, elev = rng.range(1.05f, 1.55f);
     glm::vec3 dir = direction(az, elev);
     glm::vec3 base = glm::mix(branchPoint(leader, 0.8f), C + dir * radii * 0.9f, 0.7f);
     glm::vec3 out = glm::normalize((base - C) / radii);
     float size = rng.range(1.4f, 1.8f), turn = rng.symmetric(0.9f), spin = rng.symmetric(0.5f);
-    appendLeafCard(leaves, ++card, base, cardGrowth(dir, out, turn), out, size, size, spin, true);
+    glm::vec3 growth = cardGrowth(dir, out, turn);
+    appendLeafCard(leaves, ++card, base - growth * (0.5f * size), growth, out, size, size, spin,
+                   true);  // centred
   }
 
   computeSmoothNormals(bark);

@@ -82,9 +82,18 @@ Model buildFallenLog(uint32_t seed) {
     float a = rng.range(0.2f, kPi - 0.2f);
     glm::vec3 d = glm::normalize(glm::vec3(rng.symmetric(0.4f), ksin(a), kcos(a)));
     glm::vec3 base = ring.centre + d * (0.4f * ring.radius);
-    glm::vec3 tip = ring.centre + d * (ring.radius + rng.range(0.18f, 0.32f));
-    appendCone(bark, base, tip, rng.range(0.05f, 0.075f), 7,
-               [](glm::vec3 p, float around) { return glm::vec2(around, p.y / 1.6f); });
+    glm::vec3 end = ring.centre + d * (ring.radius + rng.range(0.12f, 0.28f));
+    float r = rng.range(0.05f, 0.08f);
+    // A short, slightly tapering stub with a flat snapped end; its base is hidden in the log.
+    TubeRing stub[3] = {{base, r}, {glm::mix(base, end, 0.6f), r * 0.95f}, {end, r * 0.8f}};
+    TubeOptions o;
+    o.sides = 7, o.capStart = true, o.capEnd = false, o.vPerMetre = 1.0f / 1.6f;
+    TubeEnds tubeEnds = appendTube(bark, stub, o);
+    glm::vec3 su = anyPerpendicular(d), sv = glm::cross(d, su);
+    float rEnd = r * 0.8f;
+    appendLoopFan(ends, tubeEnds.last, end, true, [&](glm::vec3 p, float) {
+      return glm::vec2(0.5f) + glm::vec2(glm::dot(p - end, su), glm::dot(p - end, sv)) / (2.1f * rEnd);
+    });
   }
 
   computeSmoothNormals(bark);
