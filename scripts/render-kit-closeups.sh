@@ -13,7 +13,7 @@ export XDG_RUNTIME_DIR=${XDG_RUNTIME_DIR:-/tmp}
 # name, camera distance, camera height, look-at height
 while read -r name dist eye look; do
   $E new "$tmp/$name.oescene" --preset flat --size 64,64,64 >/dev/null
-  echo "{\"operations\": [{\"place\": \"$name\", \"at\": [0, 17, 0], \"view\": [1, 0, 0], \"seed\": 2}]}" >"$tmp/p.json"
+  echo "{\"operations\": [{\"place\": \"$name\", \"at\": [0, 17, 0], \"view\": [0, 0, 1], \"seed\": 2}]}" >"$tmp/p.json"
   $E apply "$tmp/$name.oescene" "$tmp/p.json" >/dev/null
   $E render "$tmp/$name.oescene" --out "$out/kit-$name.png" --size 480x360 --fov 40 \
     --camera "$dist,$eye,$((dist / 3)):0,$look,0" --sun 200,35 >/dev/null
