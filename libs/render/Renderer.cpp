@@ -618,7 +618,7 @@ void Renderer::drawChunks(VkCommandBuffer cmd, const Frustum* cull, const glm::v
   }
 }
 
-bool Renderer::render(const FrameParams& p, RenderTarget& target) {
+bool Renderer::render(const FrameParams& p, RenderTarget& target, const Overlay& overlay) {
   Frame& f = frames_[frameIndex_];
   VkDevice dev = ctx_.device();
   OE_VK(vkWaitForFences(dev, 1, &f.fence, VK_TRUE, UINT64_MAX));
@@ -729,6 +729,7 @@ bool Renderer::render(const FrameParams& p, RenderTarget& target) {
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, skyPipeline_);
   vkCmdDraw(cmd, 3, 1, 0, 0);
   vkCmdEndRendering(cmd);
+  if (overlay) overlay(cmd, ti, e);
   vk::transition(cmd, ti.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                  ti.finalLayout);
   OE_VK(vkEndCommandBuffer(cmd));

@@ -2,6 +2,7 @@
 // Draws the terrain (tri-planar, shadowed, fogged, with a brush ring) and the sky into a render
 // target. It reads core meshes and never edits the scene: the caller tells it which chunks changed.
 #include <array>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <set>
@@ -72,8 +73,12 @@ class Renderer {
   void clearInstances();
   const GpuModels& models() const { return *models_; }
 
+  // Records more commands into a frame after the scene (the editor's GUI): the image is in
+  // COLOR_ATTACHMENT_OPTIMAL and must be left so.
+  using Overlay = std::function<void(VkCommandBuffer cmd, const TargetImage& image, VkExtent2D extent)>;
+
   // Records and submits one frame. Returns false (drawing nothing) when the target is out of date.
-  bool render(const FrameParams& params, RenderTarget& target);
+  bool render(const FrameParams& params, RenderTarget& target, const Overlay& overlay = {});
   void waitIdle() const;
 
   const FrameStats& lastFrame() const { return stats_; }

@@ -146,7 +146,7 @@ TEST(NatureKit, SizesMatchTheirKind) {
       {"grass", 0.5f, 0.8f, 0.4f, 1.0f},        {"flowers", 0.4f, 0.6f, 0.3f, 0.7f},
       {"rock_boulder", 0.5f, 3.0f, 0.8f, 3.0f}, {"rock_slab", 0.25f, 1.2f, 1.4f, 3.0f},
       {"rock_spire", 1.6f, 3.0f, 0.6f, 2.0f},   {"fallen_log", 0.4f, 0.9f, 4.0f, 6.0f},
-      {"stag", 1.9f, 2.2f, 1.9f, 2.5f},
+      {"stag", 2.4f, 2.7f, 1.9f, 2.5f},
   };
   for (const Range& r : ranges)
     for (uint32_t seed = 1; seed <= 12; ++seed) {
@@ -180,7 +180,7 @@ TEST(NatureKit, TriangleBudgets) {
 
 TEST(NatureKit, LeafCardsAreConsecutiveAndWhole) {
   const std::map<std::string, uint32_t> minCards = {
-      {"broadleaf", 250}, {"conifer", 150}, {"birch", 120}, {"bush", 80}};
+      {"broadleaf", 250}, {"conifer", 600}, {"birch", 300}, {"bush", 80}};
   for (const std::string& name : kWithCards)
     for (uint32_t seed = 1; seed <= 2; ++seed) {
       const Model& m = cached(name, seed);
@@ -232,7 +232,8 @@ TEST(NatureKit, StagStandsOnFourLegsUnderItsAntlers) {
     for (const ModelVertex& v : antlers->vertices)
       lo = std::min(lo, v.position.y), hi = std::max(hi, v.position.y);
     EXPECT_GT(lo, 1.6f);
-    EXPECT_GT(hi, 1.9f);
+    // A red deer stag's antlers rise ~0.7-0.9 m above the head.
+    EXPECT_GT(hi, 2.4f);
     // Shoulder height: the top of the body over the front legs.
     float shoulder = 0.0f;
     for (const ModelVertex& v : m.parts[0].vertices)
@@ -244,6 +245,7 @@ TEST(NatureKit, StagStandsOnFourLegsUnderItsAntlers) {
     for (const ModelVertex& v : m.parts[0].vertices)
       if (v.position.y > headTop.y) headTop = v.position;
     EXPECT_GT(headTop.z, 0.6f);
+    EXPECT_GT(hi - headTop.y, 0.55f) << "antlers rise well above the ears";
 
     // Slice the mesh at y = 0.3 m: the cut points form separate legs.
     std::vector<glm::vec2> cut;

@@ -147,11 +147,11 @@ Image8 synthLeafCluster() {
 
 Image8 synthBirchLeaves() {
   return drawCluster({0xb14c4ull,
-                      6,
-                      25.0f,
+                      8,
+                      27.0f,
                       5.0f,
                       0.42f,
-                      15.0f,
+                      11.0f,
                       {0.42f, 0.60f, 0.18f},
                       {0.62f, 0.74f, 0.27f},
                       {0.26f, 0.15f, 0.11f},
@@ -164,38 +164,49 @@ Image8 synthNeedleSpray() {
   std::vector<glm::vec2> main =
       bezier({-2.0f, 130.0f}, {128.0f, 122.0f + rng.symmetric(4.0f)}, {252.0f, 126.0f}, 24);
   std::vector<std::vector<glm::vec2>> twigs{main};
-  for (int i = 0; i < 8; ++i) {
-    float t = 0.12f + 0.085f * float(i) + rng.range(0.0f, 0.03f);
+  // Dense side shoots, each with a few shoots of its own, so the spray is a nearly closed mass.
+  const int sideShoots = 12;
+  for (int i = 0; i < sideShoots; ++i) {
+    float t = 0.06f + 0.072f * float(i) + rng.range(0.0f, 0.025f);
     glm::vec2 tan;
     glm::vec2 p = along(main, t, &tan);
     float side = (i % 2 == 0) ? 1.0f : -1.0f;
-    float len = rng.range(62.0f, 82.0f) * (1.0f - 0.55f * t);
-    glm::vec2 end = p + rotate2(tan, side * rng.range(0.55f, 0.75f)) * len;
-    twigs.push_back(bezier(p, glm::mix(p, end, 0.5f) + rotate2(tan, side * 1.57f) * 3.0f, end, 6));
+    float len = rng.range(78.0f, 100.0f) * (1.0f - 0.5f * t);
+    glm::vec2 dir = rotate2(tan, side * rng.range(0.6f, 0.85f));
+    glm::vec2 end = p + dir * len;
+    std::vector<glm::vec2> shoot = bezier(p, glm::mix(p, end, 0.5f) + rotate2(tan, side * 1.57f) * 3.0f, end, 6);
+    twigs.push_back(shoot);
+    for (int j = 0; j < 2; ++j) {
+      glm::vec2 tan2;
+      glm::vec2 q = along(shoot, 0.3f + 0.3f * float(j) + rng.range(0.0f, 0.08f), &tan2);
+      float s2 = j == 0 ? -side : side;
+      glm::vec2 e2 = q + rotate2(tan2, s2 * rng.range(0.6f, 0.8f)) * (0.45f * len);
+      twigs.push_back(bezier(q, glm::mix(q, e2, 0.5f), e2, 4));
+    }
   }
-  glm::vec3 twig(0.32f, 0.22f, 0.13f);
+  glm::vec3 twig(0.30f, 0.21f, 0.13f);
   for (size_t k = 0; k < twigs.size(); ++k)
-    drawPath(c, twigs[k], k == 0 ? 2.4f : 1.4f, 0.7f, twigColour(twig));
+    drawPath(c, twigs[k], k == 0 ? 2.4f : 1.3f, 0.7f, twigColour(twig));
   // Needles point forwards (towards the tip), shorter towards the tips of the twigs.
   for (size_t k = 0; k < twigs.size(); ++k) {
     const auto& tw = twigs[k];
     float len = 0.0f;
     for (size_t i = 1; i < tw.size(); ++i) len += glm::length(tw[i] - tw[i - 1]);
-    int n = int(len / 2.3f);
+    int n = int(len / 1.9f);
     for (int i = 0; i < n; ++i) {
       float t = (float(i) + rng.uniform()) / float(n);
       glm::vec2 tan;
       glm::vec2 p = along(tw, t, &tan);
       for (int side = -1; side <= 1; side += 2) {
-        float l = (k == 0 ? lerpf(64.0f, 26.0f, t) : lerpf(32.0f, 14.0f, t)) * rng.range(0.8f, 1.15f);
-        glm::vec2 dir = rotate2(tan, float(side) * rng.range(0.75f, 1.15f));
+        float l = (k == 0 ? lerpf(60.0f, 28.0f, t) : lerpf(30.0f, 15.0f, t)) * rng.range(0.8f, 1.15f);
+        glm::vec2 dir = rotate2(tan, float(side) * rng.range(0.7f, 1.2f));
         glm::vec2 a = p + dir * 1.0f, b = p + dir * l;
         if (!insideMargin(b, 3.0f)) continue;
         glm::vec3 col =
-            glm::mix(glm::vec3(0.08f, 0.21f, 0.09f), glm::vec3(0.15f, 0.31f, 0.12f), rng.uniform());
-        glm::vec3 tipCol = col * 1.35f + glm::vec3(0.02f, 0.04f, 0.0f);
+            glm::mix(glm::vec3(0.045f, 0.13f, 0.075f), glm::vec3(0.10f, 0.23f, 0.11f), rng.uniform());
+        glm::vec3 tipCol = col * 1.35f + glm::vec3(0.02f, 0.04f, 0.02f);
         glm::vec2 pts[2] = {a, b};
-        float rad[2] = {1.05f, 0.6f};
+        float rad[2] = {1.3f, 0.75f};
         drawStroke(c, pts, rad, [col, tipCol](float s, float) { return glm::mix(col, tipCol, s); });
       }
     }

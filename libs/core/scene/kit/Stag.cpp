@@ -1,6 +1,6 @@
 // Red-deer stag, low-poly: a barrel-shaped body (an elliptic tube along z), a neck rising forward,
 // a head whose muzzle points +z, ears, a short tail, four jointed legs (front knees bend forward,
-// hind hocks backward) standing apart, and branched antlers with several tines a side. Fur uv is
+// hind hocks backward) standing apart, and tall branched antlers (~0.8 m) with several tines a side. Fur uv is
 // set from position: v picks the shade in the fur texture (dark back, pale belly and rump, black
 // hooves and nose).
 #include <algorithm>
@@ -128,42 +128,48 @@ Model buildStag(uint32_t seed) {
             8, false, true, 0.0f, fwd, legShade);
   }
 
-  // Antlers: a main beam rising up, out and back, then curving forward; tines branch forwards
-  // (brow, bez, trez) and a fork crowns the top. The texture darkens to the base: v runs from the
-  // burr (0) to each tip (1).
+  // Antlers: a main beam rising from the burr up, out and back for ~0.8 m, its top curving
+  // forwards; tines branch forwards and up (brow, bez, trez) and a crown of three points tops it.
+  // The texture darkens to the base: v runs from the burr (0) to each tip (1).
   bool bez = rng.chance(0.6f);
   float spread = rng.range(0.92f, 1.05f);
+  float rise = rng.range(0.94f, 1.02f);
   for (float sx : {-1.0f, 1.0f}) {
-    std::vector<TubeRing> beam = ringsOf({{0.05f, 1.82f, 0.88f, 0.032f, 1, 1},
-                                          {0.11f * spread, 1.90f, 0.85f, 0.03f, 1, 1},
-                                          {0.19f * spread, 1.97f, 0.79f, 0.026f, 1, 1},
-                                          {0.27f * spread, 2.02f, 0.74f, 0.023f, 1, 1},
-                                          {0.33f * spread, 2.05f, 0.73f, 0.019f, 1, 1},
-                                          {0.37f * spread, 2.07f, 0.76f, 0.015f, 1, 1},
-                                          {0.39f * spread, 2.09f, 0.80f, 0.011f, 1, 1}},
+    auto beamRing = [&](float x, float y, float z, float r) {
+      return Ring{x * spread, 1.82f + (y - 1.82f) * rise, z, r, 1, 1};
+    };
+    std::vector<TubeRing> beam = ringsOf({beamRing(0.05f, 1.82f, 0.87f, 0.04f),
+                                          beamRing(0.10f, 1.95f, 0.82f, 0.036f),
+                                          beamRing(0.16f, 2.09f, 0.73f, 0.032f),
+                                          beamRing(0.23f, 2.22f, 0.63f, 0.029f),
+                                          beamRing(0.29f, 2.35f, 0.55f, 0.026f),
+                                          beamRing(0.33f, 2.45f, 0.51f, 0.023f),
+                                          beamRing(0.36f, 2.53f, 0.51f, 0.019f),
+                                          beamRing(0.37f, 2.60f, 0.56f, 0.015f)},
                                          sx);
     float beamLen = 0.0f;
     for (size_t i = 1; i < beam.size(); ++i) beamLen += glm::length(beam[i].centre - beam[i - 1].centre);
     TubeOptions o;
-    o.sides = 6, o.capEnd = true, o.capBulge = 0.6f, o.vPerMetre = 1.0f / beamLen;
+    o.sides = 7, o.capEnd = true, o.capBulge = 0.6f, o.vPerMetre = 1.0f / beamLen;
     appendTube(antlers, beam, o);
     struct Tine {
       float at;
       glm::vec3 dir;
       float len;
     };
-    std::vector<Tine> tines = {{0.17f, {0.25f, 0.45f, 1.0f}, rng.range(0.15f, 0.19f)},
-                               {0.55f, {0.1f, 0.55f, 1.0f}, rng.range(0.11f, 0.14f)},
-                               {0.84f, {0.05f, 1.0f, 0.55f}, rng.range(0.08f, 0.1f)},
-                               {0.86f, {0.35f, 1.0f, -0.45f}, rng.range(0.07f, 0.09f)}};
-    if (bez) tines.push_back({0.3f, {0.3f, 0.4f, 1.0f}, rng.range(0.11f, 0.14f)});
+    std::vector<Tine> tines = {{0.08f, {0.2f, 0.22f, 1.0f}, rng.range(0.3f, 0.36f)},
+                               {0.46f, {0.2f, 0.3f, 1.0f}, rng.range(0.24f, 0.29f)},
+                               {0.83f, {0.05f, 0.9f, 0.8f}, rng.range(0.15f, 0.19f)},
+                               {0.86f, {0.5f, 1.0f, -0.3f}, rng.range(0.13f, 0.16f)},
+                               {0.9f, {-0.35f, 1.0f, 0.2f}, rng.range(0.11f, 0.14f)}};
+    if (bez) tines.push_back({0.19f, {0.3f, 0.22f, 1.0f}, rng.range(0.22f, 0.27f)});
     for (const Tine& t : tines) {
       float r;
       glm::vec3 start = branchPoint(beam, t.at, nullptr, &r);
       glm::vec3 d = glm::normalize(glm::vec3(t.dir.x * sx, t.dir.y, t.dir.z));
-      glm::vec3 end = start + d * t.len;
-      BranchRings tine = curvedBranch(start, start + d * (0.5f * t.len) - glm::vec3(0, 0.015f, 0), end,
-                                      r * 0.85f, 0.006f, 3);
+      // Tines sweep upwards towards their tips.
+      glm::vec3 end = start + glm::normalize(d + glm::vec3(0, 0.35f, 0)) * t.len;
+      BranchRings tine = curvedBranch(start, start + d * (0.5f * t.len), end, r * 0.85f, 0.007f, 4);
       TubeOptions to;
       to.sides = 5, to.capEnd = true, to.capBulge = 0.5f, to.vStart = t.at,
       to.vPerMetre = (1.0f - t.at) / t.len;
