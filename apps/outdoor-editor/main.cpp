@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   runners["import-json"] = addImportJsonCommand(app);
   runners["import-heightmap"] = addImportHeightmapCommand(app);
   runners["export-heightmap"] = addExportHeightmapCommand(app);
+  runners["edit"] = addEditCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -36,10 +37,7 @@ int main(int argc, char** argv) {
   try {
     for (auto& [name, run] : runners)
       if (app.got_subcommand(name)) return run();
-    std::printf(
-        "outdoor-editor: the editor window is not built yet. Headless commands work now:\n"
-        "  new, info, export, export-mesh, export-json, import-json,\n  import-heightmap, export-heightmap, apply, render, materials (see outdoor-editor --help)\n");
-    return 0;
+    return runners["edit"]();  // no command: the editor on the default scene
   } catch (const UserError& e) {
     std::fprintf(stderr, "outdoor-editor: error: %s\n", e.what());
     return kExitBadInput;

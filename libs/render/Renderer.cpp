@@ -70,7 +70,7 @@ RendererOptions RendererOptions::forDevice(const vk::VulkanContext& ctx, VkForma
     o.cheapSampling = true;
     o.lodDistance = 90.0f;
     o.shadowMapSize = 1024;  // 4 MiB instead of 16: shadow lookups stay in the CPU's caches
-    o.impostorDistance = 70.0f;
+    o.impostorDistance = 60.0f;
     o.grassDistance = 55.0f;
     o.modelDistance = 300.0f;
   }
@@ -442,11 +442,18 @@ void Renderer::prepareModelDraws(const Frustum& frustum, glm::vec3 eye, const gl
     // drawn than the limits allow.
     far.clear();
     uint32_t nearFirst = uint32_t(stream_.size());
+    // Visible cells nearest first, so the depth test rejects hidden foliage before it is shaded.
+    visibleCells_.clear();
     for (const InstanceCell& cell : g.cells) {
       if (!frustum.intersectsBox(cell.lo, cell.hi)) continue;
       float dNear = glm::length(glm::clamp(eye, cell.lo, cell.hi) - eye);
       glm::vec3 farCorner = glm::mix(cell.lo, cell.hi, glm::vec3(glm::lessThan(eye, 0.5f * (cell.lo + cell.hi))));
-      float dFar = glm::length(farCorner - eye);
+      visibleCells_.push_back({dNear, glm::length(farCorner - eye), &cell});
+    }
+    std::sort(visibleCells_.begin(), visibleCells_.end(), [](const auto& a, const auto& b) { return a.dNear < b.dNear; });
+    for (const VisibleCell& vc : visibleCells_) {
+      const InstanceCell& cell = *vc.cell;
+      float dNear = vc.dNear, dFar = vc.dFar;
       const GpuInstance* first = g.instances.data() + cell.first;
       if (dFar < end) {
         stream_.insert(stream_.end(), first, first + cell.count);

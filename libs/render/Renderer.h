@@ -29,7 +29,7 @@ struct RendererOptions {
   int textureSize = 256;
   bool cheapSampling = false;       // one material sample per pixel (dominant axis), one shadow tap
   float lodDistance = 160.0f;       // chunks farther than this (voxels) draw their simplified mesh
-  float impostorDistance = 80.0f;   // trees beyond this are impostors (cross-fading over the last 20%)
+  float impostorDistance = 50.0f;   // trees beyond this are impostors (cross-fading over the last 20%)
   float grassDistance = 90.0f;      // grass and flowers thin out over the last 30% of this
   float modelDistance = 500.0f;     // other models fade out over the last 20% of this
 
@@ -136,6 +136,11 @@ class Renderer {
   std::unique_ptr<GpuModels> models_;
   std::vector<GpuInstance> stream_;  // instances of this frame's draws, copied into Frame::stream
   std::vector<ModelDraw> mainDraws_, shadowDraws_;
+  struct VisibleCell {
+    float dNear, dFar;
+    const InstanceCell* cell;
+  };
+  std::vector<VisibleCell> visibleCells_;
   std::array<Frame, 2> frames_;
   uint32_t frameIndex_ = 0;
   bool shadowDirty_ = true;

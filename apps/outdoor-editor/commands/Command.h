@@ -29,5 +29,6 @@ Runner addExportJsonCommand(CLI::App& app);
 Runner addImportJsonCommand(CLI::App& app);
 Runner addImportHeightmapCommand(CLI::App& app);
 Runner addExportHeightmapCommand(CLI::App& app);
+Runner addEditCommand(CLI::App& app);
 
 }  // namespace oe::cli

@@ -22,7 +22,9 @@ layout(location = 0) out vec4 outColor;
 void main() {
   vec4 tex = hasFlag(kImpostor) ? texture(impostors, vec3(inUv, inLayer)) : texture(modelTextures, vec3(inUv, inLayer));
   float alpha = 1.0;
-  if (kAlphaToCoverage == 1 && !hasFlag(kShadowPass)) {
+  // Impostors are alpha-tested even with multisampling: alpha-to-coverage would defer their depth
+  // test until after shading, and a distant forest is many layers deep.
+  if (kAlphaToCoverage == 1 && !hasFlag(kShadowPass | kImpostor)) {
     alpha = clamp((tex.a - 0.5) / max(fwidth(tex.a), 1e-4) + 0.5, 0.0, 1.0);
     if (alpha <= 0.0) discard;
   } else if (tex.a < 0.5) {
@@ -43,7 +45,8 @@ void main() {
   float ndl = clamp(dot(n, l) * 0.6 + 0.4, 0.0, 1.0);
   float shadow = shadowFactor(inWorld + vec3(0.0, 0.3, 0.0), vec3(0.0, 1.0, 0.0));
   vec3 ambient = mix(frame.groundColor.rgb, frame.skyZenith.rgb, n.y * 0.5 + 0.5) * 0.55;
-  ambient *= mix(0.35, 1.0, skyOpenness(inWorld, vec3(0.0, 1.0, 0.0)));
+  // Billboards stand in the open (or are far away): the sky term would cost four more taps.
+  if (!hasFlag(kImpostor)) ambient *= mix(0.35, 1.0, skyOpenness(inWorld, vec3(0.0, 1.0, 0.0)));
   vec3 color = tex.rgb * (hasFlag(kImpostor) ? 1.0 : inTint) * (frame.sunColor.rgb * ndl * shadow + ambient);
   outColor = vec4(fogAndTonemap(color, inWorld), alpha);
 }

@@ -41,7 +41,9 @@ vec3 fogAndTonemap(vec3 color, vec3 world) {
 
 // An ordered 4x4 Bayer threshold in (0, 1) for dithered fades between levels of detail.
 float bayer4(vec2 fragCoord) {
-  ivec2 p = ivec2(fragCoord) & 3;
-  int m[16] = int[16](0, 8, 2, 10, 12, 4, 14, 6, 3, 11, 1, 9, 15, 7, 13, 5);
-  return (float(m[p.y * 4 + p.x]) + 0.5) / 16.0;
+  // Bit-interleaved form of the 4x4 Bayer matrix: no local array (which GPUs may spill to memory).
+  uvec2 p = uvec2(fragCoord) & 3u;
+  uint x = p.x ^ p.y;
+  uint v = ((x & 1u) << 3u) | ((p.y & 1u) << 2u) | ((x & 2u) >> 0u) | ((p.y & 2u) >> 1u);
+  return (float(v) + 0.5) / 16.0;
 }

@@ -1,0 +1,487 @@
+#include "editor/EditorApp.h"
+
+#include <vulkan/vulkan.h>  // before GLFW, which then declares glfwCreateWindowSurface
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <set>
+
+#include <glm/geometric.hpp>
+
+#include "core/io/Png.h"
+#include "core/pick/TerrainPick.h"
+#include "core/voxel/Materials.h"
+#include "editor/EditorDocument.h"
+#include "editor/EditorGui.h"
+#include "editor/FlyCamera.h"
+#include "editor/ImGuiLayer.h"
+#include "editor/InputScript.h"
+#include "editor/Settings.h"
+#include "render/GpuResources.h"
+#include "render/Renderer.h"
+#include "render/SwapchainTarget.h"
+#include "render/TerrainTextures.h"
+#include "render/VulkanContext.h"
+
+namespace oe::editor {
+namespace {
+
+Camera overviewCamera(const World& w) {
+  glm::vec3 lo(w.bounds().min), hi(w.bounds().max), size = hi - lo, c = 0.5f * (lo + hi);
+  return Camera::lookAt({c.x - 0.42f * size.x, lo.y + 0.95f * size.y, c.z + 0.62f * size.z},
+                        {c.x + 0.05f * size.x, lo.y + 0.22f * size.y, c.z - 0.05f * size.z}, 60.0f, 16.0f / 9.0f);
+}
+
+// Everything the running editor holds; the GLFW callbacks and the input script reach it through
+// the window's user pointer.
+struct App {
+  EditorOptions options;
+  Settings settings;
+  GLFWwindow* window = nullptr;
+  std::unique_ptr<vk::VulkanContext> ctx;
+  VkSurfaceKHR surface = VK_NULL_HANDLE;
+  std::unique_ptr<render::SwapchainTarget> target;
+  std::unique_ptr<render::Renderer> renderer;
+  std::unique_ptr<ImGuiLayer> gui;
+  std::unique_ptr<EditorDocument> doc;
+  std::unique_ptr<FlyCamera> camera;
+  GuiState state;
+  FlyInput fly;
+  bool looking = false, painting = false;
+  glm::vec2 cursor{0.0f}, lastCursor{0.0f};
+  std::optional<TerrainHit> hover;
+  std::optional<glm::vec3> lastStamp;
+  std::string screenshotPath;  // captured at the end of the next frame
+  vk::Buffer screenshotBuffer;
+  VkExtent2D screenshotExtent{0, 0};
+  double frameMs = 0.0;
+
+  glm::vec2 framebufferScale() const {
+    int ww, wh, fw, fh;
+    glfwGetWindowSize(window, &ww, &wh);
+    glfwGetFramebufferSize(window, &fw, &fh);
+    return {ww > 0 ? float(fw) / float(ww) : 1.0f, wh > 0 ? float(fh) / float(wh) : 1.0f};
+  }
+
+  bool guiWantsMouse() const { return ImGui::GetCurrentContext() && ImGui::GetIO().WantCaptureMouse; }
+  bool guiWantsKeys() const { return ImGui::GetCurrentContext() && ImGui::GetIO().WantCaptureKeyboard; }
+
+  void setDocument(std::unique_ptr<EditorDocument> d) {
+    renderer->clearChunks();
+    renderer->clearInstances();
+    doc = std::move(d);
+    camera = std::make_unique<FlyCamera>(overviewCamera(doc->world()));
+    camera->speed = settings.cameraSpeed;
+    state.status = doc->path().empty() ? "new scene" : "opened " + doc->path();
+    if (!doc->path().empty()) settings.addRecent(doc->path());
+    syncScene(true);
+  }
+
+  // Uploads what edits changed: remeshed chunks and the instances of changed types.
+  void syncScene(bool allInstances = false) {
+    auto changed = doc->remesh();
+    if (!changed.empty()) renderer->updateChunks(doc->world(), doc->mesh(), changed);
+    std::set<uint32_t> types = doc->instances().takeChangedTypes();
+    if (allInstances)
+      for (const Instance& i : doc->instances().all()) types.insert(i.type);
+    if (!types.empty()) {
+      renderer->updateInstances(doc->instances(), doc->library(), types);
+      for (uint32_t t : types)
+        if (!doc->library().model(t)) state.status = "model not drawn: " + doc->library().error(t);
+    }
+  }
+
+  void pickUnderCursor() {
+    hover.reset();
+    VkExtent2D e = target->extent();
+    if (e.width == 0 || e.height == 0) return;
+    glm::vec2 s = framebufferScale();
+    Camera cam = camera->camera();
+    cam.aspect = float(e.width) / float(e.height);
+    Ray ray = cam.rayThroughPixel(cursor.x * s.x, cursor.y * s.y, int(e.width), int(e.height));
+    hover = pickTerrain(doc->world(), doc->mesh(), ray);
+  }
+
+  // One stamp of the tool in hand at the hover point (clicks, and along a drag).
+  void applyTool(bool invert) {
+    if (!hover) return;
+    ToolSettings& t = state.tool;
+    glm::vec3 p = hover->position;
+    std::string err;
+    switch (t.mode) {
+      case Mode::Sculpt:
+      case Mode::Paint: {
+        BrushStroke s = *brushPreset(kBrushPresets[t.brush]);
+        s.centre = p;
+        s.radius = t.mode == Mode::Sculpt && t.brush == 3 ? s.radius : t.radius;
+        s.strength = t.strength;
+        s.falloff = t.falloff;
+        s.material = t.material;
+        if (t.mode == Mode::Paint) s.operation = Operation::Paint;
+        else if (t.brush <= 2) s.operation = t.sculptOperation;
+        if (invert && s.operation == Operation::Add) s.operation = Operation::Subtract;
+        else if (invert && s.operation == Operation::Subtract) s.operation = Operation::Add;
+        if (s.operation == Operation::Flatten) s.planeNormal = hover->normal;
+        auto r = doc->sculpt(s);
+        if (!r) err = r.error();
+        break;
+      }
+      case Mode::Place: {
+        if (invert) {
+          auto r = doc->erase({p, t.radius, t.modelType});
+          if (!r) err = r.error();
+        } else if (t.scatter) {
+          ScatterParams sp;
+          sp.type = t.modelType;
+          sp.centre = p;
+          sp.radius = t.radius;
+          sp.density = t.scatterDensity;
+          sp.seed = uint32_t(doc->undoStack().size() * 7919u + 1u);
+          auto r = doc->scatterModels(sp);
+          if (!r) err = r.error();
+        } else {
+          PlaceParams pp{t.modelType, p, hover->normal, glm::normalize(p - camera->camera().position),
+                         uint32_t(doc->instances().nextId())};
+          auto r = doc->place(pp);
+          if (!r) err = r.error();
+        }
+        break;
+      }
+      case Mode::Erase: {
+        auto r = doc->erase({p, t.radius, std::nullopt});
+        if (!r) err = r.error();
+        break;
+      }
+    }
+    if (!err.empty()) state.status = err;
+    lastStamp = p;
+    syncScene();
+  }
+
+  // Input handlers: GLFW callbacks and InputScript both call these.
+  void onKey(int key, int action, int mods) {
+    bool down = action != GLFW_RELEASE;
+    switch (key) {
+      case GLFW_KEY_W: fly.forward = down; break;
+      case GLFW_KEY_S: fly.back = down && !(mods & GLFW_MOD_CONTROL); break;
+      case GLFW_KEY_A: fly.left = down; break;
+      case GLFW_KEY_D: fly.right = down; break;
+      case GLFW_KEY_Q: fly.down = down; break;
+      case GLFW_KEY_E: fly.up = down; break;
+      case GLFW_KEY_LEFT_SHIFT:
+      case GLFW_KEY_RIGHT_SHIFT: fly.fast = down; break;
+      default: break;
+    }
+    if (action != GLFW_PRESS) return;
+    bool ctrl = mods & GLFW_MOD_CONTROL, shift = mods & GLFW_MOD_SHIFT;
+    if (ctrl && key == GLFW_KEY_Z && !shift) undo();
+    else if ((ctrl && key == GLFW_KEY_Y) || (ctrl && shift && key == GLFW_KEY_Z)) redo();
+    else if (ctrl && key == GLFW_KEY_S) save();
+    else if (!ctrl && key >= GLFW_KEY_1 && key <= GLFW_KEY_4) state.tool.mode = Mode(key - GLFW_KEY_1);
+    else if (!ctrl && key == GLFW_KEY_F && hover) camera->frame(hover->position, std::max(15.0f, 4.0f * state.tool.radius));
+    else if (!ctrl && key == GLFW_KEY_T) state.tool.scatter = !state.tool.scatter;
+    else if (!ctrl && (key == GLFW_KEY_M || key == GLFW_KEY_N)) cycle(key == GLFW_KEY_M ? 1 : -1);
+  }
+
+  // M / N: the next / previous model (Place), material (Paint) or brush (Sculpt).
+  void cycle(int d) {
+    ToolSettings& t = state.tool;
+    if (t.mode == Mode::Place) t.modelType = uint32_t((int(t.modelType) + d + int(doc->catalog().size())) % int(doc->catalog().size()));
+    else if (t.mode == Mode::Paint) t.material = MaterialId((t.material + d + kMaterialCount) % kMaterialCount);
+    else t.brush = (t.brush + d + kBrushPresetCount) % kBrushPresetCount;
+  }
+
+  void onMouseButton(int button, int action, int mods) {
+    if (button == GLFW_MOUSE_BUTTON_RIGHT) looking = action == GLFW_PRESS;
+    if (button != GLFW_MOUSE_BUTTON_LEFT) return;
+    if (action == GLFW_PRESS) {
+      pickUnderCursor();
+      painting = true;
+      lastStamp.reset();
+      applyTool(mods & GLFW_MOD_SHIFT);
+    } else {
+      painting = false;
+    }
+  }
+
+  void onCursor(double x, double y, int mods) {
+    glm::vec2 now{float(x), float(y)};
+    if (looking) camera->look(now.x - cursor.x, now.y - cursor.y);
+    cursor = now;
+    pickUnderCursor();
+    // Dragging: stamps spaced by a fraction of the radius along the stroke (single placements
+    // need a click each).
+    bool stamps = state.tool.mode != Mode::Place || state.tool.scatter || (mods & GLFW_MOD_SHIFT);
+    if (painting && stamps && hover && lastStamp &&
+        glm::length(hover->position - *lastStamp) >= state.tool.spacingFraction * state.tool.radius)
+      applyTool(mods & GLFW_MOD_SHIFT);
+  }
+
+  void onScroll(double dy, int mods) {
+    float k = dy > 0 ? 1.1f : 1.0f / 1.1f;
+    if (mods & GLFW_MOD_CONTROL) state.tool.strength = std::clamp(state.tool.strength * k, 0.02f, 1.0f);
+    else state.tool.radius = std::clamp(state.tool.radius * k, kMinBrushRadius, kMaxBrushRadius);
+  }
+
+  void undo() {
+    if (doc->undo()) state.status = "undone";
+    syncScene();
+  }
+  void redo() {
+    if (doc->redo()) state.status = "redone";
+    syncScene();
+  }
+  void save() {
+    if (doc->path().empty()) {
+      state.openSaveAs = true;
+      return;
+    }
+    Status s = doc->save();
+    state.status = s ? "saved " + doc->path() : s.error();
+    if (s) settings.addRecent(doc->path());
+  }
+
+  void requestScreenshot(const std::string& path) { screenshotPath = path; }
+
+  // After the GUI: copy the frame into a host buffer if a screenshot was asked for.
+  void recordScreenshot(VkCommandBuffer cmd, const render::TargetImage& ti, VkExtent2D e) {
+    if (screenshotPath.empty()) return;
+    vk::destroyBuffer(*ctx, screenshotBuffer);
+    screenshotBuffer = vk::createBuffer(*ctx, VkDeviceSize(e.width) * e.height * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT, true);
+    screenshotExtent = e;
+    vk::transition(cmd, ti.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                   VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
+    VkBufferImageCopy r{};
+    r.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+    r.imageExtent = {e.width, e.height, 1};
+    vkCmdCopyImageToBuffer(cmd, ti.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, screenshotBuffer.buffer, 1, &r);
+    vk::transition(cmd, ti.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                   VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
+  }
+
+  void writeScreenshot() {
+    if (screenshotPath.empty() || !screenshotBuffer.mapped) return;
+    renderer->waitIdle();
+    Image8 im{int(screenshotExtent.width), int(screenshotExtent.height), 4, {}};
+    const auto* p = static_cast<const uint8_t*>(screenshotBuffer.mapped);
+    im.pixels.assign(p, p + size_t(im.width) * size_t(im.height) * 4);
+    VkFormat f = target->format();
+    if (f == VK_FORMAT_B8G8R8A8_SRGB || f == VK_FORMAT_B8G8R8A8_UNORM)
+      for (size_t i = 0; i < im.pixels.size(); i += 4) std::swap(im.pixels[i], im.pixels[i + 2]);
+    for (size_t i = 3; i < im.pixels.size(); i += 4) im.pixels[i] = 255;
+    Status s = writePng(screenshotPath, im);
+    std::printf("%s %s\n", s ? "screenshot" : "screenshot failed:", s ? screenshotPath.c_str() : s.error().c_str());
+    screenshotPath.clear();
+  }
+};
+
+App* appOf(GLFWwindow* w) { return static_cast<App*>(glfwGetWindowUserPointer(w)); }
+int modsNow(GLFWwindow* w) {
+  int m = 0;
+  if (glfwGetKey(w, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS || glfwGetKey(w, GLFW_KEY_RIGHT_SHIFT) == GLFW_PRESS) m |= GLFW_MOD_SHIFT;
+  if (glfwGetKey(w, GLFW_KEY_LEFT_CONTROL) == GLFW_PRESS || glfwGetKey(w, GLFW_KEY_RIGHT_CONTROL) == GLFW_PRESS) m |= GLFW_MOD_CONTROL;
+  return m;
+}
+
+}  // namespace
+
+int runEditor(const EditorOptions& options) {
+  const char* display = std::getenv("DISPLAY");
+  const char* wayland = std::getenv("WAYLAND_DISPLAY");
+  if ((!display || !*display) && (!wayland || !*wayland)) {
+    std::fprintf(stderr,
+                 "outdoor-editor: no display (DISPLAY is not set). The editor needs a window; without one use the "
+                 "headless commands: render (screenshots), apply (edit scripts), new, info, export, ... "
+                 "(outdoor-editor --help). Under a virtual display: xvfb-run outdoor-editor\n");
+    return 2;
+  }
+  if (!glfwInit()) {
+    std::fprintf(stderr, "outdoor-editor: cannot open a window on display %s; use the headless commands (outdoor-editor --help)\n",
+                 display ? display : wayland);
+    return 2;
+  }
+  App app;
+  app.options = options;
+  app.settings = Settings::load();
+  int w = options.width > 0 ? options.width : app.settings.windowWidth;
+  int h = options.height > 0 ? options.height : app.settings.windowHeight;
+  glfwWindowHint(GLFW_CLIENT_API, GLFW_NO_API);
+  glfwWindowHint(GLFW_SCALE_TO_MONITOR, GLFW_TRUE);  // HiDPI: the window keeps its size in points
+  app.window = glfwCreateWindow(w, h, "Outdoor Editor", nullptr, nullptr);
+  if (!app.window) {
+    std::fprintf(stderr, "outdoor-editor: cannot create a window\n");
+    glfwTerminate();
+    return 2;
+  }
+  glfwSetWindowUserPointer(app.window, &app);
+  int code = 0;
+  try {
+    uint32_t n = 0;
+    const char** exts = glfwGetRequiredInstanceExtensions(&n);
+    if (!exts) throw std::runtime_error("GLFW found no Vulkan loader");
+    vk::ContextOptions co;
+    co.validation = options.validation || std::getenv("OE_VK_VALIDATION") != nullptr;
+    co.swapchain = true;
+    co.instanceExtensions.assign(exts, exts + n);
+    auto ctx = vk::VulkanContext::create(co);
+    if (!ctx) throw std::runtime_error(ctx.error());
+    app.ctx = std::move(ctx.value());
+    if (glfwCreateWindowSurface(app.ctx->instance(), app.window, nullptr, &app.surface) != VK_SUCCESS)
+      throw std::runtime_error("cannot create a Vulkan surface for the window");
+    int fw, fh;
+    glfwGetFramebufferSize(app.window, &fw, &fh);
+    VkFormat format = render::SwapchainTarget::chooseFormat(*app.ctx, app.surface);
+    app.renderer = std::make_unique<render::Renderer>(*app.ctx, render::RendererOptions::forDevice(*app.ctx, format));
+    app.target = std::make_unique<render::SwapchainTarget>(*app.ctx, app.surface, VkExtent2D{uint32_t(fw), uint32_t(fh)}, true);
+    // Our callbacks first: the GUI backend chains to them, and they skip what the GUI consumes.
+    glfwSetKeyCallback(app.window, [](GLFWwindow* win, int key, int, int action, int mods) {
+      if (!appOf(win)->guiWantsKeys()) appOf(win)->onKey(key, action, mods);
+    });
+    glfwSetMouseButtonCallback(app.window, [](GLFWwindow* win, int button, int action, int mods) {
+      App& a = *appOf(win);
+      if (!a.guiWantsMouse() || action == GLFW_RELEASE) a.onMouseButton(button, action, mods);
+    });
+    glfwSetCursorPosCallback(app.window, [](GLFWwindow* win, double x, double y) { appOf(win)->onCursor(x, y, modsNow(win)); });
+    glfwSetScrollCallback(app.window, [](GLFWwindow* win, double, double dy) {
+      if (!appOf(win)->guiWantsMouse()) appOf(win)->onScroll(dy, modsNow(win));
+    });
+    app.gui = std::make_unique<ImGuiLayer>(*app.ctx, app.window, format, 3);
+    float xs = 1.0f, ys = 1.0f;
+    glfwGetWindowContentScale(app.window, &xs, &ys);
+    ImGui::GetIO().FontGlobalScale = std::max(1.0f, xs);
+    app.state.swatches = materialSwatches();
+
+    auto doc = options.scene.empty() ? EditorDocument::create("default", {256, 128, 256}, 1) : EditorDocument::open(options.scene);
+    if (!doc) throw std::runtime_error(doc.error());
+    app.setDocument(std::move(doc.value()));
+    if (!options.camera.empty()) {
+      float v[6];
+      if (std::sscanf(options.camera.c_str(), "%f,%f,%f:%f,%f,%f", &v[0], &v[1], &v[2], &v[3], &v[4], &v[5]) != 6)
+        throw std::runtime_error("--camera must be EX,EY,EZ:TX,TY,TZ");
+      app.camera->camera() = Camera::lookAt({v[0], v[1], v[2]}, {v[3], v[4], v[5]}, 60.0f, 16.0f / 9.0f);
+    }
+    std::unique_ptr<InputScript> script;
+    if (!options.script.empty()) {
+      auto s = InputScript::load(options.script);
+      if (!s) throw std::runtime_error(s.error());
+      script = std::make_unique<InputScript>(std::move(s.value()));
+    }
+
+    GuiActions actions;
+    actions.undo = [&] { app.undo(); };
+    actions.redo = [&] { app.redo(); };
+    actions.save = [&] { app.save(); };
+    actions.saveAs = [&](const std::string& p) {
+      Status s = app.doc->saveAs(p);
+      app.state.status = s ? "saved " + p : s.error();
+      if (s) app.settings.addRecent(p);
+    };
+    actions.open = [&](const std::string& p) {
+      auto d = EditorDocument::open(p);
+      if (!d) {
+        app.state.status = d.error();  // the current scene stays as it is
+        return;
+      }
+      app.setDocument(std::move(d.value()));
+    };
+    actions.newScene = [&](const std::string& preset, IVec3 size, uint32_t seed) {
+      auto d = EditorDocument::create(preset, size, seed);
+      if (!d) {
+        app.state.status = d.error();
+        return;
+      }
+      app.setDocument(std::move(d.value()));
+    };
+    actions.quit = [&] { glfwSetWindowShouldClose(app.window, GLFW_TRUE); };
+
+    ScriptHandlers handlers;
+    handlers.key = [&](int key, int action, int mods) { app.onKey(key, action, mods); };
+    handlers.button = [&](int b, int action, int mods) { app.onMouseButton(b, action, mods); };
+    handlers.cursor = [&](double x, double y, int mods) { app.onCursor(x, y, mods); };
+    handlers.scroll = [&](double dy, int mods) { app.onScroll(dy, mods); };
+    handlers.screenshot = [&](const std::string& p) { app.requestScreenshot(p); };
+    handlers.quit = [&] { glfwSetWindowShouldClose(app.window, GLFW_TRUE); };
+
+    auto last = std::chrono::steady_clock::now();
+    bool closing = false;
+    while (true) {
+      glfwPollEvents();
+      if (glfwWindowShouldClose(app.window) && !closing) {
+        closing = true;
+        if (app.doc->modified() && !script) {
+          glfwSetWindowShouldClose(app.window, GLFW_FALSE);  // ask first
+          app.state.confirmQuit = true;
+          closing = false;
+        }
+      }
+      if (closing) break;
+      if (script) script->step(handlers);
+      auto now = std::chrono::steady_clock::now();
+      float dt = std::chrono::duration<float>(now - last).count();
+      app.frameMs = 1000.0 * dt;
+      last = now;
+      if (!app.guiWantsKeys()) app.camera->update(app.fly, script ? 1.0f / 30.0f : dt);
+
+      app.gui->newFrame();
+      GuiFrame frame{*app.doc, app.camera->camera(), app.hover, app.frameMs, app.renderer->lastFrame(), app.settings};
+      drawGui(app.state, frame, actions);
+
+      render::FrameParams fp;
+      fp.camera = app.camera->camera();
+      if (app.hover && !app.guiWantsMouse()) {
+        float r = app.state.tool.mode == Mode::Sculpt && app.state.tool.brush == 3 ? kDrillRadius : app.state.tool.radius;
+        fp.brush = glm::vec4(app.hover->position, r);
+      }
+      auto overlay = [&](VkCommandBuffer cmd, const render::TargetImage& ti, VkExtent2D e) {
+        app.gui->record(cmd, ti.view, e);
+        app.recordScreenshot(cmd, ti, e);
+      };
+      glfwGetFramebufferSize(app.window, &fw, &fh);
+      if (fw == 0 || fh == 0) {
+        ImGui::EndFrame();
+        glfwWaitEventsTimeout(0.05);
+        continue;
+      }
+      bool ok = (uint32_t(fw) == app.target->extent().width && uint32_t(fh) == app.target->extent().height) &&
+                app.renderer->render(fp, *app.target, overlay);
+      if (!ok) {
+        ImGui::EndFrame();
+        app.renderer->waitIdle();
+        app.gui->forgetFramebuffers();
+        app.target->recreate({uint32_t(fw), uint32_t(fh)});
+        continue;
+      }
+      app.writeScreenshot();
+      if (script && script->finished() && app.screenshotPath.empty()) glfwSetWindowShouldClose(app.window, GLFW_TRUE);
+    }
+    app.renderer->waitIdle();
+    int ww, wh;
+    glfwGetWindowSize(app.window, &ww, &wh);
+    if (!script) app.settings.windowWidth = ww, app.settings.windowHeight = wh;
+    app.settings.save();
+    vk::destroyBuffer(*app.ctx, app.screenshotBuffer);
+    app.gui.reset();
+    app.target.reset();
+    app.renderer.reset();
+    size_t messages = app.ctx->validationMessageCount();
+    vkDestroySurfaceKHR(app.ctx->instance(), app.surface, nullptr);
+    app.ctx.reset();
+    if (co.validation && messages > 0) {
+      std::fprintf(stderr, "outdoor-editor: error: %zu Vulkan validation messages\n", messages);
+      code = 3;
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "outdoor-editor: error: %s\n", e.what());
+    code = 1;
+  }
+  glfwDestroyWindow(app.window);
+  glfwTerminate();
+  return code;
+}
+
+}  // namespace oe::editor

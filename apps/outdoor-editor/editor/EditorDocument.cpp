@@ -1,0 +1,91 @@
+#include "editor/EditorDocument.h"
+
+#include <filesystem>
+
+#include "core/voxel/generators/Generator.h"
+
+namespace oe::editor {
+
+EditorDocument::EditorDocument(VoxelFileContents contents, std::string path)
+    : contents_(std::move(contents)), path_(std::move(path)) {
+  mesh_ = std::make_unique<TerrainMesh>(*contents_.world);  // meshed by the first remesh()
+  contents_.world->markAllDirty();
+  library_ = std::make_unique<ModelLibrary>(contents_.catalog,
+                                            ModelLoadContext{std::filesystem::path(path_).parent_path()});
+}
+
+Result<std::unique_ptr<EditorDocument>> EditorDocument::create(const std::string& preset, IVec3 size, uint32_t seed) {
+  Box b = presetBounds(preset, size);
+  if (const char* why = validateWorldBounds(b); *why) return Error{why};
+  std::string err;
+  auto gen = makeGenerator(preset, seed, b, &err);
+  if (!gen) return Error{err};
+  auto world = std::make_unique<World>(b);
+  generateWorld(*world, *gen);
+  world->markAllUnsaved();
+  return std::unique_ptr<EditorDocument>(new EditorDocument(VoxelFileContents(std::move(world), {preset, seed}), ""));
+}
+
+Result<std::unique_ptr<EditorDocument>> EditorDocument::open(const std::string& path) {
+  auto r = loadAnyScene(path);
+  if (!r) return Error{r.error()};
+  return std::unique_ptr<EditorDocument>(new EditorDocument(std::move(r.value()), path));
+}
+
+Status EditorDocument::save() {
+  if (path_.empty()) return Error{"the scene has no file yet: use Save As"};
+  SceneObjects objects{contents_.catalog, contents_.instances};
+  Status s = saveAnyScene(path_, world(), contents_.meta, SaveMode::ChangedChunks, &objects);
+  if (s) modified_ = false;
+  return s;
+}
+
+Status EditorDocument::saveAs(const std::string& path) {
+  SceneObjects objects{contents_.catalog, contents_.instances};
+  Status s = saveAnyScene(path, world(), contents_.meta, SaveMode::Full, &objects);
+  if (s) {
+    path_ = path;
+    modified_ = false;
+  }
+  return s;
+}
+
+template <class F>
+auto EditorDocument::timed(F&& f) {
+  auto t0 = std::chrono::steady_clock::now();
+  auto r = f();
+  lastEditMs_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  if (r) modified_ = true;
+  return r;
+}
+
+Result<SceneSculptResult> EditorDocument::sculpt(const BrushStroke& s) {
+  return timed([&] { return sculptScene(refs(), s, "sculpt"); });
+}
+Result<uint32_t> EditorDocument::place(const PlaceParams& p) {
+  return timed([&] { return placeModel(refs(), p); });
+}
+Result<size_t> EditorDocument::scatterModels(const ScatterParams& p) {
+  return timed([&] { return scatter(refs(), p); });
+}
+Result<size_t> EditorDocument::erase(const EraseParams& p) {
+  return timed([&] { return eraseInstances(refs(), p); });
+}
+
+bool EditorDocument::undo() {
+  if (!undo_.canUndo()) return false;
+  undoScene(refs());
+  modified_ = true;
+  return true;
+}
+
+bool EditorDocument::redo() {
+  if (!undo_.canRedo()) return false;
+  redoScene(refs());
+  modified_ = true;
+  return true;
+}
+
+std::vector<ChunkCoord> EditorDocument::remesh() { return mesh_->update(world(), mesher_); }
+
+}  // namespace oe::editor

@@ -1,0 +1,66 @@
+#pragma once
+// The scene being edited: terrain, meshes, placed models, catalog, undo history and where it is
+// saved. No window and no GPU: the editor's tools call it, tests drive it headless.
+#include <chrono>
+#include <memory>
+#include <string>
+
+#include "core/edit/BrushStroke.h"
+#include "core/io/SceneFile.h"
+#include "core/mesh/MarchingCubes.h"
+#include "core/mesh/TerrainMesh.h"
+#include "core/scene/ModelLibrary.h"
+#include "core/scene/Placement.h"
+#include "core/scene/Resnap.h"
+
+namespace oe::editor {
+
+class EditorDocument {
+ public:
+  // A new scene from a generator preset (default, flat, hills, planet).
+  static Result<std::unique_ptr<EditorDocument>> create(const std::string& preset, IVec3 size, uint32_t seed);
+  // A scene file; on failure nothing is changed and the error says why.
+  static Result<std::unique_ptr<EditorDocument>> open(const std::string& path);
+
+  // Saves to the file it came from (only what changed) / to a new file (all of it).
+  Status save();
+  Status saveAs(const std::string& path);
+
+  World& world() { return *contents_.world; }
+  TerrainMesh& mesh() { return *mesh_; }
+  const Catalog& catalog() const { return contents_.catalog; }
+  InstanceSet& instances() { return contents_.instances; }
+  UndoStack& undoStack() { return undo_; }
+  ModelLibrary& library() { return *library_; }
+  SceneRefs refs() { return {world(), instances(), contents_.catalog, undo_}; }
+  const std::string& path() const { return path_; }
+  bool modified() const { return modified_; }
+  const VoxelFileMeta& meta() const { return contents_.meta; }
+
+  // Edits: each is one undo step (bad parameters change nothing and say why).
+  Result<SceneSculptResult> sculpt(const BrushStroke& stroke);
+  Result<uint32_t> place(const PlaceParams& p);
+  Result<size_t> scatterModels(const ScatterParams& p);
+  Result<size_t> erase(const EraseParams& p);
+  bool undo();
+  bool redo();
+
+  // Remeshes the chunks edits made dirty; returns them (for the renderer).
+  std::vector<ChunkCoord> remesh();
+  double lastEditMilliseconds() const { return lastEditMs_; }
+
+ private:
+  explicit EditorDocument(VoxelFileContents contents, std::string path);
+  template <class F>
+  auto timed(F&& f);
+  VoxelFileContents contents_;
+  std::unique_ptr<TerrainMesh> mesh_;
+  std::unique_ptr<ModelLibrary> library_;
+  UndoStack undo_;
+  MarchingCubes mesher_;
+  std::string path_;
+  bool modified_ = false;
+  double lastEditMs_ = 0.0;
+};
+
+}  // namespace oe::editor

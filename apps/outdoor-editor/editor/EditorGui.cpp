@@ -1,0 +1,284 @@
+#include "editor/EditorGui.h"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include "core/io/GltfExport.h"
+#include "core/io/Heightmap.h"
+#include "core/voxel/Materials.h"
+#include "render/TerrainTextures.h"
+
+namespace oe::editor {
+namespace {
+
+namespace fs = std::filesystem;
+
+ImVec4 display(glm::vec3 linear) {
+  auto s = [](float v) { return v <= 0.0031308f ? 12.92f * v : 1.055f * std::pow(v, 1.0f / 2.4f) - 0.055f; };
+  return ImVec4(s(linear.r), s(linear.g), s(linear.b), 1.0f);
+}
+
+void menuBar(GuiState& st, GuiFrame& f, const GuiActions& a) {
+  if (!ImGui::BeginMainMenuBar()) return;
+  if (ImGui::BeginMenu("File")) {
+    if (ImGui::MenuItem("New...")) st.openNewScene = true;
+    if (ImGui::MenuItem("Open...")) st.fileDialog = GuiState::FileDialog::Open;
+    if (ImGui::BeginMenu("Open Recent", !f.settings.recentFiles.empty())) {
+      for (const std::string& r : f.settings.recentFiles)
+        if (ImGui::MenuItem(r.c_str())) a.open(r);
+      ImGui::EndMenu();
+    }
+    if (ImGui::MenuItem("Save", "Ctrl+S")) a.save();
+    if (ImGui::MenuItem("Save As...")) st.fileDialog = GuiState::FileDialog::SaveAs;
+    ImGui::Separator();
+    if (ImGui::MenuItem("Export glTF...")) st.fileDialog = GuiState::FileDialog::ExportGltf;
+    if (ImGui::MenuItem("Import heightmap...")) st.fileDialog = GuiState::FileDialog::ImportHeightmap;
+    ImGui::Separator();
+    if (ImGui::MenuItem("Quit")) a.quit();
+    ImGui::EndMenu();
+  }
+  if (ImGui::BeginMenu("Edit")) {
+    if (ImGui::MenuItem("Undo", "Ctrl+Z", false, f.doc.undoStack().canUndo())) a.undo();
+    if (ImGui::MenuItem("Redo", "Ctrl+Y", false, f.doc.undoStack().canRedo())) a.redo();
+    ImGui::EndMenu();
+  }
+  ImGui::EndMainMenuBar();
+}
+
+void toolPanel(GuiState& st, GuiFrame& f) {
+  ToolSettings& t = st.tool;
+  ImGui::SetNextWindowPos(ImVec2(8, 28), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(300, 470), ImGuiCond_FirstUseEver);
+  ImGui::Begin("Tools");
+  const char* modes[] = {"1 Sculpt", "2 Paint", "3 Place", "4 Erase"};
+  for (int m = 0; m < 4; ++m) {
+    if (m % 2) ImGui::SameLine(140);
+    if (ImGui::RadioButton(modes[m], int(t.mode) == m)) t.mode = Mode(m);
+  }
+  ImGui::Separator();
+  if (t.mode == Mode::Sculpt) {
+    ImGui::Combo("Brush", &t.brush, kBrushPresets, kBrushPresetCount);
+    if (t.brush <= 2) {
+      int op = t.sculptOperation == Operation::Add ? 0 : 1;
+      const char* ops[] = {"Add", "Subtract"};
+      if (ImGui::Combo("Operation", &op, ops, 2)) t.sculptOperation = op == 0 ? Operation::Add : Operation::Subtract;
+    }
+  }
+  if (t.mode == Mode::Sculpt || t.mode == Mode::Paint) {
+    int fo = int(t.falloff);
+    const char* falloffs[] = {"Constant", "Cosine", "Linear"};  // Falloff order
+    if (ImGui::Combo("Falloff", &fo, falloffs, 3)) t.falloff = Falloff(fo);
+    ImGui::SliderFloat("Strength", &t.strength, 0.02f, 1.0f, "%.2f");
+  }
+  ImGui::SliderFloat("Radius", &t.radius, kMinBrushRadius, kMaxBrushRadius, "%.1f m", ImGuiSliderFlags_Logarithmic);
+  if (t.mode == Mode::Paint) {
+    ImGui::TextUnformatted("Material");
+    for (int m = 0; m < kMaterialCount && m < int(st.swatches.size()); ++m) {
+      if (m % 4) ImGui::SameLine();
+      ImGui::PushID(m);
+      bool selected = t.material == m;
+      if (selected) ImGui::PushStyleColor(ImGuiCol_Border, ImVec4(1, 1, 1, 1));
+      if (ImGui::ColorButton(std::string(materialName(MaterialId(m))).c_str(), display(st.swatches[size_t(m)]),
+                             ImGuiColorEditFlags_NoAlpha, ImVec2(52, 36)))
+        t.material = MaterialId(m);
+      if (selected) ImGui::PopStyleColor();
+      ImGui::PopID();
+    }
+    ImGui::Text("Painting: %s", std::string(materialName(t.material)).c_str());
+  }
+  if (t.mode == Mode::Place) {
+    ImGui::Checkbox("Scatter brush (T)", &t.scatter);
+    if (t.scatter) ImGui::SliderFloat("Density", &t.scatterDensity, -1.0f, 3.0f, t.scatterDensity < 0 ? "type default" : "%.2f /m2");
+    ImGui::TextUnformatted("Model (M / N)");
+    ImGui::BeginChild("models", ImVec2(0, 200), true);
+    const Catalog& c = f.doc.catalog();
+    std::string category;
+    for (uint32_t i = 0; i < c.size(); ++i) {
+      if (c[i].category != category) {
+        category = c[i].category;
+        ImGui::TextDisabled("%s", category.c_str());
+      }
+      if (ImGui::Selectable(("  " + c[i].name).c_str(), t.modelType == i)) t.modelType = i;
+    }
+    ImGui::EndChild();
+    ImGui::TextUnformatted("Shift+click erases this model");
+  }
+  if (t.mode == Mode::Erase) ImGui::TextUnformatted("Click to erase models in the brush");
+  ImGui::Separator();
+  ImGui::TextDisabled("WASD QE fly, Shift faster, right drag look");
+  ImGui::TextDisabled("Scroll: radius, Ctrl+scroll: strength, F: frame");
+  ImGui::End();
+}
+
+void historyPanel(GuiFrame& f) {
+  const UndoStack& u = f.doc.undoStack();
+  ImVec2 size = ImGui::GetIO().DisplaySize;
+  ImGui::SetNextWindowPos(ImVec2(size.x - 228, 28), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(220, 240), ImGuiCond_FirstUseEver);
+  ImGui::Begin("History");
+  for (size_t i = 0; i < u.size(); ++i) {
+    bool done = i < u.undoCount();
+    ImGui::TextColored(done ? ImVec4(1, 1, 1, 1) : ImVec4(0.5f, 0.5f, 0.5f, 1), "%s %s", i + 1 == u.undoCount() ? ">" : " ",
+                       u.label(i).c_str());
+  }
+  if (u.size() == 0) ImGui::TextDisabled("nothing to undo");
+  ImGui::End();
+}
+
+void statusBar(GuiState& st, GuiFrame& f) {
+  ImVec2 size = ImGui::GetIO().DisplaySize;
+  float h = ImGui::GetFrameHeight() + 8;
+  ImGui::SetNextWindowPos(ImVec2(0, size.y - h));
+  ImGui::SetNextWindowSize(ImVec2(size.x, h));
+  ImGui::Begin("status", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings);
+  std::string where = f.hover ? "(" + std::to_string(int(std::lround(f.hover->position.x))) + ", " +
+                                    std::to_string(int(std::lround(f.hover->position.y))) + ", " +
+                                    std::to_string(int(std::lround(f.hover->position.z))) + ")"
+                              : "-";
+  std::string file = f.doc.path().empty() ? "untitled" : fs::path(f.doc.path()).filename().string();
+  ImGui::Text("%s%s | %s | %.1f ms | %zu tris, %zu chunks | %zu models | edit %.1f ms | cursor %s | %s", file.c_str(),
+              f.doc.modified() ? "*" : "", modeName(st.tool.mode), f.frameMs, f.stats.trianglesDrawn + f.stats.modelTriangles,
+              f.stats.chunksDrawn, f.doc.instances().size(), f.doc.lastEditMilliseconds(), where.c_str(), st.status.c_str());
+  ImGui::End();
+}
+
+// A small ImGui file browser: folders to walk, files to pick, a name to type.
+void fileDialog(GuiState& st, GuiFrame& f, const GuiActions& a) {
+  using D = GuiState::FileDialog;
+  if (st.fileDialog == D::None) return;
+  const char* titles[] = {"", "Open scene", "Save scene as", "Export glTF", "Import heightmap"};
+  const char* title = titles[int(st.fileDialog)];
+  if (st.dialogFolder.empty()) st.dialogFolder = fs::current_path().string();
+  if (!ImGui::IsPopupOpen(title)) ImGui::OpenPopup(title);
+  ImGui::SetNextWindowSize(ImVec2(520, 380), ImGuiCond_Appearing);
+  if (!ImGui::BeginPopupModal(title, nullptr)) return;
+  ImGui::TextWrapped("%s", st.dialogFolder.c_str());
+  ImGui::BeginChild("files", ImVec2(0, 250), true);
+  std::error_code ec;
+  if (ImGui::Selectable("..")) st.dialogFolder = fs::path(st.dialogFolder).parent_path().string();
+  std::vector<fs::directory_entry> entries;
+  for (auto it = fs::directory_iterator(st.dialogFolder, ec); !ec && it != fs::directory_iterator(); it.increment(ec))
+    entries.push_back(*it);
+  std::sort(entries.begin(), entries.end(), [](auto& x, auto& y) { return x.path().filename() < y.path().filename(); });
+  for (const auto& e : entries) {
+    std::string name = e.path().filename().string();
+    if (!name.empty() && name[0] == '.') continue;
+    if (e.is_directory(ec)) {
+      if (ImGui::Selectable((name + "/").c_str())) st.dialogFolder = e.path().string();
+    } else if (ImGui::Selectable(name.c_str(), st.dialogName == name)) {
+      st.dialogName = name;
+    }
+  }
+  ImGui::EndChild();
+  char buf[512];
+  std::snprintf(buf, sizeof buf, "%s", st.dialogName.c_str());
+  if (ImGui::InputText("File", buf, sizeof buf)) st.dialogName = buf;
+  bool go = ImGui::Button("OK");
+  ImGui::SameLine();
+  bool cancel = ImGui::Button("Cancel");
+  if (go && !st.dialogName.empty()) {
+    std::string path = (fs::path(st.dialogFolder) / st.dialogName).string();
+    switch (st.fileDialog) {
+      case D::Open: a.open(path); break;
+      case D::SaveAs: a.saveAs(path); break;
+      case D::ExportGltf: {
+        GltfOptions o;
+        o.binary = fs::path(path).extension() != ".gltf";
+        o.materialColours = st.swatches;
+        Status s = exportGltf(path, f.doc.world(), f.doc.mesh(), o);
+        st.status = s ? "exported " + path : s.error();
+        break;
+      }
+      case D::ImportHeightmap: {
+        auto hf = readHeightmapPng(path);
+        if (!hf) {
+          st.status = hf.error();
+          break;
+        }
+        auto w = worldFromHeightmap(hf.value(), 64.0f, 1.0f);
+        if (!w) {
+          st.status = w.error();
+          break;
+        }
+        std::string out = (fs::path(path).replace_extension(".oescene")).string();
+        Status s = saveScene(out, *w.value().world, w.value().meta, SaveMode::Full);
+        if (s) a.open(out);
+        else st.status = s.error();
+        break;
+      }
+      case D::None: break;
+    }
+  }
+  if (go || cancel) {
+    st.fileDialog = D::None;
+    ImGui::CloseCurrentPopup();
+  }
+  ImGui::EndPopup();
+}
+
+void newSceneDialog(GuiState& st, const GuiActions& a) {
+  if (!st.openNewScene) return;
+  if (!ImGui::IsPopupOpen("New scene")) ImGui::OpenPopup("New scene");
+  if (!ImGui::BeginPopupModal("New scene", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+  const char* presets[] = {"default", "flat", "hills", "planet"};
+  ImGui::Combo("Preset", &st.newPreset, presets, 4);
+  ImGui::InputInt3("Size (voxels, x32)", st.newSize);
+  ImGui::InputInt("Seed", &st.newSeed);
+  bool go = ImGui::Button("Create");
+  ImGui::SameLine();
+  bool cancel = ImGui::Button("Cancel");
+  if (go) a.newScene(presets[st.newPreset], {st.newSize[0], st.newSize[1], st.newSize[2]}, uint32_t(std::max(st.newSeed, 0)));
+  if (go || cancel) {
+    st.openNewScene = false;
+    ImGui::CloseCurrentPopup();
+  }
+  ImGui::EndPopup();
+}
+
+void confirmQuit(GuiState& st, GuiFrame& f, const GuiActions& a) {
+  if (!st.confirmQuit) return;
+  if (!ImGui::IsPopupOpen("Unsaved changes")) ImGui::OpenPopup("Unsaved changes");
+  if (!ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+  ImGui::Text("Save the changes to %s before quitting?", f.doc.path().empty() ? "the new scene" : f.doc.path().c_str());
+  bool save = ImGui::Button("Save"), discard = false, cancel = false;
+  ImGui::SameLine();
+  discard = ImGui::Button("Don't save");
+  ImGui::SameLine();
+  cancel = ImGui::Button("Cancel");
+  if (save) {
+    a.save();
+    if (!f.doc.modified()) a.quit();
+  }
+  if (discard) {
+    st.confirmQuit = false;
+    a.quit();
+  }
+  if (save || discard || cancel) {
+    if (!discard) st.confirmQuit = false;
+    ImGui::CloseCurrentPopup();
+  }
+  ImGui::EndPopup();
+}
+
+}  // namespace
+
+std::vector<glm::vec3> materialSwatches() { return render::meanAlbedo(render::makeTerrainTextures(64)); }
+
+void drawGui(GuiState& st, GuiFrame& f, const GuiActions& a) {
+  if (st.openSaveAs) {
+    st.fileDialog = GuiState::FileDialog::SaveAs;
+    st.openSaveAs = false;
+  }
+  menuBar(st, f, a);
+  toolPanel(st, f);
+  historyPanel(f);
+  statusBar(st, f);
+  fileDialog(st, f, a);
+  newSceneDialog(st, a);
+  confirmQuit(st, f, a);
+}
+
+}  // namespace oe::editor

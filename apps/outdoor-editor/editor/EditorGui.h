@@ -1,0 +1,52 @@
+#pragma once
+// The editor's Dear ImGui panels: menu bar, tool panel with material and model palettes, undo
+// history, status bar, and the file and confirmation dialogs. They read the document and call
+// back for anything that changes it.
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "core/pick/TerrainPick.h"
+#include "editor/EditorDocument.h"
+#include "editor/EditorTools.h"
+#include "editor/Settings.h"
+#include "render/Renderer.h"
+
+namespace oe::editor {
+
+struct GuiState {
+  ToolSettings tool;
+  std::string status;
+  std::vector<glm::vec3> swatches;  // mean colour of each terrain material (linear)
+  bool openSaveAs = false, confirmQuit = false;
+  // Dialogs.
+  enum class FileDialog { None, Open, SaveAs, ExportGltf, ImportHeightmap } fileDialog = FileDialog::None;
+  std::string dialogFolder, dialogName;
+  bool openNewScene = false;
+  int newPreset = 0, newSize[3] = {256, 128, 256}, newSeed = 1;
+};
+
+struct GuiFrame {
+  EditorDocument& doc;
+  const Camera& camera;
+  const std::optional<TerrainHit>& hover;
+  double frameMs;
+  const render::FrameStats& stats;
+  Settings& settings;
+};
+
+struct GuiActions {
+  std::function<void()> undo, redo, save, quit;
+  std::function<void(const std::string&)> saveAs, open;
+  std::function<void(const std::string& preset, IVec3 size, uint32_t seed)> newScene;
+};
+
+void drawGui(GuiState& state, GuiFrame& frame, const GuiActions& actions);
+
+// The terrain materials' mean colours, for the palette swatches.
+std::vector<glm::vec3> materialSwatches();
+
+}  // namespace oe::editor

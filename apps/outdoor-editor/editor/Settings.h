@@ -1,0 +1,21 @@
+#pragma once
+// The editor's settings, kept in $XDG_CONFIG_HOME/outdoor-editor/settings.json (or
+// ~/.config/outdoor-editor): window size, recent files, camera speed. A missing or damaged file
+// gives the defaults.
+#include <string>
+#include <vector>
+
+namespace oe::editor {
+
+struct Settings {
+  int windowWidth = 1280, windowHeight = 720;
+  std::vector<std::string> recentFiles;  // newest first, at most 8
+  float cameraSpeed = 30.0f;
+
+  static std::string path();
+  static Settings load();
+  bool save() const;
+  void addRecent(const std::string& file);
+};
+
+}  // namespace oe::editor
