@@ -24,13 +24,10 @@ configure: deps
 build: configure
 	@cmake --build $(BUILD_DIR) -j $(JOBS)
 
-# Until the editor window exists, `run` builds the default scene headlessly, renders it and says so.
+# The editor window on its built-in default scene (without a display it says so and points to
+# the headless commands).
 run: build
-	@$(EDITOR) new $(BUILD_DIR)/default.oescene --preset default
-	@$(EDITOR) info $(BUILD_DIR)/default.oescene
-	@$(EDITOR) export-mesh $(BUILD_DIR)/default.oescene --out $(BUILD_DIR)/default.obj
-	@XDG_RUNTIME_DIR=$${XDG_RUNTIME_DIR:-/tmp} $(EDITOR) render $(BUILD_DIR)/default.oescene --out $(BUILD_DIR)/default.png
-	@$(EDITOR)
+	@XDG_RUNTIME_DIR=$${XDG_RUNTIME_DIR:-/tmp} $(EDITOR)
 
 test: test-unit test-asan
 

@@ -1,7 +1,7 @@
 // Frame time of the default scene (256 x 128 x 256, with its shadow map cached and re-rendered),
-// with 20,000 trees and 200,000 grass billboards on it, and chunk upload cost. Runs on whatever Vulkan device there is: lavapipe here, an H100 through
-// the device tool. Prints frames per second against the bars (10 fps at 1280x720 on lavapipe,
-// 240 fps at 1920x1080 on an H100).
+// with 20,000 trees and 200,000 grass billboards on it, and chunk upload cost. Runs on whatever Vulkan device
+// there is: lavapipe here, an H100 through the device tool. Prints frames per second against the bars (10 fps
+// at 1280x720 on lavapipe, 240 fps at 1920x1080 on an H100).
 //   bench_render [--size WxH] [--msaa N] [--cheap 0|1] [--benchmark_* options]
 // (defaults: RendererOptions::forDevice)
 #include <algorithm>
@@ -36,8 +36,8 @@ struct Scene {
 };
 
 VkExtent2D gSize{1280, 720};
-int gMsaa = 0;         // 0: the device default
-int gCheap = -1;        // < 0: the device default
+int gMsaa = 0;    // 0: the device default
+int gCheap = -1;  // < 0: the device default
 
 Scene& scene() {
   static Scene s = [] {
@@ -58,14 +58,15 @@ Scene& scene() {
     oe::render::RendererOptions o = oe::render::RendererOptions::forDevice(*sc.ctx);
     if (gMsaa) o.msaa = VkSampleCountFlagBits(gMsaa);
     if (gCheap >= 0) o.cheapSampling = gCheap != 0;
-    std::printf("options: %dx MSAA, %s sampling\n", int(o.msaa), o.cheapSampling ? "cheap" : "full tri-planar");
+    std::printf("options: %dx MSAA, %s sampling\n", int(o.msaa),
+                o.cheapSampling ? "cheap" : "full tri-planar");
     sc.renderer = std::make_unique<oe::render::Renderer>(*sc.ctx, o);
     sc.target = std::make_unique<oe::render::OffscreenTarget>(*sc.ctx, gSize);
     sc.renderer->updateChunks(*sc.world, *sc.mesh, sc.chunks);
     glm::vec3 lo(b.min), hi(b.max), size = hi - lo, c = 0.5f * (lo + hi);
     sc.params.camera = oe::Camera::lookAt({c.x - 0.42f * size.x, lo.y + 0.95f * size.y, c.z + 0.62f * size.z},
-                                          {c.x + 0.05f * size.x, lo.y + 0.22f * size.y, c.z - 0.05f * size.z}, 60.0f,
-                                          float(gSize.width) / float(gSize.height));
+                                          {c.x + 0.05f * size.x, lo.y + 0.22f * size.y, c.z - 0.05f * size.z},
+                                          60.0f, float(gSize.width) / float(gSize.height));
     return sc;
   }();
   return s;
@@ -103,7 +104,8 @@ void BM_ChunkUpload(benchmark::State& state) {
   Scene& s = scene();
   glm::vec3 target(-51.0f, 40.0f, 51.0f);
   oe::render::FrameParams p = s.params;
-  if (state.range(1)) p.camera = oe::Camera::lookAt(target + glm::vec3(0, 25, 32), target, 60.0f, 16.0f / 9.0f);
+  if (state.range(1))
+    p.camera = oe::Camera::lookAt(target + glm::vec3(0, 25, 32), target, 60.0f, 16.0f / 9.0f);
   s.renderer->render(p, *s.target);  // the renderer now knows where the camera is
   std::vector<std::pair<float, oe::ChunkCoord>> byDistance;
   for (oe::ChunkCoord c : s.chunks)
@@ -111,14 +113,22 @@ void BM_ChunkUpload(benchmark::State& state) {
       byDistance.push_back({glm::length(glm::vec3(c.origin()) + glm::vec3(16.0f) - target), c});
   std::sort(byDistance.begin(), byDistance.end(), [](auto& a, auto& b) { return a.first < b.first; });
   std::vector<oe::ChunkCoord> some;
-  for (size_t i = 0; i < byDistance.size() && some.size() < size_t(state.range(0)); ++i) some.push_back(byDistance[i].second);
+  for (size_t i = 0; i < byDistance.size() && some.size() < size_t(state.range(0)); ++i)
+    some.push_back(byDistance[i].second);
   for (auto _ : state) s.renderer->updateChunks(*s.world, *s.mesh, some);
-  state.counters["us/chunk"] = benchmark::Counter(double(some.size()) * 1e-6,
-                                                  benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["us/chunk"] =
+      benchmark::Counter(double(some.size()) * 1e-6,
+                         benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
   s.renderer->render(s.params, *s.target);
   s.renderer->updateChunks(*s.world, *s.mesh, s.chunks);  // restore simplified meshes everywhere
 }
-BENCHMARK(BM_ChunkUpload)->Args({8, 1})->Args({8, 0})->Args({64, 1})->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
+BENCHMARK(BM_ChunkUpload)
+    ->Args({8, 1})
+    ->Args({8, 0})
+    ->Args({64, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(1.0);
 
 // The nature load: 20,000 trees (broadleaf, conifer, birch) and 200,000 grass billboards
 // on the default scene, placed at random on the ground, seen from the overview (Arg 0) or from
@@ -139,7 +149,8 @@ Nature& nature() {
       uint32_t t = *nt.catalog.indexOf(name);
       size_t placed = 0;
       while (placed < count) {
-        float x = rng.uniform(float(b.min.x) + 2, float(b.max.x) - 2), z = rng.uniform(float(b.min.z) + 2, float(b.max.z) - 2);
+        float x = rng.uniform(float(b.min.x) + 2, float(b.max.x) - 2),
+              z = rng.uniform(float(b.min.z) + 2, float(b.max.z) - 2);
         auto g = oe::probeGround(*s.world, x, z, float(b.max.y), float(b.min.y), float(b.max.y));
         uint32_t seed = rng.next32();
         if (!g || g->normal.y < 0.75f) continue;
@@ -212,15 +223,16 @@ int main(int argc, char** argv) {
   bool cpu = dev.find("llvmpipe") != std::string::npos;
   double bar = cpu ? 10.0 : 240.0;
   if (frame > 0)
-    std::printf("default scene %ux%u on %s: %.1f fps steady (bar %.0f fps: %s, %.2fx), %.1f fps with shadow update\n",
-                gSize.width, gSize.height, dev.c_str(), 1.0 / frame, bar, 1.0 / frame >= bar ? "PASS" : "FAIL",
-                (1.0 / frame) / bar, shadow > 0 ? 1.0 / shadow : 0.0);
+    std::printf(
+        "default scene %ux%u on %s: %.1f fps steady (bar %.0f fps: %s, %.2fx), %.1f fps with shadow update\n",
+        gSize.width, gSize.height, dev.c_str(), 1.0 / frame, bar, 1.0 / frame >= bar ? "PASS" : "FAIL",
+        (1.0 / frame) / bar, shadow > 0 ? 1.0 / shadow : 0.0);
   for (int view = 0; view < 2; ++view) {
     double t = reporter.find(view ? "BM_FrameNature/1" : "BM_FrameNature/0");
     if (t > 0)
       std::printf("20,000 trees + 200,000 grass, %s, %ux%u on %s: %.1f fps (bar %.0f fps: %s, %.2fx)\n",
-                  view ? "ground view in the forest" : "overview", gSize.width, gSize.height, dev.c_str(), 1.0 / t, bar,
-                  1.0 / t >= bar ? "PASS" : "FAIL", (1.0 / t) / bar);
+                  view ? "ground view in the forest" : "overview", gSize.width, gSize.height, dev.c_str(),
+                  1.0 / t, bar, 1.0 / t >= bar ? "PASS" : "FAIL", (1.0 / t) / bar);
   }
   scene().renderer.reset();
   scene().target.reset();

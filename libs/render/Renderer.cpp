@@ -447,10 +447,12 @@ void Renderer::prepareModelDraws(const Frustum& frustum, glm::vec3 eye, const gl
     for (const InstanceCell& cell : g.cells) {
       if (!frustum.intersectsBox(cell.lo, cell.hi)) continue;
       float dNear = glm::length(glm::clamp(eye, cell.lo, cell.hi) - eye);
-      glm::vec3 farCorner = glm::mix(cell.lo, cell.hi, glm::vec3(glm::lessThan(eye, 0.5f * (cell.lo + cell.hi))));
+      glm::vec3 farCorner =
+          glm::mix(cell.lo, cell.hi, glm::vec3(glm::lessThan(eye, 0.5f * (cell.lo + cell.hi))));
       visibleCells_.push_back({dNear, glm::length(farCorner - eye), &cell});
     }
-    std::sort(visibleCells_.begin(), visibleCells_.end(), [](const auto& a, const auto& b) { return a.dNear < b.dNear; });
+    std::sort(visibleCells_.begin(), visibleCells_.end(),
+              [](const auto& a, const auto& b) { return a.dNear < b.dNear; });
     for (const VisibleCell& vc : visibleCells_) {
       const InstanceCell& cell = *vc.cell;
       float dNear = vc.dNear, dFar = vc.dFar;

@@ -27,11 +27,11 @@ struct RendererOptions {
   VkSampleCountFlagBits msaa = VK_SAMPLE_COUNT_4_BIT;
   uint32_t shadowMapSize = 2048;
   int textureSize = 256;
-  bool cheapSampling = false;       // one material sample per pixel (dominant axis), one shadow tap
-  float lodDistance = 160.0f;       // chunks farther than this (voxels) draw their simplified mesh
-  float impostorDistance = 50.0f;   // trees beyond this are impostors (cross-fading over the last 20%)
-  float grassDistance = 90.0f;      // grass and flowers thin out over the last 30% of this
-  float modelDistance = 500.0f;     // other models fade out over the last 20% of this
+  bool cheapSampling = false;      // one material sample per pixel (dominant axis), one shadow tap
+  float lodDistance = 160.0f;      // chunks farther than this (voxels) draw their simplified mesh
+  float impostorDistance = 50.0f;  // trees beyond this are impostors (cross-fading over the last 20%)
+  float grassDistance = 90.0f;     // grass and flowers thin out over the last 30% of this
+  float modelDistance = 500.0f;    // other models fade out over the last 20% of this
 
   // Defaults for this device: GPUs get the above; CPU devices (lavapipe), where every texture
   // sample is expensive and both sides of a branch run, get no MSAA, cheap sampling, a nearer

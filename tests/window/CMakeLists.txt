@@ -7,3 +7,13 @@ find_program(XVFB_RUN xvfb-run REQUIRED)
 add_test(NAME window.SwapchainPresentsAndSurvivesResize
          COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:oe_window_tests>)
 set_tests_properties(window.SwapchainPresentsAndSurvivesResize PROPERTIES LABELS window ENVIRONMENT "XDG_RUNTIME_DIR=/tmp")
+
+# The editor end to end: the real executable in a real window, driven by recorded input.
+add_executable(oe_editor_e2e_tests EditorE2ETest.cpp)
+target_link_libraries(oe_editor_e2e_tests PRIVATE oe_core oe_warnings GTest::gtest GTest::gtest_main)
+target_compile_definitions(oe_editor_e2e_tests PRIVATE OE_EDITOR_EXE="$<TARGET_FILE:outdoor-editor>")
+add_dependencies(oe_editor_e2e_tests outdoor-editor)
+target_compile_options(oe_editor_e2e_tests PRIVATE -Wno-restrict)  # GCC 12 false positive in std::string (bug 105329)
+add_test(NAME window.EditorEndToEnd
+         COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:oe_editor_e2e_tests>)
+set_tests_properties(window.EditorEndToEnd PROPERTIES LABELS window ENVIRONMENT "XDG_RUNTIME_DIR=/tmp" TIMEOUT 600)

@@ -18,7 +18,8 @@ Runner addEditCommand(CLI::App& app) {
   return [o, size]() {
     if (!size->empty()) {
       auto v = parseFloats(*size, 2, "--size", "x");
-      if (v[0] < 200 || v[1] < 150 || v[0] > 16384 || v[1] > 16384) throw UserError("--size must be at least 200x150");
+      if (v[0] < 200 || v[1] < 150 || v[0] > 16384 || v[1] > 16384)
+        throw UserError("--size must be at least 200x150");
       o->width = int(v[0]), o->height = int(v[1]);
     }
     return editor::runEditor(*o);

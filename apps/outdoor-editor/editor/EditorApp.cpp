@@ -34,7 +34,8 @@ namespace {
 Camera overviewCamera(const World& w) {
   glm::vec3 lo(w.bounds().min), hi(w.bounds().max), size = hi - lo, c = 0.5f * (lo + hi);
   return Camera::lookAt({c.x - 0.42f * size.x, lo.y + 0.95f * size.y, c.z + 0.62f * size.z},
-                        {c.x + 0.05f * size.x, lo.y + 0.22f * size.y, c.z - 0.05f * size.z}, 60.0f, 16.0f / 9.0f);
+                        {c.x + 0.05f * size.x, lo.y + 0.22f * size.y, c.z - 0.05f * size.z}, 60.0f,
+                        16.0f / 9.0f);
 }
 
 // Everything the running editor holds; the GLFW callbacks and the input script reach it through
@@ -122,10 +123,14 @@ struct App {
         s.strength = t.strength;
         s.falloff = t.falloff;
         s.material = t.material;
-        if (t.mode == Mode::Paint) s.operation = Operation::Paint;
-        else if (t.brush <= 2) s.operation = t.sculptOperation;
-        if (invert && s.operation == Operation::Add) s.operation = Operation::Subtract;
-        else if (invert && s.operation == Operation::Subtract) s.operation = Operation::Add;
+        if (t.mode == Mode::Paint)
+          s.operation = Operation::Paint;
+        else if (t.brush <= 2)
+          s.operation = t.sculptOperation;
+        if (invert && s.operation == Operation::Add)
+          s.operation = Operation::Subtract;
+        else if (invert && s.operation == Operation::Subtract)
+          s.operation = Operation::Add;
         if (s.operation == Operation::Flatten) s.planeNormal = hover->normal;
         auto r = doc->sculpt(s);
         if (!r) err = r.error();
@@ -167,33 +172,59 @@ struct App {
   void onKey(int key, int action, int mods) {
     bool down = action != GLFW_RELEASE;
     switch (key) {
-      case GLFW_KEY_W: fly.forward = down; break;
-      case GLFW_KEY_S: fly.back = down && !(mods & GLFW_MOD_CONTROL); break;
-      case GLFW_KEY_A: fly.left = down; break;
-      case GLFW_KEY_D: fly.right = down; break;
-      case GLFW_KEY_Q: fly.down = down; break;
-      case GLFW_KEY_E: fly.up = down; break;
+      case GLFW_KEY_W:
+        fly.forward = down;
+        break;
+      case GLFW_KEY_S:
+        fly.back = down && !(mods & GLFW_MOD_CONTROL);
+        break;
+      case GLFW_KEY_A:
+        fly.left = down;
+        break;
+      case GLFW_KEY_D:
+        fly.right = down;
+        break;
+      case GLFW_KEY_Q:
+        fly.down = down;
+        break;
+      case GLFW_KEY_E:
+        fly.up = down;
+        break;
       case GLFW_KEY_LEFT_SHIFT:
-      case GLFW_KEY_RIGHT_SHIFT: fly.fast = down; break;
-      default: break;
+      case GLFW_KEY_RIGHT_SHIFT:
+        fly.fast = down;
+        break;
+      default:
+        break;
     }
     if (action != GLFW_PRESS) return;
     bool ctrl = mods & GLFW_MOD_CONTROL, shift = mods & GLFW_MOD_SHIFT;
-    if (ctrl && key == GLFW_KEY_Z && !shift) undo();
-    else if ((ctrl && key == GLFW_KEY_Y) || (ctrl && shift && key == GLFW_KEY_Z)) redo();
-    else if (ctrl && key == GLFW_KEY_S) save();
-    else if (!ctrl && key >= GLFW_KEY_1 && key <= GLFW_KEY_4) state.tool.mode = Mode(key - GLFW_KEY_1);
-    else if (!ctrl && key == GLFW_KEY_F && hover) camera->frame(hover->position, std::max(15.0f, 4.0f * state.tool.radius));
-    else if (!ctrl && key == GLFW_KEY_T) state.tool.scatter = !state.tool.scatter;
-    else if (!ctrl && (key == GLFW_KEY_M || key == GLFW_KEY_N)) cycle(key == GLFW_KEY_M ? 1 : -1);
+    if (ctrl && key == GLFW_KEY_Z && !shift)
+      undo();
+    else if ((ctrl && key == GLFW_KEY_Y) || (ctrl && shift && key == GLFW_KEY_Z))
+      redo();
+    else if (ctrl && key == GLFW_KEY_S)
+      save();
+    else if (!ctrl && key >= GLFW_KEY_1 && key <= GLFW_KEY_4)
+      state.tool.mode = Mode(key - GLFW_KEY_1);
+    else if (!ctrl && key == GLFW_KEY_F && hover)
+      camera->frame(hover->position, std::max(15.0f, 4.0f * state.tool.radius));
+    else if (!ctrl && key == GLFW_KEY_T)
+      state.tool.scatter = !state.tool.scatter;
+    else if (!ctrl && (key == GLFW_KEY_M || key == GLFW_KEY_N))
+      cycle(key == GLFW_KEY_M ? 1 : -1);
   }
 
   // M / N: the next / previous model (Place), material (Paint) or brush (Sculpt).
   void cycle(int d) {
     ToolSettings& t = state.tool;
-    if (t.mode == Mode::Place) t.modelType = uint32_t((int(t.modelType) + d + int(doc->catalog().size())) % int(doc->catalog().size()));
-    else if (t.mode == Mode::Paint) t.material = MaterialId((t.material + d + kMaterialCount) % kMaterialCount);
-    else t.brush = (t.brush + d + kBrushPresetCount) % kBrushPresetCount;
+    if (t.mode == Mode::Place)
+      t.modelType =
+          uint32_t((int(t.modelType) + d + int(doc->catalog().size())) % int(doc->catalog().size()));
+    else if (t.mode == Mode::Paint)
+      t.material = MaterialId((t.material + d + kMaterialCount) % kMaterialCount);
+    else
+      t.brush = (t.brush + d + kBrushPresetCount) % kBrushPresetCount;
   }
 
   void onMouseButton(int button, int action, int mods) {
@@ -224,8 +255,10 @@ struct App {
 
   void onScroll(double dy, int mods) {
     float k = dy > 0 ? 1.1f : 1.0f / 1.1f;
-    if (mods & GLFW_MOD_CONTROL) state.tool.strength = std::clamp(state.tool.strength * k, 0.02f, 1.0f);
-    else state.tool.radius = std::clamp(state.tool.radius * k, kMinBrushRadius, kMaxBrushRadius);
+    if (mods & GLFW_MOD_CONTROL)
+      state.tool.strength = std::clamp(state.tool.strength * k, 0.02f, 1.0f);
+    else
+      state.tool.radius = std::clamp(state.tool.radius * k, kMinBrushRadius, kMaxBrushRadius);
   }
 
   void undo() {
@@ -252,14 +285,16 @@ struct App {
   void recordScreenshot(VkCommandBuffer cmd, const render::TargetImage& ti, VkExtent2D e) {
     if (screenshotPath.empty()) return;
     vk::destroyBuffer(*ctx, screenshotBuffer);
-    screenshotBuffer = vk::createBuffer(*ctx, VkDeviceSize(e.width) * e.height * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT, true);
+    screenshotBuffer =
+        vk::createBuffer(*ctx, VkDeviceSize(e.width) * e.height * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT, true);
     screenshotExtent = e;
     vk::transition(cmd, ti.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                    VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
     VkBufferImageCopy r{};
     r.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
     r.imageExtent = {e.width, e.height, 1};
-    vkCmdCopyImageToBuffer(cmd, ti.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, screenshotBuffer.buffer, 1, &r);
+    vkCmdCopyImageToBuffer(cmd, ti.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, screenshotBuffer.buffer, 1,
+                           &r);
     vk::transition(cmd, ti.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
                    VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
   }
@@ -275,16 +310,22 @@ struct App {
       for (size_t i = 0; i < im.pixels.size(); i += 4) std::swap(im.pixels[i], im.pixels[i + 2]);
     for (size_t i = 3; i < im.pixels.size(); i += 4) im.pixels[i] = 255;
     Status s = writePng(screenshotPath, im);
-    std::printf("%s %s\n", s ? "screenshot" : "screenshot failed:", s ? screenshotPath.c_str() : s.error().c_str());
+    std::printf("%s %s\n",
+                s ? "screenshot" : "screenshot failed:", s ? screenshotPath.c_str() : s.error().c_str());
     screenshotPath.clear();
   }
 };
 
-App* appOf(GLFWwindow* w) { return static_cast<App*>(glfwGetWindowUserPointer(w)); }
+App* appOf(GLFWwindow* w) {
+  return static_cast<App*>(glfwGetWindowUserPointer(w));
+}
 int modsNow(GLFWwindow* w) {
   int m = 0;
-  if (glfwGetKey(w, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS || glfwGetKey(w, GLFW_KEY_RIGHT_SHIFT) == GLFW_PRESS) m |= GLFW_MOD_SHIFT;
-  if (glfwGetKey(w, GLFW_KEY_LEFT_CONTROL) == GLFW_PRESS || glfwGetKey(w, GLFW_KEY_RIGHT_CONTROL) == GLFW_PRESS) m |= GLFW_MOD_CONTROL;
+  if (glfwGetKey(w, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS || glfwGetKey(w, GLFW_KEY_RIGHT_SHIFT) == GLFW_PRESS)
+    m |= GLFW_MOD_SHIFT;
+  if (glfwGetKey(w, GLFW_KEY_LEFT_CONTROL) == GLFW_PRESS ||
+      glfwGetKey(w, GLFW_KEY_RIGHT_CONTROL) == GLFW_PRESS)
+    m |= GLFW_MOD_CONTROL;
   return m;
 }
 
@@ -294,14 +335,17 @@ int runEditor(const EditorOptions& options) {
   const char* display = std::getenv("DISPLAY");
   const char* wayland = std::getenv("WAYLAND_DISPLAY");
   if ((!display || !*display) && (!wayland || !*wayland)) {
-    std::fprintf(stderr,
-                 "outdoor-editor: no display (DISPLAY is not set). The editor needs a window; without one use the "
-                 "headless commands: render (screenshots), apply (edit scripts), new, info, export, ... "
-                 "(outdoor-editor --help). Under a virtual display: xvfb-run outdoor-editor\n");
+    std::fprintf(
+        stderr,
+        "outdoor-editor: no display (DISPLAY is not set). The editor needs a window; without one use the "
+        "headless commands: render (screenshots), apply (edit scripts), new, info, export, ... "
+        "(outdoor-editor --help). Under a virtual display: xvfb-run outdoor-editor\n");
     return 2;
   }
   if (!glfwInit()) {
-    std::fprintf(stderr, "outdoor-editor: cannot open a window on display %s; use the headless commands (outdoor-editor --help)\n",
+    std::fprintf(stderr,
+                 "outdoor-editor: cannot open a window on display %s; use the headless commands "
+                 "(outdoor-editor --help)\n",
                  display ? display : wayland);
     return 2;
   }
@@ -336,8 +380,10 @@ int runEditor(const EditorOptions& options) {
     int fw, fh;
     glfwGetFramebufferSize(app.window, &fw, &fh);
     VkFormat format = render::SwapchainTarget::chooseFormat(*app.ctx, app.surface);
-    app.renderer = std::make_unique<render::Renderer>(*app.ctx, render::RendererOptions::forDevice(*app.ctx, format));
-    app.target = std::make_unique<render::SwapchainTarget>(*app.ctx, app.surface, VkExtent2D{uint32_t(fw), uint32_t(fh)}, true);
+    app.renderer =
+        std::make_unique<render::Renderer>(*app.ctx, render::RendererOptions::forDevice(*app.ctx, format));
+    app.target = std::make_unique<render::SwapchainTarget>(*app.ctx, app.surface,
+                                                           VkExtent2D{uint32_t(fw), uint32_t(fh)}, true);
     // Our callbacks first: the GUI backend chains to them, and they skip what the GUI consumes.
     glfwSetKeyCallback(app.window, [](GLFWwindow* win, int key, int, int action, int mods) {
       if (!appOf(win)->guiWantsKeys()) appOf(win)->onKey(key, action, mods);
@@ -346,7 +392,8 @@ int runEditor(const EditorOptions& options) {
       App& a = *appOf(win);
       if (!a.guiWantsMouse() || action == GLFW_RELEASE) a.onMouseButton(button, action, mods);
     });
-    glfwSetCursorPosCallback(app.window, [](GLFWwindow* win, double x, double y) { appOf(win)->onCursor(x, y, modsNow(win)); });
+    glfwSetCursorPosCallback(
+        app.window, [](GLFWwindow* win, double x, double y) { appOf(win)->onCursor(x, y, modsNow(win)); });
     glfwSetScrollCallback(app.window, [](GLFWwindow* win, double, double dy) {
       if (!appOf(win)->guiWantsMouse()) appOf(win)->onScroll(dy, modsNow(win));
     });
@@ -356,12 +403,14 @@ int runEditor(const EditorOptions& options) {
     ImGui::GetIO().FontGlobalScale = std::max(1.0f, xs);
     app.state.swatches = materialSwatches();
 
-    auto doc = options.scene.empty() ? EditorDocument::create("default", {256, 128, 256}, 1) : EditorDocument::open(options.scene);
+    auto doc = options.scene.empty() ? EditorDocument::create("default", {256, 128, 256}, 1)
+                                     : EditorDocument::open(options.scene);
     if (!doc) throw std::runtime_error(doc.error());
     app.setDocument(std::move(doc.value()));
     if (!options.camera.empty()) {
       float v[6];
-      if (std::sscanf(options.camera.c_str(), "%f,%f,%f:%f,%f,%f", &v[0], &v[1], &v[2], &v[3], &v[4], &v[5]) != 6)
+      if (std::sscanf(options.camera.c_str(), "%f,%f,%f:%f,%f,%f", &v[0], &v[1], &v[2], &v[3], &v[4],
+                      &v[5]) != 6)
         throw std::runtime_error("--camera must be EX,EY,EZ:TX,TY,TZ");
       app.camera->camera() = Camera::lookAt({v[0], v[1], v[2]}, {v[3], v[4], v[5]}, 60.0f, 16.0f / 9.0f);
     }
@@ -428,13 +477,15 @@ int runEditor(const EditorOptions& options) {
       if (!app.guiWantsKeys()) app.camera->update(app.fly, script ? 1.0f / 30.0f : dt);
 
       app.gui->newFrame();
-      GuiFrame frame{*app.doc, app.camera->camera(), app.hover, app.frameMs, app.renderer->lastFrame(), app.settings};
+      GuiFrame frame{*app.doc,    app.camera->camera(),      app.hover,
+                     app.frameMs, app.renderer->lastFrame(), app.settings};
       drawGui(app.state, frame, actions);
 
       render::FrameParams fp;
       fp.camera = app.camera->camera();
       if (app.hover && !app.guiWantsMouse()) {
-        float r = app.state.tool.mode == Mode::Sculpt && app.state.tool.brush == 3 ? kDrillRadius : app.state.tool.radius;
+        float r = app.state.tool.mode == Mode::Sculpt && app.state.tool.brush == 3 ? kDrillRadius
+                                                                                   : app.state.tool.radius;
         fp.brush = glm::vec4(app.hover->position, r);
       }
       auto overlay = [&](VkCommandBuffer cmd, const render::TargetImage& ti, VkExtent2D e) {
@@ -457,7 +508,8 @@ int runEditor(const EditorOptions& options) {
         continue;
       }
       app.writeScreenshot();
-      if (script && script->finished() && app.screenshotPath.empty()) glfwSetWindowShouldClose(app.window, GLFW_TRUE);
+      if (script && script->finished() && app.screenshotPath.empty())
+        glfwSetWindowShouldClose(app.window, GLFW_TRUE);
     }
     app.renderer->waitIdle();
     int ww, wh;

@@ -10,9 +10,9 @@
 namespace oe::editor {
 
 struct EditorOptions {
-  std::string scene;       // empty: a new default scene
-  std::string script;      // recorded input (JSON), run from the first frame
-  std::string camera;      // EX,EY,EZ:TX,TY,TZ start camera
+  std::string scene;   // empty: a new default scene
+  std::string script;  // recorded input (JSON), run from the first frame
+  std::string camera;  // EX,EY,EZ:TX,TY,TZ start camera
   bool validation = false;
   int width = 0, height = 0;  // 0: from the settings
 };

@@ -14,7 +14,8 @@ EditorDocument::EditorDocument(VoxelFileContents contents, std::string path)
                                             ModelLoadContext{std::filesystem::path(path_).parent_path()});
 }
 
-Result<std::unique_ptr<EditorDocument>> EditorDocument::create(const std::string& preset, IVec3 size, uint32_t seed) {
+Result<std::unique_ptr<EditorDocument>> EditorDocument::create(const std::string& preset, IVec3 size,
+                                                               uint32_t seed) {
   Box b = presetBounds(preset, size);
   if (const char* why = validateWorldBounds(b); *why) return Error{why};
   std::string err;
@@ -23,7 +24,8 @@ Result<std::unique_ptr<EditorDocument>> EditorDocument::create(const std::string
   auto world = std::make_unique<World>(b);
   generateWorld(*world, *gen);
   world->markAllUnsaved();
-  return std::unique_ptr<EditorDocument>(new EditorDocument(VoxelFileContents(std::move(world), {preset, seed}), ""));
+  return std::unique_ptr<EditorDocument>(
+      new EditorDocument(VoxelFileContents(std::move(world), {preset, seed}), ""));
 }
 
 Result<std::unique_ptr<EditorDocument>> EditorDocument::open(const std::string& path) {
@@ -86,6 +88,8 @@ bool EditorDocument::redo() {
   return true;
 }
 
-std::vector<ChunkCoord> EditorDocument::remesh() { return mesh_->update(world(), mesher_); }
+std::vector<ChunkCoord> EditorDocument::remesh() {
+  return mesh_->update(world(), mesher_);
+}
 
 }  // namespace oe::editor

@@ -64,7 +64,8 @@ void toolPanel(GuiState& st, GuiFrame& f) {
     if (t.brush <= 2) {
       int op = t.sculptOperation == Operation::Add ? 0 : 1;
       const char* ops[] = {"Add", "Subtract"};
-      if (ImGui::Combo("Operation", &op, ops, 2)) t.sculptOperation = op == 0 ? Operation::Add : Operation::Subtract;
+      if (ImGui::Combo("Operation", &op, ops, 2))
+        t.sculptOperation = op == 0 ? Operation::Add : Operation::Subtract;
     }
   }
   if (t.mode == Mode::Sculpt || t.mode == Mode::Paint) {
@@ -73,7 +74,8 @@ void toolPanel(GuiState& st, GuiFrame& f) {
     if (ImGui::Combo("Falloff", &fo, falloffs, 3)) t.falloff = Falloff(fo);
     ImGui::SliderFloat("Strength", &t.strength, 0.02f, 1.0f, "%.2f");
   }
-  ImGui::SliderFloat("Radius", &t.radius, kMinBrushRadius, kMaxBrushRadius, "%.1f m", ImGuiSliderFlags_Logarithmic);
+  ImGui::SliderFloat("Radius", &t.radius, kMinBrushRadius, kMaxBrushRadius, "%.1f m",
+                     ImGuiSliderFlags_Logarithmic);
   if (t.mode == Mode::Paint) {
     ImGui::TextUnformatted("Material");
     for (int m = 0; m < kMaterialCount && m < int(st.swatches.size()); ++m) {
@@ -81,8 +83,8 @@ void toolPanel(GuiState& st, GuiFrame& f) {
       ImGui::PushID(m);
       bool selected = t.material == m;
       if (selected) ImGui::PushStyleColor(ImGuiCol_Border, ImVec4(1, 1, 1, 1));
-      if (ImGui::ColorButton(std::string(materialName(MaterialId(m))).c_str(), display(st.swatches[size_t(m)]),
-                             ImGuiColorEditFlags_NoAlpha, ImVec2(52, 36)))
+      if (ImGui::ColorButton(std::string(materialName(MaterialId(m))).c_str(),
+                             display(st.swatches[size_t(m)]), ImGuiColorEditFlags_NoAlpha, ImVec2(52, 36)))
         t.material = MaterialId(m);
       if (selected) ImGui::PopStyleColor();
       ImGui::PopID();
@@ -91,7 +93,9 @@ void toolPanel(GuiState& st, GuiFrame& f) {
   }
   if (t.mode == Mode::Place) {
     ImGui::Checkbox("Scatter brush (T)", &t.scatter);
-    if (t.scatter) ImGui::SliderFloat("Density", &t.scatterDensity, -1.0f, 3.0f, t.scatterDensity < 0 ? "type default" : "%.2f /m2");
+    if (t.scatter)
+      ImGui::SliderFloat("Density", &t.scatterDensity, -1.0f, 3.0f,
+                         t.scatterDensity < 0 ? "type default" : "%.2f /m2");
     ImGui::TextUnformatted("Model (M / N)");
     ImGui::BeginChild("models", ImVec2(0, 200), true);
     const Catalog& c = f.doc.catalog();
@@ -121,8 +125,8 @@ void historyPanel(GuiFrame& f) {
   ImGui::Begin("History");
   for (size_t i = 0; i < u.size(); ++i) {
     bool done = i < u.undoCount();
-    ImGui::TextColored(done ? ImVec4(1, 1, 1, 1) : ImVec4(0.5f, 0.5f, 0.5f, 1), "%s %s", i + 1 == u.undoCount() ? ">" : " ",
-                       u.label(i).c_str());
+    ImGui::TextColored(done ? ImVec4(1, 1, 1, 1) : ImVec4(0.5f, 0.5f, 0.5f, 1), "%s %s",
+                       i + 1 == u.undoCount() ? ">" : " ", u.label(i).c_str());
   }
   if (u.size() == 0) ImGui::TextDisabled("nothing to undo");
   ImGui::End();
@@ -133,15 +137,17 @@ void statusBar(GuiState& st, GuiFrame& f) {
   float h = ImGui::GetFrameHeight() + 8;
   ImGui::SetNextWindowPos(ImVec2(0, size.y - h));
   ImGui::SetNextWindowSize(ImVec2(size.x, h));
-  ImGui::Begin("status", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings);
+  ImGui::Begin("status", nullptr,
+               ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings);
   std::string where = f.hover ? "(" + std::to_string(int(std::lround(f.hover->position.x))) + ", " +
                                     std::to_string(int(std::lround(f.hover->position.y))) + ", " +
                                     std::to_string(int(std::lround(f.hover->position.z))) + ")"
                               : "-";
   std::string file = f.doc.path().empty() ? "untitled" : fs::path(f.doc.path()).filename().string();
-  ImGui::Text("%s%s | %s | %.1f ms | %zu tris, %zu chunks | %zu models | edit %.1f ms | cursor %s | %s", file.c_str(),
-              f.doc.modified() ? "*" : "", modeName(st.tool.mode), f.frameMs, f.stats.trianglesDrawn + f.stats.modelTriangles,
-              f.stats.chunksDrawn, f.doc.instances().size(), f.doc.lastEditMilliseconds(), where.c_str(), st.status.c_str());
+  ImGui::Text("%s%s | %s | %.1f ms | %zu tris, %zu chunks | %zu models | edit %.1f ms | cursor %s | %s",
+              file.c_str(), f.doc.modified() ? "*" : "", modeName(st.tool.mode), f.frameMs,
+              f.stats.trianglesDrawn + f.stats.modelTriangles, f.stats.chunksDrawn, f.doc.instances().size(),
+              f.doc.lastEditMilliseconds(), where.c_str(), st.status.c_str());
   ImGui::End();
 }
 
@@ -160,9 +166,11 @@ void fileDialog(GuiState& st, GuiFrame& f, const GuiActions& a) {
   std::error_code ec;
   if (ImGui::Selectable("..")) st.dialogFolder = fs::path(st.dialogFolder).parent_path().string();
   std::vector<fs::directory_entry> entries;
-  for (auto it = fs::directory_iterator(st.dialogFolder, ec); !ec && it != fs::directory_iterator(); it.increment(ec))
+  for (auto it = fs::directory_iterator(st.dialogFolder, ec); !ec && it != fs::directory_iterator();
+       it.increment(ec))
     entries.push_back(*it);
-  std::sort(entries.begin(), entries.end(), [](auto& x, auto& y) { return x.path().filename() < y.path().filename(); });
+  std::sort(entries.begin(), entries.end(),
+            [](auto& x, auto& y) { return x.path().filename() < y.path().filename(); });
   for (const auto& e : entries) {
     std::string name = e.path().filename().string();
     if (!name.empty() && name[0] == '.') continue;
@@ -182,8 +190,12 @@ void fileDialog(GuiState& st, GuiFrame& f, const GuiActions& a) {
   if (go && !st.dialogName.empty()) {
     std::string path = (fs::path(st.dialogFolder) / st.dialogName).string();
     switch (st.fileDialog) {
-      case D::Open: a.open(path); break;
-      case D::SaveAs: a.saveAs(path); break;
+      case D::Open:
+        a.open(path);
+        break;
+      case D::SaveAs:
+        a.saveAs(path);
+        break;
       case D::ExportGltf: {
         GltfOptions o;
         o.binary = fs::path(path).extension() != ".gltf";
@@ -205,11 +217,14 @@ void fileDialog(GuiState& st, GuiFrame& f, const GuiActions& a) {
         }
         std::string out = (fs::path(path).replace_extension(".oescene")).string();
         Status s = saveScene(out, *w.value().world, w.value().meta, SaveMode::Full);
-        if (s) a.open(out);
-        else st.status = s.error();
+        if (s)
+          a.open(out);
+        else
+          st.status = s.error();
         break;
       }
-      case D::None: break;
+      case D::None:
+        break;
     }
   }
   if (go || cancel) {
@@ -230,7 +245,9 @@ void newSceneDialog(GuiState& st, const GuiActions& a) {
   bool go = ImGui::Button("Create");
   ImGui::SameLine();
   bool cancel = ImGui::Button("Cancel");
-  if (go) a.newScene(presets[st.newPreset], {st.newSize[0], st.newSize[1], st.newSize[2]}, uint32_t(std::max(st.newSeed, 0)));
+  if (go)
+    a.newScene(presets[st.newPreset], {st.newSize[0], st.newSize[1], st.newSize[2]},
+               uint32_t(std::max(st.newSeed, 0)));
   if (go || cancel) {
     st.openNewScene = false;
     ImGui::CloseCurrentPopup();
@@ -242,7 +259,8 @@ void confirmQuit(GuiState& st, GuiFrame& f, const GuiActions& a) {
   if (!st.confirmQuit) return;
   if (!ImGui::IsPopupOpen("Unsaved changes")) ImGui::OpenPopup("Unsaved changes");
   if (!ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
-  ImGui::Text("Save the changes to %s before quitting?", f.doc.path().empty() ? "the new scene" : f.doc.path().c_str());
+  ImGui::Text("Save the changes to %s before quitting?",
+              f.doc.path().empty() ? "the new scene" : f.doc.path().c_str());
   bool save = ImGui::Button("Save"), discard = false, cancel = false;
   ImGui::SameLine();
   discard = ImGui::Button("Don't save");
@@ -265,7 +283,9 @@ void confirmQuit(GuiState& st, GuiFrame& f, const GuiActions& a) {
 
 }  // namespace
 
-std::vector<glm::vec3> materialSwatches() { return render::meanAlbedo(render::makeTerrainTextures(64)); }
+std::vector<glm::vec3> materialSwatches() {
+  return render::meanAlbedo(render::makeTerrainTextures(64));
+}
 
 void drawGui(GuiState& st, GuiFrame& f, const GuiActions& a) {
   if (st.openSaveAs) {

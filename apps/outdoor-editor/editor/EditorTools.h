@@ -10,10 +10,14 @@ namespace oe::editor {
 enum class Mode : uint8_t { Sculpt, Paint, Place, Erase };
 inline const char* modeName(Mode m) {
   switch (m) {
-    case Mode::Sculpt: return "Sculpt";
-    case Mode::Paint: return "Paint";
-    case Mode::Place: return "Place";
-    case Mode::Erase: return "Erase";
+    case Mode::Sculpt:
+      return "Sculpt";
+    case Mode::Paint:
+      return "Paint";
+    case Mode::Place:
+      return "Place";
+    case Mode::Erase:
+      return "Erase";
   }
   return "?";
 }
@@ -26,12 +30,13 @@ struct ToolSettings {
   Falloff falloff = Falloff::Cosine;
   MaterialId material = 2;  // rock
   uint32_t modelType = 0;
-  bool scatter = false;       // Place: a scatter brush instead of single clicks
-  float scatterDensity = -1;  // < 0: the type's default
+  bool scatter = false;           // Place: a scatter brush instead of single clicks
+  float scatterDensity = -1;      // < 0: the type's default
   float spacingFraction = 0.25f;  // stroke stamps are this fraction of the radius apart
 };
 
-inline constexpr const char* kBrushPresets[] = {"sphere-full", "sphere-smooth", "cube", "drill", "smooth", "flatten", "noise"};
+inline constexpr const char* kBrushPresets[] = {"sphere-full", "sphere-smooth", "cube", "drill",
+                                                "smooth",      "flatten",       "noise"};
 inline constexpr int kBrushPresetCount = 7;
 
 }  // namespace oe::editor

@@ -24,6 +24,8 @@ void FlyCamera::look(float dx, float dy) {
   camera_.pitch = std::clamp(camera_.pitch - dy * sensitivity, -1.55f, 1.55f);
 }
 
-void FlyCamera::frame(glm::vec3 point, float distance) { camera_.position = point - camera_.forward() * distance; }
+void FlyCamera::frame(glm::vec3 point, float distance) {
+  camera_.position = point - camera_.forward() * distance;
+}
 
 }  // namespace oe::editor

@@ -1,15 +1,16 @@
 #include "editor/ImGuiLayer.h"
 
-#include <imgui.h>
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_vulkan.h>
+#include <imgui.h>
 
 #include <stdexcept>
 
 namespace oe::editor {
 namespace {
 void check(VkResult r) {
-  if (r != VK_SUCCESS) throw std::runtime_error("Vulkan error " + std::to_string(int(r)) + " in the GUI layer");
+  if (r != VK_SUCCESS)
+    throw std::runtime_error("Vulkan error " + std::to_string(int(r)) + " in the GUI layer");
 }
 }  // namespace
 
@@ -96,7 +97,8 @@ void ImGuiLayer::forgetFramebuffers() {
 void ImGuiLayer::record(VkCommandBuffer cmd, VkImageView view, VkExtent2D extent) {
   ImGui::Render();
   auto it = framebuffers_.find(view);
-  if (it != framebuffers_.end() && (it->second.second.width != extent.width || it->second.second.height != extent.height)) {
+  if (it != framebuffers_.end() &&
+      (it->second.second.width != extent.width || it->second.second.height != extent.height)) {
     vkDestroyFramebuffer(ctx_.device(), it->second.first, nullptr);
     framebuffers_.erase(it);
     it = framebuffers_.end();

@@ -60,7 +60,8 @@ Result<InputScript> InputScript::parse(const std::string& text) {
     if (e.value("shift", false)) ev.mods |= GLFW_MOD_SHIFT;
     if (e.contains("cursor")) {
       const auto& c = e["cursor"];
-      if (!c.is_array() || c.size() != 2 || !c[0].is_number() || !c[1].is_number()) return bad("cursor must be [x, y]");
+      if (!c.is_array() || c.size() != 2 || !c[0].is_number() || !c[1].is_number())
+        return bad("cursor must be [x, y]");
       ev.kind = Event::Kind::Cursor, ev.x = c[0].get<double>(), ev.y = c[1].get<double>();
     } else if (e.contains("press") || e.contains("release")) {
       const auto& b = e.contains("press") ? e["press"] : e["release"];
@@ -103,9 +104,15 @@ void InputScript::step(const ScriptHandlers& h) {
   while (next_ < events_.size()) {
     const Event& e = events_[next_++];
     switch (e.kind) {
-      case Event::Kind::Cursor: h.cursor(e.x, e.y, e.mods); break;
-      case Event::Kind::Press: h.button(e.code, GLFW_PRESS, e.mods); break;
-      case Event::Kind::Release: h.button(e.code, GLFW_RELEASE, e.mods); break;
+      case Event::Kind::Cursor:
+        h.cursor(e.x, e.y, e.mods);
+        break;
+      case Event::Kind::Press:
+        h.button(e.code, GLFW_PRESS, e.mods);
+        break;
+      case Event::Kind::Release:
+        h.button(e.code, GLFW_RELEASE, e.mods);
+        break;
       case Event::Kind::Key:
         h.key(e.code, GLFW_PRESS, e.mods);
         h.key(e.code, GLFW_RELEASE, e.mods);
@@ -114,10 +121,19 @@ void InputScript::step(const ScriptHandlers& h) {
         h.key(e.code, GLFW_PRESS, e.mods);
         holdKey_ = e.code, holdMods_ = e.mods, wait_ = e.frames;
         return;
-      case Event::Kind::Scroll: h.scroll(e.y, e.mods); break;
-      case Event::Kind::Wait: wait_ = e.frames; return;
-      case Event::Kind::Screenshot: h.screenshot(e.text); wait_ = 1; return;
-      case Event::Kind::Quit: h.quit(); return;
+      case Event::Kind::Scroll:
+        h.scroll(e.y, e.mods);
+        break;
+      case Event::Kind::Wait:
+        wait_ = e.frames;
+        return;
+      case Event::Kind::Screenshot:
+        h.screenshot(e.text);
+        wait_ = 1;
+        return;
+      case Event::Kind::Quit:
+        h.quit();
+        return;
     }
   }
 }

@@ -15,7 +15,7 @@ namespace oe::editor {
 std::string Settings::path() {
   const char* xdg = std::getenv("XDG_CONFIG_HOME");
   const char* home = std::getenv("HOME");
-  std::filesystem::path base = xdg && *xdg ? std::filesystem::path(xdg)
+  std::filesystem::path base = xdg && *xdg     ? std::filesystem::path(xdg)
                                : home && *home ? std::filesystem::path(home) / ".config"
                                                : std::filesystem::path(".");
   return (base / "outdoor-editor" / "settings.json").string();
@@ -30,7 +30,8 @@ Settings Settings::load() {
   auto j = nlohmann::json::parse(ss.str(), nullptr, false);
   if (!j.is_object()) return s;
   auto num = [&](const char* k, auto lo, auto hi, auto& out) {
-    if (j.contains(k) && j[k].is_number() && j[k].template get<double>() >= lo && j[k].template get<double>() <= hi)
+    if (j.contains(k) && j[k].is_number() && j[k].template get<double>() >= lo &&
+        j[k].template get<double>() <= hi)
       out = j[k].template get<std::remove_reference_t<decltype(out)>>();
   };
   num("windowWidth", 200, 16384, s.windowWidth);
@@ -43,7 +44,9 @@ Settings Settings::load() {
 }
 
 bool Settings::save() const {
-  nlohmann::json j = {{"windowWidth", windowWidth}, {"windowHeight", windowHeight}, {"cameraSpeed", cameraSpeed},
+  nlohmann::json j = {{"windowWidth", windowWidth},
+                      {"windowHeight", windowHeight},
+                      {"cameraSpeed", cameraSpeed},
                       {"recentFiles", recentFiles}};
   std::error_code ec;
   std::filesystem::create_directories(std::filesystem::path(path()).parent_path(), ec);

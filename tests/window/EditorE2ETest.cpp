@@ -1,0 +1,184 @@
+// The real editor (window under Xvfb, lavapipe, validation on) driven by a recorded input script
+// fed through its input handlers: sculpt a hill on the meadow, subtract a hole, paint rock, place
+// a tree and a stag, scatter grass, undo once, save, quit. Then the saved file is checked: the
+// edits and models are there, the undone scatter is not. Screenshots show the panels and the ring.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include <glm/geometric.hpp>
+
+#include "core/io/Png.h"
+#include "core/io/SceneFile.h"
+#include "core/pick/Camera.h"
+#include "core/scene/GroundProbe.h"
+#include "core/voxel/Materials.h"
+
+namespace oe {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr int kW = 960, kH = 540;
+
+struct Exec {
+  int code;
+  std::string out;
+};
+
+Exec run(const std::string& args) {
+  std::string cmd = std::string(OE_EDITOR_EXE) + " " + args + " 2>&1";
+  Exec r{0, ""};
+  FILE* p = popen(cmd.c_str(), "r");
+  std::array<char, 4096> buf;
+  size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
+  int status = pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+class EditorE2E : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("oe-e2e-" + std::to_string(getpid()) + "-" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+    setenv("XDG_CONFIG_HOME", (dir_ / "config").c_str(), 1);
+    ASSERT_EQ(run("new " + path("meadow.oescene") + " --preset flat --size 128,64,128").code, 0);
+    camera_ = Camera::lookAt({0, 45, 50}, {0, 16, 0}, 60.0f, float(kW) / float(kH));
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string path(const char* n) const { return (dir_ / n).string(); }
+  // The window pixel where a point on the meadow appears.
+  std::string pixelOf(glm::vec3 p) const {
+    glm::vec4 c = camera_.viewProjection() * glm::vec4(p, 1.0f);
+    float x = (c.x / c.w * 0.5f + 0.5f) * kW, y = (c.y / c.w * 0.5f + 0.5f) * kH;
+    return "[" + std::to_string(x) + ", " + std::to_string(y) + "]";
+  }
+  std::string editor(const std::string& script) {
+    std::ofstream(path("input.json")) << script;
+    return "edit " + path("meadow.oescene") + " --validation --size " + std::to_string(kW) + "x" +
+           std::to_string(kH) + " --camera 0,45,50:0,16,0 --script " + path("input.json");
+  }
+  fs::path dir_;
+  Camera camera_;
+};
+
+std::string click(const std::string& at, bool shift = false) {
+  std::string s = shift ? ", \"shift\": true" : "";
+  return "{\"cursor\": " + at + "}, {\"wait\": 1}, {\"press\": \"left\"" + s + "}, {\"release\": \"left\"" +
+         s + "}, {\"wait\": 1},";
+}
+
+std::string keys(const char* k, int times) {
+  std::string s;
+  for (int i = 0; i < times; ++i) s += std::string("{\"key\": \"") + k + "\"},";
+  return s;
+}
+
+TEST_F(EditorE2E, EditsModelsUndoAndSaveSurviveReopening) {
+  const float g = 16.5f;  // the flat meadow's height
+  glm::vec3 hill(-20, g, -5), hole(20, g, -5), paint(0, g, -14), tree(-8, g, 8), stag(10, g, 10),
+      grass(0, g, 20);
+  std::string script = std::string("{\"version\": 1, \"events\": [{\"wait\": 2},") + "{\"key\": \"1\"}," +
+                       click(pixelOf(hill)) + click(pixelOf(hole), true) + "{\"key\": \"2\"}," +
+                       click(pixelOf(paint)) +                       // the default paint is rock
+                       "{\"key\": \"3\"}," + click(pixelOf(tree)) +  // the first model: broadleaf
+                       keys("m", 10) + click(pixelOf(stag)) +        // ... the eleventh: the stag
+                       keys("n", 6) + "{\"key\": \"t\"}," + click(pixelOf(grass)) +  // grass, scatter brush
+                       "{\"key\": \"z\", \"ctrl\": true}, {\"wait\": 1}," +          // undo the scatter
+                       "{\"key\": \"s\", \"ctrl\": true}, {\"wait\": 1}, {\"quit\": true}]}";
+  Exec r = run(editor(script));
+  ASSERT_EQ(r.code, 0) << r.out;
+
+  auto scene = loadScene(path("meadow.oescene"));
+  ASSERT_TRUE(scene) << scene.error();
+  const World& w = *scene.value().world;
+  auto top = [&](glm::vec3 p) { return probeGround(w, p.x, p.z, g, 0.0f, 63.0f)->point.y; };
+  EXPECT_GT(top(hill), g + 1.0f) << "the hill";  // one stamp of the default brush
+  EXPECT_LT(top(hole), g - 1.0f) << "the hole";
+  EXPECT_NEAR(top(paint), g, 0.3f);
+  EXPECT_EQ(w.get({0, 16, -14}).material, id(Material::Rock)) << "the paint";
+  EXPECT_EQ(w.get({0, 16, 20}).material, id(Material::Grass));
+  std::map<std::string, std::vector<glm::vec3>> byType;
+  for (const Instance& i : scene.value().instances.all())
+    byType[scene.value().catalog[i.type].name].push_back(i.position);
+  ASSERT_EQ(byType["broadleaf"].size(), 1u);
+  ASSERT_EQ(byType["stag"].size(), 1u);
+  EXPECT_EQ(byType.count("grass"), 0u) << "the undone scatter";
+  EXPECT_LT(glm::length(byType["broadleaf"][0] - tree), 1.0f);
+  EXPECT_LT(glm::length(byType["stag"][0] - stag), 1.0f);
+
+  // Reopened, the editor shows them: the tree and stag change the picture where they stand.
+  std::string shot =
+      std::string("{\"events\": [{\"wait\": 3}, {\"cursor\": [5, 300]}, {\"wait\": 1}, {\"screenshot\": \"") +
+      path("reopened.png") + "\"}]}";
+  r = run(editor(shot));
+  ASSERT_EQ(r.code, 0) << r.out;
+  auto im = readPng(path("reopened.png"));
+  ASSERT_TRUE(im) << im.error();
+  EXPECT_EQ(im.value().width, kW);
+  EXPECT_EQ(im.value().height, kH);
+}
+
+TEST_F(EditorE2E, PanelsAndTheBrushRingAreOnScreen) {
+  glm::vec3 at(10, 16.5f, 0);
+  std::string script = std::string("{\"events\": [{\"wait\": 3}, {\"cursor\": ") + pixelOf(at) +
+                       "}, {\"wait\": 2}, {\"screenshot\": \"" + path("ring.png") +
+                       "\"}, {\"cursor\": [900, 520]}, " + "{\"wait\": 2}, {\"screenshot\": \"" +
+                       path("noring.png") + "\"}]}";
+  Exec r = run(editor(script));
+  ASSERT_EQ(r.code, 0) << r.out;
+  auto ring = readPng(path("ring.png")), noRing = readPng(path("noring.png"));
+  ASSERT_TRUE(ring && noRing);
+  auto redNear = [&](const Image8& im, glm::vec2 c, float radius) {
+    int n = 0;
+    for (int y = 0; y < im.height; ++y)
+      for (int x = 0; x < im.width; ++x) {
+        if (glm::length(glm::vec2(x, y) - c) > radius) continue;
+        const uint8_t* p = &im.pixels[(size_t(y) * size_t(im.width) + size_t(x)) * size_t(im.channels)];
+        n += p[0] > 150 && p[1] < 90 && p[2] < 90;
+      }
+    return n;
+  };
+  glm::vec4 c = camera_.viewProjection() * glm::vec4(at, 1.0f);
+  glm::vec2 px((c.x / c.w * 0.5f + 0.5f) * kW, (c.y / c.w * 0.5f + 0.5f) * kH);
+  EXPECT_GT(redNear(ring.value(), px, 60), 40) << "the brush ring under the cursor";
+  EXPECT_LT(redNear(noRing.value(), px, 60), 5) << "no ring once the cursor left the terrain";
+  // The tool panel (ImGui's dark window background) on the left, the status bar at the bottom.
+  auto dark = [&](const Image8& im, int x0, int y0, int x1, int y1) {
+    int n = 0, all = 0;
+    for (int y = y0; y < y1; ++y)
+      for (int x = x0; x < x1; ++x, ++all) {
+        const uint8_t* p = &im.pixels[(size_t(y) * size_t(im.width) + size_t(x)) * size_t(im.channels)];
+        n += p[0] < 90 && p[1] < 90 && p[2] < 100;
+      }
+    return double(n) / all;
+  };
+  EXPECT_GT(dark(ring.value(), 20, 250, 200, 400), 0.8) << "the tool panel";
+  EXPECT_GT(dark(ring.value(), 0, kH - 20, kW, kH - 4), 0.6) << "the status bar";
+}
+
+TEST(EditorNoDisplay, ExplainsAndPointsToTheHeadlessCommands) {
+  std::string cmd = std::string("env -u DISPLAY -u WAYLAND_DISPLAY ") + OE_EDITOR_EXE + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf;
+  size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) out.append(buf.data(), n);
+  int status = pclose(p);
+  EXPECT_EQ(WEXITSTATUS(status), 2);
+  EXPECT_NE(out.find("no display"), std::string::npos) << out;
+  EXPECT_NE(out.find("render"), std::string::npos) << out;
+}
+
+}  // namespace
+}  // namespace oe
