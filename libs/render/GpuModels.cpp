@@ -10,6 +10,7 @@
 #include <glm/geometric.hpp>
 
 #include "core/io/ModelImport.h"
+#include "core/scene/ModelLod.h"
 #include "core/scene/kit/KitTextures.h"
 #include "render/Pipelines.h"
 #include "render/VkCheck.h"
@@ -218,19 +219,24 @@ bool GpuModels::uploadTypes(ModelLibrary& lib, const std::set<uint32_t>& wanted)
       g.billboard = m->billboard->size;
       g.billboardLayer = layerOf(m->billboard->texture);
     } else {
-      for (const ModelPart& p : m->parts) {
-        if (p.indices.empty()) continue;
-        GpuPart gp;
-        gp.firstIndex = uint32_t(cpuIndices_.size());
-        gp.indexCount = uint32_t(p.indices.size());
-        gp.vertexOffset = int32_t(cpuVertices_.size());
-        gp.layer = layerOf(p.texture);
-        gp.cutout = p.kind == PartKind::Cutout;
-        for (const ModelVertex& v : p.vertices) cpuVertices_.push_back({v.position, v.normal, v.uv, v.card});
-        cpuIndices_.insert(cpuIndices_.end(), p.indices.begin(), p.indices.end());
-        g.parts.push_back(gp);
-        g.triangles += p.indices.size() / 3;
-      }
+      auto appendParts = [&](const Model& model, std::vector<GpuPart>& parts, size_t& triangles) {
+        for (const ModelPart& p : model.parts) {
+          if (p.indices.empty()) continue;
+          GpuPart gp;
+          gp.firstIndex = uint32_t(cpuIndices_.size());
+          gp.indexCount = uint32_t(p.indices.size());
+          gp.vertexOffset = int32_t(cpuVertices_.size());
+          gp.layer = layerOf(p.texture);
+          gp.cutout = p.kind == PartKind::Cutout;
+          for (const ModelVertex& v : p.vertices)
+            cpuVertices_.push_back({v.position, v.normal, v.uv, v.card});
+          cpuIndices_.insert(cpuIndices_.end(), p.indices.begin(), p.indices.end());
+          parts.push_back(gp);
+          triangles += p.indices.size() / 3;
+        }
+      };
+      appendParts(*m, g.parts, g.triangles);
+      if (mt.impostor) appendParts(simplifiedModel(*m), g.lodParts, g.lodTriangles);
       if (mt.impostor && impostorsUsed_ + kImpostorViews <= kImpostorLayers)
         captures.push_back({t, foliageColour(*m)});
     }

@@ -34,7 +34,7 @@ struct ModelPush {
 static_assert(sizeof(ModelPush) == 96);
 
 namespace flags {
-inline constexpr float kCutout = 1, kUnlit = 2, kShadowPass = 4, kFadeOut = 8, kImpostor = 16;
+inline constexpr float kCutout = 1, kUnlit = 2, kShadowPass = 4, kFadeOut = 8, kImpostor = 16, kFadeIn = 32;
 }
 
 struct ModelGpuVertex {
@@ -59,6 +59,7 @@ struct InstanceCell {
 struct GpuModelType {
   bool uploaded = false, failed = false;
   std::vector<GpuPart> parts;
+  std::vector<GpuPart> lodParts;       // the middle-distance level (trees): simplified, fewer larger cards
   std::optional<glm::vec2> billboard;  // size (metres)
   float billboardLayer = 0;
   bool impostor = false;
@@ -69,7 +70,7 @@ struct GpuModelType {
   std::string category;
   std::vector<GpuInstance> instances;  // sorted by cell
   std::vector<InstanceCell> cells;
-  size_t triangles = 0;
+  size_t triangles = 0, lodTriangles = 0;
 };
 
 inline constexpr uint32_t kImpostorViews = 8;

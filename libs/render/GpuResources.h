@@ -39,7 +39,7 @@ Image createImage(const VulkanContext& ctx, const ImageDesc& desc);
 void destroyImage(const VulkanContext& ctx, Image& im);
 
 // A full-subresource layout transition with conservative (all commands) synchronization.
-void transition(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, VkImageLayout from, VkImageLayout to,
-                uint32_t mipLevels = 1, uint32_t layers = 1);
+void transition(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, VkImageLayout from,
+                VkImageLayout to, uint32_t mipLevels = 1, uint32_t layers = 1);
 
 }  // namespace oe::vk

@@ -33,8 +33,7 @@ void GpuTerrain::update(const World& world, const TerrainMesh& mesh, std::span<c
   VkDeviceSize total = 0;
   // Simplified index buffers for distant views, in parallel (half the triangles, 0.5 voxel error).
   std::vector<const ChunkMesh*> meshes;
-  for (ChunkCoord c : coords)
-    meshes.push_back(world.containsChunk(c) ? &mesh.mesh(world, c) : nullptr);
+  for (ChunkCoord c : coords) meshes.push_back(world.containsChunk(c) ? &mesh.mesh(world, c) : nullptr);
   if (lodScratch_.size() < meshes.size()) lodScratch_.resize(meshes.size());
   tbb::parallel_for(size_t(0), meshes.size(), [&](size_t i) {
     lodScratch_[i].clear();
@@ -60,13 +59,16 @@ void GpuTerrain::update(const World& world, const TerrainMesh& mesh, std::span<c
     VkDeviceSize vb = m.vertices.size() * sizeof(MeshVertex), ib = m.indices.size() * sizeof(uint32_t);
     VkDeviceSize lb = lodScratch_[lod].size() * sizeof(uint32_t);
     g.buffer = vk::createBuffer(ctx_, vb + ib + lb,
-                                VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, false);
+                                VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_INDEX_BUFFER_BIT |
+                                    VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                                false);
     g.indexOffset = vb;
     g.indexCount = uint32_t(m.indices.size());
     g.lodIndexOffset = vb + ib;
     g.lodIndexCount = uint32_t(lodScratch_[lod].size());
     g.lo = g.hi = m.vertices[0].position;
-    for (const MeshVertex& v : m.vertices) g.lo = glm::min(g.lo, v.position), g.hi = glm::max(g.hi, v.position);
+    for (const MeshVertex& v : m.vertices)
+      g.lo = glm::min(g.lo, v.position), g.hi = glm::max(g.hi, v.position);
     // Normal cone from the face normals.
     glm::vec3 sum(0.0f);
     for (size_t t = 0; t < m.indices.size(); t += 3) {
@@ -93,13 +95,15 @@ void GpuTerrain::update(const World& world, const TerrainMesh& mesh, std::span<c
   if (pending.empty()) return;
   if (staging_.size < total) {
     vk::destroyBuffer(ctx_, staging_);
-    staging_ = vk::createBuffer(ctx_, std::max<VkDeviceSize>(total, VkDeviceSize(1) << 20), VK_BUFFER_USAGE_TRANSFER_SRC_BIT, true);
+    staging_ = vk::createBuffer(ctx_, std::max<VkDeviceSize>(total, VkDeviceSize(1) << 20),
+                                VK_BUFFER_USAGE_TRANSFER_SRC_BIT, true);
   }
   auto* dst = static_cast<uint8_t*>(staging_.mapped);
   for (const Pending& p : pending) {
     std::memcpy(dst + p.stagingOffset, p.mesh->vertices.data(), size_t(p.vertexBytes));
     std::memcpy(dst + p.stagingOffset + p.vertexBytes, p.mesh->indices.data(), size_t(p.indexBytes));
-    std::memcpy(dst + p.stagingOffset + p.vertexBytes + p.indexBytes, lodScratch_[p.lod].data(), size_t(p.lodBytes));
+    std::memcpy(dst + p.stagingOffset + p.vertexBytes + p.indexBytes, lodScratch_[p.lod].data(),
+                size_t(p.lodBytes));
   }
   ctx_.submitAndWait([&](VkCommandBuffer cmd) {
     for (const Pending& p : pending) {

@@ -36,10 +36,14 @@ Image8 OffscreenTarget::readPixels() {
     VkBufferImageCopy region{};
     region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
     region.imageExtent = {e.width, e.height, 1};
-    vkCmdCopyImageToBuffer(cmd, images_[last_].image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, buf.buffer, 1, &region);
+    vkCmdCopyImageToBuffer(cmd, images_[last_].image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, buf.buffer, 1,
+                           &region);
   });
   Image8 im{int(e.width), int(e.height), 4, std::vector<uint8_t>(size_t(bytes))};
   std::memcpy(im.pixels.data(), buf.mapped, size_t(bytes));
+  // The picture is opaque; the alpha the passes leave (alpha-to-coverage writes its coverage
+  // alpha) is not part of it, and viewers would show it as see-through edges.
+  for (size_t i = 3; i < im.pixels.size(); i += 4) im.pixels[i] = 255;
   vk::destroyBuffer(ctx_, buf);
   return im;
 }

@@ -16,7 +16,7 @@ class OffscreenTarget final : public RenderTarget {
   bool acquire(uint32_t slot, TargetImage& out) override;
   void finish(const TargetImage&) override {}
 
-  // Waits for the GPU, then copies the last rendered frame out as RGBA8 (sRGB), top row first.
+  // Waits for the GPU, then copies the last rendered frame out as RGBA8 (sRGB, alpha 255), top row first.
   Image8 readPixels();
 
  private:

@@ -71,6 +71,7 @@ RendererOptions RendererOptions::forDevice(const vk::VulkanContext& ctx, VkForma
     o.lodDistance = 90.0f;
     o.shadowMapSize = 1024;  // 4 MiB instead of 16: shadow lookups stay in the CPU's caches
     o.impostorDistance = 60.0f;
+    o.detailDistance = 15.0f;
     o.grassDistance = 55.0f;
     o.modelDistance = 300.0f;
   }
@@ -412,7 +413,6 @@ void Renderer::prepareModelDraws(const Frustum& frustum, glm::vec3 eye, const gl
   mainDraws_.clear();
   shadowDraws_.clear();
   const auto& types = models_->types();
-  std::vector<GpuInstance> far;  // impostors, appended after the meshes of their type
   for (const GpuModelType& g : types) {
     if (!g.uploaded || g.instances.empty()) continue;
     bool isBillboard = g.billboard.has_value();
@@ -437,11 +437,8 @@ void Renderer::prepareModelDraws(const Frustum& frustum, glm::vec3 eye, const gl
     }
     float end = isBillboard ? opt_.grassDistance : g.impostor ? opt_.impostorDistance : opt_.modelDistance;
     float start = end * (isBillboard ? 0.7f : 0.8f);
-    // Whole cells where they lie entirely on one side of a distance limit; instance by instance in
-    // cells that straddle one (the shaders' fades make the rest invisible), so no more meshes are
-    // drawn than the limits allow.
-    far.clear();
-    uint32_t nearFirst = uint32_t(stream_.size());
+    bool midLevel = g.impostor && !g.lodParts.empty() && opt_.detailDistance < start;
+    float detailEnd = midLevel ? opt_.detailDistance : end, detailStart = 0.8f * detailEnd;
     // Visible cells nearest first, so the depth test rejects hidden foliage before it is shaded.
     visibleCells_.clear();
     for (const InstanceCell& cell : g.cells) {
@@ -452,53 +449,70 @@ void Renderer::prepareModelDraws(const Frustum& frustum, glm::vec3 eye, const gl
       visibleCells_.push_back({dNear, glm::length(farCorner - eye), &cell});
     }
     std::sort(visibleCells_.begin(), visibleCells_.end(),
-              [](const auto& a, const auto& b) { return a.dNear < b.dNear; });
-    for (const VisibleCell& vc : visibleCells_) {
-      const InstanceCell& cell = *vc.cell;
-      float dNear = vc.dNear, dFar = vc.dFar;
-      const GpuInstance* first = g.instances.data() + cell.first;
-      if (dFar < end) {
-        stream_.insert(stream_.end(), first, first + cell.count);
-      } else if (dNear < end) {
-        for (const GpuInstance* i = first; i != first + cell.count; ++i)
-          if (glm::length(glm::vec3(i->posScale) - eye) < end) stream_.push_back(*i);  // beyond: faded out
+              [](const auto& x, const auto& y) { return x.dNear < y.dNear; });
+    // The instances at distances in (lo, hi): whole cells where they lie inside, one by one in
+    // cells that straddle a limit (beyond it the shaders' fades hide them anyway).
+    auto collect = [&](float lo, float hi, std::vector<GpuInstance>& out) {
+      out.clear();
+      for (const VisibleCell& vc : visibleCells_) {
+        if (vc.dFar <= lo || vc.dNear >= hi) continue;
+        const GpuInstance* first = g.instances.data() + vc.cell->first;
+        const GpuInstance* last = first + vc.cell->count;
+        if (vc.dNear >= lo && vc.dFar <= hi) {
+          out.insert(out.end(), first, last);
+          continue;
+        }
+        for (const GpuInstance* i = first; i != last; ++i) {
+          float d = glm::length(glm::vec3(i->posScale) - eye);
+          if (d > lo && d < hi) out.push_back(*i);
+        }
       }
-      if (!g.impostor) continue;
-      if (dNear > start) {
-        far.insert(far.end(), first, first + cell.count);
-      } else if (dFar > start) {
-        for (const GpuInstance* i = first; i != first + cell.count; ++i)
-          if (glm::length(glm::vec3(i->posScale) - eye) > start) far.push_back(*i);  // nearer: not faded in
+    };
+    auto emit = [&](const std::vector<GpuInstance>& list) {
+      uint32_t first = uint32_t(stream_.size());
+      stream_.insert(stream_.end(), list.begin(), list.end());
+      return first;
+    };
+    auto meshDraws = [&](const std::vector<GpuPart>& parts, size_t triangles, uint32_t first, uint32_t n,
+                         glm::vec2 fadeOut, std::optional<glm::vec2> fadeIn) {
+      for (const GpuPart& part : parts) {
+        float f = (part.cutout ? flags::kCutout : 0.0f) + (fadeIn ? flags::kFadeIn : 0.0f);
+        glm::vec2 in = fadeIn.value_or(glm::vec2(0.0f));
+        ModelPush p{viewProj, glm::vec4(part.layer, g.leafCutoff, fadeOut.x, fadeOut.y),
+                    glm::vec4(f, in.x, in.y, 0)};
+        mainDraws_.push_back({part.cutout ? modelCutout_ : modelOpaque_, p, part.indexCount, part.firstIndex,
+                              part.vertexOffset, true, n, first});
       }
-    }
-    uint32_t nearCount = uint32_t(stream_.size()) - nearFirst;
-    uint32_t farFirst = uint32_t(stream_.size());
-    stream_.insert(stream_.end(), far.begin(), far.end());
-    uint32_t farCount = uint32_t(far.size());
-    if (nearCount) {
-      uint32_t first = nearFirst, n = nearCount;
+      stats_.instancesDrawn += n;
+      stats_.modelTriangles += size_t(n) * triangles;
+    };
+    collect(-1.0f, detailEnd, listNear_);
+    if (!listNear_.empty()) {
+      uint32_t first = emit(listNear_), n = uint32_t(listNear_.size());
       if (isBillboard) {
         ModelPush p{viewProj, glm::vec4(g.billboardLayer, 0, start, end),
                     glm::vec4(flags::kCutout + flags::kFadeOut, *g.billboard, 0)};
         mainDraws_.push_back({billboard_, p, 6, 0, 0, false, n, first});
         stats_.billboardsDrawn += n;
       } else {
-        for (const GpuPart& part : g.parts) {
-          ModelPush p{viewProj, glm::vec4(part.layer, g.leafCutoff, start, end),
-                      glm::vec4(part.cutout ? flags::kCutout : 0.0f, 0, 0, 0)};
-          mainDraws_.push_back({part.cutout ? modelCutout_ : modelOpaque_, p, part.indexCount,
-                                part.firstIndex, part.vertexOffset, true, n, first});
-        }
-        stats_.instancesDrawn += n;
-        stats_.modelTriangles += size_t(n) * g.triangles;
+        meshDraws(g.parts, g.triangles, first, n, {detailStart, detailEnd}, std::nullopt);
       }
     }
-    if (farCount) {
-      uint32_t first = farFirst, n = farCount;
-      ModelPush p{viewProj, glm::vec4(g.impostorLayer, 0, start, end),
-                  glm::vec4(flags::kImpostor + flags::kCutout, g.impostorSize, float(kImpostorViews))};
-      mainDraws_.push_back({billboard_, p, 6, 0, 0, false, n, first});
-      stats_.impostorsDrawn += n;
+    if (midLevel) {
+      collect(detailStart, end, listMid_);
+      if (!listMid_.empty())
+        meshDraws(g.lodParts, g.lodTriangles, emit(listMid_), uint32_t(listMid_.size()), {start, end},
+                  glm::vec2(detailStart, detailEnd));
+    }
+    if (g.impostor) {
+      collect(start, 1e30f, listFar_);
+      if (!listFar_.empty()) {
+        uint32_t first = emit(listFar_), n = uint32_t(listFar_.size());
+        ModelPush p{viewProj, glm::vec4(g.impostorLayer, 0, start, end),
+                    glm::vec4(flags::kImpostor + flags::kCutout, g.impostorSize, float(kImpostorViews))};
+        mainDraws_.push_back({billboard_, p, 6, 0, 0, false, n, first});
+        stats_.impostorsDrawn += n;
+      }
     }
   }
   stats_.modelDrawCalls = mainDraws_.size();

@@ -29,7 +29,8 @@ struct RendererOptions {
   int textureSize = 256;
   bool cheapSampling = false;      // one material sample per pixel (dominant axis), one shadow tap
   float lodDistance = 160.0f;      // chunks farther than this (voxels) draw their simplified mesh
-  float impostorDistance = 50.0f;  // trees beyond this are impostors (cross-fading over the last 20%)
+  float detailDistance = 20.0f;    // trees beyond this draw their simplified level (cross-fading)
+  float impostorDistance = 60.0f;  // trees beyond this are impostors (cross-fading over the last 20%)
   float grassDistance = 90.0f;     // grass and flowers thin out over the last 30% of this
   float modelDistance = 500.0f;    // other models fade out over the last 20% of this
 
@@ -141,6 +142,7 @@ class Renderer {
     const InstanceCell* cell;
   };
   std::vector<VisibleCell> visibleCells_;
+  std::vector<GpuInstance> listNear_, listMid_, listFar_;  // per type, reused every frame
   std::array<Frame, 2> frames_;
   uint32_t frameIndex_ = 0;
   bool shadowDirty_ = true;

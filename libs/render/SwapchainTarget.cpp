@@ -17,7 +17,8 @@ VkFormat SwapchainTarget::chooseFormat(const vk::VulkanContext& ctx, VkSurfaceKH
   throw vk::VulkanError("the window surface offers no 8-bit sRGB format");
 }
 
-SwapchainTarget::SwapchainTarget(const vk::VulkanContext& ctx, VkSurfaceKHR surface, VkExtent2D extent, bool vsync)
+SwapchainTarget::SwapchainTarget(const vk::VulkanContext& ctx, VkSurfaceKHR surface, VkExtent2D extent,
+                                 bool vsync)
     : ctx_(ctx), surface_(surface), vsync_(vsync) {
   VkSemaphoreCreateInfo si{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
   for (VkSemaphore& s : acquired_) OE_VK(vkCreateSemaphore(ctx.device(), &si, nullptr, &s));
@@ -50,7 +51,9 @@ void SwapchainTarget::create(VkExtent2D want) {
     std::vector<VkPresentModeKHR> modes(n);
     vkGetPhysicalDeviceSurfacePresentModesKHR(ctx_.physicalDevice(), surface_, &n, modes.data());
     for (VkPresentModeKHR m : modes)
-      if (m == VK_PRESENT_MODE_MAILBOX_KHR || (m == VK_PRESENT_MODE_IMMEDIATE_KHR && mode == VK_PRESENT_MODE_FIFO_KHR)) mode = m;
+      if (m == VK_PRESENT_MODE_MAILBOX_KHR ||
+          (m == VK_PRESENT_MODE_IMMEDIATE_KHR && mode == VK_PRESENT_MODE_FIFO_KHR))
+        mode = m;
   }
   VkSwapchainCreateInfoKHR ci{VK_STRUCTURE_TYPE_SWAPCHAIN_CREATE_INFO_KHR};
   ci.surface = surface_;
@@ -66,7 +69,8 @@ void SwapchainTarget::create(VkExtent2D want) {
   ci.presentMode = mode;
   ci.clipped = VK_TRUE;
   VkBool32 supported = VK_FALSE;
-  OE_VK(vkGetPhysicalDeviceSurfaceSupportKHR(ctx_.physicalDevice(), ctx_.queueFamily(), surface_, &supported));
+  OE_VK(
+      vkGetPhysicalDeviceSurfaceSupportKHR(ctx_.physicalDevice(), ctx_.queueFamily(), surface_, &supported));
   if (!supported) throw vk::VulkanError("the graphics queue cannot present to this window");
   OE_VK(vkCreateSwapchainKHR(dev, &ci, nullptr, &swapchain_));
   uint32_t n = 0;
@@ -115,7 +119,8 @@ void SwapchainTarget::recreate(VkExtent2D extent) {
 
 bool SwapchainTarget::acquire(uint32_t slot, TargetImage& out) {
   if (outOfDate_ || extent_.width == 0 || extent_.height == 0) return false;
-  VkResult r = vkAcquireNextImageKHR(ctx_.device(), swapchain_, UINT64_MAX, acquired_[slot & 1], VK_NULL_HANDLE, &current_);
+  VkResult r = vkAcquireNextImageKHR(ctx_.device(), swapchain_, UINT64_MAX, acquired_[slot & 1],
+                                     VK_NULL_HANDLE, &current_);
   if (r == VK_ERROR_OUT_OF_DATE_KHR) {
     outOfDate_ = true;
     return false;
@@ -138,8 +143,10 @@ void SwapchainTarget::finish(const TargetImage& image) {
   pi.pSwapchains = &swapchain_;
   pi.pImageIndices = &current_;
   VkResult r = vkQueuePresentKHR(ctx_.queue(), &pi);
-  if (r == VK_ERROR_OUT_OF_DATE_KHR || r == VK_SUBOPTIMAL_KHR) outOfDate_ = true;
-  else if (r != VK_SUCCESS) vk::fail(r, "vkQueuePresentKHR");
+  if (r == VK_ERROR_OUT_OF_DATE_KHR || r == VK_SUBOPTIMAL_KHR)
+    outOfDate_ = true;
+  else if (r != VK_SUCCESS)
+    vk::fail(r, "vkQueuePresentKHR");
 }
 
 }  // namespace oe::render

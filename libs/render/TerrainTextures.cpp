@@ -60,8 +60,12 @@ float cells(float u, float v, int freq, uint32_t seed) {
   return best;
 }
 
-Rgb mix(Rgb a, Rgb b, float t) { return {a.r + (b.r - a.r) * t, a.g + (b.g - a.g) * t, a.b + (b.b - a.b) * t}; }
-Rgb scale(Rgb a, float s) { return {a.r * s, a.g * s, a.b * s}; }
+Rgb mix(Rgb a, Rgb b, float t) {
+  return {a.r + (b.r - a.r) * t, a.g + (b.g - a.g) * t, a.b + (b.b - a.b) * t};
+}
+Rgb scale(Rgb a, float s) {
+  return {a.r * s, a.g * s, a.b * s};
+}
 
 // Linear albedo and blend height of material m at tile coordinates (u, v).
 void shade(MaterialId m, float u, float v, Rgb* c, float* h) {
@@ -85,7 +89,8 @@ void shade(MaterialId m, float u, float v, Rgb* c, float* h) {
       break;
     case Material::Rock: {
       float cracks = std::pow(1.0f - std::fabs(fbm(u, v, 8, 4, s + 4)), 8.0f);
-      *c = scale(mix({0.22f, 0.21f, 0.20f}, {0.38f, 0.36f, 0.33f}, 0.5f + 0.5f * n1), (0.85f + 0.2f * n2) * (1.0f - 0.3f * cracks));
+      *c = scale(mix({0.22f, 0.21f, 0.20f}, {0.38f, 0.36f, 0.33f}, 0.5f + 0.5f * n1),
+                 (0.85f + 0.2f * n2) * (1.0f - 0.3f * cracks));
       *h = 0.7f + 0.3f * n1 - 0.4f * cracks;
       break;
     }
@@ -135,7 +140,8 @@ void shade(MaterialId m, float u, float v, Rgb* c, float* h) {
     }
     case Material::ForestFloor: {
       float leaf = cells(u, v, 24, s + 6);
-      *c = scale(mix({0.14f, 0.09f, 0.04f}, {0.24f, 0.20f, 0.08f}, std::clamp(leaf * 1.5f, 0.0f, 1.0f)), 0.85f + 0.2f * n1);
+      *c = scale(mix({0.14f, 0.09f, 0.04f}, {0.24f, 0.20f, 0.08f}, std::clamp(leaf * 1.5f, 0.0f, 1.0f)),
+                 0.85f + 0.2f * n1);
       *h = 0.4f + 0.3f * leaf;
       break;
     }
@@ -180,12 +186,16 @@ float materialTiling(MaterialId m) {
     case Material::Rock:
     case Material::Granite:
     case Material::Sandstone:
-    case Material::Basalt: return 9.0f;
+    case Material::Basalt:
+      return 9.0f;
     case Material::Snow:
-    case Material::Ice: return 12.0f;
+    case Material::Ice:
+      return 12.0f;
     case Material::Gravel:
-    case Material::Pebbles: return 3.0f;
-    default: return 5.0f;
+    case Material::Pebbles:
+      return 3.0f;
+    default:
+      return 5.0f;
   }
 }
 

@@ -11,7 +11,7 @@
 namespace oe::render {
 
 struct TextureArray {
-  int size = 0;                // width = height of mip 0
+  int size = 0;  // width = height of mip 0
   int layers = 0;
   int mipLevels = 0;
   // mips[level] holds `layers` images of (size >> level)^2 RGBA8 pixels, layer after layer.

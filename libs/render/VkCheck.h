@@ -17,8 +17,8 @@ const char* resultName(VkResult r);
 
 }  // namespace oe::vk
 
-#define OE_VK(call)                                  \
-  do {                                               \
-    VkResult oe_vk_result_ = (call);                 \
+#define OE_VK(call)                                                        \
+  do {                                                                     \
+    VkResult oe_vk_result_ = (call);                                       \
     if (oe_vk_result_ != VK_SUCCESS) ::oe::vk::fail(oe_vk_result_, #call); \
   } while (0)

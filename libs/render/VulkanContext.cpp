@@ -19,13 +19,16 @@ bool hasLayer(const char* name) {
 }
 }  // namespace
 
-VkBool32 VulkanContext::onMessage(VkDebugUtilsMessageSeverityFlagBitsEXT severity, VkDebugUtilsMessageTypeFlagsEXT,
+VkBool32 VulkanContext::onMessage(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
+                                  VkDebugUtilsMessageTypeFlagsEXT,
                                   const VkDebugUtilsMessengerCallbackDataEXT* data, void* user) {
   auto* self = static_cast<VulkanContext*>(user);
-  if (severity & (VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT)) {
+  if (severity &
+      (VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT)) {
     self->validationCount_++;
     std::lock_guard lock(self->messagesMutex_);
-    if (self->messages_.size() < 100) self->messages_.push_back(data->pMessage ? data->pMessage : "(no message)");
+    if (self->messages_.size() < 100)
+      self->messages_.push_back(data->pMessage ? data->pMessage : "(no message)");
     std::fprintf(stderr, "vulkan validation: %s\n", data->pMessage ? data->pMessage : "");
   }
   return VK_FALSE;
@@ -54,8 +57,10 @@ Result<std::unique_ptr<VulkanContext>> VulkanContext::create(const ContextOption
     app.pApplicationName = "Outdoor Editor";
     app.apiVersion = VK_API_VERSION_1_3;
     VkDebugUtilsMessengerCreateInfoEXT dbg{VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
-    dbg.messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
-    dbg.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
+    dbg.messageSeverity =
+        VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
+    dbg.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT |
+                      VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
                       VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT;
     dbg.pfnUserCallback = &VulkanContext::onMessage;
     dbg.pUserData = c.get();
@@ -94,8 +99,9 @@ Result<std::unique_ptr<VulkanContext>> VulkanContext::create(const ContextOption
       vkGetPhysicalDeviceQueueFamilyProperties(d, &qn, qs.data());
       for (uint32_t i = 0; i < qn; ++i) {
         if (!(qs[i].queueFlags & VK_QUEUE_GRAPHICS_BIT)) continue;
-        int score = p.deviceType == VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU ? 3
-                    : p.deviceType == VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU ? 2 : 1;
+        int score = p.deviceType == VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU     ? 3
+                    : p.deviceType == VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU ? 2
+                                                                             : 1;
         if (score > bestScore) bestScore = score, c->physical_ = d, c->queueFamily_ = i;
         break;
       }

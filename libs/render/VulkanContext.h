@@ -14,9 +14,9 @@
 namespace oe::vk {
 
 struct ContextOptions {
-  bool validation = false;                       // enable VK_LAYER_KHRONOS_validation
-  std::vector<const char*> instanceExtensions;   // e.g. from glfwGetRequiredInstanceExtensions
-  bool swapchain = false;                        // enable VK_KHR_swapchain on the device
+  bool validation = false;                      // enable VK_LAYER_KHRONOS_validation
+  std::vector<const char*> instanceExtensions;  // e.g. from glfwGetRequiredInstanceExtensions
+  bool swapchain = false;                       // enable VK_KHR_swapchain on the device
 };
 
 class VulkanContext {
@@ -48,7 +48,8 @@ class VulkanContext {
 
  private:
   VulkanContext() = default;
-  static VKAPI_ATTR VkBool32 VKAPI_CALL onMessage(VkDebugUtilsMessageSeverityFlagBitsEXT, VkDebugUtilsMessageTypeFlagsEXT,
+  static VKAPI_ATTR VkBool32 VKAPI_CALL onMessage(VkDebugUtilsMessageSeverityFlagBitsEXT,
+                                                  VkDebugUtilsMessageTypeFlagsEXT,
                                                   const VkDebugUtilsMessengerCallbackDataEXT*, void*);
   VkInstance instance_ = VK_NULL_HANDLE;
   VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;

@@ -5,6 +5,9 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <set>
+
+#include <glm/geometric.hpp>
 
 #include <unistd.h>
 
@@ -12,6 +15,7 @@
 #include "core/io/Png.h"
 #include "core/scene/Catalog.h"
 #include "core/scene/ModelLibrary.h"
+#include "core/scene/ModelLod.h"
 #include "core/scene/ScenePaths.h"
 #include "core/util/Base64.h"
 
@@ -245,6 +249,40 @@ TEST(ModelImport, BadFilesGiveAnErrorAndLeaveTheCatalogUnchanged) {
   ModelLibrary lib(c, {d});
   EXPECT_TRUE(lib.model(ok.value()));
   fs::remove_all(d);
+}
+
+}  // namespace
+}  // namespace oe
+
+namespace oe {
+namespace {
+
+TEST(ModelLod, SimplifiedTreesKeepTheirShapeWithFewerTriangles) {
+  Catalog c = Catalog::builtIn();
+  ModelLibrary lib(c, {});
+  for (const char* name : {"broadleaf", "conifer", "birch"}) {
+    const Model& m = *lib.model(*c.indexOf(name));
+    Model s = simplifiedModel(m);
+    EXPECT_LT(s.triangleCount(), m.triangleCount() * 7 / 10) << name;
+    auto cards = [](const Model& x) {
+      std::set<uint32_t> ids;
+      double area = 0;
+      for (const ModelPart& p : x.parts)
+        for (size_t t = 0; t + 2 < p.indices.size(); t += 3) {
+          const ModelVertex &a = p.vertices[p.indices[t]], &b = p.vertices[p.indices[t + 1]],
+                            &d = p.vertices[p.indices[t + 2]];
+          if (!a.card) continue;
+          ids.insert(a.card);
+          area += 0.5 * glm::length(glm::cross(b.position - a.position, d.position - a.position));
+        }
+      return std::pair<size_t, double>(ids.size(), area);
+    };
+    auto [n0, a0] = cards(m);
+    auto [n1, a1] = cards(s);
+    EXPECT_NEAR(double(n1) / double(n0), 0.5, 0.1) << name;
+    EXPECT_NEAR(a1 / a0, 1.0, 0.2) << name;  // the grown cards cover about the same area
+    EXPECT_NEAR(s.boundsMax.y, m.boundsMax.y, 0.25f * m.boundsMax.y) << name;
+  }
 }
 
 }  // namespace

@@ -31,7 +31,11 @@ void main() {
     }
   }
   // Dithered cross-fade towards the impostor: this level thins out as the impostor fills in.
-  if (!hasFlag(kShadowPass) && bayer4(gl_FragCoord.xy) < fadeAmount(inInstance)) discard;
+  if (!hasFlag(kShadowPass)) {
+    float b = bayer4(gl_FragCoord.xy);
+    if (b < fadeAmount(inInstance)) discard;
+    if (hasFlag(kFadeIn) && b >= fadeInAmount(inInstance)) discard;  // the nearer level still shows
+  }
   if (hasFlag(kShadowPass)) {
     outColor = vec4(0.0);
     return;

@@ -69,7 +69,10 @@ void dilateTransparentTexels(Image8& img) {
   int w = img.width, h = img.height;
   std::vector<uint8_t> filled(size_t(w) * h, 0);
   std::vector<int> frontier, next;
-  for (int i = 0; i < w * h; ++i) filled[size_t(i)] = img.pixels[size_t(i) * 4 + 3] > 0;
+  // Soft-edge texels too take the colour of the opaque ones next to them: drawn with antialiasing
+  // over the empty canvas, their colour is mixed with it, which alpha-to-coverage would show as
+  // a pale outline around every card.
+  for (int i = 0; i < w * h; ++i) filled[size_t(i)] = img.pixels[size_t(i) * 4 + 3] >= 250;
   // The first ring: transparent texels next to a filled one.
   auto ringOf = [&](const std::vector<int>* from) {
     std::vector<int> ring;
