@@ -102,6 +102,7 @@ Runner addRenderCommand(CLI::App& app) {
       // interactive settings (which on CPU devices drop MSAA and most texture samples).
       render::RendererOptions ro =
           o->fast ? render::RendererOptions::forDevice(*ctx.value()) : render::RendererOptions{};
+      if (!o->fast) ro.detailDistance = 60.0f, ro.impostorDistance = 160.0f, ro.grassDistance = 120.0f;
       render::Renderer renderer(*ctx.value(), ro);
       render::OffscreenTarget target(*ctx.value(), {uint32_t(size[0]), uint32_t(size[1])});
       renderer.updateChunks(*world, mesh, changed);
