@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/io/SceneJson.h"
+#include "core/scene/Placement.h"
 #include "core/util/Base64.h"
 #include "core/voxel/generators/Generator.h"
 
@@ -55,16 +56,57 @@ TEST_F(SceneJson, WrongTypesAndDamageAreRefused) {
     ASSERT_FALSE(r.ok()) << needle;
     EXPECT_NE(r.error().find(needle), std::string::npos) << r.error();
   };
-  { auto d = doc; d["version"] = 2; expectError(d, "newer"); }
-  { auto d = doc; d["version"] = "one"; expectError(d, "version"); }
-  { auto d = doc; d["format"] = "other"; expectError(d, "format"); }
-  { auto d = doc; d["bounds"]["min"] = {0, 0}; expectError(d, "bounds"); }
-  { auto d = doc; d["bounds"]["max"][0] = 33; expectError(d, "multiples"); }
-  { auto d = doc; d["seed"] = -4; expectError(d, "seed"); }
-  { auto d = doc; d["chunks"] = "all"; expectError(d, "chunks"); }
-  { auto d = doc; d["chunks"][0]["c"] = {99, 0, 0}; expectError(d, "outside"); }
-  { auto d = doc; d["chunks"].push_back(d["chunks"][0]); expectError(d, "twice"); }
-  { auto d = doc; d["chunks"][0].erase("zstd"); d["chunks"][0].erase("uniform"); expectError(d, "neither"); }
+  {
+    auto d = doc;
+    d["version"] = 2;
+    expectError(d, "newer");
+  }
+  {
+    auto d = doc;
+    d["version"] = "one";
+    expectError(d, "version");
+  }
+  {
+    auto d = doc;
+    d["format"] = "other";
+    expectError(d, "format");
+  }
+  {
+    auto d = doc;
+    d["bounds"]["min"] = {0, 0};
+    expectError(d, "bounds");
+  }
+  {
+    auto d = doc;
+    d["bounds"]["max"][0] = 33;
+    expectError(d, "multiples");
+  }
+  {
+    auto d = doc;
+    d["seed"] = -4;
+    expectError(d, "seed");
+  }
+  {
+    auto d = doc;
+    d["chunks"] = "all";
+    expectError(d, "chunks");
+  }
+  {
+    auto d = doc;
+    d["chunks"][0]["c"] = {99, 0, 0};
+    expectError(d, "outside");
+  }
+  {
+    auto d = doc;
+    d["chunks"].push_back(d["chunks"][0]);
+    expectError(d, "twice");
+  }
+  {
+    auto d = doc;
+    d["chunks"][0].erase("zstd");
+    d["chunks"][0].erase("uniform");
+    expectError(d, "neither");
+  }
   {
     auto d = doc;
     for (auto& c : d["chunks"])
@@ -76,10 +118,75 @@ TEST_F(SceneJson, WrongTypesAndDamageAreRefused) {
       }
     expectError(d, "damaged");
   }
-  { auto d = doc; for (auto& c : d["chunks"]) if (c.contains("zstd")) { c["zstd"] = "@@@@"; break; } expectError(d, "base64"); }
-  { auto d = doc; d["chunks"][0] = {{"c", d["chunks"][0]["c"]}, {"uniform", {300, 0}}}; expectError(d, "uniform"); }
+  {
+    auto d = doc;
+    for (auto& c : d["chunks"])
+      if (c.contains("zstd")) {
+        c["zstd"] = "@@@@";
+        break;
+      }
+    expectError(d, "base64");
+  }
+  {
+    auto d = doc;
+    d["chunks"][0] = {{"c", d["chunks"][0]["c"]}, {"uniform", {300, 0}}};
+    expectError(d, "uniform");
+  }
   EXPECT_FALSE(sceneFromJson("{not json").ok());
   EXPECT_FALSE(sceneFromJson("").ok());
+}
+
+TEST(SceneJsonModels, InstancesSettingsAndUserTypesRoundTripExactly) {
+  Box b = presetBounds("flat", {96, 64, 96});
+  World w(b);
+  std::string err;
+  generateWorld(w, *makeGenerator("flat", 1, b, &err));
+  Catalog catalog = Catalog::builtIn();
+  ASSERT_TRUE(
+      catalog.addJson(R"({"types": [{"name": "big bush", "source": {"procedural": "bush"}, "scale": 2}]})"));
+  InstanceSet set;
+  UndoStack undo;
+  SceneRefs refs{w, set, catalog, undo};
+  ScatterParams p;
+  p.centre = {0, 16.5f, 0};
+  p.radius = 20;
+  p.type = *catalog.indexOf("big bush");
+  p.density = 0.05f;
+  p.spacing = 3;
+  ASSERT_TRUE(scatter(refs, p));
+  p.type = *catalog.indexOf("rock_boulder");
+  ASSERT_TRUE(scatter(refs, p));
+  ASSERT_GT(set.size(), 20u);
+  VoxelFileMeta meta{"flat", 1};
+  meta.sunAzimuthDegrees = 200.5f;
+  meta.sunElevationDegrees = 12.25f;
+  meta.cameras.push_back({"meadow", {1.5f, 30, -2}, 0.7f, -0.3f, 55.0f});
+  SceneObjects objects{catalog, set};
+  std::string text = sceneToJson(w, meta, &objects);
+  auto back = sceneFromJson(text);
+  ASSERT_TRUE(back) << back.error();
+  EXPECT_EQ(back.value().world->contentHash(), w.contentHash());
+  EXPECT_EQ(back.value().meta.sunAzimuthDegrees, 200.5f);
+  EXPECT_EQ(back.value().meta.cameras, meta.cameras);
+  ASSERT_EQ(back.value().instances.size(), set.size());
+  for (const Instance& i : set.all()) {
+    const Instance* j = back.value().instances.find(i.id);
+    ASSERT_TRUE(j);
+    Instance k = *j;
+    EXPECT_EQ(back.value().catalog[k.type].name, catalog[i.type].name);
+    k.type = i.type;
+    EXPECT_EQ(k, i);  // bit for bit: position, quaternion, scale, seed
+  }
+  SceneObjects again{back.value().catalog, back.value().instances};
+  EXPECT_EQ(sceneToJson(*back.value().world, back.value().meta, &again), text);
+  // Damaged instance entries are refused.
+  auto doc = nlohmann::json::parse(text);
+  for (const char* bad : {R"({"id": 0})", R"({"type": "palm"})", R"({"rotation": [0, 0, 0, 3]})",
+                          R"({"scale": -1})", R"({"position": [1e9, 0, 0]})", R"({"seed": "x"})"}) {
+    auto d = doc;
+    d["instances"][0].update(nlohmann::json::parse(bad));
+    EXPECT_FALSE(sceneFromJson(d.dump())) << bad;
+  }
 }
 
 }  // namespace

@@ -12,7 +12,8 @@
 namespace oe::cli {
 
 Runner addExportCommand(CLI::App& app) {
-  auto* cmd = app.add_subcommand("export", "Export the scene as glTF 2.0 (.glb, or .gltf with a .bin beside it)");
+  auto* cmd =
+      app.add_subcommand("export", "Export the scene as glTF 2.0 (.glb, or .gltf with a .bin beside it)");
   struct Opts {
     std::string scene, out;
     bool terrainOnly = false, noInstancing = false;
@@ -20,8 +21,10 @@ Runner addExportCommand(CLI::App& app) {
   auto o = std::make_shared<Opts>();
   cmd->add_option("SCENE", o->scene, "Scene file")->required();
   cmd->add_option("--out", o->out, "scene.glb or scene.gltf")->required();
-  cmd->add_flag("--terrain-only", o->terrainOnly, "Only the terrain (scenes hold no models yet, so this is all there is)");
-  cmd->add_flag("--no-instancing", o->noInstancing, "Plain nodes instead of EXT_mesh_gpu_instancing (for models)");
+  cmd->add_flag("--terrain-only", o->terrainOnly,
+                "Only the terrain (scenes hold no models yet, so this is all there is)");
+  cmd->add_flag("--no-instancing", o->noInstancing,
+                "Plain nodes instead of EXT_mesh_gpu_instancing (for models)");
   return [o]() {
     auto ends = [&](const char* ext) {
       size_t n = std::strlen(ext);

@@ -10,7 +10,8 @@
 namespace oe::cli {
 
 Runner addExportMeshCommand(CLI::App& app) {
-  auto* cmd = app.add_subcommand("export-mesh", "Write the terrain mesh as Wavefront OBJ (positions and normals)");
+  auto* cmd =
+      app.add_subcommand("export-mesh", "Write the terrain mesh as Wavefront OBJ (positions and normals)");
   struct Opts {
     std::string scene, out;
   };
@@ -23,7 +24,8 @@ Runner addExportMeshCommand(CLI::App& app) {
     mesh.update(*sc.world, MarchingCubes());
     Status s = exportObj(o->out, *sc.world, mesh);
     if (!s) throw UserError(s.error());
-    std::printf("wrote %s: %zu triangles, %zu vertices\n", o->out.c_str(), mesh.triangleCount(), mesh.vertexCount());
+    std::printf("wrote %s: %zu triangles, %zu vertices\n", o->out.c_str(), mesh.triangleCount(),
+                mesh.vertexCount());
     return 0;
   };
 }

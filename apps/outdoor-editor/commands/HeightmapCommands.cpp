@@ -10,7 +10,8 @@
 namespace oe::cli {
 
 Runner addImportHeightmapCommand(CLI::App& app) {
-  auto* cmd = app.add_subcommand("import-heightmap", "Make a scene from an 8/16-bit grayscale PNG or a RAW16 heightmap");
+  auto* cmd = app.add_subcommand("import-heightmap",
+                                 "Make a scene from an 8/16-bit grayscale PNG or a RAW16 heightmap");
   struct Opts {
     std::string image, out, rawSize;
     float height = 64.0f, cell = 1.0f;
@@ -35,19 +36,22 @@ Runner addImportHeightmapCommand(CLI::App& app) {
     Status s = saveAnyScene(o->out, *w->world, w->meta, SaveMode::Full);
     if (!s) throw UserError(s.error());
     IVec3 size = w->world->bounds().size();
-    std::printf("wrote %s: %dx%d heightmap, world %d x %d x %d voxels\n", o->out.c_str(), f->width, f->height, size.x, size.y, size.z);
+    std::printf("wrote %s: %dx%d heightmap, world %d x %d x %d voxels\n", o->out.c_str(), f->width, f->height,
+                size.x, size.y, size.z);
     return 0;
   };
 }
 
 Runner addExportHeightmapCommand(CLI::App& app) {
-  auto* cmd = app.add_subcommand("export-heightmap", "Write the top surface as a 16-bit PNG and the top materials as a splatmap");
+  auto* cmd = app.add_subcommand("export-heightmap",
+                                 "Write the top surface as a 16-bit PNG and the top materials as a splatmap");
   struct Opts {
     std::string scene, out, splat;
   };
   auto o = std::make_shared<Opts>();
   cmd->add_option("SCENE", o->scene, "Scene file")->required();
-  cmd->add_option("--out", o->out, "16-bit grayscale PNG: 0 = world floor, 65535 = world ceiling")->required();
+  cmd->add_option("--out", o->out, "16-bit grayscale PNG: 0 = world floor, 65535 = world ceiling")
+      ->required();
   cmd->add_option("--splat", o->splat, "8-bit PNG of the top voxel's material id (default: OUT with -splat)");
   return [o]() {
     VoxelFileContents sc = loadSceneOrThrow(o->scene);

@@ -9,7 +9,8 @@
 namespace oe::cli {
 
 Runner addExportJsonCommand(CLI::App& app) {
-  auto* cmd = app.add_subcommand("export-json", "Write the scene as human-readable JSON (voxels as base64 of zstd)");
+  auto* cmd =
+      app.add_subcommand("export-json", "Write the scene as human-readable JSON (voxels as base64 of zstd)");
   struct Opts {
     std::string scene, out;
   };
@@ -18,7 +19,8 @@ Runner addExportJsonCommand(CLI::App& app) {
   cmd->add_option("--out", o->out, "JSON file to write")->required();
   return [o]() {
     VoxelFileContents sc = loadSceneOrThrow(o->scene);
-    Status s = exportSceneJson(o->out, *sc.world, sc.meta);
+    SceneObjects objects{sc.catalog, sc.instances};
+    Status s = exportSceneJson(o->out, *sc.world, sc.meta, &objects);
     if (!s) throw UserError(s.error());
     std::printf("wrote %s\n", o->out.c_str());
     return 0;
@@ -26,7 +28,8 @@ Runner addExportJsonCommand(CLI::App& app) {
 }
 
 Runner addImportJsonCommand(CLI::App& app) {
-  auto* cmd = app.add_subcommand("import-json", "Read a scene JSON (from export-json) and save it as a scene file");
+  auto* cmd =
+      app.add_subcommand("import-json", "Read a scene JSON (from export-json) and save it as a scene file");
   struct Opts {
     std::string json, out;
   };
@@ -36,7 +39,8 @@ Runner addImportJsonCommand(CLI::App& app) {
   return [o]() {
     auto r = importSceneJson(o->json);
     if (!r) throw UserError(r.error());
-    Status s = saveAnyScene(o->out, *r->world, r->meta, SaveMode::Full);
+    SceneObjects objects{r->catalog, r->instances};
+    Status s = saveAnyScene(o->out, *r->world, r->meta, SaveMode::Full, &objects);
     if (!s) throw UserError(s.error());
     std::printf("wrote %s\n", o->out.c_str());
     return 0;

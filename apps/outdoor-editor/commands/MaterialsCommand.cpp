@@ -9,7 +9,8 @@
 namespace oe::cli {
 
 Runner addMaterialsCommand(CLI::App& app) {
-  auto* cmd = app.add_subcommand("materials", "Write the generated terrain material textures as a 4x4 swatch sheet (PNG)");
+  auto* cmd = app.add_subcommand("materials",
+                                 "Write the generated terrain material textures as a 4x4 swatch sheet (PNG)");
   auto out = std::make_shared<std::string>();
   cmd->add_option("--out", *out, "PNG file to write")->required();
   return [out]() {

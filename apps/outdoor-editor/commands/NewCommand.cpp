@@ -23,7 +23,8 @@ IVec3 parseSize(const std::string& s) {
     v[i] = int(x);
     p = r.ptr;
     if (i < 2) {
-      if (p == end || *p != ',') throw UserError("--size must be three positive integers X,Y,Z (got '" + s + "')");
+      if (p == end || *p != ',')
+        throw UserError("--size must be three positive integers X,Y,Z (got '" + s + "')");
       ++p;
     }
   }
@@ -40,15 +41,18 @@ Runner addNewCommand(CLI::App& app) {
     std::string seed = "1";
   };
   auto o = std::make_shared<Opts>();
-  cmd->add_option("OUT", o->out, "Scene file to write (.oescene; .oevox for the provisional format)")->required();
+  cmd->add_option("OUT", o->out, "Scene file to write (.oescene; .oevox for the provisional format)")
+      ->required();
   cmd->add_option("--preset", o->preset, "default | flat | hills | planet")->capture_default_str();
-  cmd->add_option("--size", o->size, "World size in voxels X,Y,Z, multiples of 32 (default 256,128,256; planet 192,192,192)");
+  cmd->add_option("--size", o->size,
+                  "World size in voxels X,Y,Z, multiples of 32 (default 256,128,256; planet 192,192,192)");
   cmd->add_option("--seed", o->seed, "Random seed, 0..4294967295")->capture_default_str();
   return [o]() {
     auto names = presetNames();
     if (std::find(names.begin(), names.end(), o->preset) == names.end())
       throw UserError("unknown preset '" + o->preset + "' (choose default, flat, hills or planet)");
-    IVec3 size = o->size.empty() ? (o->preset == "planet" ? IVec3(192) : IVec3(256, 128, 256)) : parseSize(o->size);
+    IVec3 size =
+        o->size.empty() ? (o->preset == "planet" ? IVec3(192) : IVec3(256, 128, 256)) : parseSize(o->size);
     unsigned long long seed = 0;
     auto r = std::from_chars(o->seed.data(), o->seed.data() + o->seed.size(), seed);
     if (r.ec != std::errc() || r.ptr != o->seed.data() + o->seed.size() || seed > 0xFFFFFFFFull)
@@ -65,8 +69,8 @@ Runner addNewCommand(CLI::App& app) {
     Status s = saveAnyScene(o->out, world, {o->preset, uint32_t(seed)}, SaveMode::Full);
     if (!s) throw UserError(s.error());
     double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    std::printf("wrote %s: preset %s, seed %llu, %d x %d x %d voxels (%.0f ms)\n", o->out.c_str(), o->preset.c_str(),
-                seed, size.x, size.y, size.z, ms);
+    std::printf("wrote %s: preset %s, seed %llu, %d x %d x %d voxels (%.0f ms)\n", o->out.c_str(),
+                o->preset.c_str(), seed, size.x, size.y, size.z, ms);
     return 0;
   };
 }

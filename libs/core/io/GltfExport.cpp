@@ -22,7 +22,8 @@ void append(std::vector<uint8_t>& bin, const void* p, size_t n) {
 
 }  // namespace
 
-Status exportGltf(const std::string& path, const World& world, const TerrainMesh& mesh, const GltfOptions& opt) {
+Status exportGltf(const std::string& path, const World& world, const TerrainMesh& mesh,
+                  const GltfOptions& opt) {
   using nlohmann::json;
   std::vector<uint8_t> bin;
   json views = json::array(), accessors = json::array(), primitives = json::array();
@@ -41,7 +42,8 @@ Status exportGltf(const std::string& path, const World& world, const TerrainMesh
     for (const MeshVertex& v : m.vertices) {
       positions.push_back(v.position);
       normals.push_back(v.normal);
-      colours.push_back(v.material < opt.materialColours.size() ? opt.materialColours[v.material] : glm::vec3(0.5f));
+      colours.push_back(v.material < opt.materialColours.size() ? opt.materialColours[v.material]
+                                                                : glm::vec3(0.5f));
       lo = glm::min(lo, v.position), hi = glm::max(hi, v.position);
     }
     size_t n = positions.size();
@@ -50,13 +52,22 @@ Status exportGltf(const std::string& path, const World& world, const TerrainMesh
     size_t cv = addView(colours.data(), n * 12, kArrayBuffer);
     size_t iv = addView(m.indices.data(), m.indices.size() * 4, kElementArrayBuffer);
     size_t a = accessors.size();
-    accessors.push_back({{"bufferView", pv}, {"componentType", kFloat}, {"count", n}, {"type", "VEC3"},
-                         {"min", {lo.x, lo.y, lo.z}}, {"max", {hi.x, hi.y, hi.z}}});
+    accessors.push_back({{"bufferView", pv},
+                         {"componentType", kFloat},
+                         {"count", n},
+                         {"type", "VEC3"},
+                         {"min", {lo.x, lo.y, lo.z}},
+                         {"max", {hi.x, hi.y, hi.z}}});
     accessors.push_back({{"bufferView", nv}, {"componentType", kFloat}, {"count", n}, {"type", "VEC3"}});
     accessors.push_back({{"bufferView", cv}, {"componentType", kFloat}, {"count", n}, {"type", "VEC3"}});
-    accessors.push_back({{"bufferView", iv}, {"componentType", kUnsignedInt}, {"count", m.indices.size()}, {"type", "SCALAR"}});
+    accessors.push_back({{"bufferView", iv},
+                         {"componentType", kUnsignedInt},
+                         {"count", m.indices.size()},
+                         {"type", "SCALAR"}});
     primitives.push_back({{"attributes", {{"POSITION", a}, {"NORMAL", a + 1}, {"COLOR_0", a + 2}}},
-                          {"indices", a + 3}, {"material", 0}, {"mode", 4}});
+                          {"indices", a + 3},
+                          {"material", 0},
+                          {"mode", 4}});
     (void)world;
   }
   if (primitives.empty()) return Error{"the scene has no terrain surface to export"};
@@ -70,7 +81,10 @@ Status exportGltf(const std::string& path, const World& world, const TerrainMesh
       {"scenes", {{{"name", "scene"}, {"nodes", {0}}}}},
       {"nodes", {{{"name", "terrain"}, {"mesh", 0}}}},
       {"meshes", {{{"name", "terrain"}, {"primitives", primitives}}}},
-      {"materials", {{{"name", "terrain"}, {"pbrMetallicRoughness", {{"baseColorFactor", {1.0, 1.0, 1.0, 1.0}}, {"metallicFactor", 0.0}, {"roughnessFactor", 0.95}}}}}},
+      {"materials",
+       {{{"name", "terrain"},
+         {"pbrMetallicRoughness",
+          {{"baseColorFactor", {1.0, 1.0, 1.0, 1.0}}, {"metallicFactor", 0.0}, {"roughnessFactor", 0.95}}}}}},
       {"buffers", {buffer}},
       {"bufferViews", views},
       {"accessors", accessors},

@@ -16,6 +16,7 @@ struct GltfOptions {
 };
 
 // path's extension is not looked at: options.binary decides. The .bin of a .gltf is named after it.
-Status exportGltf(const std::string& path, const World& world, const TerrainMesh& mesh, const GltfOptions& options);
+Status exportGltf(const std::string& path, const World& world, const TerrainMesh& mesh,
+                  const GltfOptions& options);
 
 }  // namespace oe

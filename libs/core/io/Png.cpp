@@ -77,7 +77,8 @@ Status writePngGray16(const std::string& path, const Gray16& im) {
 Result<Gray16> decodePngGray(const uint8_t* data, size_t size) {
   if (size > (size_t(512) << 20)) return Error{"the image is too large"};
   int w = 0, h = 0, c = 0;
-  if (!stbi_info_from_memory(data, int(size), &w, &h, &c)) return Error{std::string("not a readable image: ") + stbi_failure_reason()};
+  if (!stbi_info_from_memory(data, int(size), &w, &h, &c))
+    return Error{std::string("not a readable image: ") + stbi_failure_reason()};
   if (c != 1) return Error{"the image has " + std::to_string(c) + " channels; a heightmap must be grayscale"};
   if (w > 16384 || h > 16384) return Error{"the image is larger than 16384 pixels on a side"};
   Gray16 g;

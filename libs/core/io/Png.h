@@ -10,7 +10,7 @@ namespace oe {
 
 struct Image8 {
   int width = 0, height = 0, channels = 0;  // channels: 1..4
-  std::vector<uint8_t> pixels;             // rows top to bottom, interleaved channels
+  std::vector<uint8_t> pixels;              // rows top to bottom, interleaved channels
 };
 
 // Writes atomically (temporary file, then rename).

@@ -55,7 +55,8 @@ CREATE TABLE IF NOT EXISTS instances(
   id INTEGER PRIMARY KEY, type TEXT NOT NULL,
   x REAL NOT NULL, y REAL NOT NULL, z REAL NOT NULL,
   yaw REAL NOT NULL DEFAULT 0, pitch REAL NOT NULL DEFAULT 0, roll REAL NOT NULL DEFAULT 0,
-  scale REAL NOT NULL DEFAULT 1, seed INTEGER NOT NULL DEFAULT 0);
+  scale REAL NOT NULL DEFAULT 1, seed INTEGER NOT NULL DEFAULT 0,
+  qx REAL, qy REAL, qz REAL, qw REAL);
 CREATE TABLE IF NOT EXISTS model_refs(name TEXT PRIMARY KEY, path TEXT NOT NULL) WITHOUT ROWID;
 )";
 
@@ -118,26 +119,52 @@ Status writeMeta(sqlite3* db, const World& w, const VoxelFileMeta& meta) {
     sqlite3_bind_text(s.get(), 2, v.c_str(), int(v.size()), SQLITE_TRANSIENT);
     return sqlite3_step(s.get()) == SQLITE_DONE;
   };
+  auto putReal = [&](const char* k, double v) {
+    sqlite3_reset(s.get());
+    sqlite3_bind_text(s.get(), 1, k, -1, SQLITE_STATIC);
+    sqlite3_bind_double(s.get(), 2, v);
+    return sqlite3_step(s.get()) == SQLITE_DONE;
+  };
   const Box& b = w.bounds();
   bool ok = putInt("format_version", kSceneFormatVersion) && putText("generator", meta.generator) &&
             putInt("seed", meta.seed) && putInt("min_x", b.min.x) && putInt("min_y", b.min.y) &&
             putInt("min_z", b.min.z) && putInt("max_x", b.max.x) && putInt("max_y", b.max.y) &&
-            putInt("max_z", b.max.z) && putInt("chunk_edge", kChunkEdge);
+            putInt("max_z", b.max.z) && putInt("chunk_edge", kChunkEdge) &&
+            putReal("sun_azimuth", meta.sunAzimuthDegrees) &&
+            putReal("sun_elevation", meta.sunElevationDegrees) &&
+            putText("cameras", cameraBookmarksJson(meta.cameras));
   return ok ? Status{} : Status{Error{dbError(db, "cannot write the scene settings")}};
+}
+
+// Files written before the exact-rotation columns existed get them (empty) before an in-place save.
+Status addMissingColumns(sqlite3* db) {
+  Stmt info = prepare(db, "SELECT 1 FROM pragma_table_info('instances') WHERE name = 'qx'");
+  if (!info) return Error{dbError(db, "cannot read the instance table")};
+  if (sqlite3_step(info.get()) == SQLITE_ROW) return {};
+  std::string err;
+  if (!exec(db,
+            "ALTER TABLE instances ADD COLUMN qx REAL; ALTER TABLE instances ADD COLUMN qy REAL; "
+            "ALTER TABLE instances ADD COLUMN qz REAL; ALTER TABLE instances ADD COLUMN qw REAL;",
+            &err))
+    return Error{"cannot update the instance table: " + err};
+  return {};
 }
 
 // Instances as rows (type by name, rotation as yaw, pitch, roll in degrees: R = Ry Rx Rz), and the
 // user model types as catalog JSON in meta plus their files in model_refs.
-Status writeObjects(sqlite3* db, const SceneObjects& o) {
+Status writeObjects(sqlite3* db, const SceneObjects& o, bool onlyUnsaved) {
   std::string err;
-  if (!exec(db, "DELETE FROM instances; DELETE FROM model_refs;", &err))
+  if (!exec(db, onlyUnsaved ? "DELETE FROM model_refs;" : "DELETE FROM instances; DELETE FROM model_refs;",
+            &err))
     return Error{"cannot write the models: " + err};
   Stmt put = prepare(
       db,
-      "INSERT INTO instances(id, type, x, y, z, yaw, pitch, roll, scale, seed) VALUES(?,?,?,?,?,?,?,?,?,?)");
+      "INSERT OR REPLACE INTO instances(id, type, x, y, z, yaw, pitch, roll, scale, seed, qx, qy, qz, qw) "
+      "VALUES(?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
   Stmt ref = prepare(db, "INSERT OR REPLACE INTO model_refs(name, path) VALUES(?, ?)");
   Stmt meta = prepare(db, "INSERT OR REPLACE INTO meta(key, value) VALUES('catalog', ?)");
-  if (!put || !ref || !meta) return Error{dbError(db, "cannot prepare the model statements")};
+  Stmt del = prepare(db, "DELETE FROM instances WHERE id = ?");
+  if (!put || !ref || !meta || !del) return Error{dbError(db, "cannot prepare the model statements")};
   std::string catalog = o.catalog.toJson(true);
   sqlite3_bind_text(meta.get(), 1, catalog.c_str(), int(catalog.size()), SQLITE_TRANSIENT);
   if (sqlite3_step(meta.get()) != SQLITE_DONE) return Error{dbError(db, "cannot write the model catalog")};
@@ -148,7 +175,14 @@ Status writeObjects(sqlite3* db, const SceneObjects& o) {
     sqlite3_bind_text(ref.get(), 2, t.source.path.c_str(), -1, SQLITE_TRANSIENT);
     if (sqlite3_step(ref.get()) != SQLITE_DONE) return Error{dbError(db, "cannot write a model reference")};
   }
-  for (const Instance& i : o.instances.all()) {
+  // In place: only the instances changed since the last save (rows replaced or deleted).
+  if (onlyUnsaved)
+    for (uint32_t id : o.instances.removedIds()) {
+      sqlite3_reset(del.get());
+      sqlite3_bind_int64(del.get(), 1, id);
+      if (sqlite3_step(del.get()) != SQLITE_DONE) return Error{dbError(db, "cannot delete an instance")};
+    }
+  auto writeOne = [&](const Instance& i) -> Status {
     glm::vec3 e = instanceEuler(i.rotation);
     sqlite3_reset(put.get());
     sqlite3_bind_int64(put.get(), 1, i.id);
@@ -162,7 +196,21 @@ Status writeObjects(sqlite3* db, const SceneObjects& o) {
     sqlite3_bind_double(put.get(), 8, e.z);
     sqlite3_bind_double(put.get(), 9, i.scale);
     sqlite3_bind_int64(put.get(), 10, i.seed);
+    // The exact rotation too (yaw, pitch, roll above are for people and other tools).
+    sqlite3_bind_double(put.get(), 11, i.rotation.x);
+    sqlite3_bind_double(put.get(), 12, i.rotation.y);
+    sqlite3_bind_double(put.get(), 13, i.rotation.z);
+    sqlite3_bind_double(put.get(), 14, i.rotation.w);
     if (sqlite3_step(put.get()) != SQLITE_DONE) return Error{dbError(db, "cannot write an instance")};
+    return {};
+  };
+  if (onlyUnsaved) {
+    for (uint32_t id : o.instances.unsavedIds())
+      if (const Instance* i = o.instances.find(id))
+        if (Status st = writeOne(*i); !st) return st;
+  } else {
+    for (const Instance& i : o.instances.all())
+      if (Status st = writeOne(i); !st) return st;
   }
   return {};
 }
@@ -177,7 +225,8 @@ std::string readObjects(sqlite3* db, const Box& bounds, VoxelFileContents& out) 
                      size_t(sqlite3_column_bytes(m.get(), 0)));
     if (Status s = out.catalog.addJson(text); !s) return "its model catalog: " + s.error();
   }
-  Stmt q = prepare(db, "SELECT id, type, x, y, z, yaw, pitch, roll, scale, seed FROM instances");
+  Stmt q =
+      prepare(db, "SELECT id, type, x, y, z, yaw, pitch, roll, scale, seed, qx, qy, qz, qw FROM instances");
   if (!q) return sqlite3_errmsg(db);
   glm::vec3 lo = glm::vec3(bounds.min) - 64.0f, hi = glm::vec3(bounds.max) + 64.0f;
   std::vector<std::string> names;
@@ -209,12 +258,20 @@ std::string readObjects(sqlite3* db, const Box& bounds, VoxelFileContents& out) 
       if (!std::isfinite(v[k]) || std::fabs(v[k]) > 1e6) return "an instance has an invalid rotation";
     if (!(v[6] > 0.0 && v[6] <= 1e4)) return "an instance has an invalid scale";
     inst.rotation = instanceRotation({float(v[3]), float(v[4]), float(v[5])});
+    if (sqlite3_column_type(q.get(), 10) != SQLITE_NULL) {
+      double qv[4];
+      for (int k = 0; k < 4; ++k) qv[k] = sqlite3_column_double(q.get(), 10 + k);
+      double len = std::sqrt(qv[0] * qv[0] + qv[1] * qv[1] + qv[2] * qv[2] + qv[3] * qv[3]);
+      if (!(std::fabs(len - 1.0) < 1e-3)) return "an instance has an invalid rotation";
+      inst.rotation = glm::quat(float(qv[3]), float(qv[0]), float(qv[1]), float(qv[2]));
+    }
     inst.scale = float(v[6]);
     inst.seed = uint32_t(uint64_t(seed));
     out.instances.add(inst);
   }
   if (rc != SQLITE_DONE) return sqlite3_errmsg(db);
   out.instances.takeChangedTypes();
+  out.instances.clearUnsaved();  // the file holds them all
   return "";
 }
 
@@ -239,7 +296,7 @@ Status writeAll(const std::string& path, World& world, const VoxelFileMeta& meta
     st = Error{"cannot write '" + path + "': " + err};
   if (st.ok()) st = writeMeta(db.get(), world, meta);
   if (st.ok()) st = writeChunks(db.get(), world, false, written);
-  if (st.ok() && objects) st = writeObjects(db.get(), *objects);
+  if (st.ok() && objects) st = writeObjects(db.get(), *objects, false);
   if (st.ok() && !exec(db.get(), "COMMIT", &err)) st = Error{"cannot write '" + path + "': " + err};
   db.reset();
   if (st.ok() && std::rename(tmp.c_str(), path.c_str()) != 0)
@@ -268,13 +325,17 @@ Status saveScene(const std::string& path, World& world, const VoxelFileMeta& met
     std::string err;
     // One transaction: either every changed chunk lands or none does.
     if (!exec(db.get(), "BEGIN IMMEDIATE", &err)) return Error{"cannot save '" + path + "': " + err};
-    st = writeMeta(db.get(), world, meta);
+    st = addMissingColumns(db.get());
+    if (st.ok()) st = writeMeta(db.get(), world, meta);
     if (st.ok()) st = writeChunks(db.get(), world, true, written);
-    if (st.ok() && objects) st = writeObjects(db.get(), *objects);
+    if (st.ok() && objects) st = writeObjects(db.get(), *objects, true);
     if (st.ok() && !exec(db.get(), "COMMIT", &err)) st = Error{"cannot save '" + path + "': " + err};
     if (!st.ok()) exec(db.get(), "ROLLBACK", &err);
   }
-  if (st.ok()) world.clearUnsaved();
+  if (st.ok()) {
+    world.clearUnsaved();
+    if (objects) objects->instances.clearUnsaved();
+  }
   return st;
 }
 
@@ -332,6 +393,19 @@ Result<VoxelFileContents> loadScene(const std::string& path) {
       meta.generator = reinterpret_cast<const char*>(sqlite3_column_text(m.get(), 1));
     if (key == "seed") meta.seed = uint32_t(sqlite3_column_int64(m.get(), 1));
     if (key == "chunk_edge") edge = sqlite3_column_int64(m.get(), 1);
+    if (key == "sun_azimuth" || key == "sun_elevation") {
+      double d = sqlite3_column_double(m.get(), 1);
+      bool az = key == "sun_azimuth";
+      if (!std::isfinite(d) || (az ? std::fabs(d) > 3600.0 : std::fabs(d) > 90.0))
+        return fail(key + " is out of range");
+      (az ? meta.sunAzimuthDegrees : meta.sunElevationDegrees) = float(d);
+    }
+    if (key == "cameras") {
+      const unsigned char* t = sqlite3_column_text(m.get(), 1);
+      auto cams = parseCameraBookmarks(t ? reinterpret_cast<const char*>(t) : "");
+      if (!cams) return fail(cams.error());
+      meta.cameras = std::move(cams.value());
+    }
   }
   if (rc != SQLITE_DONE) return fail(sqlite3_errmsg(db.get()));
   if (have != 63) return fail("the world bounds are missing");

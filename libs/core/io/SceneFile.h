@@ -19,7 +19,7 @@ enum class SaveMode {
 // The placed models of a scene and the catalog their types come from (its user types are saved).
 struct SceneObjects {
   const Catalog& catalog;
-  const InstanceSet& instances;
+  InstanceSet& instances;  // its unsaved marks are cleared by a successful save
 };
 inline constexpr size_t kMaxSceneInstances = 20'000'000;
 

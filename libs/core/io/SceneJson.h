@@ -1,19 +1,21 @@
 #pragma once
 // The scene as human-readable JSON ("outdoor-editor-scene-json", version 1): settings in plain
 // fields, each non-air chunk as its uniform value or the base64 of a checked zstd frame of its
-// voxels. Round trips bit-exactly with the scene file. Nothing read is trusted.
+// voxels, the scene's own model types and every instance (rotation as an exact quaternion).
+// Round trips bit-exactly with the scene file. Nothing read is trusted.
 #include <string>
 
-#include "core/io/VoxelFile.h"
+#include "core/io/SceneFile.h"
 
 namespace oe {
 
 inline constexpr int kSceneJsonVersion = 1;
 
-std::string sceneToJson(const World& world, const VoxelFileMeta& meta);
+std::string sceneToJson(const World& world, const VoxelFileMeta& meta, const SceneObjects* objects = nullptr);
 Result<VoxelFileContents> sceneFromJson(const std::string& text);
 
-Status exportSceneJson(const std::string& path, const World& world, const VoxelFileMeta& meta);
+Status exportSceneJson(const std::string& path, const World& world, const VoxelFileMeta& meta,
+                       const SceneObjects* objects = nullptr);
 Result<VoxelFileContents> importSceneJson(const std::string& path);
 
 }  // namespace oe

@@ -2,6 +2,8 @@
 // The provisional scene file (.oevox): a world's voxels plus how it was generated. Specified in
 // docs/formats/oevox.md. Nothing read from a file is trusted: every field is checked.
 #include <memory>
+
+#include <glm/vec3.hpp>
 #include <string>
 #include <vector>
 
@@ -14,10 +16,28 @@ namespace oe {
 
 inline constexpr uint32_t kVoxelFileVersion = 1;
 
+// A named viewpoint saved with the scene.
+struct CameraBookmark {
+  std::string name;
+  glm::vec3 position{0.0f};
+  float yaw = 0.0f, pitch = 0.0f;  // radians, as in Camera
+  float fovYDegrees = 60.0f;
+  friend bool operator==(const CameraBookmark&, const CameraBookmark&) = default;
+};
+
 struct VoxelFileMeta {
+  VoxelFileMeta() = default;
+  VoxelFileMeta(std::string gen, uint32_t s) : generator(std::move(gen)), seed(s) {}
   std::string generator;  // preset name, at most 255 bytes
   uint32_t seed = 0;
+  // Scene settings (the native scene file and the JSON keep them; .oevox does not).
+  float sunAzimuthDegrees = 135.0f, sunElevationDegrees = 40.0f;
+  std::vector<CameraBookmark> cameras;  // at most 64
 };
+
+// The settings as JSON text and back (scene file meta, scene JSON); parse fails with a message.
+std::string cameraBookmarksJson(const std::vector<CameraBookmark>& cameras);
+Result<std::vector<CameraBookmark>> parseCameraBookmarks(const std::string& json);
 
 struct VoxelFileContents {
   VoxelFileContents() = default;

@@ -30,6 +30,8 @@ uint32_t InstanceSet::add(Instance inst) {
   items_.push_back(inst);
   gridInsert(inst);
   changed_.insert(inst.type);
+  unsaved_.insert(inst.id);
+  removed_.erase(inst.id);
   return inst.id;
 }
 
@@ -46,6 +48,8 @@ std::optional<Instance> InstanceSet::remove(uint32_t id) {
   }
   items_.pop_back();
   changed_.insert(gone.type);
+  unsaved_.erase(id);
+  removed_.insert(id);
   return gone;
 }
 
@@ -58,6 +62,7 @@ bool InstanceSet::update(const Instance& inst) {
   cur = inst;
   gridInsert(cur);
   changed_.insert(cur.type);
+  unsaved_.insert(cur.id);
   return true;
 }
 
@@ -67,7 +72,8 @@ const Instance* InstanceSet::find(uint32_t id) const {
 }
 
 void InstanceSet::clear() {
-  for (const Instance& i : items_) changed_.insert(i.type);
+  for (const Instance& i : items_) changed_.insert(i.type), removed_.insert(i.id);
+  unsaved_.clear();
   items_.clear();
   index_.clear();
   grid_.clear();
@@ -113,6 +119,10 @@ void InstanceSet::revert(const InstanceDelta& d) {
   for (const Instance& i : d.added) remove(i.id);
   for (const auto& [before, after] : d.moved) update(before);
   for (const Instance& i : d.removed) add(i);
+}
+
+void InstanceSet::markAllUnsaved() {
+  for (const Instance& i : items_) unsaved_.insert(i.id);
 }
 
 std::set<uint32_t> InstanceSet::takeChangedTypes() {

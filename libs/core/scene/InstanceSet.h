@@ -44,6 +44,12 @@ class InstanceSet {
   std::set<uint32_t> takeChangedTypes();
   bool hasChanges() const { return !changed_.empty(); }
 
+  // For saving in place: ids added or changed, and ids removed, since clearUnsaved().
+  const std::set<uint32_t>& unsavedIds() const { return unsaved_; }
+  const std::set<uint32_t>& removedIds() const { return removed_; }
+  void clearUnsaved() { unsaved_.clear(), removed_.clear(); }
+  void markAllUnsaved();
+
  private:
   static uint64_t cellKey(int cx, int cz) { return (uint64_t(uint32_t(cx)) << 32) | uint32_t(cz); }
   static int cellOf(float v);
@@ -53,6 +59,7 @@ class InstanceSet {
   std::unordered_map<uint32_t, size_t> index_;
   std::unordered_map<uint64_t, std::vector<uint32_t>> grid_;
   std::set<uint32_t> changed_;
+  std::set<uint32_t> unsaved_, removed_;
   uint32_t nextId_ = 1;
 };
 
