@@ -234,6 +234,29 @@ TEST_F(Cli, ApplyPlacesScattersAndErasesModels) {
   expectOneLineError(run("apply " + path("t.oevox") + " " + path("one.json")), "oevox");
 }
 
+TEST_F(Cli, ScenesKeepTheirSunAndCameraBookmarks) {
+  ASSERT_EQ(run("new " + path("b.oescene") + " --preset flat --size 64,64,64").code, 0);
+  ASSERT_EQ(run("export-json " + path("b.oescene") + " --out " + path("b.json")).code, 0);
+  auto j = nlohmann::json::parse(std::ifstream(path("b.json")));
+  j["sun"] = {{"azimuth", 250}, {"elevation", 15}};
+  j["cameras"] = nlohmann::json::parse(
+      R"([{"name": "close", "position": [0, 30, 20], "yaw": 0, "pitch": -0.6, "fov": 50}])");
+  std::ofstream(path("c.json")) << j.dump();
+  ASSERT_EQ(run("import-json " + path("c.json") + " --out " + path("c.oescene")).code, 0);
+  Result r =
+      run("render " + path("c.oescene") + " --out " + path("c.png") + " --size 64x36 --bookmark close");
+  EXPECT_EQ(r.code, 0) << r.err;
+  expectOneLineError(run("render " + path("c.oescene") + " --out " + path("d.png") + " --bookmark far"),
+                     "bookmark");
+  ASSERT_EQ(run("export-json " + path("c.oescene") + " --out " + path("d.json")).code, 0);
+  auto back = nlohmann::json::parse(std::ifstream(path("d.json")));
+  EXPECT_EQ(back["sun"]["azimuth"], 250);
+  EXPECT_EQ(back["cameras"][0]["name"], "close");
+  j["cameras"][0]["fov"] = 500;
+  std::ofstream(path("e.json")) << j.dump();
+  expectOneLineError(run("import-json " + path("e.json") + " --out " + path("e.oescene")), "fov");
+}
+
 TEST_F(Cli, NativeSceneFilesWorkEverywhereAndSaveInPlace) {
   ASSERT_EQ(run("new " + path("n.oescene") + " --preset hills --size 64,64,64").code, 0);
   std::string h0 = hashOf(path("n.oescene"));

@@ -129,6 +129,30 @@ TEST_F(EditorE2E, EditsModelsUndoAndSaveSurviveReopening) {
   EXPECT_EQ(im.value().height, kH);
 }
 
+TEST_F(EditorE2E, AutosaveWritesASiblingAndLeavesTheSceneFileAlone) {
+  fs::create_directories(dir_ / "config" / "outdoor-editor");
+  std::ofstream(dir_ / "config" / "outdoor-editor" / "settings.json") << R"({"autosaveSeconds": 1})";
+  const float g = 16.5f;
+  glm::vec3 hill(-20, g, -5);
+  std::string script = std::string("{\"events\": [{\"wait\": 2}, {\"key\": \"1\"},") + click(pixelOf(hill)) +
+                       "{\"key\": \"f5\", \"ctrl\": true}, {\"wait\": 150}, {\"quit\": true}]}";
+  std::string before;
+  {
+    std::ifstream f(path("meadow.oescene"), std::ios::binary);
+    before.assign(std::istreambuf_iterator<char>(f), {});
+  }
+  Exec r = run(editor(script));
+  ASSERT_EQ(r.code, 0) << r.out;
+  auto saved = loadScene(path("meadow.autosave.oescene"));
+  ASSERT_TRUE(saved) << saved.error();
+  EXPECT_GT(probeGround(*saved.value().world, hill.x, hill.z, g, 0.0f, 63.0f)->point.y, g + 1.0f);
+  ASSERT_EQ(saved.value().meta.cameras.size(), 1u);
+  EXPECT_EQ(saved.value().meta.cameras[0].name, "F5");
+  std::ifstream f(path("meadow.oescene"), std::ios::binary);
+  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(f), {}), before)
+      << "the scene file itself was not saved";
+}
+
 TEST_F(EditorE2E, PanelsAndTheBrushRingAreOnScreen) {
   glm::vec3 at(10, 16.5f, 0);
   std::string script = std::string("{\"events\": [{\"wait\": 3}, {\"cursor\": ") + pixelOf(at) +

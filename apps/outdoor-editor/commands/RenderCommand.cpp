@@ -1,5 +1,6 @@
 // outdoor-editor render [SCENE] --out shot.png [--size WxH] [--camera EX,EY,EZ:TX,TY,TZ] [--fov DEG]
 //                       [--sun AZ,EL] [--brush X,Y,Z,R] [--no-shadows] [--validation]
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -30,7 +31,7 @@ Runner addRenderCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "render", "Render a scene (the default scene when none is given) to a PNG, without a display");
   struct Opts {
-    std::string scene, out, size = "1280x720", camera, sun = "135,40", brush;
+    std::string scene, out, size = "1280x720", camera, sun, brush, bookmark;
     float fov = 60.0f;
     bool noShadows = false, validation = false, fast = false;
   };
@@ -41,8 +42,9 @@ Runner addRenderCommand(CLI::App& app) {
   cmd->add_option("--camera", o->camera, "Eye and target EX,EY,EZ:TX,TY,TZ (default: an overview)");
   cmd->add_option("--fov", o->fov, "Vertical field of view, degrees")->capture_default_str();
   cmd->add_option("--sun", o->sun,
-                  "Sun azimuth and elevation AZ,EL in degrees (azimuth 0 = north, 90 = east)")
-      ->capture_default_str();
+                  "Sun azimuth and elevation AZ,EL in degrees (azimuth 0 = north, 90 = east; default: the "
+                  "scene's, 135,40 for a new one)");
+  cmd->add_option("--bookmark", o->bookmark, "Render from the scene's camera bookmark with this name");
   cmd->add_option("--brush", o->brush, "Draw the brush ring at X,Y,Z with radius R");
   cmd->add_flag("--no-shadows", o->noShadows, "Turn sun shadows off");
   cmd->add_flag(
@@ -56,8 +58,11 @@ Runner addRenderCommand(CLI::App& app) {
         size[1] != std::floor(size[1]))
       throw UserError("--size must be WxH with whole numbers from 1 to 8192 (got '" + o->size + "')");
     if (!(o->fov > 1.0f && o->fov < 179.0f)) throw UserError("--fov must be between 1 and 179 degrees");
-    auto sun = parseFloats(o->sun, 2, "--sun");
-    if (sun[1] < -90 || sun[1] > 90) throw UserError("--sun elevation must be between -90 and 90 degrees");
+    std::vector<float> sun;
+    if (!o->sun.empty()) {
+      sun = parseFloats(o->sun, 2, "--sun");
+      if (sun[1] < -90 || sun[1] > 90) throw UserError("--sun elevation must be between -90 and 90 degrees");
+    }
 
     VoxelFileContents scene;
     if (o->scene.empty()) {
@@ -78,10 +83,18 @@ Runner addRenderCommand(CLI::App& app) {
       if (glm::length(target - eye) < 1e-3f) throw UserError("--camera eye and target must differ");
       cam = Camera::lookAt(eye, target, o->fov, aspect);
     }
+    if (!o->bookmark.empty()) {
+      auto it = std::find_if(scene.meta.cameras.begin(), scene.meta.cameras.end(),
+                             [&](const CameraBookmark& b) { return b.name == o->bookmark; });
+      if (it == scene.meta.cameras.end())
+        throw UserError("the scene has no camera bookmark named '" + o->bookmark + "'");
+      cam.position = it->position, cam.yaw = it->yaw, cam.pitch = it->pitch,
+      cam.fovYDegrees = it->fovYDegrees;
+    }
     render::FrameParams fp;
     fp.camera = cam;
-    fp.sunAzimuthDegrees = sun[0];
-    fp.sunElevationDegrees = sun[1];
+    fp.sunAzimuthDegrees = sun.empty() ? scene.meta.sunAzimuthDegrees : sun[0];
+    fp.sunElevationDegrees = sun.empty() ? scene.meta.sunElevationDegrees : sun[1];
     fp.shadows = !o->noShadows;
     if (!o->brush.empty()) {
       auto b = parseFloats(o->brush, 4, "--brush");

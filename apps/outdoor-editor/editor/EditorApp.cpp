@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <set>
 
 #include <glm/geometric.hpp>
@@ -61,6 +62,48 @@ struct App {
   vk::Buffer screenshotBuffer;
   VkExtent2D screenshotExtent{0, 0};
   double frameMs = 0.0;
+  std::chrono::steady_clock::time_point lastAutosave = std::chrono::steady_clock::now();
+  bool editedSinceAutosave = false;
+
+  // Writes a copy beside the scene every settings.autosaveSeconds while there are unsaved edits.
+  void autosave() {
+    if (settings.autosaveSeconds <= 0 || !editedSinceAutosave || !doc->modified()) return;
+    auto now = std::chrono::steady_clock::now();
+    if (std::chrono::duration<double>(now - lastAutosave).count() < settings.autosaveSeconds) return;
+    lastAutosave = now;
+    std::string path = doc->autosavePath(std::filesystem::path(Settings::path()).parent_path().string());
+    std::error_code ec;
+    std::filesystem::create_directories(std::filesystem::path(path).parent_path(), ec);
+    Status s = doc->saveCopy(path);
+    state.status = s ? "autosaved " + path : "autosave failed: " + s.error();
+    if (s) editedSinceAutosave = false;
+  }
+
+  // F5..F8 go to a camera bookmark; Ctrl+F5..F8 store the current view in it.
+  void bookmark(int slot, bool store) {
+    std::string name = "F" + std::to_string(5 + slot);
+    const auto& cams = doc->meta().cameras;
+    auto it = std::find_if(cams.begin(), cams.end(), [&](const CameraBookmark& b) { return b.name == name; });
+    const Camera& c = camera->camera();
+    if (store) {
+      auto& list = doc->editMeta().cameras;
+      CameraBookmark b{name, c.position, c.yaw, c.pitch, c.fovYDegrees};
+      auto at =
+          std::find_if(list.begin(), list.end(), [&](const CameraBookmark& x) { return x.name == name; });
+      if (at != list.end())
+        *at = b;
+      else
+        list.push_back(b);
+      editedSinceAutosave = true;
+      state.status = "camera bookmark " + name + " stored";
+    } else if (it != cams.end()) {
+      Camera& cam = camera->camera();
+      cam.position = it->position, cam.yaw = it->yaw, cam.pitch = it->pitch,
+      cam.fovYDegrees = it->fovYDegrees;
+    } else {
+      state.status = "no bookmark " + name + " (Ctrl+" + name + " stores one)";
+    }
+  }
 
   glm::vec2 framebufferScale() const {
     int ww, wh, fw, fh;
@@ -164,6 +207,7 @@ struct App {
       }
     }
     if (!err.empty()) state.status = err;
+    editedSinceAutosave = true;
     lastStamp = p;
     syncScene();
   }
@@ -213,6 +257,8 @@ struct App {
       state.tool.scatter = !state.tool.scatter;
     else if (!ctrl && (key == GLFW_KEY_M || key == GLFW_KEY_N))
       cycle(key == GLFW_KEY_M ? 1 : -1);
+    else if (key >= GLFW_KEY_F5 && key <= GLFW_KEY_F8)
+      bookmark(key - GLFW_KEY_F5, ctrl);
   }
 
   // M / N: the next / previous model (Place), material (Paint) or brush (Sculpt).
@@ -262,10 +308,12 @@ struct App {
   }
 
   void undo() {
+    editedSinceAutosave = true;
     if (doc->undo()) state.status = "undone";
     syncScene();
   }
   void redo() {
+    editedSinceAutosave = true;
     if (doc->redo()) state.status = "redone";
     syncScene();
   }
@@ -481,8 +529,11 @@ int runEditor(const EditorOptions& options) {
                      app.frameMs, app.renderer->lastFrame(), app.settings};
       drawGui(app.state, frame, actions);
 
+      app.autosave();
       render::FrameParams fp;
       fp.camera = app.camera->camera();
+      fp.sunAzimuthDegrees = app.doc->meta().sunAzimuthDegrees;
+      fp.sunElevationDegrees = app.doc->meta().sunElevationDegrees;
       if (app.hover && !app.guiWantsMouse()) {
         float r = app.state.tool.mode == Mode::Sculpt && app.state.tool.brush == 3 ? kDrillRadius
                                                                                    : app.state.tool.radius;

@@ -52,6 +52,18 @@ Status EditorDocument::saveAs(const std::string& path) {
   return s;
 }
 
+Status EditorDocument::saveCopy(const std::string& path) {
+  SceneObjects objects{contents_.catalog, contents_.instances};
+  return saveScene(path, world(), contents_.meta, SaveMode::Copy, nullptr, &objects);
+}
+
+std::string EditorDocument::autosavePath(const std::string& configFolder) const {
+  namespace fs = std::filesystem;
+  if (path_.empty()) return (fs::path(configFolder) / "untitled.autosave.oescene").string();
+  fs::path p(path_);
+  return (p.parent_path() / (p.stem().string() + ".autosave.oescene")).string();
+}
+
 template <class F>
 auto EditorDocument::timed(F&& f) {
   auto t0 = std::chrono::steady_clock::now();

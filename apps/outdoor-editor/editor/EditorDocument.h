@@ -36,6 +36,15 @@ class EditorDocument {
   const std::string& path() const { return path_; }
   bool modified() const { return modified_; }
   const VoxelFileMeta& meta() const { return contents_.meta; }
+  // Scene settings (sun, camera bookmarks): changing them marks the scene modified.
+  VoxelFileMeta& editMeta() {
+    modified_ = true;
+    return contents_.meta;
+  }
+  // Writes a full copy to `path` (an autosave): the scene's own file and unsaved state stay.
+  Status saveCopy(const std::string& path);
+  // Where autosaves go: beside the scene file, or in the config folder for a new scene.
+  std::string autosavePath(const std::string& configFolder) const;
 
   // Edits: each is one undo step (bad parameters change nothing and say why).
   Result<SceneSculptResult> sculpt(const BrushStroke& stroke);

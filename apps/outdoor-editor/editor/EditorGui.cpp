@@ -111,6 +111,14 @@ void toolPanel(GuiState& st, GuiFrame& f) {
     ImGui::TextUnformatted("Shift+click erases this model");
   }
   if (t.mode == Mode::Erase) ImGui::TextUnformatted("Click to erase models in the brush");
+  if (ImGui::CollapsingHeader("Scene")) {
+    float az = f.doc.meta().sunAzimuthDegrees, el = f.doc.meta().sunElevationDegrees;
+    if (ImGui::SliderFloat("Sun azimuth", &az, 0.0f, 360.0f, "%.0f deg"))
+      f.doc.editMeta().sunAzimuthDegrees = az;
+    if (ImGui::SliderFloat("Sun elevation", &el, 2.0f, 90.0f, "%.0f deg"))
+      f.doc.editMeta().sunElevationDegrees = el;
+    ImGui::TextDisabled("F5-F8: camera bookmarks (Ctrl+F5-F8 store)");
+  }
   ImGui::Separator();
   ImGui::TextDisabled("WASD QE fly, Shift faster, right drag look");
   ImGui::TextDisabled("Scroll: radius, Ctrl+scroll: strength, F: frame");

@@ -37,6 +37,7 @@ Settings Settings::load() {
   num("windowWidth", 200, 16384, s.windowWidth);
   num("windowHeight", 150, 16384, s.windowHeight);
   num("cameraSpeed", 1, 1000, s.cameraSpeed);
+  num("autosaveSeconds", 0, 86400, s.autosaveSeconds);
   if (j.contains("recentFiles") && j["recentFiles"].is_array())
     for (auto& r : j["recentFiles"])
       if (r.is_string() && s.recentFiles.size() < 8) s.recentFiles.push_back(r.get<std::string>());
@@ -47,6 +48,7 @@ bool Settings::save() const {
   nlohmann::json j = {{"windowWidth", windowWidth},
                       {"windowHeight", windowHeight},
                       {"cameraSpeed", cameraSpeed},
+                      {"autosaveSeconds", autosaveSeconds},
                       {"recentFiles", recentFiles}};
   std::error_code ec;
   std::filesystem::create_directories(std::filesystem::path(path()).parent_path(), ec);

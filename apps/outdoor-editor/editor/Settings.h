@@ -11,6 +11,7 @@ struct Settings {
   int windowWidth = 1280, windowHeight = 720;
   std::vector<std::string> recentFiles;  // newest first, at most 8
   float cameraSpeed = 30.0f;
+  int autosaveSeconds = 120;  // 0: off
 
   static std::string path();
   static Settings load();

@@ -311,7 +311,7 @@ Status saveScene(const std::string& path, World& world, const VoxelFileMeta& met
                  size_t* written, const SceneObjects* objects) {
   Status st;
   if (written) *written = 0;
-  if (mode == SaveMode::Full) {
+  if (mode == SaveMode::Full || mode == SaveMode::Copy) {
     st = writeAll(path, world, meta, written, objects);
   } else {
     sqlite3* raw = nullptr;
@@ -332,7 +332,7 @@ Status saveScene(const std::string& path, World& world, const VoxelFileMeta& met
     if (st.ok() && !exec(db.get(), "COMMIT", &err)) st = Error{"cannot save '" + path + "': " + err};
     if (!st.ok()) exec(db.get(), "ROLLBACK", &err);
   }
-  if (st.ok()) {
+  if (st.ok() && mode != SaveMode::Copy) {
     world.clearUnsaved();
     if (objects) objects->instances.clearUnsaved();
   }

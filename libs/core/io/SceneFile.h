@@ -14,6 +14,7 @@ inline constexpr int32_t kSceneApplicationId = 0x4F455343;  // "OESC"
 enum class SaveMode {
   Full,           // a new file, written beside the target and renamed over it
   ChangedChunks,  // update the file in place: only chunks marked unsaved (the file must hold the rest)
+  Copy,           // like Full, but the unsaved marks stay (autosave to a sibling file)
 };
 
 // The placed models of a scene and the catalog their types come from (its user types are saved).
