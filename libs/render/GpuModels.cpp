@@ -75,15 +75,9 @@ glm::vec3 foliageColour(const Model& m) {
 }  // namespace
 
 GpuModels::GpuModels(const vk::VulkanContext& ctx, VkDescriptorSetLayout setLayout, VkPipelineLayout layout,
-                     VkDescriptorSet frameSet)
-    : ctx_(ctx), layout_(layout), frameSet_(frameSet) {
+                     VkDescriptorSet frameSet, VkSampler sampler)
+    : ctx_(ctx), layout_(layout), frameSet_(frameSet), sampler_(sampler) {
   VkDevice dev = ctx.device();
-  VkSamplerCreateInfo si{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
-  si.magFilter = si.minFilter = VK_FILTER_LINEAR;
-  si.mipmapMode = VK_SAMPLER_MIPMAP_MODE_LINEAR;
-  si.addressModeU = si.addressModeV = si.addressModeW = VK_SAMPLER_ADDRESS_MODE_REPEAT;
-  si.maxLod = VK_LOD_CLAMP_NONE;
-  OE_VK(vkCreateSampler(dev, &si, nullptr, &sampler_));
   textures_ = createArray(ctx, kModelTextureLayers, 0);
   impostors_ = createArray(ctx, kImpostorLayers, VK_IMAGE_USAGE_TRANSFER_SRC_BIT);
   ctx.submitAndWait([&](VkCommandBuffer cmd) {
@@ -131,7 +125,6 @@ GpuModels::~GpuModels() {
   vk::destroyBuffer(ctx_, indices_);
   vk::destroyImage(ctx_, textures_);
   vk::destroyImage(ctx_, impostors_);
-  vkDestroySampler(dev, sampler_, nullptr);
   vkDestroyDescriptorPool(dev, pool_, nullptr);
   vkDestroyPipeline(dev, capture_, nullptr);
 }

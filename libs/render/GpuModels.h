@@ -81,8 +81,9 @@ inline constexpr float kInstanceCellSize = 32.0f;
 
 class GpuModels {
  public:
+  // sampler: trilinear, repeating (the renderer's material sampler), used for both arrays.
   GpuModels(const vk::VulkanContext& ctx, VkDescriptorSetLayout setLayout, VkPipelineLayout layout,
-            VkDescriptorSet frameSet);
+            VkDescriptorSet frameSet, VkSampler sampler);
   ~GpuModels();
   GpuModels(const GpuModels&) = delete;
   GpuModels& operator=(const GpuModels&) = delete;
@@ -115,7 +116,7 @@ class GpuModels {
   vk::Buffer vertices_, indices_;
   vk::Image textures_, impostors_;
   uint32_t texturesUsed_ = 0, impostorsUsed_ = 0;
-  VkSampler sampler_ = VK_NULL_HANDLE;
+  VkSampler sampler_ = VK_NULL_HANDLE;  // the renderer's, not owned
   VkDescriptorPool pool_ = VK_NULL_HANDLE;
   VkDescriptorSet set_ = VK_NULL_HANDLE;
   VkPipeline capture_ = VK_NULL_HANDLE;  // unlit, single-sampled, both faces

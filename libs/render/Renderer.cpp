@@ -221,7 +221,8 @@ Renderer::Renderer(const vk::VulkanContext& ctx, const RendererOptions& opt)
     w[3].pImageInfo = &sk;
     vkUpdateDescriptorSets(dev, 4, w, 0, nullptr);
   }
-  models_ = std::make_unique<GpuModels>(ctx, modelSetLayout_, pipelineLayout_, frames_[0].set);
+  models_ =
+      std::make_unique<GpuModels>(ctx, modelSetLayout_, pipelineLayout_, frames_[0].set, textureSampler_);
   createModelPipelines();
 }
 

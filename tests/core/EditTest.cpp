@@ -1,9 +1,9 @@
 #include <gtest/gtest.h>
 
-#include <cmath>
-#include <numbers>
 #include <array>
+#include <cmath>
 #include <map>
+#include <numbers>
 #include <random>
 #include <set>
 
@@ -19,13 +19,7 @@
 namespace oe {
 namespace {
 
-std::unique_ptr<World> makeWorld(std::string_view preset, IVec3 size, uint32_t seed = 3) {
-  Box b = presetBounds(preset, size);
-  auto w = std::make_unique<World>(b);
-  std::string err;
-  generateWorld(*w, *makeGenerator(preset, seed, b, &err));
-  return w;
-}
+using test::makeWorld;
 
 using test::surfaceY;
 
@@ -56,7 +50,9 @@ TEST(Brush, TheFootprintGivesEachVoxelItsFalloffWeight) {
   std::map<std::array<int, 3>, float> w;
   auto collect = [&] {
     w.clear();
-    forEachWeightedVoxel(s, strokeBounds(s), [&](IVec3 p, float weight, const ShapeSample&) { w[{p.x, p.y, p.z}] = weight; });
+    forEachWeightedVoxel(s, strokeBounds(s), [&](IVec3 p, float weight, const ShapeSample&) {
+      w[{p.x, p.y, p.z}] = weight;
+    });
   };
   auto at = [&](int x, int y, int z) { return w.at({x, y, z}); };
   collect();
@@ -191,7 +187,8 @@ TEST(Brush, SmoothFlattenNoiseAndCube) {
   ASSERT_TRUE(sculpt(*w, undo, n).ok());
   double r1 = roughness(10, 10);
   EXPECT_GT(r1, r0);
-  for (int i = 0; i < 4; ++i) ASSERT_TRUE(sculpt(*w, undo, stroke("smooth", {10, g, 10}, 10.0f, Operation::Smooth)).ok());
+  for (int i = 0; i < 4; ++i)
+    ASSERT_TRUE(sculpt(*w, undo, stroke("smooth", {10, g, 10}, 10.0f, Operation::Smooth)).ok());
   EXPECT_LT(roughness(10, 10), r1);
   // Flatten to the horizontal plane through the centre.
   float h = surfaceY(*w, -20, -20);
@@ -241,7 +238,8 @@ TEST(Remesh, AnEditRemeshesOnlyNearbyChunksAndStaysCrackFree) {
     auto onPlane = [&](ChunkCoord c) {
       std::set<std::array<float, 6>> s;
       for (const MeshVertex& v : m.mesh(*w, c).vertices)
-        if (v.position.x == 0.0f) s.insert({v.position.x, v.position.y, v.position.z, v.normal.x, v.normal.y, v.normal.z});
+        if (v.position.x == 0.0f)
+          s.insert({v.position.x, v.position.y, v.position.z, v.normal.x, v.normal.y, v.normal.z});
       return s;
     };
     EXPECT_EQ(onPlane({-1, cy, 0}), onPlane({0, cy, 0}));
@@ -289,7 +287,8 @@ TEST(Undo, BudgetDropsTheOldestStepsFirst) {
   auto w = makeWorld("flat", {64, 64, 64});
   UndoStack undo(64 << 10);  // 64 KiB
   for (int i = 0; i < 200; ++i) {
-    BrushStroke s = stroke("sphere-smooth", {float(i % 20) - 10, 16, float(i / 20) - 5}, 6.0f, Operation::Add);
+    BrushStroke s =
+        stroke("sphere-smooth", {float(i % 20) - 10, 16, float(i / 20) - 5}, 6.0f, Operation::Add);
     ASSERT_TRUE(sculpt(*w, undo, s).ok());
   }
   EXPECT_LE(undo.bytes(), size_t(64 << 10));

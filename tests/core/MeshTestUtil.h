@@ -1,11 +1,15 @@
 #pragma once
 // Helpers for mesh tests: fill a world from an analytic signed distance, and weld chunk meshes
 // into one mesh by exact vertex position (border vertices of neighbouring chunks are bit-identical).
+#include <memory>
+#include <string_view>
+
 #include <cstring>
 #include <functional>
 #include <map>
 #include <tuple>
 #include <vector>
+#include "core/voxel/generators/Generator.h"
 
 #include <glm/vec3.hpp>
 
@@ -15,7 +19,8 @@
 namespace oe::test {
 
 // dist(p) in voxels, positive inside the solid.
-inline void fillFromDistance(World& w, const Box& box, const std::function<float(glm::vec3)>& dist, MaterialId m = 2) {
+inline void fillFromDistance(World& w, const Box& box, const std::function<float(glm::vec3)>& dist,
+                             MaterialId m = 2) {
   std::vector<Voxel> v(size_t(box.volume()));
   size_t i = 0;
   for (int z = box.min.z; z < box.max.z; ++z)
@@ -56,7 +61,6 @@ inline WeldedMesh weld(const TerrainMesh& tm) {
   return out;
 }
 
-
 // Height where the surface of column (x, z) crosses, as the mesher places it (sub-voxel).
 inline float surfaceY(const World& w, int x, int z) {
   for (int y = w.bounds().max.y - 1; y > w.bounds().min.y; --y)
@@ -65,6 +69,15 @@ inline float surfaceY(const World& w, int x, int z) {
       return float(y) + (a - 0.5f) / (a - b);
     }
   return float(w.bounds().min.y);
+}
+
+// A world of a generator preset (seeded).
+inline std::unique_ptr<World> makeWorld(std::string_view preset, IVec3 size, uint32_t seed = 3) {
+  Box b = presetBounds(preset, size);
+  auto w = std::make_unique<World>(b);
+  std::string err;
+  generateWorld(*w, *makeGenerator(preset, seed, b, &err));
+  return w;
 }
 
 }  // namespace oe::test

@@ -20,13 +20,7 @@
 namespace oe {
 namespace {
 
-std::unique_ptr<World> makeWorld(std::string_view preset, IVec3 size, uint32_t seed = 3) {
-  Box b = presetBounds(preset, size);
-  auto w = std::make_unique<World>(b);
-  std::string err;
-  generateWorld(*w, *makeGenerator(preset, seed, b, &err));
-  return w;
-}
+using test::makeWorld;
 
 struct Fixture {
   std::unique_ptr<World> world;
