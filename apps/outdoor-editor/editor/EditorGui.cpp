@@ -15,6 +15,7 @@ namespace oe::editor {
 namespace {
 
 namespace fs = std::filesystem;
+const char* const kPresets[] = {"default", "flat", "hills", "planet"};
 
 ImVec4 display(glm::vec3 linear) {
   auto s = [](float v) { return v <= 0.0031308f ? 12.92f * v : 1.055f * std::pow(v, 1.0f / 2.4f) - 0.055f; };
@@ -28,7 +29,7 @@ void menuBar(GuiState& st, GuiFrame& f, const GuiActions& a) {
     if (ImGui::MenuItem("Open...")) st.fileDialog = GuiState::FileDialog::Open;
     if (ImGui::BeginMenu("Open Recent", !f.settings.recentFiles.empty())) {
       for (const std::string& r : f.settings.recentFiles)
-        if (ImGui::MenuItem(r.c_str())) a.open(r);
+        if (ImGui::MenuItem(r.c_str())) st.pendingOpen = r;
       ImGui::EndMenu();
     }
     if (ImGui::MenuItem("Save", "Ctrl+S")) a.save();
@@ -199,7 +200,7 @@ void fileDialog(GuiState& st, GuiFrame& f, const GuiActions& a) {
     std::string path = (fs::path(st.dialogFolder) / st.dialogName).string();
     switch (st.fileDialog) {
       case D::Open:
-        a.open(path);
+        st.pendingOpen = path;
         break;
       case D::SaveAs:
         a.saveAs(path);
@@ -242,20 +243,49 @@ void fileDialog(GuiState& st, GuiFrame& f, const GuiActions& a) {
   ImGui::EndPopup();
 }
 
-void newSceneDialog(GuiState& st, const GuiActions& a) {
+// Opening or creating a scene over unsaved changes asks first.
+void confirmDiscard(GuiState& st, GuiFrame& f, const GuiActions& a) {
+  if (st.pendingOpen.empty() && !st.pendingNew) return;
+  if (!f.doc.modified()) {
+    if (!st.pendingOpen.empty())
+      a.open(st.pendingOpen);
+    else
+      a.newScene(kPresets[st.newPreset], {st.newSize[0], st.newSize[1], st.newSize[2]},
+                 uint32_t(std::max(st.newSeed, 0)));
+    st.pendingOpen.clear(), st.pendingNew = false;
+    return;
+  }
+  if (!ImGui::IsPopupOpen("Discard changes?")) ImGui::OpenPopup("Discard changes?");
+  if (!ImGui::BeginPopupModal("Discard changes?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+  ImGui::Text("The scene has unsaved changes. Discard them?");
+  bool discard = ImGui::Button("Discard");
+  ImGui::SameLine();
+  bool cancel = ImGui::Button("Cancel");
+  if (discard) {
+    if (!st.pendingOpen.empty())
+      a.open(st.pendingOpen);
+    else
+      a.newScene(kPresets[st.newPreset], {st.newSize[0], st.newSize[1], st.newSize[2]},
+                 uint32_t(std::max(st.newSeed, 0)));
+  }
+  if (discard || cancel) {
+    st.pendingOpen.clear(), st.pendingNew = false;
+    ImGui::CloseCurrentPopup();
+  }
+  ImGui::EndPopup();
+}
+
+void newSceneDialog(GuiState& st) {
   if (!st.openNewScene) return;
   if (!ImGui::IsPopupOpen("New scene")) ImGui::OpenPopup("New scene");
   if (!ImGui::BeginPopupModal("New scene", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
-  const char* presets[] = {"default", "flat", "hills", "planet"};
-  ImGui::Combo("Preset", &st.newPreset, presets, 4);
+  ImGui::Combo("Preset", &st.newPreset, kPresets, 4);
   ImGui::InputInt3("Size (voxels, x32)", st.newSize);
   ImGui::InputInt("Seed", &st.newSeed);
   bool go = ImGui::Button("Create");
   ImGui::SameLine();
   bool cancel = ImGui::Button("Cancel");
-  if (go)
-    a.newScene(presets[st.newPreset], {st.newSize[0], st.newSize[1], st.newSize[2]},
-               uint32_t(std::max(st.newSeed, 0)));
+  if (go) st.pendingNew = true;
   if (go || cancel) {
     st.openNewScene = false;
     ImGui::CloseCurrentPopup();
@@ -305,7 +335,8 @@ void drawGui(GuiState& st, GuiFrame& f, const GuiActions& a) {
   historyPanel(f);
   statusBar(st, f);
   fileDialog(st, f, a);
-  newSceneDialog(st, a);
+  newSceneDialog(st);
+  confirmDiscard(st, f, a);
   confirmQuit(st, f, a);
 }
 

@@ -22,6 +22,8 @@ struct GuiState {
   std::string status;
   std::vector<glm::vec3> swatches;  // mean colour of each terrain material (linear)
   bool openSaveAs = false, confirmQuit = false;
+  std::string pendingOpen;  // a scene to open once the user agreed to drop unsaved changes
+  bool pendingNew = false;
   // Dialogs.
   enum class FileDialog { None, Open, SaveAs, ExportGltf, ImportHeightmap } fileDialog = FileDialog::None;
   std::string dialogFolder, dialogName;
