@@ -340,8 +340,15 @@ TEST_F(Cli, HeightmapsExportAndImport) {
 
 TEST_F(Cli, GltfExportsPassTheKhronosValidator) {
   ASSERT_EQ(run("new " + path("g.oescene") + " --preset default --size 96,64,96").code, 0);
-  for (const char* name : {"g.glb", "g.gltf"}) {
-    Result e = run("export " + path("g.oescene") + " --out " + path(name));
+  writeText(path("trees.json"), R"({"operations": [
+    {"scatter": "broadleaf", "centre": [0, 40, 0], "radius": 40, "density": 0.01, "seed": 1},
+    {"scatter": "grass", "centre": [0, 40, 0], "radius": 30, "density": 0.2, "seed": 2},
+    {"scatter": "stag", "centre": [0, 40, 0], "radius": 30, "density": 0.004, "seed": 3}]})");
+  ASSERT_EQ(run("apply " + path("g.oescene") + " " + path("trees.json")).code, 0);
+  const std::vector<std::pair<const char*, const char*>> exports = {
+      {"g.glb", ""}, {"g.gltf", ""}, {"n.glb", " --no-instancing"}, {"t.glb", " --terrain-only"}};
+  for (auto [name, flags] : exports) {
+    Result e = run("export " + path("g.oescene") + " --out " + path(name) + flags);
     ASSERT_EQ(e.code, 0) << e.err;
     std::string cmd =
         std::string("node ") + OE_SOURCE_DIR + "/tests/tools/validate-gltf.js " + path(name) + " 2>&1";
@@ -353,8 +360,30 @@ TEST_F(Cli, GltfExportsPassTheKhronosValidator) {
     ASSERT_EQ(WEXITSTATUS(status), 0) << name << ": " << out;
     auto report = nlohmann::json::parse(out);
     EXPECT_EQ(report["errors"], 0) << out;
+    EXPECT_EQ(report["warnings"], 0) << out;
   }
   EXPECT_TRUE(fs::exists(path("g.bin")));
+  // The .gltf's JSON: instanced meshes per type, leaves alpha-masked; --no-instancing: a node per
+  // model; --terrain-only: the terrain alone.
+  auto gltf = nlohmann::json::parse(std::ifstream(path("g.gltf")));
+  EXPECT_EQ(gltf["extensionsUsed"][0], "EXT_mesh_gpu_instancing");
+  EXPECT_EQ(gltf["meshes"].size(), 4u);  // terrain, broadleaf, grass, stag
+  bool masked = false;
+  for (auto& m : gltf["materials"]) masked |= m.value("alphaMode", "") == "MASK";
+  EXPECT_TRUE(masked);
+  // The terrain: one material per terrain material, each with its generated texture.
+  EXPECT_EQ(gltf["materials"][0]["name"], "terrain grass");
+  EXPECT_TRUE(gltf["materials"][0]["pbrMetallicRoughness"].contains("baseColorTexture"));
+  EXPECT_TRUE(gltf["meshes"][0]["primitives"][0]["attributes"].contains("TEXCOORD_0"));
+  EXPECT_GE(gltf["images"].size(), 16u);
+  size_t models = nlohmann::json::parse(run("info --json " + path("g.oescene")).out)["instances"];
+  EXPECT_GT(models, 20u);
+  Result n = run("export " + path("g.oescene") + " --out " + path("n.gltf") + " --no-instancing");
+  ASSERT_EQ(n.code, 0);
+  EXPECT_EQ(nlohmann::json::parse(std::ifstream(path("n.gltf")))["nodes"].size(), models + 1);
+  Result t = run("export " + path("g.oescene") + " --out " + path("t.gltf") + " --terrain-only");
+  ASSERT_EQ(t.code, 0);
+  EXPECT_EQ(nlohmann::json::parse(std::ifstream(path("t.gltf")))["meshes"].size(), 1u);
   expectOneLineError(run("export " + path("g.oescene") + " --out " + path("g.fbx")), ".glb or .gltf");
   expectOneLineError(run("export " + path("g.oescene") + " --out /nonexistent-dir/g.glb"), "cannot write");
 }

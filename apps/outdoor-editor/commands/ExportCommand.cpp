@@ -1,12 +1,14 @@
 // outdoor-editor export SCENE --out scene.glb|scene.gltf [--terrain-only] [--no-instancing]
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 
 #include "commands/Command.h"
 #include "commands/SceneLoading.h"
 #include "core/io/GltfExport.h"
 #include "core/mesh/MarchingCubes.h"
 #include "core/mesh/TerrainMesh.h"
+#include "core/voxel/Materials.h"
 #include "render/TerrainTextures.h"
 
 namespace oe::cli {
@@ -21,8 +23,7 @@ Runner addExportCommand(CLI::App& app) {
   auto o = std::make_shared<Opts>();
   cmd->add_option("SCENE", o->scene, "Scene file")->required();
   cmd->add_option("--out", o->out, "scene.glb or scene.gltf")->required();
-  cmd->add_flag("--terrain-only", o->terrainOnly,
-                "Only the terrain (scenes hold no models yet, so this is all there is)");
+  cmd->add_flag("--terrain-only", o->terrainOnly, "Only the terrain, not the placed models");
   cmd->add_flag("--no-instancing", o->noInstancing,
                 "Plain nodes instead of EXT_mesh_gpu_instancing (for models)");
   return [o]() {
@@ -37,10 +38,32 @@ Runner addExportCommand(CLI::App& app) {
     GltfOptions opt;
     opt.binary = ends(".glb");
     // Vertex colours: each material's mean albedo (the last mip of its generated texture).
-    opt.materialColours = render::meanAlbedo(render::makeTerrainTextures(32));
+    render::TextureArray tex = render::makeTerrainTextures(128);
+    opt.materialColours = render::meanAlbedo(tex);
+    // Textured terrain: one glTF material per terrain material with its generated texture.
+    size_t layerBytes = size_t(tex.size) * size_t(tex.size) * 4;
+    for (int layer = 0; layer < tex.layers && layer < kMaterialCount; ++layer) {
+      Image8 im{tex.size, tex.size, 4, {}};
+      im.pixels.assign(tex.mips[0].begin() + long(layer * layerBytes),
+                       tex.mips[0].begin() + long((layer + 1) * layerBytes));
+      opt.materialTextures.push_back(std::move(im));
+      opt.materialTiling.push_back(render::materialTiling(MaterialId(layer)));
+    }
+    ModelLibrary library(sc.catalog, {std::filesystem::path(o->scene).parent_path()});
+    std::vector<std::string> skipped;
+    if (!o->terrainOnly) {
+      opt.instances = &sc.instances;
+      opt.library = &library;
+      opt.instancing = !o->noInstancing;
+      opt.skippedTypes = &skipped;
+    }
     Status s = exportGltf(o->out, *sc.world, mesh, opt);
     if (!s) throw UserError(s.error());
-    std::printf("wrote %s: %zu triangles\n", o->out.c_str(), mesh.triangleCount());
+    for (const std::string& k : skipped)
+      std::fprintf(stderr, "outdoor-editor: warning: not exported: %s\n", k.c_str());
+    std::printf("wrote %s: %zu terrain triangles, %zu models%s\n", o->out.c_str(), mesh.triangleCount(),
+                o->terrainOnly ? size_t(0) : sc.instances.size(),
+                o->terrainOnly || o->noInstancing ? "" : " (EXT_mesh_gpu_instancing)");
     return 0;
   };
 }

@@ -101,15 +101,21 @@ Result<Gray16> readPngGray(const std::string& path) {
   return g;
 }
 
-Status writePng(const std::string& path, const Image8& im) {
+Result<std::vector<uint8_t>> encodePng(const Image8& im) {
   if (im.width <= 0 || im.height <= 0 || im.channels < 1 || im.channels > 4 ||
       im.pixels.size() != size_t(im.width) * size_t(im.height) * size_t(im.channels))
-    return Error{"cannot write '" + path + "': invalid image"};
+    return Error{"invalid image"};
   std::vector<uint8_t> bytes;
   if (!stbi_write_png_to_func(appendBytes, &bytes, im.width, im.height, im.channels, im.pixels.data(),
                               im.width * im.channels))
-    return Error{"cannot encode PNG for '" + path + "'"};
-  return writeFileAtomic(path, bytes.data(), bytes.size());
+    return Error{"cannot encode PNG"};
+  return bytes;
+}
+
+Status writePng(const std::string& path, const Image8& im) {
+  auto bytes = encodePng(im);
+  if (!bytes) return Error{"cannot write '" + path + "': " + bytes.error()};
+  return writeFileAtomic(path, bytes->data(), bytes->size());
 }
 
 Result<Image8> readPng(const std::string& path) {

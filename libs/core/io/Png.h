@@ -15,6 +15,7 @@ struct Image8 {
 
 // Writes atomically (temporary file, then rename).
 Status writePng(const std::string& path, const Image8& image);
+Result<std::vector<uint8_t>> encodePng(const Image8& image);
 Result<Image8> readPng(const std::string& path);
 
 // One-channel images of 8 or 16 bits per sample (heightmaps).

@@ -225,8 +225,14 @@ std::string readObjects(sqlite3* db, const Box& bounds, VoxelFileContents& out) 
                      size_t(sqlite3_column_bytes(m.get(), 0)));
     if (Status s = out.catalog.addJson(text); !s) return "its model catalog: " + s.error();
   }
-  Stmt q =
-      prepare(db, "SELECT id, type, x, y, z, yaw, pitch, roll, scale, seed, qx, qy, qz, qw FROM instances");
+  // Files from before the exact-rotation columns have yaw, pitch and roll only.
+  Stmt hasQ = prepare(db, "SELECT 1 FROM pragma_table_info('instances') WHERE name = 'qw'");
+  bool exact = hasQ && sqlite3_step(hasQ.get()) == SQLITE_ROW;
+  Stmt q = prepare(
+      db,
+      exact
+          ? "SELECT id, type, x, y, z, yaw, pitch, roll, scale, seed, qx, qy, qz, qw FROM instances"
+          : "SELECT id, type, x, y, z, yaw, pitch, roll, scale, seed, NULL, NULL, NULL, NULL FROM instances");
   if (!q) return sqlite3_errmsg(db);
   glm::vec3 lo = glm::vec3(bounds.min) - 64.0f, hi = glm::vec3(bounds.max) + 64.0f;
   std::vector<std::string> names;
