@@ -1,10 +1,14 @@
 #!/usr/bin/env bash
 # Packs build/bench/bench_render with every shared library it links (and Debian's dynamic loader)
-# into .devbin/, so it runs unchanged on a machine with another distribution, e.g. the GPU machine
-# of the device tool:
+# into .devbin/, so it runs on a machine with another distribution, e.g. the GPU machine of the
+# device tool:
 #   scripts/device-bench-bundle.sh
-#   (there)  cd .devbin && ./ld-linux-x86-64.so.2 --library-path $PWD/lib ./bench_render --size 1920x1080
-# If the NVIDIA Vulkan driver is not found there, point VK_DRIVER_FILES at its nvidia_icd.json.
+#   (there, on a CPU device)  cd .devbin && ./ld-linux-x86-64.so.2 --library-path $PWD/lib ./bench_render
+# The NVIDIA driver there needs that machine's own (newer) glibc and the Vulkan loader packages of
+# the device README (carry .gl and unpack them first), so leave the bundle's glibc and loader out:
+#   for f in .gl/*.deb; do dpkg -x $f /; done; ldconfig; cd .devbin; mkdir -p lib2
+#   for f in lib/*; do case $(basename $f) in libc.so.6|libm.so.6|libdl.so.2|libpthread.so.0|librt.so.1|libvulkan.so.1) ;; *) cp $f lib2/;; esac; done
+#   LD_LIBRARY_PATH=$PWD/lib2 VK_DRIVER_FILES=/usr/local/nvidia/share/vulkan/icd.d/nvidia_icd.json ./bench_render --size 1920x1080
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bin=build/bench/bench_render
