@@ -310,12 +310,7 @@ void GpuModels::captureImpostor(uint32_t t, const glm::vec3& background) {
       ca.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
       ca.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
       ca.clearValue.color = {{background.r, background.g, background.b, 0.0f}};
-      VkRenderingAttachmentInfo da{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-      da.imageView = depth.view;
-      da.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
-      da.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-      da.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
-      da.clearValue.depthStencil = {1.0f, 0};
+      VkRenderingAttachmentInfo da = vk::clearedDepthAttachment(depth.view, VK_ATTACHMENT_STORE_OP_DONT_CARE);
       VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
       ri.renderArea = {{0, 0}, {kImpostorSize, kImpostorSize}};
       ri.layerCount = 1;
@@ -323,10 +318,7 @@ void GpuModels::captureImpostor(uint32_t t, const glm::vec3& background) {
       ri.pColorAttachments = &ca;
       ri.pDepthAttachment = &da;
       vkCmdBeginRendering(cmd, &ri);
-      VkViewport vp{0, 0, float(kImpostorSize), float(kImpostorSize), 0, 1};
-      VkRect2D sc{{0, 0}, {kImpostorSize, kImpostorSize}};
-      vkCmdSetViewport(cmd, 0, 1, &vp);
-      vkCmdSetScissor(cmd, 0, 1, &sc);
+      vk::setViewportAndScissor(cmd, {kImpostorSize, kImpostorSize});
       // Seen from azimuth a (the direction from the model to the viewer is (sin a, 0, cos a)),
       // orthographic, ground at the bottom row... of NDC y = -1 (billboard.vert samples v = height).
       float a = float(view) * 6.2831853f / float(kImpostorViews);

@@ -92,4 +92,21 @@ void transition(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, V
   vkCmdPipelineBarrier2(cmd, &di);
 }
 
+VkRenderingAttachmentInfo clearedDepthAttachment(VkImageView view, VkAttachmentStoreOp store) {
+  VkRenderingAttachmentInfo a{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+  a.imageView = view;
+  a.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+  a.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+  a.storeOp = store;
+  a.clearValue.depthStencil = {1.0f, 0};
+  return a;
+}
+
+void setViewportAndScissor(VkCommandBuffer cmd, VkExtent2D e) {
+  VkViewport vp{0, 0, float(e.width), float(e.height), 0, 1};
+  VkRect2D sc{{0, 0}, e};
+  vkCmdSetViewport(cmd, 0, 1, &vp);
+  vkCmdSetScissor(cmd, 0, 1, &sc);
+}
+
 }  // namespace oe::vk

@@ -38,6 +38,11 @@ struct Image {
 Image createImage(const VulkanContext& ctx, const ImageDesc& desc);
 void destroyImage(const VulkanContext& ctx, Image& im);
 
+// A depth attachment for dynamic rendering, cleared to 1 (far) and kept or dropped after the pass.
+VkRenderingAttachmentInfo clearedDepthAttachment(VkImageView view, VkAttachmentStoreOp store);
+// Viewport and scissor covering the whole extent (the pipelines keep them dynamic).
+void setViewportAndScissor(VkCommandBuffer cmd, VkExtent2D extent);
+
 // A full-subresource layout transition with conservative (all commands) synchronization.
 void transition(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, VkImageLayout from,
                 VkImageLayout to, uint32_t mipLevels = 1, uint32_t layers = 1);

@@ -53,13 +53,6 @@ constexpr VkShaderStageFlags kPushStages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADE
 
 constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
 
-void setViewportAndScissor(VkCommandBuffer cmd, VkExtent2D e) {
-  VkViewport vp{0, 0, float(e.width), float(e.height), 0, 1};
-  VkRect2D sc{{0, 0}, e};
-  vkCmdSetViewport(cmd, 0, 1, &vp);
-  vkCmdSetScissor(cmd, 0, 1, &sc);
-}
-
 }  // namespace
 
 RendererOptions RendererOptions::forDevice(const vk::VulkanContext& ctx, VkFormat targetFormat) {
@@ -579,18 +572,13 @@ void Renderer::renderDepthMap(VkCommandBuffer cmd, const vk::Image& map, const g
   VkExtent2D e = map.desc.extent;
   vk::transition(cmd, map.image, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                  VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL);
-  VkRenderingAttachmentInfo da{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-  da.imageView = map.view;
-  da.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
-  da.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-  da.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-  da.clearValue.depthStencil = {1.0f, 0};
+  VkRenderingAttachmentInfo da = vk::clearedDepthAttachment(map.view, VK_ATTACHMENT_STORE_OP_STORE);
   VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
   ri.renderArea = {{0, 0}, e};
   ri.layerCount = 1;
   ri.pDepthAttachment = &da;
   vkCmdBeginRendering(cmd, &ri);
-  setViewportAndScissor(cmd, e);
+  vk::setViewportAndScissor(cmd, e);
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, shadowPipeline_);
   ModelPush push{viewProj, glm::vec4(0.0f), glm::vec4(0.0f)};
   vkCmdPushConstants(cmd, pipelineLayout_, kPushStages, 0, sizeof push, &push);
@@ -733,12 +721,7 @@ bool Renderer::render(const FrameParams& p, RenderTarget& target, const Overlay&
     ca.imageView = ti.view;
     ca.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
   }
-  VkRenderingAttachmentInfo da{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-  da.imageView = depth_.view;
-  da.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
-  da.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-  da.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
-  da.clearValue.depthStencil = {1.0f, 0};
+  VkRenderingAttachmentInfo da = vk::clearedDepthAttachment(depth_.view, VK_ATTACHMENT_STORE_OP_DONT_CARE);
   VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
   ri.renderArea = {{0, 0}, e};
   ri.layerCount = 1;
@@ -746,7 +729,7 @@ bool Renderer::render(const FrameParams& p, RenderTarget& target, const Overlay&
   ri.pColorAttachments = &ca;
   ri.pDepthAttachment = &da;
   vkCmdBeginRendering(cmd, &ri);
-  setViewportAndScissor(cmd, e);
+  vk::setViewportAndScissor(cmd, e);
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, terrainPipeline_);
   drawChunks(cmd, &frustum, &cam.position);
   recordModelDraws(cmd, f, mainDraws_);
