@@ -2,7 +2,9 @@
 // with 20,000 trees and 200,000 grass billboards on it, and chunk upload cost. Runs on whatever Vulkan device
 // there is: lavapipe here, an H100 through the device tool. Prints frames per second against the bars (10 fps
 // at 1280x720 on lavapipe, 240 fps at 1920x1080 on an H100).
-//   bench_render [--size WxH] [--msaa N] [--cheap 0|1] [--lod DETAIL,IMPOSTOR,GRASS] [--benchmark_* options]
+//   bench_render [--size WxH] [--msaa N] [--cheap 0|1] [--lod DETAIL,IMPOSTOR,GRASS] [--raster
+//   compute|pipeline]
+//                [--scale N] [--benchmark_* options]
 // (defaults: RendererOptions::forDevice)
 #include <algorithm>
 #include <cstdio>
@@ -36,9 +38,11 @@ struct Scene {
 };
 
 VkExtent2D gSize{1280, 720};
-int gMsaa = 0;    // 0: the device default
-int gCheap = -1;  // < 0: the device default
+int gMsaa = 0;              // 0: the device default
+int gCheap = -1;            // < 0: the device default
 float gLod[3] = {0, 0, 0};  // detail, impostor and grass distances (0: the device default)
+int gRaster = -1;           // < 0: the device default; 0 graphics pipeline; 1 compute rasteriser
+int gScale = 0;             // compute rasteriser samples per pixel along each axis (0: the default)
 
 Scene& scene() {
   static Scene s = [] {
@@ -62,9 +66,16 @@ Scene& scene() {
     if (gLod[0] > 0) o.detailDistance = gLod[0];
     if (gLod[1] > 0) o.impostorDistance = gLod[1];
     if (gLod[2] > 0) o.grassDistance = gLod[2];
+    if (gRaster >= 0) o.computeRaster = gRaster == 1 && sc.ctx->bufferDeviceAddress();
+    if (o.computeRaster) o.msaa = VK_SAMPLE_COUNT_1_BIT;
+    if (gScale > 0) o.computeScale = uint32_t(gScale);
     std::printf("levels: full mesh to %.0f m, simplified to %.0f m, grass to %.0f m\n", o.detailDistance,
                 o.impostorDistance, o.grassDistance);
-    std::printf("options: %dx MSAA, %s sampling\n", int(o.msaa),
+    std::printf("options: %s, %s sampling\n",
+                o.computeRaster ? ("compute rasteriser, " + std::to_string(o.computeScale) + "x" +
+                                   std::to_string(o.computeScale) + " samples a pixel")
+                                      .c_str()
+                                : ("graphics pipeline, " + std::to_string(int(o.msaa)) + "x MSAA").c_str(),
                 o.cheapSampling ? "cheap" : "full tri-planar");
     sc.renderer = std::make_unique<oe::render::Renderer>(*sc.ctx, o);
     sc.target = std::make_unique<oe::render::OffscreenTarget>(*sc.ctx, gSize);
@@ -197,6 +208,16 @@ void BM_FrameNature(benchmark::State& state) {
   state.counters["grass"] = double(st.billboardsDrawn);
   state.counters["draws"] = double(st.modelDrawCalls);
   state.counters["model_tris"] = double(st.modelTriangles);
+  if (const oe::render::ComputeRaster* r = s.renderer->computeRaster()) {
+    // GPU time of the compute rasteriser's steps in the last timed frame (ms).
+    const char* names[] = {"gpu_depth", "gpu_depth_tiles", "gpu_colour", "gpu_colour_tiles", "gpu_resolve"};
+    double total = 0;
+    for (int i = 0; i < oe::render::ComputeRaster::kTimedSteps; ++i) {
+      state.counters[names[i]] = r->lastTimings()[size_t(i)];
+      total += r->lastTimings()[size_t(i)];
+    }
+    state.counters["gpu_ms"] = total;
+  }
 }
 BENCHMARK(BM_FrameNature)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 
@@ -217,6 +238,16 @@ int main(int argc, char** argv) {
       --i;
     } else if (std::strcmp(argv[i], "--lod") == 0 && i + 1 < argc) {
       std::sscanf(argv[i + 1], "%f,%f,%f", &gLod[0], &gLod[1], &gLod[2]);
+      for (int j = i; j + 2 <= argc; ++j) argv[j] = argv[j + 2];
+      argc -= 2;
+      --i;
+    } else if (std::strcmp(argv[i], "--raster") == 0 && i + 1 < argc) {
+      gRaster = std::strcmp(argv[i + 1], "compute") == 0 ? 1 : 0;
+      for (int j = i; j + 2 <= argc; ++j) argv[j] = argv[j + 2];
+      argc -= 2;
+      --i;
+    } else if (std::strcmp(argv[i], "--scale") == 0 && i + 1 < argc) {
+      gScale = std::atoi(argv[i + 1]);
       for (int j = i; j + 2 <= argc; ++j) argv[j] = argv[j + 2];
       argc -= 2;
       --i;

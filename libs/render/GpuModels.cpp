@@ -26,6 +26,9 @@ const uint32_t kModelFrag[] = {
 };
 
 constexpr uint32_t kTextureSize = 256;
+// Vertices and indices are also read as storage buffers by the compute rasteriser.
+constexpr VkBufferUsageFlags kMeshUsage =
+    VK_BUFFER_USAGE_TRANSFER_DST_BIT | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
 constexpr uint32_t kMipLevels = 9;  // 256 .. 1
 
 // A barrier over some mips and layers of a colour image.
@@ -246,10 +249,8 @@ void GpuModels::rebuildGeometry() {
   vk::destroyBuffer(ctx_, indices_);
   if (cpuVertices_.empty()) return;
   VkDeviceSize vb = cpuVertices_.size() * sizeof(ModelGpuVertex), ib = cpuIndices_.size() * sizeof(uint32_t);
-  vertices_ =
-      vk::createBuffer(ctx_, vb, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, false);
-  indices_ =
-      vk::createBuffer(ctx_, ib, VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, false);
+  vertices_ = vk::createBuffer(ctx_, vb, kMeshUsage | VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, false);
+  indices_ = vk::createBuffer(ctx_, ib, kMeshUsage | VK_BUFFER_USAGE_INDEX_BUFFER_BIT, false);
   vk::Buffer staging = vk::createBuffer(ctx_, vb + ib, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, true);
   std::memcpy(staging.mapped, cpuVertices_.data(), size_t(vb));
   std::memcpy(static_cast<uint8_t*>(staging.mapped) + vb, cpuIndices_.data(), size_t(ib));

@@ -10,7 +10,8 @@ struct Buffer {
   VkBuffer buffer = VK_NULL_HANDLE;
   VkDeviceMemory memory = VK_NULL_HANDLE;
   VkDeviceSize size = 0;
-  void* mapped = nullptr;  // set for host-visible buffers
+  void* mapped = nullptr;       // set for host-visible buffers
+  VkDeviceAddress address = 0;  // set for buffers made with VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT
 };
 
 // host: host-visible, coherent and mapped; otherwise device-local.

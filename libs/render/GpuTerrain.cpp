@@ -58,10 +58,12 @@ void GpuTerrain::update(const World& world, const TerrainMesh& mesh, std::span<c
     GpuChunk& g = chunks_[c];
     VkDeviceSize vb = m.vertices.size() * sizeof(MeshVertex), ib = m.indices.size() * sizeof(uint32_t);
     VkDeviceSize lb = lodScratch_[lod].size() * sizeof(uint32_t);
-    g.buffer = vk::createBuffer(ctx_, vb + ib + lb,
-                                VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_INDEX_BUFFER_BIT |
-                                    VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                                false);
+    g.buffer =
+        vk::createBuffer(ctx_, vb + ib + lb,
+                         VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_INDEX_BUFFER_BIT |
+                             VK_BUFFER_USAGE_TRANSFER_DST_BIT |
+                             (ctx_.bufferDeviceAddress() ? VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT : 0),
+                         false);
     g.indexOffset = vb;
     g.indexCount = uint32_t(m.indices.size());
     g.lodIndexOffset = vb + ib;

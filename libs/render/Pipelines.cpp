@@ -90,4 +90,23 @@ VkPipeline createGraphicsPipeline(VkDevice device, const PipelineDesc& d) {
   return p;
 }
 
+VkPipeline createComputePipeline(VkDevice device, std::span<const uint32_t> spirv, VkPipelineLayout layout,
+                                 int32_t specialization) {
+  VkShaderModule m = createShaderModule(device, spirv);
+  VkSpecializationMapEntry entry{0, 0, sizeof(int32_t)};
+  VkSpecializationInfo spec{1, &entry, sizeof specialization, &specialization};
+  VkComputePipelineCreateInfo ci{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
+  ci.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
+  ci.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
+  ci.stage.module = m;
+  ci.stage.pName = "main";
+  if (specialization >= 0) ci.stage.pSpecializationInfo = &spec;
+  ci.layout = layout;
+  VkPipeline p;
+  VkResult r = vkCreateComputePipelines(device, VK_NULL_HANDLE, 1, &ci, nullptr, &p);
+  vkDestroyShaderModule(device, m, nullptr);
+  if (r != VK_SUCCESS) fail(r, "vkCreateComputePipelines");
+  return p;
+}
+
 }  // namespace oe::vk

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 
 #include <glm/common.hpp>
@@ -67,7 +68,14 @@ RendererOptions RendererOptions::forDevice(const vk::VulkanContext& ctx, VkForma
     o.detailDistance = 15.0f;
     o.grassDistance = 55.0f;
     o.modelDistance = 300.0f;
+  } else {
+    o.computeRaster = ctx.bufferDeviceAddress();
   }
+  if (const char* r = std::getenv("OE_RASTER")) {
+    if (std::strcmp(r, "pipeline") == 0) o.computeRaster = false;
+    if (std::strcmp(r, "compute") == 0) o.computeRaster = ctx.bufferDeviceAddress();
+  }
+  if (o.computeRaster) o.msaa = VK_SAMPLE_COUNT_1_BIT;
   return o;
 }
 
@@ -94,19 +102,19 @@ Renderer::Renderer(const vk::VulkanContext& ctx, const RendererOptions& opt)
   OE_VK(vkCreateSampler(dev, &si, nullptr, &shadowSampler_));
 
   VkDescriptorSetLayoutBinding b[4] = {};
-  b[0] = {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT,
-          nullptr};
-  b[1] = {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
-  b[2] = {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
-  b[3] = {3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
+  // Compute too: the compute rasteriser shades with the same constants, maps and textures.
+  constexpr VkShaderStageFlags fragment = VK_SHADER_STAGE_FRAGMENT_BIT | VK_SHADER_STAGE_COMPUTE_BIT;
+  b[0] = {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT | fragment, nullptr};
+  b[1] = {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, fragment, nullptr};
+  b[2] = {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, fragment, nullptr};
+  b[3] = {3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, fragment, nullptr};
   VkDescriptorSetLayoutCreateInfo li{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
   li.bindingCount = 4;
   li.pBindings = b;
   OE_VK(vkCreateDescriptorSetLayout(dev, &li, nullptr, &setLayout_));
   // Set 1: the models' texture array and the impostors.
-  VkDescriptorSetLayoutBinding mb[2] = {
-      {0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
-      {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}};
+  VkDescriptorSetLayoutBinding mb[2] = {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, fragment, nullptr},
+                                        {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, fragment, nullptr}};
   li.bindingCount = 2;
   li.pBindings = mb;
   OE_VK(vkCreateDescriptorSetLayout(dev, &li, nullptr, &modelSetLayout_));
@@ -217,6 +225,9 @@ Renderer::Renderer(const vk::VulkanContext& ctx, const RendererOptions& opt)
   models_ =
       std::make_unique<GpuModels>(ctx, modelSetLayout_, pipelineLayout_, frames_[0].set, textureSampler_);
   createModelPipelines();
+  if (opt_.computeRaster)
+    raster_ =
+        std::make_unique<ComputeRaster>(ctx, setLayout_, modelSetLayout_, opt.targetFormat, opt.computeScale);
 }
 
 void Renderer::createModelPipelines() {
@@ -278,6 +289,7 @@ void Renderer::createModelPipelines() {
 Renderer::~Renderer() {
   VkDevice dev = ctx_.device();
   vkDeviceWaitIdle(dev);
+  raster_.reset();
   terrain_.clear();
   models_.reset();
   for (Frame& f : frames_) {
@@ -538,7 +550,7 @@ void Renderer::streamInstances(Frame& f) {
   if (f.stream.size < bytes) {
     vk::destroyBuffer(ctx_, f.stream);  // this frame's fence was waited for: the GPU is done with it
     f.stream = vk::createBuffer(ctx_, std::max<VkDeviceSize>(bytes + bytes / 2, VkDeviceSize(1) << 16),
-                                VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, true);
+                                VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true);
   }
   std::memcpy(f.stream.mapped, stream_.data(), size_t(bytes));
 }
@@ -619,7 +631,7 @@ glm::mat4 Renderer::skyMatrix() const {
   return glm::orthoRH_ZO(-hx, hx, -hz, hz, 0.0f, hi.y - lo.y + 4.0f) * view;
 }
 
-void Renderer::drawChunks(VkCommandBuffer cmd, const Frustum* cull, const glm::vec3* eye) {
+void Renderer::selectChunks(const Frustum* cull, const glm::vec3* eye) {
   // Visible chunks, nearest first, so the depth test rejects hidden fragments before shading them.
   drawList_.clear();
   for (auto& [c, g] : terrain_.chunks()) {
@@ -629,25 +641,82 @@ void Renderer::drawChunks(VkCommandBuffer cmd, const Frustum* cull, const glm::v
     }
     // Distance from the eye to the nearest point of the chunk's box.
     float d = eye ? glm::length(glm::clamp(*eye, g.lo, g.hi) - *eye) : 0.0f;
-    drawList_.push_back({d, &g});
+    drawList_.push_back({d, &g, eye && d > opt_.lodDistance && g.lodIndexCount > 0});
   }
   if (eye)
     std::sort(drawList_.begin(), drawList_.end(),
-              [](const auto& a, const auto& b) { return a.first < b.first; });
-  for (auto& [dist, gp] : drawList_) {
-    const GpuChunk& g = *gp;
+              [](const ChunkDraw& a, const ChunkDraw& b) { return a.distance < b.distance; });
+  if (cull)
+    for (const ChunkDraw& d : drawList_) {
+      stats_.chunksDrawn++;
+      stats_.chunksSimplified += d.simplified ? 1 : 0;
+      stats_.trianglesDrawn += (d.simplified ? d.chunk->lodIndexCount : d.chunk->indexCount) / 3;
+    }
+}
+
+void Renderer::drawChunks(VkCommandBuffer cmd, const Frustum* cull, const glm::vec3* eye) {
+  selectChunks(cull, eye);
+  for (const ChunkDraw& d : drawList_) {
+    const GpuChunk& g = *d.chunk;
     VkDeviceSize zero = 0;
     vkCmdBindVertexBuffers(cmd, 0, 1, &g.buffer.buffer, &zero);
-    bool far = eye && dist > opt_.lodDistance && g.lodIndexCount > 0;
-    uint32_t count = far ? g.lodIndexCount : g.indexCount;
-    vkCmdBindIndexBuffer(cmd, g.buffer.buffer, far ? g.lodIndexOffset : g.indexOffset, VK_INDEX_TYPE_UINT32);
-    vkCmdDrawIndexed(cmd, count, 1, 0, 0, 0);
-    if (cull) {
-      stats_.chunksDrawn++;
-      stats_.chunksSimplified += far ? 1 : 0;
-      stats_.trianglesDrawn += count / 3;
-    }
+    vkCmdBindIndexBuffer(cmd, g.buffer.buffer, d.simplified ? g.lodIndexOffset : g.indexOffset,
+                         VK_INDEX_TYPE_UINT32);
+    vkCmdDrawIndexed(cmd, d.simplified ? g.lodIndexCount : g.indexCount, 1, 0, 0, 0);
   }
+}
+
+void Renderer::listComputeWork() {
+  rasterLists_.clear();
+  for (const ChunkDraw& d : drawList_) {
+    const GpuChunk& g = *d.chunk;
+    VkDeviceSize indices = d.simplified ? g.lodIndexOffset : g.indexOffset;
+    rasterLists_.addTerrain(g.buffer.address, g.buffer.address + indices,
+                            (d.simplified ? g.lodIndexCount : g.indexCount) / 3);
+  }
+  for (const ModelDraw& d : mainDraws_)
+    rasterLists_.addModels(d.push, d.indexed, d.count, d.firstIndex, d.vertexOffset, d.instances,
+                           d.firstInstance);
+}
+
+void Renderer::recordPipelineFrame(VkCommandBuffer cmd, const Frame& f, const TargetImage& ti, VkExtent2D e,
+                                   const Frustum& frustum, glm::vec3 eye) {
+  bool msaa = msaaColor_.image != VK_NULL_HANDLE;
+  if (msaa)
+    vk::transition(cmd, msaaColor_.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                   VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
+  vk::transition(cmd, depth_.image, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                 VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL);
+  vk::transition(cmd, ti.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                 VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
+  VkRenderingAttachmentInfo ca{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+  ca.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+  ca.loadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;  // the sky covers every pixel the terrain does not
+  if (msaa) {
+    ca.imageView = msaaColor_.view;
+    ca.resolveMode = VK_RESOLVE_MODE_AVERAGE_BIT;
+    ca.resolveImageView = ti.view;
+    ca.resolveImageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    ca.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+  } else {
+    ca.imageView = ti.view;
+    ca.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+  }
+  VkRenderingAttachmentInfo da = vk::clearedDepthAttachment(depth_.view, VK_ATTACHMENT_STORE_OP_DONT_CARE);
+  VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
+  ri.renderArea = {{0, 0}, e};
+  ri.layerCount = 1;
+  ri.colorAttachmentCount = 1;
+  ri.pColorAttachments = &ca;
+  ri.pDepthAttachment = &da;
+  vkCmdBeginRendering(cmd, &ri);
+  vk::setViewportAndScissor(cmd, e);
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, terrainPipeline_);
+  drawChunks(cmd, &frustum, &eye);
+  recordModelDraws(cmd, f, mainDraws_);
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, skyPipeline_);
+  vkCmdDraw(cmd, 3, 1, 0, 0);
+  vkCmdEndRendering(cmd);
 }
 
 bool Renderer::render(const FrameParams& p, RenderTarget& target, const Overlay& overlay) {
@@ -720,42 +789,31 @@ bool Renderer::render(const FrameParams& p, RenderTarget& target, const Overlay&
     skyDirty_ = false;
   }
 
-  bool msaa = msaaColor_.image != VK_NULL_HANDLE;
-  if (msaa)
-    vk::transition(cmd, msaaColor_.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+  if (raster_) {
+    selectChunks(&frustum, &cam.position);
+    listComputeWork();
+    float footprint = 2.0f * std::tan(glm::radians(cam.fovYDegrees) * 0.5f) / float(e.height);
+    raster_->record(cmd, frameIndex_, e, rasterLists_, f.set, models_->set(), f.stream.buffer,
+                    models_->vertexBuffer(), models_->indexBuffer(), footprint);
+    vk::transition(cmd, ti.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                    VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
-  vk::transition(cmd, depth_.image, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
-                 VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL);
-  vk::transition(cmd, ti.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
-                 VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
-  VkRenderingAttachmentInfo ca{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-  ca.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-  ca.loadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;  // the sky covers every pixel the terrain does not
-  if (msaa) {
-    ca.imageView = msaaColor_.view;
-    ca.resolveMode = VK_RESOLVE_MODE_AVERAGE_BIT;
-    ca.resolveImageView = ti.view;
-    ca.resolveImageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-    ca.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
-  } else {
+    VkRenderingAttachmentInfo ca{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
     ca.imageView = ti.view;
+    ca.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    ca.loadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;  // the resolve covers every pixel
     ca.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
+    ri.renderArea = {{0, 0}, e};
+    ri.layerCount = 1;
+    ri.colorAttachmentCount = 1;
+    ri.pColorAttachments = &ca;
+    vkCmdBeginRendering(cmd, &ri);
+    raster_->resolve(cmd, frameIndex_, e);
+    vkCmdEndRendering(cmd);
+    raster_->endFrame(cmd, frameIndex_);
+  } else {
+    recordPipelineFrame(cmd, f, ti, e, frustum, cam.position);
   }
-  VkRenderingAttachmentInfo da = vk::clearedDepthAttachment(depth_.view, VK_ATTACHMENT_STORE_OP_DONT_CARE);
-  VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
-  ri.renderArea = {{0, 0}, e};
-  ri.layerCount = 1;
-  ri.colorAttachmentCount = 1;
-  ri.pColorAttachments = &ca;
-  ri.pDepthAttachment = &da;
-  vkCmdBeginRendering(cmd, &ri);
-  vk::setViewportAndScissor(cmd, e);
-  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, terrainPipeline_);
-  drawChunks(cmd, &frustum, &cam.position);
-  recordModelDraws(cmd, f, mainDraws_);
-  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, skyPipeline_);
-  vkCmdDraw(cmd, 3, 1, 0, 0);
-  vkCmdEndRendering(cmd);
   if (overlay) overlay(cmd, ti, e);
   vk::transition(cmd, ti.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                  ti.finalLayout);

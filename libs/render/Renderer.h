@@ -15,6 +15,7 @@
 #include "core/pick/Frustum.h"
 #include "core/scene/InstanceSet.h"
 #include "core/scene/ModelLibrary.h"
+#include "render/ComputeRaster.h"
 #include "render/GpuModels.h"
 #include "render/GpuResources.h"
 #include "render/GpuTerrain.h"
@@ -33,10 +34,15 @@ struct RendererOptions {
   float impostorDistance = 60.0f;  // trees beyond this are impostors (cross-fading over the last 20%)
   float grassDistance = 90.0f;     // grass and flowers thin out over the last 30% of this
   float modelDistance = 500.0f;    // other models fade out over the last 20% of this
+  // Terrain and models drawn by compute shaders (ComputeRaster) instead of the graphics pipeline,
+  // supersampled computeScale x computeScale per pixel (msaa is then unused).
+  bool computeRaster = false;
+  uint32_t computeScale = 2;
 
   // Defaults for this device: GPUs get the above; CPU devices (lavapipe), where every texture
   // sample is expensive and both sides of a branch run, get no MSAA, cheap sampling, a nearer
-  // LOD distance and a smaller shadow map.
+  // LOD distance and a smaller shadow map. GPUs draw through the compute rasteriser; the
+  // environment variable OE_RASTER=pipeline (or =compute) chooses otherwise.
   static RendererOptions forDevice(const vk::VulkanContext& ctx,
                                    VkFormat targetFormat = VK_FORMAT_R8G8B8A8_SRGB);
 };
@@ -88,6 +94,8 @@ class Renderer {
 
   const FrameStats& lastFrame() const { return stats_; }
   const GpuTerrain& terrain() const { return terrain_; }
+  // The compute rasteriser, when the options chose it (its GPU timings: ComputeRaster::lastTimings).
+  const ComputeRaster* computeRaster() const { return raster_.get(); }
 
   // The unit vector towards the sun for an azimuth and elevation in degrees.
   static glm::vec3 sunDirection(float azimuthDegrees, float elevationDegrees);
@@ -118,8 +126,15 @@ class Renderer {
   void createTargets(VkExtent2D extent);
   void destroyTargets();
   void uploadTextures();
-  // Draws the uploaded chunks; with cull, only those in the frustum, sorted near to far from eye.
+  // The uploaded chunks to draw (drawList_); with cull, only those in the frustum, sorted near to
+  // far from eye, with the simplified mesh beyond the LOD distance.
+  void selectChunks(const Frustum* cull, const glm::vec3* eye);
   void drawChunks(VkCommandBuffer cmd, const Frustum* cull, const glm::vec3* eye);
+  // The frame's terrain, models and sky through the graphics pipeline (MSAA resolved into ti).
+  void recordPipelineFrame(VkCommandBuffer cmd, const Frame& f, const TargetImage& ti, VkExtent2D extent,
+                           const Frustum& frustum, glm::vec3 eye);
+  // The compute rasteriser's lists for this frame: the selected chunks and mainDraws_.
+  void listComputeWork();
   glm::mat4 lightMatrix(glm::vec3 sunDir) const;
   glm::mat4 skyMatrix() const;  // top-down orthographic view over the terrain
   void renderDepthMap(VkCommandBuffer cmd, const vk::Image& map, const glm::mat4& viewProj);
@@ -154,7 +169,14 @@ class Renderer {
   bool skyDirty_ = true;
   glm::vec3 shadowSun_{0.0f};
   FrameStats stats_;
-  std::vector<std::pair<float, const GpuChunk*>> drawList_;  // reused every frame
+  struct ChunkDraw {
+    float distance;
+    const GpuChunk* chunk;
+    bool simplified;
+  };
+  std::vector<ChunkDraw> drawList_;        // reused every frame
+  std::unique_ptr<ComputeRaster> raster_;  // with RendererOptions::computeRaster
+  RasterLists rasterLists_;
   glm::vec4 materialAverage_[16];
   glm::vec3 lastEye_{0.0f};  // where the last frame was seen from: uploads near it skip LODs
   bool hasEye_ = false;

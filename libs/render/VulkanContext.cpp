@@ -117,7 +117,13 @@ Result<std::unique_ptr<VulkanContext>> VulkanContext::create(const ContextOption
     qci.pQueuePriorities = &priority;
     VkPhysicalDeviceFeatures supported;
     vkGetPhysicalDeviceFeatures(c->physical_, &supported);
-    VkPhysicalDeviceVulkan13Features f13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
+    VkPhysicalDeviceVulkan12Features have12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES};
+    VkPhysicalDeviceFeatures2 have{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &have12};
+    vkGetPhysicalDeviceFeatures2(c->physical_, &have);
+    VkPhysicalDeviceVulkan12Features f12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES};
+    f12.bufferDeviceAddress = have12.bufferDeviceAddress;
+    c->bufferDeviceAddress_ = have12.bufferDeviceAddress == VK_TRUE;
+    VkPhysicalDeviceVulkan13Features f13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES, &f12};
     f13.dynamicRendering = VK_TRUE;
     f13.synchronization2 = VK_TRUE;
     f13.maintenance4 = VK_TRUE;  // core in 1.3: lets a pass ignore outputs its fragment shader does not read

@@ -36,6 +36,9 @@ class VulkanContext {
   VkCommandPool commandPool() const { return pool_; }
   const VkPhysicalDeviceProperties& properties() const { return props_; }
   std::string deviceName() const { return props_.deviceName; }
+  // Buffer device addresses are on (Vulkan 1.2 feature): shaders can read any buffer made with
+  // VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT (the compute rasteriser reads chunk meshes so).
+  bool bufferDeviceAddress() const { return bufferDeviceAddress_; }
 
   // A memory type index with all of `flags` among `typeBits`; throws if there is none.
   uint32_t memoryType(uint32_t typeBits, VkMemoryPropertyFlags flags) const;
@@ -58,6 +61,7 @@ class VulkanContext {
   VkQueue queue_ = VK_NULL_HANDLE;
   uint32_t queueFamily_ = 0;
   VkCommandPool pool_ = VK_NULL_HANDLE;
+  bool bufferDeviceAddress_ = false;
   VkPhysicalDeviceProperties props_{};
   VkPhysicalDeviceMemoryProperties memory_{};
   std::atomic<size_t> validationCount_{0};

@@ -57,7 +57,8 @@ size_t countIn(const std::vector<uint8_t>& m, int x0, int y0, int x1, int y1) {
   return n;
 }
 
-class ModelRender : public ::testing::Test {
+// Run through the graphics pipeline (false) and the compute rasteriser (true): the same checks hold.
+class ModelRender : public ::testing::TestWithParam<bool> {
  protected:
   void SetUp() override {
     vk::ContextOptions o;
@@ -65,6 +66,8 @@ class ModelRender : public ::testing::Test {
     auto c = vk::VulkanContext::create(o);
     ASSERT_TRUE(c) << c.error();
     ctx_ = std::move(c.value());
+    ASSERT_TRUE(!GetParam() || ctx_->bufferDeviceAddress())
+        << "the compute rasteriser needs buffer device addresses";
     Box b = presetBounds("flat", {256, 64, 256});
     scene_.world = std::make_unique<World>(b);
     std::string err;
@@ -80,7 +83,10 @@ class ModelRender : public ::testing::Test {
   }
   // Renders the scene's instances (or none) from `cam`.
   Image8 render(const Camera& cam, bool withInstances, render::FrameStats* stats = nullptr) {
-    render::Renderer r(*ctx_, render::RendererOptions::forDevice(*ctx_));
+    render::RendererOptions o = render::RendererOptions::forDevice(*ctx_);
+    o.computeRaster = GetParam();
+    if (o.computeRaster) o.msaa = VK_SAMPLE_COUNT_1_BIT;
+    render::Renderer r(*ctx_, o);
     r.updateChunks(*scene_.world, *mesh_, changed_);
     ModelLibrary lib(scene_.catalog, {});
     if (withInstances) {
@@ -102,7 +108,7 @@ class ModelRender : public ::testing::Test {
   std::vector<ChunkCoord> changed_;
 };
 
-TEST_F(ModelRender, TreeAndStagSilhouettesAppearWhereTheyWerePlaced) {
+TEST_P(ModelRender, TreeAndStagSilhouettesAppearWhereTheyWerePlaced) {
   glm::vec3 tree = scene_.ground(-28, -8), stag = scene_.ground(12, -2);
   Camera cam = Camera::lookAt(scene_.ground(-8, 32) + glm::vec3(0, 6, 0),
                               scene_.ground(-8, -6) + glm::vec3(0, 4, 0), 60.0f, 1.6f);
@@ -137,7 +143,7 @@ TEST_F(ModelRender, TreeAndStagSilhouettesAppearWhereTheyWerePlaced) {
   EXPECT_EQ(countIn(m, 0, 0, 20, int(kSize.height)), 0u);
 }
 
-TEST_F(ModelRender, DistantTreesAreImpostorsAndGrassIsBillboards) {
+TEST_P(ModelRender, DistantTreesAreImpostorsAndGrassIsBillboards) {
   // A row of trees far away, grass near by.
   for (int k = 0; k < 6; ++k)
     ASSERT_TRUE(placeModel(scene_.refs(), {*scene_.catalog.indexOf("conifer"),
@@ -167,6 +173,23 @@ TEST_F(ModelRender, DistantTreesAreImpostorsAndGrassIsBillboards) {
   glm::vec2 g = project(cam, p.centre);
   EXPECT_GT(countIn(m, 0, int(g.y) - 10, int(kSize.width), int(kSize.height)), 500u);  // the grass in front
 }
+
+TEST_P(ModelRender, ANearTreeFillsTheView) {
+  // Three metres from the trunk, looking into the crown: its triangles are large (the compute
+  // rasteriser draws them as tiles, thousands of them) and some cross the near plane.
+  glm::vec3 tree = scene_.ground(0, 0);
+  ASSERT_TRUE(
+      placeModel(scene_.refs(), {*scene_.catalog.indexOf("broadleaf"), tree, {0, 1, 0}, {0, 0, -1}, 3}));
+  Camera cam = Camera::lookAt(tree + glm::vec3(0, 2.5f, 3.0f), tree + glm::vec3(0, 4.5f, 0), 70.0f, 1.6f);
+  Image8 bare = render(cam, false), with = render(cam, true);
+  auto m = diffMask(bare, with);
+  size_t changed = countIn(m, 0, 0, int(kSize.width), int(kSize.height));
+  EXPECT_GT(changed, size_t(kSize.width * kSize.height) / 2);
+}
+
+INSTANTIATE_TEST_SUITE_P(Raster, ModelRender, ::testing::Bool(), [](const ::testing::TestParamInfo<bool>& p) {
+  return p.param ? "Compute" : "Pipeline";
+});
 
 }  // namespace
 }  // namespace oe

@@ -34,6 +34,7 @@ Runner addRenderCommand(CLI::App& app) {
     std::string scene, out, size = "1280x720", camera, sun, brush, bookmark;
     float fov = 60.0f;
     bool noShadows = false, validation = false, fast = false;
+    std::string raster;
   };
   auto o = std::make_shared<Opts>();
   cmd->add_option("SCENE", o->scene, "Scene file (.oevox); omitted: the built-in default scene");
@@ -47,6 +48,11 @@ Runner addRenderCommand(CLI::App& app) {
   cmd->add_option("--bookmark", o->bookmark, "Render from the scene's camera bookmark with this name");
   cmd->add_option("--brush", o->brush, "Draw the brush ring at X,Y,Z with radius R");
   cmd->add_flag("--no-shadows", o->noShadows, "Turn sun shadows off");
+  cmd->add_option(
+         "--raster", o->raster,
+         "Draw through the graphics 'pipeline' (4x MSAA) or the 'compute' rasteriser (2x2 supersampled); "
+         "default: pipeline, or with --fast this device's choice")
+      ->check(CLI::IsMember({"pipeline", "compute"}));
   cmd->add_flag(
       "--fast", o->fast,
       "Use the interactive settings of this device instead of full quality (4x MSAA, full tri-planar)");
@@ -116,6 +122,13 @@ Runner addRenderCommand(CLI::App& app) {
       render::RendererOptions ro =
           o->fast ? render::RendererOptions::forDevice(*ctx.value()) : render::RendererOptions{};
       if (!o->fast) ro.detailDistance = 60.0f, ro.impostorDistance = 160.0f, ro.grassDistance = 120.0f;
+      if (!o->raster.empty()) {
+        if (o->raster == "compute" && !ctx.value()->bufferDeviceAddress())
+          throw UserError(
+              "this Vulkan device cannot run the compute rasteriser (no buffer device addresses)");
+        ro.computeRaster = o->raster == "compute";
+        if (ro.computeRaster) ro.msaa = VK_SAMPLE_COUNT_1_BIT;
+      }
       render::Renderer renderer(*ctx.value(), ro);
       render::OffscreenTarget target(*ctx.value(), {uint32_t(size[0]), uint32_t(size[1])});
       renderer.updateChunks(*world, mesh, changed);

@@ -6,6 +6,7 @@ layout(constant_id = 0) const int kCheapSampling = 0;
 layout(constant_id = 1) const int kAlphaToCoverage = 0;
 
 #include "lighting.glsl"
+#include "model_shading.glsl"
 
 layout(set = 1, binding = 0) uniform sampler2DArray modelTextures;
 layout(set = 1, binding = 1) uniform sampler2DArray impostors;
@@ -40,13 +41,5 @@ void main() {
     outColor = vec4(0.0);
     return;
   }
-  vec3 n = normalize(inNormal);
-  vec3 l = frame.sunDir.xyz;
-  float ndl = clamp(dot(n, l) * 0.6 + 0.4, 0.0, 1.0);
-  float shadow = shadowFactor(inWorld + vec3(0.0, 0.3, 0.0), vec3(0.0, 1.0, 0.0));
-  vec3 ambient = mix(frame.groundColor.rgb, frame.skyZenith.rgb, n.y * 0.5 + 0.5) * 0.55;
-  // Billboards stand in the open (or are far away): the sky term would cost four more taps.
-  if (!hasFlag(kImpostor)) ambient *= mix(0.35, 1.0, skyOpenness(inWorld, vec3(0.0, 1.0, 0.0)));
-  vec3 color = tex.rgb * (hasFlag(kImpostor) ? 1.0 : inTint) * (frame.sunColor.rgb * ndl * shadow + ambient);
-  outColor = vec4(fogAndTonemap(color, inWorld), alpha);
+  outColor = vec4(billboardColor(tex.rgb, inWorld, normalize(inNormal), hasFlag(kImpostor), inTint), alpha);
 }

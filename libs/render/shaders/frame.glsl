@@ -38,3 +38,13 @@ vec3 skyColor(vec3 dir) {
   sky += frame.sunColor.rgb * (0.35 * s8 + 0.25 * s64);
   return sky;
 }
+
+// The tone-mapped sky with the sun disc, seen through a point of the screen (NDC).
+vec3 skyPixel(vec2 ndc) {
+  vec4 farPoint = frame.invViewProj * vec4(ndc, 1.0, 1.0);
+  vec3 dir = normalize(farPoint.xyz / farPoint.w - frame.cameraPos.xyz);
+  vec3 c = skyColor(dir);
+  float s = dot(dir, frame.sunDir.xyz);
+  c += frame.sunColor.rgb * 6.0 * smoothstep(0.9994, 0.9997, s);  // the sun disc
+  return tonemapAces(c);
+}

@@ -8,24 +8,10 @@ layout(push_constant) uniform ModelPush {
                   //    flag 32: the fade-in band in metres), w: impostor views
 } pc;
 
-const uint kCutout = 1u, kUnlit = 2u, kShadowPass = 4u, kFadeOut = 8u, kImpostor = 16u, kFadeIn = 32u;
 
 bool hasFlag(uint f) { return (uint(pc.shape.x) & f) != 0u; }
 
-vec3 rotateByQuat(vec4 q, vec3 v) { return v + 2.0 * cross(q.xyz, cross(q.xyz, v) + q.w * v); }
-
-// Same function as oe::leafCardHash (core/scene/Model.cpp).
-uint leafCardHash(uint seed, uint card) {
-  uint h = seed ^ (card * 0x9E3779B9u);
-  h = h * 747796405u + 2891336453u;
-  h = ((h >> ((h >> 28u) + 4u)) ^ h) * 277803737u;
-  return (h >> 22u) ^ h;
-}
-
-bool keepLeafCard(uint seed, uint card, float cutoff) {
-  if (card == 0u) return true;
-  return float(leafCardHash(seed, card) >> 8u) * (1.0 / 16777216.0) >= cutoff;
-}
+#include "instance_math.glsl"
 
 // A mesh level that fills in over its fade-in band (0 before it, 1 beyond).
 float fadeInAmount(vec3 instancePos) {

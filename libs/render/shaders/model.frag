@@ -7,6 +7,7 @@ layout(constant_id = 0) const int kCheapSampling = 0;
 layout(constant_id = 1) const int kAlphaToCoverage = 0;
 
 #include "lighting.glsl"
+#include "model_shading.glsl"
 
 layout(set = 1, binding = 0) uniform sampler2DArray modelTextures;
 
@@ -48,13 +49,5 @@ void main() {
     outColor = vec4(albedo, 1.0);
     return;
   }
-  vec3 l = frame.sunDir.xyz;
-  float ndl = dot(n, l);
-  // Leaves pass some light through: a wrapped diffuse term instead of a hard terminator.
-  ndl = hasFlag(kCutout) ? clamp(ndl * 0.6 + 0.4, 0.0, 1.0) : max(ndl, 0.0);
-  float shadow = ndl > 0.0 ? shadowFactor(inWorld, n) : 0.0;
-  vec3 ambient = mix(frame.groundColor.rgb, frame.skyZenith.rgb, n.y * 0.5 + 0.5) * 0.55;
-  ambient *= mix(0.35, 1.0, skyOpenness(inWorld, n));
-  vec3 color = albedo * (frame.sunColor.rgb * ndl * shadow + ambient);
-  outColor = vec4(fogAndTonemap(color, inWorld), alpha);
+  outColor = vec4(modelColor(albedo, inWorld, n, hasFlag(kCutout)), alpha);
 }

@@ -1,0 +1,298 @@
+#include "render/ComputeRaster.h"
+
+#include <algorithm>
+#include <cstring>
+
+#include "render/Pipelines.h"
+#include "render/VkCheck.h"
+
+namespace oe::render {
+namespace {
+
+const uint32_t kRasterComp[] = {
+#include "raster.comp.inc"
+};
+const uint32_t kRasterBigComp[] = {
+#include "raster_big.comp.inc"
+};
+const uint32_t kSkyVert[] = {
+#include "sky.vert.inc"
+};
+const uint32_t kResolveFrag[] = {
+#include "resolve.frag.inc"
+};
+
+constexpr uint32_t kBindings = 8;  // see shaders/raster.glsl, set 2
+constexpr uint32_t kKindTerrain = 0, kKindMesh = 1, kKindBillboard = 2;
+constexpr uint32_t kSmallTriangleLimit = 16;  // pixels across; larger ones go to the tile pass
+constexpr VkShaderStageFlags kStages = VK_SHADER_STAGE_COMPUTE_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
+
+glm::uvec2 split(VkDeviceAddress a) {
+  return {uint32_t(a & 0xFFFFFFFFu), uint32_t(a >> 32)};
+}
+
+void computeBarrier(VkCommandBuffer cmd, VkPipelineStageFlags from, VkAccessFlags fromAccess,
+                    VkPipelineStageFlags to, VkAccessFlags toAccess) {
+  VkMemoryBarrier b{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
+  b.srcAccessMask = fromAccess;
+  b.dstAccessMask = toAccess;
+  vkCmdPipelineBarrier(cmd, from, to, 0, 1, &b, 0, nullptr, 0, nullptr);
+}
+
+}  // namespace
+
+void RasterLists::addTerrain(VkDeviceAddress vertexAddress, VkDeviceAddress indexAddress,
+                             uint32_t triangleCount) {
+  if (triangleCount == 0) return;
+  uint32_t d = uint32_t(draws.size());
+  glm::uvec2 v = split(vertexAddress), i = split(indexAddress);
+  draws.push_back({{kKindTerrain, 0, 0, 0}, {v.x, v.y, i.x, i.y}, glm::vec4(0.0f), glm::vec4(0.0f)});
+  for (uint32_t t = 0; t < triangleCount; t += ComputeRaster::kBatchTriangles)
+    batches.push_back({d, 0, t, std::min(ComputeRaster::kBatchTriangles, triangleCount - t)});
+  triangles += triangleCount;
+}
+
+void RasterLists::addModels(const ModelPush& push, bool indexed, uint32_t indexCount, uint32_t firstIndex,
+                            int32_t vertexOffset, uint32_t instances, uint32_t firstInstance) {
+  if (instances == 0) return;
+  uint32_t d = uint32_t(draws.size());
+  draws.push_back(
+      {{indexed ? kKindMesh : kKindBillboard, uint32_t(push.shape.x), firstIndex, uint32_t(vertexOffset)},
+       glm::uvec4(0),
+       push.draw,
+       push.shape});
+  if (indexed) {
+    uint32_t tris = indexCount / 3;
+    for (uint32_t n = 0; n < instances; ++n)
+      for (uint32_t t = 0; t < tris; t += ComputeRaster::kBatchTriangles)
+        batches.push_back({d, firstInstance + n, t, std::min(ComputeRaster::kBatchTriangles, tris - t)});
+    triangles += size_t(tris) * instances;
+  } else {
+    // Two triangles a quad: triangle t of a batch belongs to its instance + t / 2.
+    constexpr uint32_t perBatch = ComputeRaster::kBatchTriangles / 2;
+    for (uint32_t n = 0; n < instances; n += perBatch)
+      batches.push_back({d, firstInstance + n, 0, 2 * std::min(perBatch, instances - n)});
+    triangles += size_t(2) * instances;
+  }
+}
+
+ComputeRaster::ComputeRaster(const vk::VulkanContext& ctx, VkDescriptorSetLayout frameLayout,
+                             VkDescriptorSetLayout modelLayout, VkFormat targetFormat, uint32_t scale)
+    : ctx_(ctx), scale_(std::clamp(scale, 1u, 4u)) {
+  VkDevice dev = ctx.device();
+  VkDescriptorSetLayoutBinding b[kBindings];
+  for (uint32_t i = 0; i < kBindings; ++i) b[i] = {i, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kStages, nullptr};
+  VkDescriptorSetLayoutCreateInfo li{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+  li.bindingCount = kBindings;
+  li.pBindings = b;
+  OE_VK(vkCreateDescriptorSetLayout(dev, &li, nullptr, &setLayout_));
+  VkDescriptorSetLayout layouts[3] = {frameLayout, modelLayout, setLayout_};
+  VkPushConstantRange push{kStages, 0, sizeof(RasterPush)};
+  VkPipelineLayoutCreateInfo pli{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+  pli.setLayoutCount = 3;
+  pli.pSetLayouts = layouts;
+  pli.pushConstantRangeCount = 1;
+  pli.pPushConstantRanges = &push;
+  OE_VK(vkCreatePipelineLayout(dev, &pli, nullptr, &layout_));
+  VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kBindings * 2};
+  VkDescriptorPoolCreateInfo dpi{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+  dpi.maxSets = 2;
+  dpi.poolSizeCount = 1;
+  dpi.pPoolSizes = &size;
+  OE_VK(vkCreateDescriptorPool(dev, &dpi, nullptr, &pool_));
+  for (Slot& s : slots_) {
+    VkDescriptorSetAllocateInfo ai{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+    ai.descriptorPool = pool_;
+    ai.descriptorSetCount = 1;
+    ai.pSetLayouts = &setLayout_;
+    OE_VK(vkAllocateDescriptorSets(dev, &ai, &s.set));
+  }
+  small_ = vk::createComputePipeline(dev, kRasterComp, layout_, 0);
+  big_ = vk::createComputePipeline(dev, kRasterBigComp, layout_, 0);
+  vk::PipelineDesc r;
+  r.vertexSpirv = kSkyVert;
+  r.fragmentSpirv = kResolveFrag;
+  r.layout = layout_;
+  r.colorFormat = targetFormat;
+  r.depthFormat = VK_FORMAT_UNDEFINED;
+  r.cull = VK_CULL_MODE_NONE;
+  r.depthWrite = false;
+  r.depthCompare = VK_COMPARE_OP_ALWAYS;
+  resolve_ = vk::createGraphicsPipeline(dev, r);
+  dummy_ = vk::createBuffer(ctx, 256, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, false);
+  // A CPU device runs few workgroups at once; a GPU wants enough to fill every processor.
+  bool cpu = ctx.properties().deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU;
+  bigWorkgroups_ = cpu ? 16 : 2048;
+  VkQueryPoolCreateInfo qi{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
+  qi.queryType = VK_QUERY_TYPE_TIMESTAMP;
+  qi.queryCount = 2 * (kTimedSteps + 1);
+  if (ctx.properties().limits.timestampComputeAndGraphics)
+    OE_VK(vkCreateQueryPool(dev, &qi, nullptr, &queries_));
+}
+
+void ComputeRaster::timestamp(VkCommandBuffer cmd, uint32_t slot, uint32_t index,
+                              VkPipelineStageFlagBits stage) {
+  if (queries_) vkCmdWriteTimestamp(cmd, stage, queries_, slot * (kTimedSteps + 1) + index);
+}
+
+ComputeRaster::~ComputeRaster() {
+  VkDevice dev = ctx_.device();
+  for (Slot& s : slots_) {
+    vk::destroyBuffer(ctx_, s.draws);
+    vk::destroyBuffer(ctx_, s.batches);
+    vk::destroyBuffer(ctx_, s.tileCount);
+  }
+  for (vk::Buffer* b : {&depth_, &colour_, &tiles_, &dummy_}) vk::destroyBuffer(ctx_, *b);
+  if (queries_) vkDestroyQueryPool(dev, queries_, nullptr);
+  vkDestroyPipeline(dev, small_, nullptr);
+  vkDestroyPipeline(dev, big_, nullptr);
+  vkDestroyPipeline(dev, resolve_, nullptr);
+  vkDestroyPipelineLayout(dev, layout_, nullptr);
+  vkDestroyDescriptorPool(dev, pool_, nullptr);
+  vkDestroyDescriptorSetLayout(dev, setLayout_, nullptr);
+}
+
+void ComputeRaster::resize(VkExtent2D internal) {
+  if (internal.width == internal_.width && internal.height == internal_.height) return;
+  vkDeviceWaitIdle(ctx_.device());
+  for (vk::Buffer* b : {&depth_, &colour_}) vk::destroyBuffer(ctx_, *b);
+  VkDeviceSize pixels = VkDeviceSize(internal.width) * internal.height;
+  depth_ = vk::createBuffer(ctx_, pixels * 4,
+                            VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, false);
+  colour_ = vk::createBuffer(ctx_, pixels * 4, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, false);
+  internal_ = internal;
+  growTiles(std::max<uint32_t>(tileCapacity_, 1u << 20));  // 16 MiB
+}
+
+void ComputeRaster::growTiles(uint32_t capacity) {
+  vkDeviceWaitIdle(ctx_.device());
+  vk::destroyBuffer(ctx_, tiles_);
+  tileCapacity_ = capacity;
+  tiles_ = vk::createBuffer(ctx_, 16 + VkDeviceSize(tileCapacity_) * 16,
+                            VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT |
+                                VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                            false);
+}
+
+void ComputeRaster::upload(Slot& s, const RasterLists& lists) {
+  auto put = [&](vk::Buffer& b, const void* data, VkDeviceSize bytes) {
+    bytes = std::max<VkDeviceSize>(bytes, 64);
+    if (b.size < bytes) {
+      vk::destroyBuffer(ctx_, b);  // the caller waited for this slot's previous frame
+      b = vk::createBuffer(ctx_, bytes + bytes / 2, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true);
+    }
+    if (data) std::memcpy(b.mapped, data, size_t(bytes));
+  };
+  put(s.draws, lists.draws.empty() ? nullptr : lists.draws.data(), lists.draws.size() * sizeof(RasterDraw));
+  put(s.batches, lists.batches.empty() ? nullptr : lists.batches.data(),
+      lists.batches.size() * sizeof(glm::uvec4));
+}
+
+void ComputeRaster::record(VkCommandBuffer cmd, uint32_t slot, VkExtent2D extent, const RasterLists& lists,
+                           VkDescriptorSet frameSet, VkDescriptorSet modelSet, VkBuffer instances,
+                           VkBuffer modelVertices, VkBuffer modelIndices, float pixelFootprint) {
+  VkExtent2D internal{extent.width * scale_, extent.height * scale_};
+  resize(internal);
+  Slot& s = slots_[slot];
+  // Tiles that did not fit in this slot's previous frame were dropped (holes in that frame): grow
+  // the list so that they fit from now on.
+  if (!s.tileCount.mapped)
+    s.tileCount = vk::createBuffer(ctx_, 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT, true);
+  else if (uint32_t needed = *static_cast<const uint32_t*>(s.tileCount.mapped); needed > tileCapacity_)
+    growTiles(needed + needed / 2);
+  *static_cast<uint32_t*>(s.tileCount.mapped) = 0;
+  upload(s, lists);
+  // The slot's previous frame is done (the caller waited for it): its timestamps are ready.
+  if (queries_ && queried_[slot]) {
+    uint64_t t[kTimedSteps + 1];
+    if (vkGetQueryPoolResults(ctx_.device(), queries_, slot * (kTimedSteps + 1), kTimedSteps + 1, sizeof t, t,
+                              sizeof(uint64_t), VK_QUERY_RESULT_64_BIT) == VK_SUCCESS) {
+      double period = double(ctx_.properties().limits.timestampPeriod) * 1e-6;
+      for (int i = 0; i < kTimedSteps; ++i) timings_[size_t(i)] = double(t[i + 1] - t[i]) * period;
+    }
+  }
+  if (queries_) {
+    vkCmdResetQueryPool(cmd, queries_, slot * (kTimedSteps + 1), kTimedSteps + 1);
+    queried_[slot] = true;
+  }
+  VkBuffer buffers[kBindings] = {s.batches.buffer,
+                                 s.draws.buffer,
+                                 instances ? instances : dummy_.buffer,
+                                 modelVertices ? modelVertices : dummy_.buffer,
+                                 modelIndices ? modelIndices : dummy_.buffer,
+                                 depth_.buffer,
+                                 colour_.buffer,
+                                 tiles_.buffer};
+  VkDescriptorBufferInfo infos[kBindings];
+  VkWriteDescriptorSet w[kBindings];
+  for (uint32_t i = 0; i < kBindings; ++i) {
+    infos[i] = {buffers[i], 0, VK_WHOLE_SIZE};
+    w[i] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+    w[i].dstSet = s.set;
+    w[i].dstBinding = i;
+    w[i].descriptorCount = 1;
+    w[i].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+    w[i].pBufferInfo = &infos[i];
+  }
+  vkUpdateDescriptorSets(ctx_.device(), kBindings, w, 0, nullptr);
+
+  // The previous frame's resolve may still read the shared images.
+  computeBarrier(cmd, VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0,
+                 VK_PIPELINE_STAGE_TRANSFER_BIT, 0);
+  vkCmdFillBuffer(cmd, depth_.buffer, 0, VK_WHOLE_SIZE, 0xFFFFFFFFu);
+  uint32_t header[4] = {0, tileCapacity_, 0, 0};
+  vkCmdUpdateBuffer(cmd, tiles_.buffer, 0, sizeof header, header);
+  computeBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT,
+                 VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
+                 VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT);
+  s.frameSet = frameSet;
+  s.modelSet = modelSet;
+  VkDescriptorSet sets[3] = {frameSet, modelSet, s.set};
+  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_, 0, 3, sets, 0, nullptr);
+  timestamp(cmd, slot, 0, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
+  uint32_t n = uint32_t(lists.batches.size());
+  uint32_t gx = std::clamp(n, 1u, 32768u), gy = (n + gx - 1) / gx;
+  for (uint32_t pass = 0; pass < 2; ++pass) {
+    RasterPush p{
+        {internal.width, internal.height, pass, n},
+        {pixelFootprint / float(scale_), float(bigWorkgroups_), float(kSmallTriangleLimit), float(scale_)}};
+    vkCmdPushConstants(cmd, layout_, kStages, 0, sizeof p, &p);
+    if (n > 0) {
+      vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, small_);
+      vkCmdDispatch(cmd, gx, gy, 1);
+    }
+    timestamp(cmd, slot, 1 + 2 * pass, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
+    computeBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT,
+                   VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
+                   VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT);
+    if (n > 0) {
+      vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, big_);
+      vkCmdDispatch(cmd, bigWorkgroups_, 1, 1);
+    }
+    timestamp(cmd, slot, 2 + 2 * pass, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
+    computeBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT,
+                   VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT,
+                   VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT);
+  }
+}
+
+void ComputeRaster::resolve(VkCommandBuffer cmd, uint32_t slot, VkExtent2D extent) {
+  const Slot& s = slots_[slot];
+  VkDescriptorSet sets[3] = {s.frameSet, s.modelSet, s.set};
+  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 3, sets, 0, nullptr);
+  RasterPush p{{internal_.width, internal_.height, 1, 0}, {0.0f, 0.0f, 0.0f, float(scale_)}};
+  vkCmdPushConstants(cmd, layout_, kStages, 0, sizeof p, &p);
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, resolve_);
+  vk::setViewportAndScissor(cmd, extent);
+  vkCmdDraw(cmd, 3, 1, 0, 0);
+}
+
+void ComputeRaster::endFrame(VkCommandBuffer cmd, uint32_t slot) {
+  timestamp(cmd, slot, kTimedSteps, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT);
+  computeBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT,
+                 VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_READ_BIT);
+  VkBufferCopy c{0, 0, 4};
+  vkCmdCopyBuffer(cmd, tiles_.buffer, slots_[slot].tileCount.buffer, 1, &c);
+}
+
+}  // namespace oe::render

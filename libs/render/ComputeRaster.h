@@ -1,0 +1,102 @@
+#pragma once
+// Draws the frame's terrain chunks, models, billboards and impostors with compute shaders instead
+// of the graphics pipeline (shaders/raster.glsl), then resolves the result into the render target
+// with the sky. Data-centre GPUs (the H100) run vertex, raster and fragment work on a few of their
+// processors only; this path runs it on all of them. It may supersample (scale x scale samples a
+// pixel), which replaces MSAA. The caller lists the work each frame; the lists use the same draw
+// constants (ModelPush) as the graphics pipeline.
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include <glm/vec4.hpp>
+
+#include "render/GpuModels.h"
+#include "render/GpuResources.h"
+
+namespace oe::render {
+
+// One draw for the compute rasteriser; mirrors Draw in shaders/raster.glsl.
+struct RasterDraw {
+  glm::uvec4 info;  // kind (0 terrain, 1 mesh part, 2 billboard), flags, first index, vertex offset
+  glm::uvec4 addr;  // terrain: vertex and index buffer device addresses (low, high words)
+  glm::vec4 draw;   // ModelPush::draw
+  glm::vec4 shape;  // ModelPush::shape
+};
+static_assert(sizeof(RasterDraw) == 64);
+
+// Mirrors RasterPush in shaders/raster.glsl and resolve.frag.
+struct RasterPush {
+  glm::uvec4 size;   // internal width, height, pass, batch count
+  glm::vec4 params;  // pixel footprint per metre, big-tile workgroups, small-triangle limit, scale
+};
+
+// The frame's work: draws, and batches of up to kBatchTriangles triangles of one draw.
+struct RasterLists {
+  std::vector<RasterDraw> draws;
+  std::vector<glm::uvec4> batches;  // draw, instance, first triangle, triangle count
+  size_t triangles = 0;
+  void clear() { draws.clear(), batches.clear(), triangles = 0; }
+  // A terrain chunk's triangles (indices at indexAddress, vertices at vertexAddress).
+  void addTerrain(VkDeviceAddress vertexAddress, VkDeviceAddress indexAddress, uint32_t triangleCount);
+  // An instanced model draw: a mesh part (indexed) or a billboard / impostor quad per instance.
+  void addModels(const ModelPush& push, bool indexed, uint32_t indexCount, uint32_t firstIndex,
+                 int32_t vertexOffset, uint32_t instances, uint32_t firstInstance);
+};
+
+class ComputeRaster {
+ public:
+  static constexpr uint32_t kBatchTriangles = 256;
+  // frameLayout, modelLayout: the renderer's descriptor sets 0 and 1 (frame constants and maps;
+  // model textures), which must be visible to compute shaders.
+  ComputeRaster(const vk::VulkanContext& ctx, VkDescriptorSetLayout frameLayout,
+                VkDescriptorSetLayout modelLayout, VkFormat targetFormat, uint32_t scale);
+  ~ComputeRaster();
+  ComputeRaster(const ComputeRaster&) = delete;
+  ComputeRaster& operator=(const ComputeRaster&) = delete;
+
+  uint32_t scale() const { return scale_; }
+  // Records both passes of frame slot `slot` (0 or 1) for a target of `extent`: call outside
+  // rendering. pixelFootprint: metres a pixel spans at one metre of distance (at the target's size).
+  void record(VkCommandBuffer cmd, uint32_t slot, VkExtent2D extent, const RasterLists& lists,
+              VkDescriptorSet frameSet, VkDescriptorSet modelSet, VkBuffer instances, VkBuffer modelVertices,
+              VkBuffer modelIndices, float pixelFootprint);
+  // GPU milliseconds of the last frame whose timings are known: depth pass (small triangles,
+  // tiles), colour pass (small, tiles), resolve. Zero until two frames have been drawn.
+  static constexpr int kTimedSteps = 5;
+  const std::array<double, kTimedSteps>& lastTimings() const { return timings_; }
+  // Draws the result of the slot's last record() over the whole target: call inside rendering to
+  // a one-sample colour target.
+  void resolve(VkCommandBuffer cmd, uint32_t slot, VkExtent2D extent);
+  // Marks the end of the slot's frame (after resolve(), outside rendering) for lastTimings().
+  void endFrame(VkCommandBuffer cmd, uint32_t slot);
+
+ private:
+  struct Slot {
+    vk::Buffer draws, batches;
+    vk::Buffer tileCount;  // host-visible copy of the frame's tile count: the list grows to fit
+    VkDescriptorSet set = VK_NULL_HANDLE;
+    VkDescriptorSet frameSet = VK_NULL_HANDLE, modelSet = VK_NULL_HANDLE;  // of the last record()
+  };
+  void timestamp(VkCommandBuffer cmd, uint32_t slot, uint32_t index, VkPipelineStageFlagBits stage);
+  void resize(VkExtent2D internal);
+  void growTiles(uint32_t capacity);
+  void upload(Slot& s, const RasterLists& lists);
+
+  const vk::VulkanContext& ctx_;
+  uint32_t scale_;
+  VkDescriptorSetLayout setLayout_ = VK_NULL_HANDLE;
+  VkDescriptorPool pool_ = VK_NULL_HANDLE;
+  VkPipelineLayout layout_ = VK_NULL_HANDLE;
+  VkPipeline small_ = VK_NULL_HANDLE, big_ = VK_NULL_HANDLE, resolve_ = VK_NULL_HANDLE;
+  vk::Buffer depth_, colour_, tiles_, dummy_;
+  VkExtent2D internal_{0, 0};
+  uint32_t tileCapacity_ = 0;
+  uint32_t bigWorkgroups_;
+  std::array<Slot, 2> slots_;
+  VkQueryPool queries_ = VK_NULL_HANDLE;  // kTimedSteps + 1 timestamps a slot
+  std::array<bool, 2> queried_{false, false};
+  std::array<double, kTimedSteps> timings_{};
+};
+
+}  // namespace oe::render

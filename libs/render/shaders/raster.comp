@@ -1,0 +1,32 @@
+#version 450
+// Small triangles, a thread each: every pixel of its box in both passes. Larger ones (and those
+// cut by the near plane) are listed as 32x32 tiles in the depth pass for raster_big.comp.
+#include "raster.glsl"
+
+layout(local_size_x = 64) in;
+
+void main() {
+  uint b = gl_WorkGroupID.x + gl_WorkGroupID.y * gl_NumWorkGroups.x;
+  if (b >= rp.size.w) return;
+  uint count = batches[b].w;
+  for (uint local = gl_LocalInvocationID.x; local < count; local += 64u) {
+    Tri t = setupTriangle(b, local);
+    for (int sub = 0; sub + 2 < t.corners; ++sub) {
+      Edges e = setupEdges(t, sub);
+      if (e.box.z < e.box.x || e.box.w < e.box.y) continue;
+      ivec2 extent = e.box.zw - e.box.xy + 1;
+      if (t.corners == 3 && max(extent.x, extent.y) <= int(rp.params.z)) {
+        rasterBox(t, e, e.box);
+        continue;
+      }
+      if (rp.size.z != 0u) continue;  // its tiles were listed in the depth pass
+      ivec2 tiles = (extent + kBigTile - 1) / kBigTile;
+      uint n = uint(tiles.x * tiles.y);
+      uint first = atomicAdd(bigCount, n);
+      for (uint i = 0u; i < n && first + i < bigCapacity; ++i) {
+        ivec2 tile = e.box.xy + ivec2(int(i) % tiles.x, int(i) / tiles.x) * kBigTile;
+        bigTiles[first + i] = uvec4(b, local | (uint(sub) << 16u), uvec2(tile));
+      }
+    }
+  }
+}

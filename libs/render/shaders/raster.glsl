@@ -1,0 +1,288 @@
+// The compute rasteriser shared by raster.comp (a thread per small triangle) and raster_big.comp
+// (a workgroup per 32x32 tile of a large or near-clipped triangle). It draws the same terrain,
+// models, billboards and impostors as the raster pipelines, in two passes over the same
+// triangles: pass 0 keeps the nearest depth per pixel (atomicMin), pass 1 shades the fragment whose
+// depth won and stores its colour. On GPUs whose graphics pipeline runs on a few of their
+// processors only (data-centre parts), this puts every triangle and pixel on all of them.
+#extension GL_EXT_buffer_reference : require
+#extension GL_EXT_buffer_reference_uvec2 : require
+
+#include "frame.glsl"
+layout(constant_id = 0) const int kCheapSampling = 0;
+layout(set = 0, binding = 1) uniform sampler2DArray materials;
+#include "lighting.glsl"
+float gMaterialLod = 0.0;  // log2 of texels per pixel at one metre per repeat (set per pixel)
+#define MATERIAL_TEXEL(uv, layer) \
+  textureLod(materials, vec3(uv, float(layer)), gMaterialLod - log2(frame.materialScale[layer].x))
+#include "terrain_shading.glsl"
+#include "model_shading.glsl"
+#include "instance_math.glsl"
+#include "billboard_shape.glsl"
+
+layout(set = 1, binding = 0) uniform sampler2DArray modelTextures;
+layout(set = 1, binding = 1) uniform sampler2DArray impostors;
+
+// Mirrors RasterDraw in ComputeRaster.h.
+struct Draw {
+  uvec4 info;  // x: kind, y: flags (as ModelPush), z: first index, w: vertex offset
+  uvec4 addr;  // terrain: vertex buffer address (xy), index buffer address (zw)
+  vec4 draw;   // as ModelPush::draw: texture layer, leaf cut-off, fade start, fade end
+  vec4 shape;  // as ModelPush::shape: flags, billboard size or fade-in band, impostor views
+};
+const uint kTerrain = 0u, kMesh = 1u, kBillboard = 2u;
+
+layout(set = 2, binding = 0, std430) readonly buffer Batches { uvec4 batches[]; };  // draw, instance, first triangle, count
+layout(set = 2, binding = 1, std430) readonly buffer Draws { Draw draws[]; };
+layout(set = 2, binding = 2, std430) readonly buffer Instances { vec4 instances[]; };  // 3 per instance
+layout(set = 2, binding = 3, std430) readonly buffer ModelVertices { float modelVertices[]; };  // 9 per vertex
+layout(set = 2, binding = 4, std430) readonly buffer ModelIndices { uint modelIndices[]; };
+layout(set = 2, binding = 5, std430) buffer Depth { uint depthBuffer[]; };
+layout(set = 2, binding = 6, std430) writeonly buffer Colour { uint colourBuffer[]; };
+layout(set = 2, binding = 7, std430) buffer BigTiles { uint bigCount, bigCapacity, bigPad0, bigPad1; uvec4 bigTiles[]; };
+
+layout(buffer_reference, std430, buffer_reference_align = 4) readonly buffer Floats { float v[]; };
+layout(buffer_reference, std430, buffer_reference_align = 4) readonly buffer Uints { uint v[]; };
+
+// Mirrors RasterPush in ComputeRaster.h.
+layout(push_constant) uniform RasterPush {
+  uvec4 size;    // x, y: internal image size; z: pass (0 depth, 1 colour); w: batch count
+  vec4 params;   // x: pixel footprint per metre of distance; y: big workgroups; z: small-size limit
+} rp;
+
+const uint kEmptyDepth = 0xFFFFFFFFu;
+const int kBigTile = 32;
+
+// A triangle as drawn: its three source vertices' attributes, and the polygon left after clipping
+// at the near plane (3 or 4 corners, each a clip position and barycentrics of the source vertices).
+struct Tri {
+  vec3 world[3];
+  vec3 normal[3];
+  vec2 uv[3];
+  uint material[3];
+  vec4 clip[4];
+  vec3 bary[4];
+  int corners;  // 0: culled
+  uint kind, flags;
+  float layer, tint, fadeOut, fadeIn, lod;
+  bool twoSided, cutout, frontFacing;
+};
+
+vec4 instanceAt(uint i, uint k) { return instances[3u * i + k]; }
+
+// The viewer's side of a double-sided card, and the fades (0..1) of this instance's level.
+float fadeOutAmount(Draw d, vec3 p) {
+  if (d.draw.w <= d.draw.z) return 0.0;
+  return clamp((distance(p, frame.cameraPos.xyz) - d.draw.z) / (d.draw.w - d.draw.z), 0.0, 1.0);
+}
+float fadeInAmountOf(Draw d, vec3 p) {
+  return clamp((distance(p, frame.cameraPos.xyz) - d.shape.y) / max(d.shape.z - d.shape.y, 1e-3), 0.0, 1.0);
+}
+
+void clipNear(inout Tri t) {
+  // Sutherland-Hodgman against z >= 0 (Vulkan's near plane), carrying barycentrics along.
+  vec4 c[3] = vec4[3](t.clip[0], t.clip[1], t.clip[2]);
+  const vec3 id[3] = vec3[3](vec3(1, 0, 0), vec3(0, 1, 0), vec3(0, 0, 1));
+  int n = 0;
+  for (int i = 0; i < 3; ++i) {
+    int j = (i + 1) % 3;
+    bool inI = c[i].z >= 0.0, inJ = c[j].z >= 0.0;
+    if (inI) t.clip[n] = c[i], t.bary[n] = id[i], ++n;
+    if (inI != inJ) {
+      float s = c[i].z / (c[i].z - c[j].z);
+      t.clip[n] = mix(c[i], c[j], s), t.bary[n] = mix(id[i], id[j], s), ++n;
+    }
+  }
+  t.corners = n >= 3 ? n : 0;
+}
+
+// Builds triangle `local` of batch `b` (in view space of the camera); corners == 0 when it is
+// not drawn (a dropped leaf card, behind the viewer, back-facing or outside the view).
+Tri setupTriangle(uint b, uint local) {
+  Tri t;
+  t.corners = 0;
+  uvec4 batch = batches[b];
+  Draw d = draws[batch.x];
+  t.kind = d.info.x;
+  t.flags = d.info.y;
+  t.layer = d.draw.x;
+  t.tint = 1.0;
+  t.fadeOut = 0.0;
+  t.fadeIn = 1.0;
+  t.lod = 0.0;
+  t.cutout = (t.flags & kCutout) != 0u;
+  t.twoSided = t.cutout;
+  uint tri = batch.z + local;
+  vec3 texSize = vec3(1.0);
+  if (t.kind == kTerrain) {
+    Floats v = Floats(d.addr.xy);
+    Uints ix = Uints(d.addr.zw);
+    for (int k = 0; k < 3; ++k) {
+      uint i = ix.v[3u * tri + uint(k)] * 7u;
+      t.world[k] = vec3(v.v[i], v.v[i + 1u], v.v[i + 2u]);
+      t.normal[k] = vec3(v.v[i + 3u], v.v[i + 4u], v.v[i + 5u]);
+      t.material[k] = min(floatBitsToUint(v.v[i + 6u]), 15u);
+      t.uv[k] = vec2(0.0);
+    }
+  } else if (t.kind == kMesh) {
+    vec4 posScale = instanceAt(batch.y, 0u), rotation = instanceAt(batch.y, 1u);
+    uint seed = floatBitsToUint(instanceAt(batch.y, 2u).x);
+    for (int k = 0; k < 3; ++k) {
+      uint i = (modelIndices[d.info.z + 3u * tri + uint(k)] + d.info.w) * 9u;
+      if (k == 0 && !keepLeafCard(seed, floatBitsToUint(modelVertices[i + 8u]), d.draw.y)) return t;
+      vec3 p = vec3(modelVertices[i], modelVertices[i + 1u], modelVertices[i + 2u]);
+      t.world[k] = posScale.xyz + rotateByQuat(rotation, p * posScale.w);
+      t.normal[k] = rotateByQuat(rotation, vec3(modelVertices[i + 3u], modelVertices[i + 4u], modelVertices[i + 5u]));
+      t.uv[k] = vec2(modelVertices[i + 6u], modelVertices[i + 7u]);
+      t.material[k] = 0u;
+    }
+    t.fadeOut = fadeOutAmount(d, posScale.xyz);
+    if ((t.flags & kFadeIn) != 0u) t.fadeIn = fadeInAmountOf(d, posScale.xyz);
+    texSize = vec3(textureSize(modelTextures, 0));
+  } else {
+    uint inst = batch.y + tri / 2u;
+    vec4 posScale = instanceAt(inst, 0u), rotation = instanceAt(inst, 1u);
+    const vec2 corners[6] = vec2[6](vec2(0, 0), vec2(1, 0), vec2(1, 1), vec2(0, 0), vec2(1, 1), vec2(0, 1));
+    bool impostor = (t.flags & kImpostor) != 0u;
+    for (int k = 0; k < 3; ++k) {
+      BillboardCorner c = billboardCorner(posScale.xyz, rotation, d.shape.yz * posScale.w,
+                                          corners[(tri % 2u) * 3u + uint(k)], frame.cameraPos.xyz - posScale.xyz,
+                                          d.draw.x, impostor ? d.shape.w : 0.0);
+      t.world[k] = c.world;
+      t.normal[k] = c.normal;
+      t.uv[k] = c.uv;
+      t.material[k] = 0u;
+      t.layer = c.layer;
+    }
+    t.tint = billboardTint(floatBitsToUint(instanceAt(inst, 2u).x));
+    t.fadeOut = fadeOutAmount(d, posScale.xyz);
+    t.twoSided = true;
+    t.cutout = true;
+    texSize = vec3(impostor ? textureSize(impostors, 0) : textureSize(modelTextures, 0));
+  }
+  for (int k = 0; k < 3; ++k) t.clip[k] = frame.viewProj * vec4(t.world[k], 1.0);
+  // Wholly outside one side of the view volume.
+  vec4 c0 = t.clip[0], c1 = t.clip[1], c2 = t.clip[2];
+  if ((c0.x > c0.w && c1.x > c1.w && c2.x > c2.w) || (c0.x < -c0.w && c1.x < -c1.w && c2.x < -c2.w) ||
+      (c0.y > c0.w && c1.y > c1.w && c2.y > c2.w) || (c0.y < -c0.w && c1.y < -c1.w && c2.y < -c2.w) ||
+      (c0.z > c0.w && c1.z > c1.w && c2.z > c2.w) || (c0.z < 0.0 && c1.z < 0.0 && c2.z < 0.0))
+    return t;
+  t.bary[0] = vec3(1, 0, 0), t.bary[1] = vec3(0, 1, 0), t.bary[2] = vec3(0, 0, 1);
+  t.corners = 3;
+  if (c0.z < 0.0 || c1.z < 0.0 || c2.z < 0.0) clipNear(t);
+  if (t.corners == 0) return t;
+  // Back faces of closed surfaces: the raster pipelines' counter-clockwise front faces, with the
+  // sign of the area in framebuffer coordinates (y down).
+  vec2 s0 = t.clip[0].xy / t.clip[0].w, s1 = t.clip[1].xy / t.clip[1].w, s2 = t.clip[2].xy / t.clip[2].w;
+  float area = (s1.x - s0.x) * (s2.y - s0.y) - (s1.y - s0.y) * (s2.x - s0.x);
+  t.frontFacing = area < 0.0;
+  if (!t.twoSided && !t.frontFacing) t.corners = 0;
+  // Texture level of detail: texels per pixel over the whole triangle.
+  vec2 du = (t.uv[1] - t.uv[0]) * texSize.xy, dv = (t.uv[2] - t.uv[0]) * texSize.xy;
+  float texels = abs(du.x * dv.y - du.y * dv.x);
+  float pixels = abs(area) * 0.25 * float(rp.size.x) * float(rp.size.y);
+  // Capped at the 8x8 level: beyond it the coverage of a cut-out texture is lost to filtering
+  // (a card seen edge-on would vanish).
+  t.lod = t.corners == 3 ? clamp(0.5 * log2(max(texels, 1e-8) / max(pixels, 1e-8)), 0.0, 5.0) : 0.0;
+  return t;
+}
+
+// Screen-space set-up of sub-triangle `sub` (corners 0, sub+1, sub+2 of the clipped polygon).
+struct Edges {
+  vec3 e0, e1;           // barycentrics l0, l1 as affine functions of the pixel centre
+  vec3 z;                // depth at the corners
+  vec3 invW;             // 1 / w at the corners
+  ivec4 box;             // pixel bounds, inclusive: x0, y0, x1, y1 (empty when x1 < x0)
+  int c1, c2;            // polygon corners of this sub-triangle (with corner 0)
+};
+
+Edges setupEdges(Tri t, int sub) {
+  Edges e;
+  e.c1 = sub + 1;
+  e.c2 = sub + 2;
+  vec2 size = vec2(rp.size.xy);
+  vec4 a = t.clip[0], b = t.clip[e.c1], c = t.clip[e.c2];
+  vec2 p0 = (a.xy / a.w * 0.5 + 0.5) * size, p1 = (b.xy / b.w * 0.5 + 0.5) * size,
+       p2 = (c.xy / c.w * 0.5 + 0.5) * size;
+  float area = (p1.x - p0.x) * (p2.y - p0.y) - (p1.y - p0.y) * (p2.x - p0.x);
+  e.box = ivec4(1, 1, 0, 0);
+  if (abs(area) < 1e-12) return e;
+  // l0 = cross(p2 - p1, p - p1) / area, l1 = cross(p0 - p2, p - p2) / area.
+  float inv = 1.0 / area;
+  e.e0 = vec3(-(p2.y - p1.y), p2.x - p1.x, (p2.y - p1.y) * p1.x - (p2.x - p1.x) * p1.y) * inv;
+  e.e1 = vec3(-(p0.y - p2.y), p0.x - p2.x, (p0.y - p2.y) * p2.x - (p0.x - p2.x) * p2.y) * inv;
+  e.z = vec3(a.z / a.w, b.z / b.w, c.z / c.w);
+  e.invW = vec3(1.0 / a.w, 1.0 / b.w, 1.0 / c.w);
+  vec2 lo = min(p0, min(p1, p2)), hi = max(p0, max(p1, p2));
+  // Pixel centres at +0.5 inside [lo, hi].
+  e.box = ivec4(max(ivec2(ceil(lo - 0.5)), ivec2(0)), min(ivec2(floor(hi - 0.5)), ivec2(rp.size.xy) - 1));
+  return e;
+}
+
+// An ordered 4x4 Bayer threshold in (0, 1) for dithered fades between levels (as lighting.glsl).
+float bayerAt(ivec2 p) { return bayer4(vec2(p)); }
+
+vec3 srgbEncode(vec3 c) {
+  return mix(c * 12.92, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(vec3(0.0031308), c));
+}
+
+// Both passes for one pixel of a sub-triangle.
+void rasterPixel(Tri t, Edges e, ivec2 p) {
+  vec3 pc = vec3(vec2(p) + 0.5, 1.0);
+  float l0 = dot(e.e0, pc), l1 = dot(e.e1, pc), l2 = 1.0 - l0 - l1;
+  if (l0 < 0.0 || l1 < 0.0 || l2 < 0.0) return;
+  float z = l0 * e.z.x + l1 * e.z.y + l2 * e.z.z;
+  if (z < 0.0 || z > 1.0) return;
+  uint zb = floatBitsToUint(z);
+  uint index = uint(p.y) * rp.size.x + uint(p.x);
+  uint stored = depthBuffer[index];
+  if (rp.size.z == 0u ? zb >= stored : zb != stored) return;
+  // Fades between levels: the same dither as the raster pipelines.
+  if (t.kind != kTerrain) {
+    float bayer = bayerAt(p);
+    bool fadeOutHides = t.kind == kBillboard && (t.flags & kFadeOut) == 0u ? bayer >= t.fadeOut : bayer < t.fadeOut;
+    if (fadeOutHides || bayer >= t.fadeIn) return;
+  }
+  // Perspective-correct barycentrics of the source triangle.
+  vec3 q = vec3(l0, l1, l2) * e.invW;
+  vec3 w = (q.x * t.bary[0] + q.y * t.bary[e.c1] + q.z * t.bary[e.c2]) / (q.x + q.y + q.z);
+  vec4 texel = vec4(1.0);
+  if (t.kind != kTerrain) {
+    vec2 uv = w.x * t.uv[0] + w.y * t.uv[1] + w.z * t.uv[2];
+    bool impostor = (t.flags & kImpostor) != 0u;
+    texel = impostor ? textureLod(impostors, vec3(uv, t.layer), t.lod)
+                     : textureLod(modelTextures, vec3(uv, t.layer), t.lod);
+    if (t.cutout && texel.a < 0.5) return;
+  }
+  if (rp.size.z == 0u) {
+    atomicMin(depthBuffer[index], zb);
+    return;
+  }
+  vec3 world = w.x * t.world[0] + w.y * t.world[1] + w.z * t.world[2];
+  vec3 n = normalize(w.x * t.normal[0] + w.y * t.normal[1] + w.z * t.normal[2]);
+  vec3 colour;
+  if (t.kind == kTerrain) {
+    // The two strongest materials among the corners' (weights as the one-hot interpolation).
+    float wm[3] = float[3](w.x, w.y, w.z);
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < i; ++j)
+        if (t.material[j] == t.material[i]) wm[j] += wm[i], wm[i] = 0.0;
+    int i1 = wm[0] >= wm[1] && wm[0] >= wm[2] ? 0 : (wm[1] >= wm[2] ? 1 : 2);
+    int i2 = i1 == 0 ? (wm[1] >= wm[2] ? 1 : 2) : (i1 == 1 ? (wm[0] >= wm[2] ? 0 : 2) : (wm[0] >= wm[1] ? 0 : 1));
+    vec3 toEye = frame.cameraPos.xyz - world;
+    float dist = length(toEye);
+    float facing = max(abs(dot(n, toEye / max(dist, 1e-4))), 0.25);
+    gMaterialLod = log2(max(dist * rp.params.x * float(textureSize(materials, 0).x) / facing, 1e-6));
+    colour = terrainColor(world, n, t.material[i1], wm[i1], t.material[i2], wm[i2]);
+  } else if (t.kind == kMesh) {
+    if (!t.frontFacing) n = -n;  // cards are double-sided
+    colour = modelColor(texel.rgb, world, n, t.cutout);
+  } else {
+    colour = billboardColor(texel.rgb, world, n, (t.flags & kImpostor) != 0u, t.tint);
+  }
+  colourBuffer[index] = packUnorm4x8(vec4(srgbEncode(clamp(colour, 0.0, 1.0)), 1.0));
+}
+
+void rasterBox(Tri t, Edges e, ivec4 box) {
+  for (int y = box.y; y <= box.w; ++y)
+    for (int x = box.x; x <= box.z; ++x) rasterPixel(t, e, ivec2(x, y));
+}
