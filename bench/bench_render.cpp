@@ -67,6 +67,8 @@ Scene& scene() {
     if (gLod[1] > 0) o.impostorDistance = gLod[1];
     if (gLod[2] > 0) o.grassDistance = gLod[2];
     if (gRaster >= 0) o.computeRaster = gRaster == 1 && sc.ctx->bufferDeviceAddress();
+    if (!o.computeRaster && !gMsaa && sc.ctx->properties().deviceType != VK_PHYSICAL_DEVICE_TYPE_CPU)
+      o.msaa = oe::render::RendererOptions{}.msaa;  // the pipeline's GPU default
     if (o.computeRaster) o.msaa = VK_SAMPLE_COUNT_1_BIT;
     if (gScale > 0) o.computeScale = uint32_t(gScale);
     std::printf("levels: full mesh to %.0f m, simplified to %.0f m, grass to %.0f m\n", o.detailDistance,
@@ -210,7 +212,8 @@ void BM_FrameNature(benchmark::State& state) {
   state.counters["model_tris"] = double(st.modelTriangles);
   if (const oe::render::ComputeRaster* r = s.renderer->computeRaster()) {
     // GPU time of the compute rasteriser's steps in the last timed frame (ms).
-    const char* names[] = {"gpu_depth", "gpu_depth_tiles", "gpu_colour", "gpu_colour_tiles", "gpu_resolve"};
+    const char* names[] = {"gpu_depth",    "gpu_depth_tiles", "gpu_id",
+                           "gpu_id_tiles", "gpu_shade",       "gpu_resolve"};
     double total = 0;
     for (int i = 0; i < oe::render::ComputeRaster::kTimedSteps; ++i) {
       state.counters[names[i]] = r->lastTimings()[size_t(i)];

@@ -15,16 +15,19 @@ const uint32_t kRasterComp[] = {
 const uint32_t kRasterBigComp[] = {
 #include "raster_big.comp.inc"
 };
-const uint32_t kSkyVert[] = {
-#include "sky.vert.inc"
+const uint32_t kShadeComp[] = {
+#include "shade.comp.inc"
 };
-const uint32_t kResolveFrag[] = {
-#include "resolve.frag.inc"
+const uint32_t kResolveComp[] = {
+#include "resolve.comp.inc"
 };
 
-constexpr uint32_t kBindings = 8;  // see shaders/raster.glsl, set 2
+constexpr uint32_t kBuffers = 8;              // set 2, bindings 0-7 (shaders/raster.glsl)
+constexpr uint32_t kBindings = kBuffers + 1;  // and the output image (resolve.comp)
 constexpr uint32_t kKindTerrain = 0, kKindMesh = 1, kKindBillboard = 2;
-constexpr uint32_t kSmallTriangleLimit = 16;  // pixels across; larger ones go to the tile pass
+// Pixels across: larger triangles go to the tile pass. Measured on an H200 (forest view, 1080p):
+// with 16, the leaf cards of trees 20 to 60 m away went to tiles and the tile passes took 96 ms.
+constexpr uint32_t kSmallTriangleLimit = 64;
 constexpr VkShaderStageFlags kStages = VK_SHADER_STAGE_COMPUTE_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
 
 glm::uvec2 split(VkDeviceAddress a) {
@@ -81,7 +84,9 @@ ComputeRaster::ComputeRaster(const vk::VulkanContext& ctx, VkDescriptorSetLayout
     : ctx_(ctx), scale_(std::clamp(scale, 1u, 4u)) {
   VkDevice dev = ctx.device();
   VkDescriptorSetLayoutBinding b[kBindings];
-  for (uint32_t i = 0; i < kBindings; ++i) b[i] = {i, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kStages, nullptr};
+  for (uint32_t i = 0; i < kBindings; ++i)
+    b[i] = {i, i < kBuffers ? VK_DESCRIPTOR_TYPE_STORAGE_BUFFER : VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1,
+            kStages, nullptr};
   VkDescriptorSetLayoutCreateInfo li{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
   li.bindingCount = kBindings;
   li.pBindings = b;
@@ -94,11 +99,12 @@ ComputeRaster::ComputeRaster(const vk::VulkanContext& ctx, VkDescriptorSetLayout
   pli.pushConstantRangeCount = 1;
   pli.pPushConstantRanges = &push;
   OE_VK(vkCreatePipelineLayout(dev, &pli, nullptr, &layout_));
-  VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kBindings * 2};
+  VkDescriptorPoolSize sizes[2] = {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kBuffers * 2},
+                                   {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 2}};
   VkDescriptorPoolCreateInfo dpi{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
   dpi.maxSets = 2;
-  dpi.poolSizeCount = 1;
-  dpi.pPoolSizes = &size;
+  dpi.poolSizeCount = 2;
+  dpi.pPoolSizes = sizes;
   OE_VK(vkCreateDescriptorPool(dev, &dpi, nullptr, &pool_));
   for (Slot& s : slots_) {
     VkDescriptorSetAllocateInfo ai{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
@@ -109,16 +115,9 @@ ComputeRaster::ComputeRaster(const vk::VulkanContext& ctx, VkDescriptorSetLayout
   }
   small_ = vk::createComputePipeline(dev, kRasterComp, layout_, 0);
   big_ = vk::createComputePipeline(dev, kRasterBigComp, layout_, 0);
-  vk::PipelineDesc r;
-  r.vertexSpirv = kSkyVert;
-  r.fragmentSpirv = kResolveFrag;
-  r.layout = layout_;
-  r.colorFormat = targetFormat;
-  r.depthFormat = VK_FORMAT_UNDEFINED;
-  r.cull = VK_CULL_MODE_NONE;
-  r.depthWrite = false;
-  r.depthCompare = VK_COMPARE_OP_ALWAYS;
-  resolve_ = vk::createGraphicsPipeline(dev, r);
+  shade_ = vk::createComputePipeline(dev, kShadeComp, layout_, 0);
+  resolve_ = vk::createComputePipeline(dev, kResolveComp, layout_);
+  bgra_ = targetFormat == VK_FORMAT_B8G8R8A8_SRGB || targetFormat == VK_FORMAT_B8G8R8A8_UNORM;
   dummy_ = vk::createBuffer(ctx, 256, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, false);
   // A CPU device runs few workgroups at once; a GPU wants enough to fill every processor.
   bool cpu = ctx.properties().deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU;
@@ -143,19 +142,28 @@ ComputeRaster::~ComputeRaster() {
     vk::destroyBuffer(ctx_, s.tileCount);
   }
   for (vk::Buffer* b : {&depth_, &colour_, &tiles_, &dummy_}) vk::destroyBuffer(ctx_, *b);
+  vk::destroyImage(ctx_, output_);
   if (queries_) vkDestroyQueryPool(dev, queries_, nullptr);
   vkDestroyPipeline(dev, small_, nullptr);
   vkDestroyPipeline(dev, big_, nullptr);
+  vkDestroyPipeline(dev, shade_, nullptr);
   vkDestroyPipeline(dev, resolve_, nullptr);
   vkDestroyPipelineLayout(dev, layout_, nullptr);
   vkDestroyDescriptorPool(dev, pool_, nullptr);
   vkDestroyDescriptorSetLayout(dev, setLayout_, nullptr);
 }
 
-void ComputeRaster::resize(VkExtent2D internal) {
+void ComputeRaster::resize(VkExtent2D extent) {
+  VkExtent2D internal{extent.width * scale_, extent.height * scale_};
   if (internal.width == internal_.width && internal.height == internal_.height) return;
   vkDeviceWaitIdle(ctx_.device());
   for (vk::Buffer* b : {&depth_, &colour_}) vk::destroyBuffer(ctx_, *b);
+  vk::destroyImage(ctx_, output_);
+  vk::ImageDesc d;
+  d.extent = extent;
+  d.format = VK_FORMAT_R8G8B8A8_UNORM;  // sRGB-encoded by resolve.comp (sRGB formats cannot be stored to)
+  d.usage = VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+  output_ = vk::createImage(ctx_, d);
   VkDeviceSize pixels = VkDeviceSize(internal.width) * internal.height;
   depth_ = vk::createBuffer(ctx_, pixels * 4,
                             VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, false);
@@ -192,7 +200,7 @@ void ComputeRaster::record(VkCommandBuffer cmd, uint32_t slot, VkExtent2D extent
                            VkDescriptorSet frameSet, VkDescriptorSet modelSet, VkBuffer instances,
                            VkBuffer modelVertices, VkBuffer modelIndices, float pixelFootprint) {
   VkExtent2D internal{extent.width * scale_, extent.height * scale_};
-  resize(internal);
+  resize(extent);
   Slot& s = slots_[slot];
   // Tiles that did not fit in this slot's previous frame were dropped (holes in that frame): grow
   // the list so that they fit from now on.
@@ -223,22 +231,27 @@ void ComputeRaster::record(VkCommandBuffer cmd, uint32_t slot, VkExtent2D extent
                                  depth_.buffer,
                                  colour_.buffer,
                                  tiles_.buffer};
-  VkDescriptorBufferInfo infos[kBindings];
+  VkDescriptorBufferInfo infos[kBuffers];
+  VkDescriptorImageInfo image{VK_NULL_HANDLE, output_.view, VK_IMAGE_LAYOUT_GENERAL};
   VkWriteDescriptorSet w[kBindings];
   for (uint32_t i = 0; i < kBindings; ++i) {
-    infos[i] = {buffers[i], 0, VK_WHOLE_SIZE};
     w[i] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
     w[i].dstSet = s.set;
     w[i].dstBinding = i;
     w[i].descriptorCount = 1;
-    w[i].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-    w[i].pBufferInfo = &infos[i];
+    if (i < kBuffers) {
+      infos[i] = {buffers[i], 0, VK_WHOLE_SIZE};
+      w[i].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+      w[i].pBufferInfo = &infos[i];
+    } else {
+      w[i].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
+      w[i].pImageInfo = &image;
+    }
   }
   vkUpdateDescriptorSets(ctx_.device(), kBindings, w, 0, nullptr);
 
-  // The previous frame's resolve may still read the shared images.
-  computeBarrier(cmd, VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0,
-                 VK_PIPELINE_STAGE_TRANSFER_BIT, 0);
+  // The previous frame may still read the shared buffers and the output image.
+  computeBarrier(cmd, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT, 0, VK_PIPELINE_STAGE_TRANSFER_BIT, 0);
   vkCmdFillBuffer(cmd, depth_.buffer, 0, VK_WHOLE_SIZE, 0xFFFFFFFFu);
   uint32_t header[4] = {0, tileCapacity_, 0, 0};
   vkCmdUpdateBuffer(cmd, tiles_.buffer, 0, sizeof header, header);
@@ -271,28 +284,42 @@ void ComputeRaster::record(VkCommandBuffer cmd, uint32_t slot, VkExtent2D extent
     }
     timestamp(cmd, slot, 2 + 2 * pass, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
     computeBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT,
-                   VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT,
+                   VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
                    VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT);
   }
+  if (n > 0) {
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, shade_);
+    vkCmdDispatch(cmd, (internal.width + 7) / 8, (internal.height + 7) / 8, 1);
+  }
+  timestamp(cmd, slot, 5, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
+  computeBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT,
+                 VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_READ_BIT);
 }
 
-void ComputeRaster::resolve(VkCommandBuffer cmd, uint32_t slot, VkExtent2D extent) {
-  const Slot& s = slots_[slot];
-  VkDescriptorSet sets[3] = {s.frameSet, s.modelSet, s.set};
-  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 3, sets, 0, nullptr);
-  RasterPush p{{internal_.width, internal_.height, 1, 0}, {0.0f, 0.0f, 0.0f, float(scale_)}};
+void ComputeRaster::resolve(VkCommandBuffer cmd, uint32_t slot, VkImage target, VkExtent2D extent) {
+  RasterPush p{{internal_.width, internal_.height, bgra_ ? 1u : 0u, 0}, {0.0f, 0.0f, 0.0f, float(scale_)}};
   vkCmdPushConstants(cmd, layout_, kStages, 0, sizeof p, &p);
-  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, resolve_);
-  vk::setViewportAndScissor(cmd, extent);
-  vkCmdDraw(cmd, 3, 1, 0, 0);
-}
-
-void ComputeRaster::endFrame(VkCommandBuffer cmd, uint32_t slot) {
+  vk::transition(cmd, output_.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                 VK_IMAGE_LAYOUT_GENERAL);
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, resolve_);
+  vkCmdDispatch(cmd, (extent.width + 7) / 8, (extent.height + 7) / 8, 1);
+  timestamp(cmd, slot, 6, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
+  vk::transition(cmd, output_.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_GENERAL,
+                 VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
+  vk::transition(cmd, target, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                 VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL);
+  VkImageCopy c{};
+  c.srcSubresource = c.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+  c.extent = {extent.width, extent.height, 1};
+  vkCmdCopyImage(cmd, output_.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, target,
+                 VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &c);
+  vk::transition(cmd, target, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                 VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
   timestamp(cmd, slot, kTimedSteps, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT);
   computeBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT,
                  VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_READ_BIT);
-  VkBufferCopy c{0, 0, 4};
-  vkCmdCopyBuffer(cmd, tiles_.buffer, slots_[slot].tileCount.buffer, 1, &c);
+  VkBufferCopy count{0, 0, 4};
+  vkCmdCopyBuffer(cmd, tiles_.buffer, slots_[slot].tileCount.buffer, 1, &count);
 }
 
 }  // namespace oe::render

@@ -4,7 +4,8 @@
 // with the sky. Data-centre GPUs (the H100) run vertex, raster and fragment work on a few of their
 // processors only; this path runs it on all of them. It may supersample (scale x scale samples a
 // pixel), which replaces MSAA. The caller lists the work each frame; the lists use the same draw
-// constants (ModelPush) as the graphics pipeline.
+// constants (ModelPush) as the graphics pipeline. Only the final copy into the target uses no
+// shader; nothing runs on the graphics pipeline.
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -62,14 +63,13 @@ class ComputeRaster {
               VkDescriptorSet frameSet, VkDescriptorSet modelSet, VkBuffer instances, VkBuffer modelVertices,
               VkBuffer modelIndices, float pixelFootprint);
   // GPU milliseconds of the last frame whose timings are known: depth pass (small triangles,
-  // tiles), colour pass (small, tiles), resolve. Zero until two frames have been drawn.
-  static constexpr int kTimedSteps = 5;
+  // tiles), id pass (small, tiles), shading, resolve, copy into the target. Zero until two frames
+  // have been drawn.
+  static constexpr int kTimedSteps = 7;
   const std::array<double, kTimedSteps>& lastTimings() const { return timings_; }
-  // Draws the result of the slot's last record() over the whole target: call inside rendering to
-  // a one-sample colour target.
-  void resolve(VkCommandBuffer cmd, uint32_t slot, VkExtent2D extent);
-  // Marks the end of the slot's frame (after resolve(), outside rendering) for lastTimings().
-  void endFrame(VkCommandBuffer cmd, uint32_t slot);
+  // Writes the result of the slot's last record() (with the sky) into the whole target image
+  // (contents discarded; it needs TRANSFER_DST usage and is left in COLOR_ATTACHMENT_OPTIMAL).
+  void resolve(VkCommandBuffer cmd, uint32_t slot, VkImage target, VkExtent2D extent);
 
  private:
   struct Slot {
@@ -79,7 +79,7 @@ class ComputeRaster {
     VkDescriptorSet frameSet = VK_NULL_HANDLE, modelSet = VK_NULL_HANDLE;  // of the last record()
   };
   void timestamp(VkCommandBuffer cmd, uint32_t slot, uint32_t index, VkPipelineStageFlagBits stage);
-  void resize(VkExtent2D internal);
+  void resize(VkExtent2D extent);
   void growTiles(uint32_t capacity);
   void upload(Slot& s, const RasterLists& lists);
 
@@ -88,8 +88,11 @@ class ComputeRaster {
   VkDescriptorSetLayout setLayout_ = VK_NULL_HANDLE;
   VkDescriptorPool pool_ = VK_NULL_HANDLE;
   VkPipelineLayout layout_ = VK_NULL_HANDLE;
-  VkPipeline small_ = VK_NULL_HANDLE, big_ = VK_NULL_HANDLE, resolve_ = VK_NULL_HANDLE;
+  VkPipeline small_ = VK_NULL_HANDLE, big_ = VK_NULL_HANDLE, shade_ = VK_NULL_HANDLE,
+             resolve_ = VK_NULL_HANDLE;
   vk::Buffer depth_, colour_, tiles_, dummy_;
+  vk::Image output_;  // the target's size, RGBA8 holding sRGB values (copied into the target)
+  bool bgra_ = false;
   VkExtent2D internal_{0, 0};
   uint32_t tileCapacity_ = 0;
   uint32_t bigWorkgroups_;

@@ -9,7 +9,9 @@ OffscreenTarget::OffscreenTarget(const vk::VulkanContext& ctx, VkExtent2D extent
   vk::ImageDesc d;
   d.extent = extent;
   d.format = VK_FORMAT_R8G8B8A8_SRGB;
-  d.usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+  // Transfer destination: the compute rasteriser copies its frame in.
+  d.usage =
+      VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
   for (vk::Image& im : images_) im = vk::createImage(ctx, d);
 }
 

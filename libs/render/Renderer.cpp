@@ -795,22 +795,7 @@ bool Renderer::render(const FrameParams& p, RenderTarget& target, const Overlay&
     float footprint = 2.0f * std::tan(glm::radians(cam.fovYDegrees) * 0.5f) / float(e.height);
     raster_->record(cmd, frameIndex_, e, rasterLists_, f.set, models_->set(), f.stream.buffer,
                     models_->vertexBuffer(), models_->indexBuffer(), footprint);
-    vk::transition(cmd, ti.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
-                   VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
-    VkRenderingAttachmentInfo ca{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-    ca.imageView = ti.view;
-    ca.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-    ca.loadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;  // the resolve covers every pixel
-    ca.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-    VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
-    ri.renderArea = {{0, 0}, e};
-    ri.layerCount = 1;
-    ri.colorAttachmentCount = 1;
-    ri.pColorAttachments = &ca;
-    vkCmdBeginRendering(cmd, &ri);
-    raster_->resolve(cmd, frameIndex_, e);
-    vkCmdEndRendering(cmd);
-    raster_->endFrame(cmd, frameIndex_);
+    raster_->resolve(cmd, frameIndex_, ti.image, e);
   } else {
     recordPipelineFrame(cmd, f, ti, e, frustum, cam.position);
   }

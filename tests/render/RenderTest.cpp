@@ -64,7 +64,8 @@ class RenderDefaultScene : public ::testing::Test {
   static Camera overview() {
     glm::vec3 lo(world_->bounds().min), hi(world_->bounds().max), size = hi - lo, c = 0.5f * (lo + hi);
     return Camera::lookAt({c.x - 0.42f * size.x, lo.y + 0.95f * size.y, c.z + 0.62f * size.z},
-                          {c.x + 0.05f * size.x, lo.y + 0.22f * size.y, c.z - 0.05f * size.z}, 60.0f, 16.0f / 9.0f);
+                          {c.x + 0.05f * size.x, lo.y + 0.22f * size.y, c.z - 0.05f * size.z}, 60.0f,
+                          16.0f / 9.0f);
   }
   Image8 render(const render::FrameParams& p) {
     render::OffscreenTarget target(*ctx_, kSize);
@@ -185,7 +186,8 @@ TEST_F(RenderDefaultScene, ThePlateauShadowsTheValleyBesideItsCliff) {
     Camera cam = p.camera;
     cam.aspect = float(kSize.width) / float(kSize.height);
     c = cam.viewProjection() * glm::vec4(w, 1.0f);
-    int x = int((c.x / c.w * 0.5f + 0.5f) * float(im.width)), y = int((c.y / c.w * 0.5f + 0.5f) * float(im.height));
+    int x = int((c.x / c.w * 0.5f + 0.5f) * float(im.width)),
+        y = int((c.y / c.w * 0.5f + 0.5f) * float(im.height));
     EXPECT_TRUE(x >= 2 && y >= 2 && x < im.width - 2 && y < im.height - 2) << "point off screen";
     double sum = 0;
     for (int dy = -2; dy <= 2; ++dy)
@@ -195,8 +197,10 @@ TEST_F(RenderDefaultScene, ThePlateauShadowsTheValleyBesideItsCliff) {
       }
     return sum / 25.0;
   };
-  EXPECT_LT(lum(lit, valley), 0.75 * lum(unshadowed, valley)) << "the valley at the cliff's foot should be in shadow";
-  EXPECT_NEAR(lum(lit, top), lum(unshadowed, top), 0.1 * lum(unshadowed, top)) << "the plateau top is in the sun";
+  EXPECT_LT(lum(lit, valley), 0.75 * lum(unshadowed, valley))
+      << "the valley at the cliff's foot should be in shadow";
+  EXPECT_NEAR(lum(lit, top), lum(unshadowed, top), 0.1 * lum(unshadowed, top))
+      << "the plateau top is in the sun";
 }
 
 TEST_F(RenderDefaultScene, MatchesTheGoldenImage) {
@@ -217,14 +221,16 @@ TEST_F(RenderDefaultScene, MatchesTheGoldenImage) {
   if (golden->channels != im.channels) GTEST_FAIL() << "golden has " << golden->channels << " channels";
   double f = test::fractionDiffering(golden.value(), im, 24);
   if (f >= 0.02) (void)writePng(path + ".actual.png", im);
-  EXPECT_LT(f, 0.02) << "fraction of pixels differing by more than 24/255; actual image written beside the golden";
+  EXPECT_LT(f, 0.02)
+      << "fraction of pixels differing by more than 24/255; actual image written beside the golden";
 }
 
 TEST_F(RenderDefaultScene, FrustumCullingSkipsChunksBehindTheCamera) {
   render::FrameParams p;
   Box b = world_->bounds();
   glm::vec3 eye(float(b.min.x) + 10.0f, 90.0f, 0.0f);
-  p.camera = Camera::lookAt(eye, eye + glm::vec3(-1, -0.3f, 0), 60.0f, 16.0f / 9.0f);  // facing out of the world
+  p.camera =
+      Camera::lookAt(eye, eye + glm::vec3(-1, -0.3f, 0), 60.0f, 16.0f / 9.0f);  // facing out of the world
   (void)render(p);
   EXPECT_GT(renderer_->lastFrame().chunksCulled, renderer_->terrain().chunks().size() / 2);
   p.camera = overview();
@@ -264,8 +270,9 @@ TEST(RenderLifetime, RepeatedCreateUploadDestroyLeaksNothing) {
       p.camera = Camera::lookAt({0, 80, 90}, {0, 20, 0}, 60.0f, 16.0f / 9.0f);
       ASSERT_TRUE(r.render(p, target));
     }
-    EXPECT_EQ(r.terrain().chunks().size(), size_t(std::count_if(mesh.meshes().begin(), mesh.meshes().end(),
-                                                                [](const ChunkMesh& m) { return !m.empty(); })));
+    EXPECT_EQ(r.terrain().chunks().size(),
+              size_t(std::count_if(mesh.meshes().begin(), mesh.meshes().end(),
+                                   [](const ChunkMesh& m) { return !m.empty(); })));
     r.clearChunks();
     EXPECT_TRUE(r.terrain().chunks().empty());
   }

@@ -1,5 +1,7 @@
 // Opens a real GLFW window (under Xvfb in the test suite), presents frames of a small scene through
-// the swapchain target, resizes the window and presents again. Any validation message fails.
+// the swapchain target, resizes the window and presents again, through the graphics pipeline and
+// through the compute rasteriser (which copies its frame into the swapchain image). Any validation
+// message fails.
 #include <gtest/gtest.h>
 
 #include <vulkan/vulkan.h>  // before GLFW, which then declares glfwCreateWindowSurface
@@ -15,7 +17,9 @@
 namespace oe {
 namespace {
 
-TEST(Swapchain, PresentsFramesAndSurvivesAResize) {
+class Swapchain : public ::testing::TestWithParam<bool> {};
+
+TEST_P(Swapchain, PresentsFramesAndSurvivesAResize) {
   ASSERT_TRUE(glfwInit()) << "no display: run under xvfb-run";
   glfwWindowHint(GLFW_CLIENT_API, GLFW_NO_API);
   GLFWwindow* window = glfwCreateWindow(320, 240, "Outdoor Editor swapchain test", nullptr, nullptr);
@@ -41,6 +45,9 @@ TEST(Swapchain, PresentsFramesAndSurvivesAResize) {
   {
     render::RendererOptions ro;
     ro.targetFormat = render::SwapchainTarget::chooseFormat(*ctx.value(), surface);
+    ro.computeRaster = GetParam();
+    if (ro.computeRaster) ro.msaa = VK_SAMPLE_COUNT_1_BIT;
+    ASSERT_TRUE(!ro.computeRaster || ctx.value()->bufferDeviceAddress());
     render::Renderer renderer(*ctx.value(), ro);
     renderer.updateChunks(w, mesh, changed);
     render::SwapchainTarget target(*ctx.value(), surface, {320, 240}, true);
@@ -80,6 +87,10 @@ TEST(Swapchain, PresentsFramesAndSurvivesAResize) {
   glfwTerminate();
   EXPECT_EQ(messages, 0u) << (list.empty() ? "" : list[0]);
 }
+
+INSTANTIATE_TEST_SUITE_P(Raster, Swapchain, ::testing::Bool(), [](const ::testing::TestParamInfo<bool>& p) {
+  return p.param ? "Compute" : "Pipeline";
+});
 
 }  // namespace
 }  // namespace oe

@@ -48,3 +48,11 @@ vec3 skyPixel(vec2 ndc) {
   c += frame.sunColor.rgb * 6.0 * smoothstep(0.9994, 0.9997, s);  // the sun disc
   return tonemapAces(c);
 }
+
+// sRGB transfer functions (the compute rasteriser stores 8-bit sRGB and averages in linear).
+vec3 srgbEncode(vec3 c) {
+  return mix(c * 12.92, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(vec3(0.0031308), c));
+}
+vec3 srgbDecode(vec3 c) {
+  return mix(c / 12.92, pow((c + 0.055) / 1.055, vec3(2.4)), step(vec3(0.04045), c));
+}

@@ -1,5 +1,5 @@
 #version 450
-// Small triangles, a thread each: every pixel of its box in both passes. Larger ones (and those
+// Small triangles, a thread each: every pixel it covers, in both passes. Larger ones (and those
 // cut by the near plane) are listed as 32x32 tiles in the depth pass for raster_big.comp.
 #include "raster.glsl"
 
@@ -16,7 +16,7 @@ void main() {
       if (e.box.z < e.box.x || e.box.w < e.box.y) continue;
       ivec2 extent = e.box.zw - e.box.xy + 1;
       if (t.corners == 3 && max(extent.x, extent.y) <= int(rp.params.z)) {
-        rasterBox(t, e, e.box);
+        rasterSpans(t, e, fragmentId(b, local, sub));
         continue;
       }
       if (rp.size.z != 0u) continue;  // its tiles were listed in the depth pass

@@ -1,8 +1,8 @@
-// The compute rasteriser shared by raster.comp (a thread per small triangle) and raster_big.comp
-// (a workgroup per 32x32 tile of a large or near-clipped triangle). It draws the same terrain,
-// models, billboards and impostors as the raster pipelines, in two passes over the same
-// triangles: pass 0 keeps the nearest depth per pixel (atomicMin), pass 1 shades the fragment whose
-// depth won and stores its colour. On GPUs whose graphics pipeline runs on a few of their
+// The compute rasteriser shared by raster.comp (a thread per small triangle), raster_big.comp
+// (a workgroup per 32x32 tile of a large or near-clipped triangle) and shade.comp (a thread per
+// pixel). It draws the same terrain, models, billboards and impostors as the raster pipelines, in
+// two passes over the same triangles: pass 0 keeps the nearest depth per pixel (atomicMin), pass 1
+// stores the id of the fragment whose depth won; then each pixel is shaded once. On GPUs whose graphics pipeline runs on a few of their
 // processors only (data-centre parts), this puts every triangle and pixel on all of them.
 #extension GL_EXT_buffer_reference : require
 #extension GL_EXT_buffer_reference_uvec2 : require
@@ -37,7 +37,8 @@ layout(set = 2, binding = 2, std430) readonly buffer Instances { vec4 instances[
 layout(set = 2, binding = 3, std430) readonly buffer ModelVertices { float modelVertices[]; };  // 9 per vertex
 layout(set = 2, binding = 4, std430) readonly buffer ModelIndices { uint modelIndices[]; };
 layout(set = 2, binding = 5, std430) buffer Depth { uint depthBuffer[]; };
-layout(set = 2, binding = 6, std430) writeonly buffer Colour { uint colourBuffer[]; };
+// Pass 1 stores the winning fragment's id, shade.comp replaces it by its colour.
+layout(set = 2, binding = 6, std430) buffer Colour { uint colourBuffer[]; };
 layout(set = 2, binding = 7, std430) buffer BigTiles { uint bigCount, bigCapacity, bigPad0, bigPad1; uvec4 bigTiles[]; };
 
 layout(buffer_reference, std430, buffer_reference_align = 4) readonly buffer Floats { float v[]; };
@@ -221,12 +222,10 @@ Edges setupEdges(Tri t, int sub) {
 // An ordered 4x4 Bayer threshold in (0, 1) for dithered fades between levels (as lighting.glsl).
 float bayerAt(ivec2 p) { return bayer4(vec2(p)); }
 
-vec3 srgbEncode(vec3 c) {
-  return mix(c * 12.92, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(vec3(0.0031308), c));
-}
 
-// Both passes for one pixel of a sub-triangle.
-void rasterPixel(Tri t, Edges e, ivec2 p) {
+// Pass 0 keeps the nearest depth of the pixel's fragments that survive the alpha test and the
+// fades; pass 1 stores `id` (batch, triangle, sub-triangle) where this triangle's depth won.
+void rasterPixel(Tri t, Edges e, ivec2 p, uint id) {
   vec3 pc = vec3(vec2(p) + 0.5, 1.0);
   float l0 = dot(e.e0, pc), l1 = dot(e.e1, pc), l2 = 1.0 - l0 - l1;
   if (l0 < 0.0 || l1 < 0.0 || l2 < 0.0) return;
@@ -235,31 +234,37 @@ void rasterPixel(Tri t, Edges e, ivec2 p) {
   uint zb = floatBitsToUint(z);
   uint index = uint(p.y) * rp.size.x + uint(p.x);
   uint stored = depthBuffer[index];
-  if (rp.size.z == 0u ? zb >= stored : zb != stored) return;
+  if (rp.size.z == 1u) {
+    if (zb == stored) colourBuffer[index] = id;
+    return;
+  }
+  if (zb >= stored) return;
   // Fades between levels: the same dither as the raster pipelines.
   if (t.kind != kTerrain) {
     float bayer = bayerAt(p);
     bool fadeOutHides = t.kind == kBillboard && (t.flags & kFadeOut) == 0u ? bayer >= t.fadeOut : bayer < t.fadeOut;
     if (fadeOutHides || bayer >= t.fadeIn) return;
+    if (t.cutout) {
+      vec3 q = vec3(l0, l1, l2) * e.invW;
+      vec3 w = (q.x * t.bary[0] + q.y * t.bary[e.c1] + q.z * t.bary[e.c2]) / (q.x + q.y + q.z);
+      vec2 uv = w.x * t.uv[0] + w.y * t.uv[1] + w.z * t.uv[2];
+      float alpha = (t.flags & kImpostor) != 0u ? textureLod(impostors, vec3(uv, t.layer), t.lod).a
+                                                : textureLod(modelTextures, vec3(uv, t.layer), t.lod).a;
+      if (alpha < 0.5) return;
+    }
   }
+  atomicMin(depthBuffer[index], zb);
+}
+
+// The display colour of pixel p, covered by sub-triangle e of t (found by the passes above).
+vec3 shadePixel(Tri t, Edges e, ivec2 p) {
+  vec3 pc = vec3(vec2(p) + 0.5, 1.0);
+  float l0 = dot(e.e0, pc), l1 = dot(e.e1, pc);
   // Perspective-correct barycentrics of the source triangle.
-  vec3 q = vec3(l0, l1, l2) * e.invW;
+  vec3 q = vec3(l0, l1, 1.0 - l0 - l1) * e.invW;
   vec3 w = (q.x * t.bary[0] + q.y * t.bary[e.c1] + q.z * t.bary[e.c2]) / (q.x + q.y + q.z);
-  vec4 texel = vec4(1.0);
-  if (t.kind != kTerrain) {
-    vec2 uv = w.x * t.uv[0] + w.y * t.uv[1] + w.z * t.uv[2];
-    bool impostor = (t.flags & kImpostor) != 0u;
-    texel = impostor ? textureLod(impostors, vec3(uv, t.layer), t.lod)
-                     : textureLod(modelTextures, vec3(uv, t.layer), t.lod);
-    if (t.cutout && texel.a < 0.5) return;
-  }
-  if (rp.size.z == 0u) {
-    atomicMin(depthBuffer[index], zb);
-    return;
-  }
   vec3 world = w.x * t.world[0] + w.y * t.world[1] + w.z * t.world[2];
   vec3 n = normalize(w.x * t.normal[0] + w.y * t.normal[1] + w.z * t.normal[2]);
-  vec3 colour;
   if (t.kind == kTerrain) {
     // The two strongest materials among the corners' (weights as the one-hot interpolation).
     float wm[3] = float[3](w.x, w.y, w.z);
@@ -272,17 +277,41 @@ void rasterPixel(Tri t, Edges e, ivec2 p) {
     float dist = length(toEye);
     float facing = max(abs(dot(n, toEye / max(dist, 1e-4))), 0.25);
     gMaterialLod = log2(max(dist * rp.params.x * float(textureSize(materials, 0).x) / facing, 1e-6));
-    colour = terrainColor(world, n, t.material[i1], wm[i1], t.material[i2], wm[i2]);
-  } else if (t.kind == kMesh) {
-    if (!t.frontFacing) n = -n;  // cards are double-sided
-    colour = modelColor(texel.rgb, world, n, t.cutout);
-  } else {
-    colour = billboardColor(texel.rgb, world, n, (t.flags & kImpostor) != 0u, t.tint);
+    return terrainColor(world, n, t.material[i1], wm[i1], t.material[i2], wm[i2]);
   }
-  colourBuffer[index] = packUnorm4x8(vec4(srgbEncode(clamp(colour, 0.0, 1.0)), 1.0));
+  vec2 uv = w.x * t.uv[0] + w.y * t.uv[1] + w.z * t.uv[2];
+  bool impostor = (t.flags & kImpostor) != 0u;
+  vec3 albedo = impostor ? textureLod(impostors, vec3(uv, t.layer), t.lod).rgb
+                         : textureLod(modelTextures, vec3(uv, t.layer), t.lod).rgb;
+  if (t.kind == kMesh) {
+    if (!t.frontFacing) n = -n;  // cards are double-sided
+    return modelColor(albedo, world, n, t.cutout);
+  }
+  return billboardColor(albedo, world, n, impostor, t.tint);
 }
 
-void rasterBox(Tri t, Edges e, ivec4 box) {
-  for (int y = box.y; y <= box.w; ++y)
-    for (int x = box.x; x <= box.z; ++x) rasterPixel(t, e, ivec2(x, y));
+uint fragmentId(uint batch, uint local, int sub) { return (batch << 9u) | (local << 1u) | uint(sub); }
+
+// Every pixel of a sub-triangle in one thread, row by row over the span its edges leave (so the
+// cost follows the covered area, not the bounding box).
+void rasterSpans(Tri t, Edges e, uint id) {
+  vec3 e2 = vec3(0.0, 0.0, 1.0) - e.e0 - e.e1;
+  for (int y = e.box.y; y <= e.box.w; ++y) {
+    float py = float(y) + 0.5, lo = float(e.box.x), hi = float(e.box.z) + 1.0;
+    for (int i = 0; i < 3; ++i) {
+      vec3 c = i == 0 ? e.e0 : (i == 1 ? e.e1 : e2);
+      float rest = c.y * py + c.z;  // l = c.x * x + rest >= 0
+      if (abs(c.x) < 1e-12) {
+        if (rest < 0.0) hi = lo - 1.0;
+      } else if (c.x > 0.0) {
+        lo = max(lo, -rest / c.x);
+      } else {
+        hi = min(hi, -rest / c.x);
+      }
+    }
+    // Pixel centres x + 0.5 in [lo, hi], one more either side against rounding (rasterPixel tests
+    // the edges exactly).
+    int x0 = max(int(floor(lo - 0.5)), e.box.x), x1 = min(int(ceil(hi - 0.5)), e.box.z);
+    for (int x = x0; x <= x1; ++x) rasterPixel(t, e, ivec2(x, y), id);
+  }
 }

@@ -13,7 +13,7 @@ void main() {
     Edges e = setupEdges(t, int(r.y >> 16u));
     for (int k = 0; k < 4; ++k) {
       ivec2 p = ivec2(r.zw) + ivec2(gl_LocalInvocationID.xy) + ivec2(k & 1, k >> 1) * 16;
-      if (p.x <= e.box.z && p.y <= e.box.w) rasterPixel(t, e, p);
+      if (p.x <= e.box.z && p.y <= e.box.w) rasterPixel(t, e, p, fragmentId(r.x, r.y & 0xFFFFu, int(r.y >> 16u)));
     }
   }
 }
