@@ -75,7 +75,9 @@ Scene& scene() {
                 o.impostorDistance, o.grassDistance);
     std::printf("options: %s, %s sampling\n",
                 o.computeRaster ? ("compute rasteriser, " + std::to_string(o.computeScale) + "x" +
-                                   std::to_string(o.computeScale) + " samples a pixel")
+                                   std::to_string(o.computeScale) + " samples a pixel, " +
+                                   (sc.ctx->bufferInt64Atomics() ? "one depth pass (64-bit atomics)"
+                                                                 : "depth and id passes"))
                                       .c_str()
                                 : ("graphics pipeline, " + std::to_string(int(o.msaa)) + "x MSAA").c_str(),
                 o.cheapSampling ? "cheap" : "full tri-planar");

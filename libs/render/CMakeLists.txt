@@ -16,6 +16,16 @@ foreach(src IN LISTS OE_SHADER_SOURCES)
     DEPENDS ${src} ${OE_SHADER_INCLUDES}
     COMMENT "glslc ${name}")
   list(APPEND OE_SHADER_OUTPUTS ${out})
+  if(name MATCHES "\\.comp$")
+    # Compute shaders also with 64-bit atomics (depth and fragment id in one word).
+    set(out64 ${OE_SHADER_OUT}/${name}.atomic64.inc)
+    add_custom_command(OUTPUT ${out64}
+      COMMAND ${CMAKE_COMMAND} -E make_directory ${OE_SHADER_OUT}
+      COMMAND Vulkan::glslc --target-env=vulkan1.3 -O -mfmt=num -DOE_ATOMIC64 -I ${OE_SHADER_DIR} ${src} -o ${out64}
+      DEPENDS ${src} ${OE_SHADER_INCLUDES}
+      COMMENT "glslc ${name} (64-bit atomics)")
+    list(APPEND OE_SHADER_OUTPUTS ${out64})
+  endif()
 endforeach()
 add_custom_target(oe_shaders DEPENDS ${OE_SHADER_OUTPUTS})
 

@@ -21,6 +21,19 @@ const uint32_t kShadeComp[] = {
 const uint32_t kResolveComp[] = {
 #include "resolve.comp.inc"
 };
+// The same with depth and fragment id in one 64-bit word.
+const uint32_t kRasterComp64[] = {
+#include "raster.comp.atomic64.inc"
+};
+const uint32_t kRasterBigComp64[] = {
+#include "raster_big.comp.atomic64.inc"
+};
+const uint32_t kShadeComp64[] = {
+#include "shade.comp.atomic64.inc"
+};
+const uint32_t kResolveComp64[] = {
+#include "resolve.comp.atomic64.inc"
+};
 
 constexpr uint32_t kBuffers = 8;              // set 2, bindings 0-7 (shaders/raster.glsl)
 constexpr uint32_t kBindings = kBuffers + 1;  // and the output image (resolve.comp)
@@ -113,10 +126,15 @@ ComputeRaster::ComputeRaster(const vk::VulkanContext& ctx, VkDescriptorSetLayout
     ai.pSetLayouts = &setLayout_;
     OE_VK(vkAllocateDescriptorSets(dev, &ai, &s.set));
   }
-  small_ = vk::createComputePipeline(dev, kRasterComp, layout_, 0);
-  big_ = vk::createComputePipeline(dev, kRasterBigComp, layout_, 0);
-  shade_ = vk::createComputePipeline(dev, kShadeComp, layout_, 0);
-  resolve_ = vk::createComputePipeline(dev, kResolveComp, layout_);
+  atomic64_ = ctx.bufferInt64Atomics();
+  small_ = vk::createComputePipeline(dev, atomic64_ ? std::span<const uint32_t>(kRasterComp64) : kRasterComp,
+                                     layout_, 0);
+  big_ = vk::createComputePipeline(
+      dev, atomic64_ ? std::span<const uint32_t>(kRasterBigComp64) : kRasterBigComp, layout_, 0);
+  shade_ = vk::createComputePipeline(dev, atomic64_ ? std::span<const uint32_t>(kShadeComp64) : kShadeComp,
+                                     layout_, 0);
+  resolve_ = vk::createComputePipeline(
+      dev, atomic64_ ? std::span<const uint32_t>(kResolveComp64) : kResolveComp, layout_);
   bgra_ = targetFormat == VK_FORMAT_B8G8R8A8_SRGB || targetFormat == VK_FORMAT_B8G8R8A8_UNORM;
   dummy_ = vk::createBuffer(ctx, 256, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, false);
   // A CPU device runs few workgroups at once; a GPU wants enough to fill every processor.
@@ -165,7 +183,7 @@ void ComputeRaster::resize(VkExtent2D extent) {
   d.usage = VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
   output_ = vk::createImage(ctx_, d);
   VkDeviceSize pixels = VkDeviceSize(internal.width) * internal.height;
-  depth_ = vk::createBuffer(ctx_, pixels * 4,
+  depth_ = vk::createBuffer(ctx_, pixels * (atomic64_ ? 8 : 4),
                             VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, false);
   colour_ = vk::createBuffer(ctx_, pixels * 4, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, false);
   internal_ = internal;
@@ -265,7 +283,7 @@ void ComputeRaster::record(VkCommandBuffer cmd, uint32_t slot, VkExtent2D extent
   timestamp(cmd, slot, 0, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
   uint32_t n = uint32_t(lists.batches.size());
   uint32_t gx = std::clamp(n, 1u, 32768u), gy = (n + gx - 1) / gx;
-  for (uint32_t pass = 0; pass < 2; ++pass) {
+  for (uint32_t pass = 0; pass < (atomic64_ ? 1u : 2u); ++pass) {
     RasterPush p{
         {internal.width, internal.height, pass, n},
         {pixelFootprint / float(scale_), float(bigWorkgroups_), float(kSmallTriangleLimit), float(scale_)}};
@@ -286,6 +304,10 @@ void ComputeRaster::record(VkCommandBuffer cmd, uint32_t slot, VkExtent2D extent
     computeBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT,
                    VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
                    VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT);
+  }
+  if (atomic64_) {  // no id pass: its steps take no time
+    timestamp(cmd, slot, 3, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
+    timestamp(cmd, slot, 4, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
   }
   if (n > 0) {
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, shade_);

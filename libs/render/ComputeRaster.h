@@ -57,6 +57,8 @@ class ComputeRaster {
   ComputeRaster& operator=(const ComputeRaster&) = delete;
 
   uint32_t scale() const { return scale_; }
+  // Depth and fragment id kept by one 64-bit atomic (no id pass; VulkanContext::bufferInt64Atomics).
+  bool oneDepthPass() const { return atomic64_; }
   // Records both passes of frame slot `slot` (0 or 1) for a target of `extent`: call outside
   // rendering. pixelFootprint: metres a pixel spans at one metre of distance (at the target's size).
   void record(VkCommandBuffer cmd, uint32_t slot, VkExtent2D extent, const RasterLists& lists,
@@ -93,6 +95,7 @@ class ComputeRaster {
   vk::Buffer depth_, colour_, tiles_, dummy_;
   vk::Image output_;  // the target's size, RGBA8 holding sRGB values (copied into the target)
   bool bgra_ = false;
+  bool atomic64_ = false;  // depth and fragment id in one word: no id pass
   VkExtent2D internal_{0, 0};
   uint32_t tileCapacity_ = 0;
   uint32_t bigWorkgroups_;

@@ -1,5 +1,6 @@
 #include "render/VulkanContext.h"
 
+#include <cstdlib>
 #include <cstring>
 
 #include "render/VkCheck.h"
@@ -123,12 +124,16 @@ Result<std::unique_ptr<VulkanContext>> VulkanContext::create(const ContextOption
     VkPhysicalDeviceVulkan12Features f12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES};
     f12.bufferDeviceAddress = have12.bufferDeviceAddress;
     c->bufferDeviceAddress_ = have12.bufferDeviceAddress == VK_TRUE;
+    c->atomic64_ = have12.shaderBufferInt64Atomics == VK_TRUE && have.features.shaderInt64 == VK_TRUE &&
+                   std::getenv("OE_NO_ATOMIC64") == nullptr;
+    f12.shaderBufferInt64Atomics = c->atomic64_ ? VK_TRUE : VK_FALSE;
     VkPhysicalDeviceVulkan13Features f13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES, &f12};
     f13.dynamicRendering = VK_TRUE;
     f13.synchronization2 = VK_TRUE;
     f13.maintenance4 = VK_TRUE;  // core in 1.3: lets a pass ignore outputs its fragment shader does not read
     VkPhysicalDeviceFeatures2 f2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &f13};
     f2.features.samplerAnisotropy = supported.samplerAnisotropy;
+    f2.features.shaderInt64 = c->atomic64_ ? VK_TRUE : VK_FALSE;
     std::vector<const char*> devExts;
     if (opt.swapchain) devExts.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
     VkDeviceCreateInfo dci{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &f2};

@@ -5,3 +5,9 @@ target_compile_definitions(oe_render_tests PRIVATE OE_GOLDEN_DIR="${CMAKE_CURREN
 include(GoogleTest)
 # Real Vulkan (lavapipe where there is no GPU) with the Khronos validation layer on.
 gtest_discover_tests(oe_render_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS render ENVIRONMENT "XDG_RUNTIME_DIR=/tmp")
+# The compute rasteriser's other path: depth and fragment id in two passes (devices without
+# 64-bit buffer atomics).
+add_test(NAME ComputeRaster.WithoutAtomic64
+         COMMAND oe_render_tests --gtest_filter=ComputeRaster*:*ModelRender*Compute)
+set_tests_properties(ComputeRaster.WithoutAtomic64 PROPERTIES LABELS render
+                     ENVIRONMENT "XDG_RUNTIME_DIR=/tmp;OE_NO_ATOMIC64=1")

@@ -36,8 +36,19 @@ layout(set = 2, binding = 1, std430) readonly buffer Draws { Draw draws[]; };
 layout(set = 2, binding = 2, std430) readonly buffer Instances { vec4 instances[]; };  // 3 per instance
 layout(set = 2, binding = 3, std430) readonly buffer ModelVertices { float modelVertices[]; };  // 9 per vertex
 layout(set = 2, binding = 4, std430) readonly buffer ModelIndices { uint modelIndices[]; };
+#ifdef OE_ATOMIC64
+// Depth (high word) and fragment id (low word) in one 64-bit word: one atomicMin keeps both, so
+// the id pass is not needed (devices with 64-bit buffer atomics; built with -DOE_ATOMIC64).
+#extension GL_EXT_shader_explicit_arithmetic_types_int64 : require
+#extension GL_EXT_shader_atomic_int64 : require
+layout(set = 2, binding = 5, std430) buffer Depth { uint64_t depthBuffer[]; };
+uint depthAt(uint index) { return uint(depthBuffer[index] >> 32u); }
+uint idAt(uint index) { return uint(depthBuffer[index]); }
+#else
 layout(set = 2, binding = 5, std430) buffer Depth { uint depthBuffer[]; };
-// Pass 1 stores the winning fragment's id, shade.comp replaces it by its colour.
+uint depthAt(uint index) { return depthBuffer[index]; }
+#endif
+// Pass 1 stores the winning fragment's id (without 64-bit atomics), shade.comp its colour.
 layout(set = 2, binding = 6, std430) buffer Colour { uint colourBuffer[]; };
 layout(set = 2, binding = 7, std430) buffer BigTiles { uint bigCount, bigCapacity, bigPad0, bigPad1; uvec4 bigTiles[]; };
 
@@ -233,7 +244,7 @@ void rasterPixel(Tri t, Edges e, ivec2 p, uint id) {
   if (z < 0.0 || z > 1.0) return;
   uint zb = floatBitsToUint(z);
   uint index = uint(p.y) * rp.size.x + uint(p.x);
-  uint stored = depthBuffer[index];
+  uint stored = depthAt(index);
   if (rp.size.z == 1u) {
     if (zb == stored) colourBuffer[index] = id;
     return;
@@ -253,7 +264,11 @@ void rasterPixel(Tri t, Edges e, ivec2 p, uint id) {
       if (alpha < 0.5) return;
     }
   }
+#ifdef OE_ATOMIC64
+  atomicMin(depthBuffer[index], (uint64_t(zb) << 32u) | uint64_t(id));
+#else
   atomicMin(depthBuffer[index], zb);
+#endif
 }
 
 // The display colour of pixel p, covered by sub-triangle e of t (found by the passes above).

@@ -6,7 +6,14 @@
 
 layout(local_size_x = 8, local_size_y = 8) in;
 
+#ifdef OE_ATOMIC64
+#extension GL_EXT_shader_explicit_arithmetic_types_int64 : require
+layout(set = 2, binding = 5, std430) readonly buffer Depth { uint64_t depthBuffer[]; };
+bool empty(uint i) { return (depthBuffer[i] >> 32u) == 0xFFFFFFFFul; }
+#else
 layout(set = 2, binding = 5, std430) readonly buffer Depth { uint depthBuffer[]; };
+bool empty(uint i) { return depthBuffer[i] == 0xFFFFFFFFu; }
+#endif
 layout(set = 2, binding = 6, std430) readonly buffer Colour { uint colourBuffer[]; };
 layout(set = 2, binding = 8, rgba8) uniform writeonly image2D outputImage;
 layout(push_constant) uniform RasterPush {
@@ -24,7 +31,7 @@ void main() {
   for (int y = 0; y < s; ++y)
     for (int x = 0; x < s; ++x) {
       uint i = uint(base.y + y) * rp.size.x + uint(base.x + x);
-      if (depthBuffer[i] == 0xFFFFFFFFu)
+      if (empty(i))
         ++skySamples;
       else
         sum += srgbDecode(unpackUnorm4x8(colourBuffer[i]).rgb);

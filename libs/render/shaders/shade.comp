@@ -9,8 +9,12 @@ void main() {
   ivec2 p = ivec2(gl_GlobalInvocationID.xy);
   if (p.x >= int(rp.size.x) || p.y >= int(rp.size.y)) return;
   uint index = uint(p.y) * rp.size.x + uint(p.x);
-  if (depthBuffer[index] == kEmptyDepth) return;
+  if (depthAt(index) == kEmptyDepth) return;
+#ifdef OE_ATOMIC64
+  uint id = idAt(index);
+#else
   uint id = colourBuffer[index];
+#endif
   if ((id >> 9u) >= rp.size.w) return;  // no id stored (cannot happen unless two depths tie oddly)
   Tri t = setupTriangle(id >> 9u, (id >> 1u) & 0xFFu);
   Edges e = setupEdges(t, int(id & 1u));
