@@ -366,6 +366,8 @@ void Renderer::uploadTextures() {
 
 void Renderer::createTargets(VkExtent2D e) {
   destroyTargets();
+  targetExtent_ = e;
+  if (raster_) return;  // it keeps its own buffers
   vk::ImageDesc c;
   c.extent = e;
   c.format = opt_.targetFormat;
@@ -377,7 +379,6 @@ void Renderer::createTargets(VkExtent2D e) {
   d.usage = VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT;
   d.aspect = VK_IMAGE_ASPECT_DEPTH_BIT;
   depth_ = vk::createImage(ctx_, d);
-  targetExtent_ = e;
 }
 
 void Renderer::destroyTargets() {
