@@ -68,9 +68,9 @@ RendererOptions RendererOptions::forDevice(const vk::VulkanContext& ctx, VkForma
     o.detailDistance = 15.0f;
     o.grassDistance = 55.0f;
     o.modelDistance = 300.0f;
-  } else {
-    o.computeRaster = ctx.bufferDeviceAddress();
   }
+  // The compute rasteriser is opt-in until its current form has been timed on a GPU (see
+  // bench/RESULTS.md); the graphics pipeline is the measured default.
   if (const char* r = std::getenv("OE_RASTER")) {
     if (std::strcmp(r, "pipeline") == 0) o.computeRaster = false;
     if (std::strcmp(r, "compute") == 0) o.computeRaster = ctx.bufferDeviceAddress();

@@ -41,8 +41,8 @@ struct RendererOptions {
 
   // Defaults for this device: GPUs get the above; CPU devices (lavapipe), where every texture
   // sample is expensive and both sides of a branch run, get no MSAA, cheap sampling, a nearer
-  // LOD distance and a smaller shadow map. GPUs draw through the compute rasteriser; the
-  // environment variable OE_RASTER=pipeline (or =compute) chooses otherwise.
+  // LOD distance and a smaller shadow map. The environment variable OE_RASTER=compute (or
+  // =pipeline) chooses the compute rasteriser (or the graphics pipeline, the default).
   static RendererOptions forDevice(const vk::VulkanContext& ctx,
                                    VkFormat targetFormat = VK_FORMAT_R8G8B8A8_SRGB);
 };

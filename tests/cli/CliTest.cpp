@@ -12,6 +12,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/io/Png.h"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -142,6 +144,28 @@ TEST_F(Cli, RenderWritesAPngOfTheRequestedSizeWithValidationOn) {
   EXPECT_EQ(h[1], 'P');  // PNG signature, then the IHDR width and height (big-endian)
   EXPECT_EQ((h[16] << 24) | (h[17] << 16) | (h[18] << 8) | h[19], 96);
   EXPECT_EQ((h[20] << 24) | (h[21] << 16) | (h[22] << 8) | h[23], 54);
+}
+
+TEST_F(Cli, RenderThroughTheComputeRasteriserGivesTheSamePicture) {
+  ASSERT_EQ(run("new " + path("k.oevox") + " --preset hills --size 64,64,64").code, 0);
+  std::string common = " --size 96x54 --validation --camera=0,90,90:0,20,0 --brush 0,30,0,6";
+  Result a = run("render " + path("k.oevox") + " --out " + path("k1.png") + common + " --raster pipeline");
+  Result b = run("render " + path("k.oevox") + " --out " + path("k2.png") + common + " --raster compute");
+  ASSERT_EQ(a.code, 0) << a.err;
+  ASSERT_EQ(b.code, 0) << b.err;
+  auto x = oe::readPng(path("k1.png")), y = oe::readPng(path("k2.png"));
+  ASSERT_TRUE(x && y);
+  const oe::Image8 &p = x.value(), &q = y.value();
+  ASSERT_EQ(p.pixels.size(), q.pixels.size());
+  size_t differing = 0, pixels = p.pixels.size() / size_t(p.channels);
+  for (size_t i = 0; i < p.pixels.size(); i += size_t(p.channels))
+    for (size_t c = 0; c < 3; ++c)
+      if (std::abs(int(p.pixels[i + c]) - int(q.pixels[i + c])) > 40) {
+        ++differing;
+        break;
+      }
+  EXPECT_LT(differing, pixels / 50);  // edges only
+  expectOneLineError(run("render --out " + path("k3.png") + " --raster software"), "--raster");
 }
 
 TEST_F(Cli, RenderRejectsBadParameters) {

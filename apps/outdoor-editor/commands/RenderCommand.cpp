@@ -51,7 +51,7 @@ Runner addRenderCommand(CLI::App& app) {
   cmd->add_option(
          "--raster", o->raster,
          "Draw through the graphics 'pipeline' (4x MSAA) or the 'compute' rasteriser (2x2 supersampled); "
-         "default: pipeline, or with --fast this device's choice")
+         "default: pipeline, or as OE_RASTER says")
       ->check(CLI::IsMember({"pipeline", "compute"}));
   cmd->add_flag(
       "--fast", o->fast,
@@ -122,11 +122,13 @@ Runner addRenderCommand(CLI::App& app) {
       render::RendererOptions ro =
           o->fast ? render::RendererOptions::forDevice(*ctx.value()) : render::RendererOptions{};
       if (!o->fast) ro.detailDistance = 60.0f, ro.impostorDistance = 160.0f, ro.grassDistance = 120.0f;
-      if (!o->raster.empty()) {
-        if (o->raster == "compute" && !ctx.value()->bufferDeviceAddress())
+      const char* env = std::getenv("OE_RASTER");
+      std::string raster = !o->raster.empty() ? o->raster : env ? env : "";
+      if (raster == "compute" || raster == "pipeline") {
+        if (raster == "compute" && !ctx.value()->bufferDeviceAddress())
           throw UserError(
               "this Vulkan device cannot run the compute rasteriser (no buffer device addresses)");
-        ro.computeRaster = o->raster == "compute";
+        ro.computeRaster = raster == "compute";
         if (ro.computeRaster) ro.msaa = VK_SAMPLE_COUNT_1_BIT;
       }
       render::Renderer renderer(*ctx.value(), ro);
