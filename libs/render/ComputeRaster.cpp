@@ -225,7 +225,7 @@ void ComputeRaster::record(VkCommandBuffer cmd, uint32_t slot, VkExtent2D extent
   if (!s.tileCount.mapped)
     s.tileCount = vk::createBuffer(ctx_, 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT, true);
   else if (uint32_t needed = *static_cast<const uint32_t*>(s.tileCount.mapped); needed > tileCapacity_)
-    growTiles(needed + needed / 2);
+    growTiles(std::min(needed + needed / 2, 1u << 24));  // at most 256 MiB
   *static_cast<uint32_t*>(s.tileCount.mapped) = 0;
   upload(s, lists);
   // The slot's previous frame is done (the caller waited for it): its timestamps are ready.

@@ -1,5 +1,5 @@
 find_package(GTest REQUIRED)
-add_executable(oe_render_tests RenderTest.cpp ModelRenderTest.cpp ComputeRasterTest.cpp ImageChecks.cpp)
+add_executable(oe_render_tests RenderTest.cpp ModelRenderTest.cpp ComputeRasterTest.cpp DefaultScene.cpp ImageChecks.cpp)
 target_link_libraries(oe_render_tests PRIVATE oe_render oe_core oe_warnings GTest::gtest GTest::gtest_main)
 target_compile_definitions(oe_render_tests PRIVATE OE_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
 include(GoogleTest)

@@ -3,9 +3,8 @@
 // large ones drawn as tiles) and with the brush ring; differences only along edges.
 #include <gtest/gtest.h>
 
+#include "DefaultScene.h"
 #include "ImageChecks.h"
-#include "core/mesh/MarchingCubes.h"
-#include "core/voxel/generators/Generator.h"
 #include "render/OffscreenTarget.h"
 #include "render/Renderer.h"
 #include "render/VulkanContext.h"
@@ -17,40 +16,20 @@ constexpr VkExtent2D kSize{320, 180};
 
 class ComputeRaster : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() {
-    Box b = presetBounds("default", {256, 128, 256});
-    world_ = new World(b);
-    std::string err;
-    generateWorld(*world_, *makeGenerator("default", 1, b, &err));
-    mesh_ = new TerrainMesh(*world_);
-    changed_ = new std::vector<ChunkCoord>(mesh_->update(*world_, MarchingCubes()));
-  }
-  static void TearDownTestSuite() {
-    delete changed_;
-    delete mesh_;
-    delete world_;
-  }
+  static const test::DefaultScene& scene() { return test::defaultScene(); }
   void SetUp() override {
-    vk::ContextOptions o;
-    o.validation = true;
-    auto c = vk::VulkanContext::create(o);
-    ASSERT_TRUE(c) << c.error();
-    ctx_ = std::move(c.value());
+    ctx_ = test::makeValidatedContext();
+    ASSERT_TRUE(ctx_);
     ASSERT_TRUE(ctx_->bufferDeviceAddress());
   }
-  void TearDown() override {
-    size_t n = ctx_ ? ctx_->validationMessageCount() : 0;
-    auto msgs = ctx_ ? ctx_->validationMessages() : std::vector<std::string>{};
-    ctx_.reset();
-    EXPECT_EQ(n, 0u) << (msgs.empty() ? "" : msgs[0]);
-  }
+  void TearDown() override { test::releaseExpectingNoValidationMessages(ctx_); }
   Image8 render(const render::FrameParams& p, bool compute, uint32_t scale = 2) {
     render::RendererOptions o = render::RendererOptions::forDevice(*ctx_);
     o.computeRaster = compute;
     o.computeScale = scale;
     o.msaa = VK_SAMPLE_COUNT_1_BIT;
     render::Renderer r(*ctx_, o);
-    r.updateChunks(*world_, *mesh_, *changed_);
+    r.updateChunks(*scene().world, *scene().mesh, scene().chunks);
     render::OffscreenTarget target(*ctx_, kSize);
     EXPECT_TRUE(r.render(p, target));
     stats_ = r.lastFrame();
@@ -73,27 +52,12 @@ class ComputeRaster : public ::testing::Test {
       for (int x = 0; x < int(kSize.width); ++x) (test::isSky(test::pixel(compute, x, y)) ? sky : ground)++;
     EXPECT_GT(ground, size_t(kSize.width * kSize.height) / 5);
   }
-  static float surfaceY(int x, int z) {
-    for (int y = world_->bounds().max.y - 1; y > 0; --y)
-      if (world_->get({x, y, z}).solid()) return float(y);
-    return 0.0f;
-  }
-  static Camera overview() {
-    glm::vec3 lo(world_->bounds().min), hi(world_->bounds().max), size = hi - lo, c = 0.5f * (lo + hi);
-    return Camera::lookAt({c.x - 0.42f * size.x, lo.y + 0.95f * size.y, c.z + 0.62f * size.z},
-                          {c.x + 0.05f * size.x, lo.y + 0.22f * size.y, c.z - 0.05f * size.z}, 60.0f,
-                          float(kSize.width) / float(kSize.height));
-  }
+  static float surfaceY(int x, int z) { return scene().surfaceY(x, z); }
+  static Camera overview() { return scene().overview(float(kSize.width) / float(kSize.height)); }
 
-  static World* world_;
-  static TerrainMesh* mesh_;
-  static std::vector<ChunkCoord>* changed_;
   std::unique_ptr<vk::VulkanContext> ctx_;
   render::FrameStats stats_;
 };
-World* ComputeRaster::world_ = nullptr;
-TerrainMesh* ComputeRaster::mesh_ = nullptr;
-std::vector<ChunkCoord>* ComputeRaster::changed_ = nullptr;
 
 TEST_F(ComputeRaster, OverviewMatchesThePipeline) {
   render::FrameParams p;

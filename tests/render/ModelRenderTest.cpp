@@ -4,6 +4,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "DefaultScene.h"
 #include "core/mesh/MarchingCubes.h"
 #include "core/scene/GroundProbe.h"
 #include "core/scene/Placement.h"
@@ -75,12 +76,7 @@ class ModelRender : public ::testing::TestWithParam<bool> {
     mesh_ = std::make_unique<TerrainMesh>(*scene_.world);
     changed_ = mesh_->update(*scene_.world, MarchingCubes());
   }
-  void TearDown() override {
-    size_t n = ctx_ ? ctx_->validationMessageCount() : 0;
-    auto msgs = ctx_ ? ctx_->validationMessages() : std::vector<std::string>{};
-    ctx_.reset();
-    EXPECT_EQ(n, 0u) << (msgs.empty() ? "" : msgs[0]);
-  }
+  void TearDown() override { test::releaseExpectingNoValidationMessages(ctx_); }
   // Renders the scene's instances (or none) from `cam`.
   Image8 render(const Camera& cam, bool withInstances, render::FrameStats* stats = nullptr) {
     render::RendererOptions o = render::RendererOptions::forDevice(*ctx_);

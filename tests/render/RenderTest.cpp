@@ -8,6 +8,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "DefaultScene.h"
 #include "ImageChecks.h"
 #include "core/mesh/MarchingCubes.h"
 #include "core/voxel/generators/Generator.h"
@@ -23,70 +24,35 @@ using test::pixel;
 constexpr VkExtent2D kSize{320, 180};
 
 std::unique_ptr<vk::VulkanContext> makeContext() {
-  vk::ContextOptions o;
-  o.validation = true;
-  auto c = vk::VulkanContext::create(o);
-  if (!c) ADD_FAILURE() << c.error();
-  return c ? std::move(c.value()) : nullptr;
+  return test::makeValidatedContext();
 }
 
 class RenderDefaultScene : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() {
-    Box b = presetBounds("default", {256, 128, 256});
-    world_ = new World(b);
-    std::string err;
-    generateWorld(*world_, *makeGenerator("default", 1, b, &err));
-    mesh_ = new TerrainMesh(*world_);
-    changed_ = new std::vector<ChunkCoord>(mesh_->update(*world_, MarchingCubes()));
-  }
-  static void TearDownTestSuite() {
-    delete changed_;
-    delete mesh_;
-    delete world_;
-  }
+  static const test::DefaultScene& scene() { return test::defaultScene(); }
   void SetUp() override {
     ctx_ = makeContext();
     ASSERT_TRUE(ctx_);
     renderer_ = std::make_unique<render::Renderer>(*ctx_, render::RendererOptions::forDevice(*ctx_));
-    renderer_->updateChunks(*world_, *mesh_, *changed_);
+    renderer_->updateChunks(*scene().world, *scene().mesh, scene().chunks);
   }
   void TearDown() override {
     renderer_.reset();
     ASSERT_TRUE(ctx_);
-    size_t n = ctx_->validationMessageCount();
-    auto msgs = ctx_->validationMessages();
-    ctx_.reset();
-    EXPECT_EQ(n, 0u) << (msgs.empty() ? "" : msgs[0]);
+    test::releaseExpectingNoValidationMessages(ctx_);
   }
 
-  // The overview the render command uses by default.
-  static Camera overview() {
-    glm::vec3 lo(world_->bounds().min), hi(world_->bounds().max), size = hi - lo, c = 0.5f * (lo + hi);
-    return Camera::lookAt({c.x - 0.42f * size.x, lo.y + 0.95f * size.y, c.z + 0.62f * size.z},
-                          {c.x + 0.05f * size.x, lo.y + 0.22f * size.y, c.z - 0.05f * size.z}, 60.0f,
-                          16.0f / 9.0f);
-  }
+  static Camera overview() { return scene().overview(16.0f / 9.0f); }
   Image8 render(const render::FrameParams& p) {
     render::OffscreenTarget target(*ctx_, kSize);
     EXPECT_TRUE(renderer_->render(p, target));
     return target.readPixels();
   }
-  static float surfaceY(int x, int z) {
-    for (int y = world_->bounds().max.y - 1; y > 0; --y)
-      if (world_->get({x, y, z}).solid()) return float(y);
-    return 0.0f;
-  }
+  static float surfaceY(int x, int z) { return scene().surfaceY(x, z); }
 
-  static World* world_;
-  static TerrainMesh* mesh_;
-  static std::vector<ChunkCoord>* changed_;
   std::unique_ptr<vk::VulkanContext> ctx_;
   std::unique_ptr<render::Renderer> renderer_;
 };
-World* RenderDefaultScene::world_ = nullptr;
-TerrainMesh* RenderDefaultScene::mesh_ = nullptr;
-std::vector<ChunkCoord>* RenderDefaultScene::changed_ = nullptr;
 
 TEST_F(RenderDefaultScene, SkyAboveTerrainBelowWithGrassAndRock) {
   render::FrameParams p;
@@ -227,7 +193,7 @@ TEST_F(RenderDefaultScene, MatchesTheGoldenImage) {
 
 TEST_F(RenderDefaultScene, FrustumCullingSkipsChunksBehindTheCamera) {
   render::FrameParams p;
-  Box b = world_->bounds();
+  Box b = scene().world->bounds();
   glm::vec3 eye(float(b.min.x) + 10.0f, 90.0f, 0.0f);
   p.camera =
       Camera::lookAt(eye, eye + glm::vec3(-1, -0.3f, 0), 60.0f, 16.0f / 9.0f);  // facing out of the world
@@ -246,7 +212,7 @@ TEST_F(RenderDefaultScene, GpuQualityOptionsRenderTheSameScene) {
   Image8 cpu = render(p);
   render::RendererOptions o;  // GPU defaults
   renderer_ = std::make_unique<render::Renderer>(*ctx_, o);
-  renderer_->updateChunks(*world_, *mesh_, *changed_);
+  renderer_->updateChunks(*scene().world, *scene().mesh, scene().chunks);
   Image8 gpu = render(p);
   EXPECT_LT(test::fractionDiffering(cpu, gpu, 60), 0.10);
   EXPECT_GT(test::fractionDiffering(cpu, gpu, 2), 0.01);  // but not identical: detail and AA differ

@@ -1,0 +1,51 @@
+#include "DefaultScene.h"
+
+#include <gtest/gtest.h>
+
+#include "core/mesh/MarchingCubes.h"
+#include "core/voxel/generators/Generator.h"
+
+namespace oe::test {
+
+const DefaultScene& defaultScene() {
+  static const DefaultScene scene = [] {
+    DefaultScene s;
+    Box b = presetBounds("default", {256, 128, 256});
+    s.world = std::make_unique<World>(b);
+    std::string err;
+    generateWorld(*s.world, *makeGenerator("default", 1, b, &err));
+    s.mesh = std::make_unique<TerrainMesh>(*s.world);
+    s.chunks = s.mesh->update(*s.world, MarchingCubes());
+    return s;
+  }();
+  return scene;
+}
+
+float DefaultScene::surfaceY(int x, int z) const {
+  for (int y = world->bounds().max.y - 1; y > 0; --y)
+    if (world->get({x, y, z}).solid()) return float(y);
+  return 0.0f;
+}
+
+Camera DefaultScene::overview(float aspect) const {
+  glm::vec3 lo(world->bounds().min), hi(world->bounds().max), size = hi - lo, c = 0.5f * (lo + hi);
+  return Camera::lookAt({c.x - 0.42f * size.x, lo.y + 0.95f * size.y, c.z + 0.62f * size.z},
+                        {c.x + 0.05f * size.x, lo.y + 0.22f * size.y, c.z - 0.05f * size.z}, 60.0f, aspect);
+}
+
+std::unique_ptr<vk::VulkanContext> makeValidatedContext() {
+  vk::ContextOptions o;
+  o.validation = true;
+  auto c = vk::VulkanContext::create(o);
+  if (!c) ADD_FAILURE() << c.error();
+  return c ? std::move(c.value()) : nullptr;
+}
+
+void releaseExpectingNoValidationMessages(std::unique_ptr<vk::VulkanContext>& ctx) {
+  size_t n = ctx ? ctx->validationMessageCount() : 0;
+  auto msgs = ctx ? ctx->validationMessages() : std::vector<std::string>{};
+  ctx.reset();
+  EXPECT_EQ(n, 0u) << (msgs.empty() ? "" : msgs[0]);
+}
+
+}  // namespace oe::test

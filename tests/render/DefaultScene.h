@@ -1,0 +1,29 @@
+#pragma once
+// Shared set-up of the render tests: the default scene, generated and meshed once per test
+// program (it takes seconds), and the validation check every rendering test ends with.
+#include <memory>
+#include <vector>
+
+#include "core/mesh/TerrainMesh.h"
+#include "core/pick/Camera.h"
+#include "render/VulkanContext.h"
+
+namespace oe::test {
+
+struct DefaultScene {
+  std::unique_ptr<World> world;
+  std::unique_ptr<TerrainMesh> mesh;
+  std::vector<ChunkCoord> chunks;  // every meshed chunk
+  // Height of the topmost solid voxel in column (x, z).
+  float surfaceY(int x, int z) const;
+  // The view the render command uses by default.
+  Camera overview(float aspect) const;
+};
+const DefaultScene& defaultScene();
+
+// A context with the validation layer on (a test failure when there is none).
+std::unique_ptr<vk::VulkanContext> makeValidatedContext();
+// Releases the context; any validation message it collected fails the test.
+void releaseExpectingNoValidationMessages(std::unique_ptr<vk::VulkanContext>& ctx);
+
+}  // namespace oe::test
