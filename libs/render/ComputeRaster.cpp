@@ -202,10 +202,10 @@ void ComputeRaster::growTiles(uint32_t capacity) {
 
 void ComputeRaster::upload(Slot& s, const RasterLists& lists) {
   auto put = [&](vk::Buffer& b, const void* data, VkDeviceSize bytes) {
-    bytes = std::max<VkDeviceSize>(bytes, 64);
-    if (b.size < bytes) {
+    VkDeviceSize room = std::max<VkDeviceSize>(bytes, 64);  // never an empty buffer
+    if (b.size < room) {
       vk::destroyBuffer(ctx_, b);  // the caller waited for this slot's previous frame
-      b = vk::createBuffer(ctx_, bytes + bytes / 2, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true);
+      b = vk::createBuffer(ctx_, room + room / 2, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true);
     }
     if (data) std::memcpy(b.mapped, data, size_t(bytes));
   };
