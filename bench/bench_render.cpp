@@ -228,40 +228,29 @@ BENCHMARK(BM_FrameNature)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRea
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  for (int i = 1; i < argc; ++i)
-    if (std::strcmp(argv[i], "--size") == 0 && i + 1 < argc) {
-      unsigned w = 0, h = 0;
-      if (std::sscanf(argv[i + 1], "%ux%u", &w, &h) == 2 && w > 0 && h > 0) gSize = {w, h};
+// Takes "NAME VALUE" out of argv (leaving the rest to Google Benchmark); VALUE, or null.
+static const char* takeOption(int& argc, char** argv, const char* name) {
+  for (int i = 1; i + 1 < argc; ++i)
+    if (std::strcmp(argv[i], name) == 0) {
+      const char* value = argv[i + 1];
       for (int j = i; j + 2 <= argc; ++j) argv[j] = argv[j + 2];
       argc -= 2;
-      --i;
-    } else if (std::strcmp(argv[i], "--msaa") == 0 && i + 1 < argc) {
-      gMsaa = std::atoi(argv[i + 1]);
-      for (int j = i; j + 2 <= argc; ++j) argv[j] = argv[j + 2];
-      argc -= 2;
-      --i;
-    } else if (std::strcmp(argv[i], "--lod") == 0 && i + 1 < argc) {
-      std::sscanf(argv[i + 1], "%f,%f,%f", &gLod[0], &gLod[1], &gLod[2]);
-      for (int j = i; j + 2 <= argc; ++j) argv[j] = argv[j + 2];
-      argc -= 2;
-      --i;
-    } else if (std::strcmp(argv[i], "--raster") == 0 && i + 1 < argc) {
-      gRaster = std::strcmp(argv[i + 1], "compute") == 0 ? 1 : 0;
-      for (int j = i; j + 2 <= argc; ++j) argv[j] = argv[j + 2];
-      argc -= 2;
-      --i;
-    } else if (std::strcmp(argv[i], "--scale") == 0 && i + 1 < argc) {
-      gScale = std::atoi(argv[i + 1]);
-      for (int j = i; j + 2 <= argc; ++j) argv[j] = argv[j + 2];
-      argc -= 2;
-      --i;
-    } else if (std::strcmp(argv[i], "--cheap") == 0 && i + 1 < argc) {
-      gCheap = std::atoi(argv[i + 1]);
-      for (int j = i; j + 2 <= argc; ++j) argv[j] = argv[j + 2];
-      argc -= 2;
-      --i;
+      return value;
     }
+  return nullptr;
+}
+
+int main(int argc, char** argv) {
+  if (const char* v = takeOption(argc, argv, "--size")) {
+    unsigned w = 0, h = 0;
+    if (std::sscanf(v, "%ux%u", &w, &h) == 2 && w > 0 && h > 0) gSize = {w, h};
+  }
+  if (const char* v = takeOption(argc, argv, "--msaa")) gMsaa = std::atoi(v);
+  if (const char* v = takeOption(argc, argv, "--lod"))
+    std::sscanf(v, "%f,%f,%f", &gLod[0], &gLod[1], &gLod[2]);
+  if (const char* v = takeOption(argc, argv, "--raster")) gRaster = std::strcmp(v, "compute") == 0 ? 1 : 0;
+  if (const char* v = takeOption(argc, argv, "--scale")) gScale = std::atoi(v);
+  if (const char* v = takeOption(argc, argv, "--cheap")) gCheap = std::atoi(v);
   benchmark::Initialize(&argc, argv);
   oe::bench::RecordingReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
