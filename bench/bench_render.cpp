@@ -7,6 +7,7 @@
 //                [--scale N] [--benchmark_* options]
 // (defaults: RendererOptions::forDevice)
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -212,10 +213,12 @@ void BM_FrameNature(benchmark::State& state) {
   state.counters["grass"] = double(st.billboardsDrawn);
   state.counters["draws"] = double(st.modelDrawCalls);
   state.counters["model_tris"] = double(st.modelTriangles);
+  state.counters["cpu_ms"] = st.cpuMs;
   if (const oe::render::ComputeRaster* r = s.renderer->computeRaster()) {
     // GPU time of the compute rasteriser's steps in the last timed frame (ms).
-    const char* names[] = {"gpu_depth",    "gpu_depth_tiles", "gpu_id",
-                           "gpu_id_tiles", "gpu_shade",       "gpu_resolve"};
+    // One name a timed step: a step added to ComputeRaster without a name here does not compile.
+    const std::array<const char*, oe::render::ComputeRaster::kTimedSteps> names = {
+        "gpu_depth", "gpu_depth_tiles", "gpu_id", "gpu_id_tiles", "gpu_shade", "gpu_resolve", "gpu_copy"};
     double total = 0;
     for (int i = 0; i < oe::render::ComputeRaster::kTimedSteps; ++i) {
       state.counters[names[i]] = r->lastTimings()[size_t(i)];

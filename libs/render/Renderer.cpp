@@ -1,6 +1,7 @@
 #include "render/Renderer.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -724,6 +725,7 @@ bool Renderer::render(const FrameParams& p, RenderTarget& target, const Overlay&
   Frame& f = frames_[frameIndex_];
   VkDevice dev = ctx_.device();
   OE_VK(vkWaitForFences(dev, 1, &f.fence, VK_TRUE, UINT64_MAX));
+  auto cpuStart = std::chrono::steady_clock::now();
   TargetImage ti;
   if (!target.acquire(frameIndex_, ti)) return false;
   VkExtent2D e = target.extent();
@@ -815,6 +817,8 @@ bool Renderer::render(const FrameParams& p, RenderTarget& target, const Overlay&
   s.signalSemaphoreCount = ti.signalWhenDone ? 1 : 0;
   s.pSignalSemaphores = &ti.signalWhenDone;
   OE_VK(vkQueueSubmit(ctx_.queue(), 1, &s, f.fence));
+  stats_.cpuMs =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - cpuStart).count();
   target.finish(ti);
   frameIndex_ ^= 1;
   return true;

@@ -59,6 +59,9 @@ struct FrameStats {
   size_t chunksDrawn = 0, chunksCulled = 0, trianglesDrawn = 0, chunksSimplified = 0;
   bool shadowMapRendered = false;
   size_t instancesDrawn = 0, impostorsDrawn = 0, billboardsDrawn = 0, modelDrawCalls = 0, modelTriangles = 0;
+  // Host time to cull, list, record and submit the frame after its fence (on lavapipe, whose
+  // submission runs the work, it includes the drawing).
+  double cpuMs = 0;
 };
 
 class Renderer {
