@@ -1,6 +1,7 @@
 #version 450
 // Small triangles, a thread each: every pixel it covers, in both passes. Larger ones (and those
-// cut by the near plane) are listed as 32x32 tiles in the depth pass for raster_big.comp.
+// cut by the near plane) are listed in the depth pass for raster_big.comp, one entry for each
+// 128x128-pixel block of their bounds.
 #include "raster.glsl"
 
 layout(local_size_x = 64) in;
@@ -20,12 +21,12 @@ void main() {
         continue;
       }
       if (rp.size.z != 0u) continue;  // its tiles were listed in the depth pass
-      ivec2 tiles = (extent + kBigTile - 1) / kBigTile;
-      uint n = uint(tiles.x * tiles.y);
+      ivec2 blocks = (extent + kBigBlock - 1) / kBigBlock;
+      uint n = uint(blocks.x * blocks.y);
       uint first = atomicAdd(bigCount, n);
       for (uint i = 0u; i < n && first + i < bigCapacity; ++i) {
-        ivec2 tile = e.box.xy + ivec2(int(i) % tiles.x, int(i) / tiles.x) * kBigTile;
-        bigTiles[first + i] = uvec4(b, local | (uint(sub) << 16u), uvec2(tile));
+        ivec2 block = e.box.xy + ivec2(int(i) % blocks.x, int(i) / blocks.x) * kBigBlock;
+        bigTiles[first + i] = uvec4(b, local | (uint(sub) << 16u), uvec2(block));
       }
     }
   }

@@ -1,5 +1,5 @@
 // The compute rasteriser shared by raster.comp (a thread per small triangle), raster_big.comp
-// (a workgroup per 32x32 tile of a large or near-clipped triangle) and shade.comp (a thread per
+// (32 threads per 128x128 block of a large or near-clipped triangle) and shade.comp (a thread per
 // pixel). It draws the same terrain, models, billboards and impostors as the raster pipelines, in
 // two passes over the same triangles: pass 0 keeps the nearest depth per pixel (atomicMin), pass 1
 // stores the id of the fragment whose depth won; then each pixel is shaded once. On GPUs whose graphics pipeline runs on a few of their
@@ -62,7 +62,9 @@ layout(push_constant) uniform RasterPush {
 } rp;
 
 const uint kEmptyDepth = 0xFFFFFFFFu;
-const int kBigTile = 32;
+// Large triangles are listed in blocks of 128x128 pixels (their set-up is shared by a block) and
+// drawn 32x32 pixels at a time, skipping the tiles that the triangle misses.
+const int kBigBlock = 128, kBigTile = 32;
 
 // A triangle as drawn: its three source vertices' attributes, and the polygon left after clipping
 // at the near plane (3 or 4 corners, each a clip position and barycentrics of the source vertices).
@@ -228,6 +230,18 @@ Edges setupEdges(Tri t, int sub) {
   // Pixel centres at +0.5 inside [lo, hi].
   e.box = ivec4(max(ivec2(ceil(lo - 0.5)), ivec2(0)), min(ivec2(floor(hi - 0.5)), ivec2(rp.size.xy) - 1));
   return e;
+}
+
+// Whether any pixel centre of the kBigTile-square tile at `origin` may lie inside sub-triangle e:
+// each edge function at the tile corner where it is largest.
+bool tileOverlaps(Edges e, ivec2 origin) {
+  vec2 lo = vec2(origin) + 0.5, hi = lo + float(kBigTile - 1);
+  vec3 e2 = vec3(0.0, 0.0, 1.0) - e.e0 - e.e1;
+  for (int i = 0; i < 3; ++i) {
+    vec3 c = i == 0 ? e.e0 : (i == 1 ? e.e1 : e2);
+    if (c.x * (c.x > 0.0 ? hi.x : lo.x) + c.y * (c.y > 0.0 ? hi.y : lo.y) + c.z < -1e-4) return false;
+  }
+  return true;
 }
 
 // An ordered 4x4 Bayer threshold in (0, 1) for dithered fades between levels (as lighting.glsl).

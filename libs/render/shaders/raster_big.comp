@@ -1,19 +1,28 @@
 #version 450
-// The tiles listed by raster.comp: a workgroup per 32x32 tile, four pixels a thread. A fixed number
-// of workgroups walks the list (its length is only known on the GPU).
+// The blocks listed by raster.comp: 32 threads a block (a column of pixels each), so that the
+// triangle's set-up is done once per block by a single row of threads, not once per pixel group.
+// A fixed number of workgroups walks the list (its length is only known on the GPU).
 #include "raster.glsl"
 
-layout(local_size_x = 16, local_size_y = 16) in;
+const uint kRows = 4u;  // independent rows of 32 threads a workgroup
+layout(local_size_x = 32, local_size_y = 4) in;
 
 void main() {
   uint n = min(bigCount, bigCapacity);
-  for (uint i = gl_WorkGroupID.x; i < n; i += gl_NumWorkGroups.x) {
+  for (uint i = gl_WorkGroupID.x * kRows + gl_LocalInvocationID.y; i < n; i += gl_NumWorkGroups.x * kRows) {
     uvec4 r = bigTiles[i];
-    Tri t = setupTriangle(r.x, r.y & 0xFFFFu);
-    Edges e = setupEdges(t, int(r.y >> 16u));
-    for (int k = 0; k < 4; ++k) {
-      ivec2 p = ivec2(r.zw) + ivec2(gl_LocalInvocationID.xy) + ivec2(k & 1, k >> 1) * 16;
-      if (p.x <= e.box.z && p.y <= e.box.w) rasterPixel(t, e, p, fragmentId(r.x, r.y & 0xFFFFu, int(r.y >> 16u)));
-    }
+    uint local = r.y & 0xFFFFu;
+    int sub = int(r.y >> 16u);
+    Tri t = setupTriangle(r.x, local);
+    Edges e = setupEdges(t, sub);
+    uint id = fragmentId(r.x, local, sub);
+    ivec2 end = min(ivec2(r.zw) + kBigBlock - 1, e.box.zw);
+    for (int ty = int(r.w); ty <= end.y; ty += kBigTile)
+      for (int tx = int(r.z); tx <= end.x; tx += kBigTile) {
+        if (!tileOverlaps(e, ivec2(tx, ty))) continue;
+        int x = tx + int(gl_LocalInvocationID.x);
+        if (x > end.x) continue;
+        for (int y = ty; y < ty + kBigTile && y <= end.y; ++y) rasterPixel(t, e, ivec2(x, y), id);
+      }
   }
 }
