@@ -218,7 +218,7 @@ void BM_FrameNature(benchmark::State& state) {
     // GPU time of the compute rasteriser's steps in the last timed frame (ms).
     // One name a timed step: a step added to ComputeRaster without a name here does not compile.
     const std::array<const char*, oe::render::ComputeRaster::kTimedSteps> names = {
-        "gpu_depth", "gpu_depth_tiles", "gpu_id", "gpu_id_tiles", "gpu_shade", "gpu_resolve", "gpu_copy"};
+        "gpu_occluders", "gpu_depth", "gpu_depth_tiles", "gpu_id", "gpu_shade", "gpu_resolve", "gpu_copy"};
     double total = 0;
     for (int i = 0; i < oe::render::ComputeRaster::kTimedSteps; ++i) {
       state.counters[names[i]] = r->lastTimings()[size_t(i)];

@@ -21,6 +21,9 @@ const uint32_t kShadeComp[] = {
 const uint32_t kResolveComp[] = {
 #include "resolve.comp.inc"
 };
+const uint32_t kHzbComp[] = {
+#include "hzb.comp.inc"
+};
 // The same with depth and fragment id in one 64-bit word.
 const uint32_t kRasterComp64[] = {
 #include "raster.comp.atomic64.inc"
@@ -34,8 +37,11 @@ const uint32_t kShadeComp64[] = {
 const uint32_t kResolveComp64[] = {
 #include "resolve.comp.atomic64.inc"
 };
+const uint32_t kHzbComp64[] = {
+#include "hzb.comp.atomic64.inc"
+};
 
-constexpr uint32_t kBuffers = 8;              // set 2, bindings 0-7 (shaders/raster.glsl)
+constexpr uint32_t kBuffers = 9;              // set 2, bindings 0-8 (shaders/raster.glsl)
 constexpr uint32_t kBindings = kBuffers + 1;  // and the output image (resolve.comp)
 constexpr uint32_t kKindTerrain = 0, kKindMesh = 1, kKindBillboard = 2;
 // Pixels across: larger triangles go to the tile pass. Measured on an H200 (forest view, 1080p):
@@ -135,6 +141,8 @@ ComputeRaster::ComputeRaster(const vk::VulkanContext& ctx, VkDescriptorSetLayout
                                      layout_, 0);
   resolve_ = vk::createComputePipeline(
       dev, atomic64_ ? std::span<const uint32_t>(kResolveComp64) : kResolveComp, layout_);
+  hzb_ = vk::createComputePipeline(dev, atomic64_ ? std::span<const uint32_t>(kHzbComp64) : kHzbComp, layout_,
+                                   0);
   bgra_ = targetFormat == VK_FORMAT_B8G8R8A8_SRGB || targetFormat == VK_FORMAT_B8G8R8A8_UNORM;
   dummy_ = vk::createBuffer(ctx, 256, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, false);
   // A CPU device runs few workgroups at once; a GPU wants enough to fill every processor.
@@ -159,13 +167,14 @@ ComputeRaster::~ComputeRaster() {
     vk::destroyBuffer(ctx_, s.batches);
     vk::destroyBuffer(ctx_, s.tileCount);
   }
-  for (vk::Buffer* b : {&depth_, &colour_, &tiles_, &dummy_}) vk::destroyBuffer(ctx_, *b);
+  for (vk::Buffer* b : {&depth_, &colour_, &tiles_, &dummy_, &hzbLevels_}) vk::destroyBuffer(ctx_, *b);
   vk::destroyImage(ctx_, output_);
   if (queries_) vkDestroyQueryPool(dev, queries_, nullptr);
   vkDestroyPipeline(dev, small_, nullptr);
   vkDestroyPipeline(dev, big_, nullptr);
   vkDestroyPipeline(dev, shade_, nullptr);
   vkDestroyPipeline(dev, resolve_, nullptr);
+  vkDestroyPipeline(dev, hzb_, nullptr);
   vkDestroyPipelineLayout(dev, layout_, nullptr);
   vkDestroyDescriptorPool(dev, pool_, nullptr);
   vkDestroyDescriptorSetLayout(dev, setLayout_, nullptr);
@@ -175,7 +184,7 @@ void ComputeRaster::resize(VkExtent2D extent) {
   VkExtent2D internal{extent.width * scale_, extent.height * scale_};
   if (internal.width == internal_.width && internal.height == internal_.height) return;
   vkDeviceWaitIdle(ctx_.device());
-  for (vk::Buffer* b : {&depth_, &colour_}) vk::destroyBuffer(ctx_, *b);
+  for (vk::Buffer* b : {&depth_, &colour_, &hzbLevels_}) vk::destroyBuffer(ctx_, *b);
   vk::destroyImage(ctx_, output_);
   vk::ImageDesc d;
   d.extent = extent;
@@ -186,6 +195,11 @@ void ComputeRaster::resize(VkExtent2D extent) {
   depth_ = vk::createBuffer(ctx_, pixels * (atomic64_ ? 8 : 4),
                             VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, false);
   colour_ = vk::createBuffer(ctx_, pixels * 4, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, false);
+  auto blocks = [&](uint32_t n) {
+    return VkDeviceSize((internal.width + n - 1) / n) * ((internal.height + n - 1) / n);
+  };
+  hzbLevels_ =
+      vk::createBuffer(ctx_, 4 * (blocks(8) + blocks(32)), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, false);
   internal_ = internal;
   growTiles(std::max<uint32_t>(tileCapacity_, 1u << 20));  // 16 MiB
 }
@@ -248,7 +262,8 @@ void ComputeRaster::record(VkCommandBuffer cmd, uint32_t slot, VkExtent2D extent
                                  modelIndices ? modelIndices : dummy_.buffer,
                                  depth_.buffer,
                                  colour_.buffer,
-                                 tiles_.buffer};
+                                 tiles_.buffer,
+                                 hzbLevels_.buffer};
   VkDescriptorBufferInfo infos[kBuffers];
   VkDescriptorImageInfo image{VK_NULL_HANDLE, output_.view, VK_IMAGE_LAYOUT_GENERAL};
   VkWriteDescriptorSet w[kBindings];
@@ -281,34 +296,70 @@ void ComputeRaster::record(VkCommandBuffer cmd, uint32_t slot, VkExtent2D extent
   VkDescriptorSet sets[3] = {frameSet, modelSet, s.set};
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_, 0, 3, sets, 0, nullptr);
   timestamp(cmd, slot, 0, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
-  uint32_t n = uint32_t(lists.batches.size());
-  uint32_t gx = std::clamp(n, 1u, 32768u), gy = (n + gx - 1) / gx;
-  for (uint32_t pass = 0; pass < (atomic64_ ? 1u : 2u); ++pass) {
+  uint32_t n = uint32_t(lists.batches.size()),
+           occluders = uint32_t(std::min(lists.occluderBatches, lists.batches.size()));
+  auto push = [&](uint32_t pass, glm::uvec4 range) {
     RasterPush p{
         {internal.width, internal.height, pass, n},
-        {pixelFootprint / float(scale_), float(bigWorkgroups_), float(kSmallTriangleLimit), float(scale_)}};
+        {pixelFootprint / float(scale_), float(bigWorkgroups_), float(kSmallTriangleLimit), float(scale_)},
+        range};
     vkCmdPushConstants(cmd, layout_, kStages, 0, sizeof p, &p);
-    if (n > 0) {
+  };
+  auto shaderBarrier = [&] {
+    computeBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT,
+                   VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
+                   VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT);
+  };
+  // Batches [first, last) of one pass: small triangles, then the tiles listed (from bigStart with
+  // fromStart; in the depth pass only the tiles that these batches list are new).
+  auto draw = [&](uint32_t pass, uint32_t first, uint32_t last, bool test, bool fromStart) {
+    if (last > first) {
+      uint32_t count = last - first, gx = std::min(count, 32768u), gy = (count + gx - 1) / gx;
+      push(pass, {first, last, test ? 1u : 0u, fromStart ? 1u : 0u});
       vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, small_);
       vkCmdDispatch(cmd, gx, gy, 1);
-    }
-    timestamp(cmd, slot, 1 + 2 * pass, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
-    computeBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT,
-                   VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
-                   VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT);
-    if (n > 0) {
+      shaderBarrier();
       vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, big_);
       vkCmdDispatch(cmd, bigWorkgroups_, 1, 1);
+      shaderBarrier();
     }
-    timestamp(cmd, slot, 2 + 2 * pass, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
-    computeBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT,
-                   VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
-                   VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT);
+  };
+  // Phase 1, the occluders, then their depth pyramid, and where the second phase's tiles start.
+  draw(0, 0, occluders, false, false);
+  for (uint32_t level = 0; level < 2; ++level) {
+    push(0, {0, 0, 0, level});
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, hzb_);
+    uint32_t block = level == 0 ? 64 : 256;  // pixels across a workgroup's blocks
+    vkCmdDispatch(cmd, (internal.width + block - 1) / block, (internal.height + block - 1) / block, 1);
+    shaderBarrier();
   }
-  if (atomic64_) {  // no id pass: its steps take no time
-    timestamp(cmd, slot, 3, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
-    timestamp(cmd, slot, 4, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
+  computeBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT,
+                 VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_READ_BIT);
+  VkBufferCopy start{0, 8, 4};  // bigCount to bigStart
+  vkCmdCopyBuffer(cmd, tiles_.buffer, tiles_.buffer, 1, &start);
+  computeBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT,
+                 VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
+                 VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT);
+  timestamp(cmd, slot, 1, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
+  // Phase 2: the rest, without what the occluders hide (small triangles and tiles timed apart).
+  if (n > occluders) {
+    uint32_t count = n - occluders, gx = std::min(count, 32768u), gy = (count + gx - 1) / gx;
+    push(0, {occluders, n, 1u, 1u});
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, small_);
+    vkCmdDispatch(cmd, gx, gy, 1);
+    shaderBarrier();
   }
+  timestamp(cmd, slot, 2, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
+  if (n > occluders) {
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, big_);
+    vkCmdDispatch(cmd, bigWorkgroups_, 1, 1);
+    shaderBarrier();
+  }
+  timestamp(cmd, slot, 3, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
+  // Without 64-bit atomics, the id pass over everything (the pyramid still holds: nothing it hides
+  // can have won a pixel).
+  if (!atomic64_) draw(1, 0, n, true, false);
+  timestamp(cmd, slot, 4, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
   if (n > 0) {
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, shade_);
     vkCmdDispatch(cmd, (internal.width + 7) / 8, (internal.height + 7) / 8, 1);

@@ -30,14 +30,20 @@ static_assert(sizeof(RasterDraw) == 64);
 struct RasterPush {
   glm::uvec4 size;   // internal width, height, pass, batch count
   glm::vec4 params;  // pixel footprint per metre, big-tile workgroups, small-triangle limit, scale
+  glm::uvec4 range;  // batches [x, y), test against the occluders (z), tiles from bigStart or hzb level (w)
 };
 
-// The frame's work: draws, and batches of up to kBatchTriangles triangles of one draw.
+// The frame's work: draws, and batches of up to kBatchTriangles triangles of one draw. The first
+// `occluderBatches` (the terrain and near models) are drawn first; the rest skip the triangles
+// and tiles that those hide.
 struct RasterLists {
   std::vector<RasterDraw> draws;
   std::vector<glm::uvec4> batches;  // draw, instance, first triangle, triangle count
   size_t triangles = 0;
-  void clear() { draws.clear(), batches.clear(), triangles = 0; }
+  size_t occluderBatches = 0;
+  void clear() { draws.clear(), batches.clear(), triangles = 0, occluderBatches = 0; }
+  // The batches added so far are the occluders.
+  void markOccluders() { occluderBatches = batches.size(); }
   // A terrain chunk's triangles (indices at indexAddress, vertices at vertexAddress).
   void addTerrain(VkDeviceAddress vertexAddress, VkDeviceAddress indexAddress, uint32_t triangleCount);
   // An instanced model draw: a mesh part (indexed) or a billboard / impostor quad per instance.
@@ -64,9 +70,10 @@ class ComputeRaster {
   void record(VkCommandBuffer cmd, uint32_t slot, VkExtent2D extent, const RasterLists& lists,
               VkDescriptorSet frameSet, VkDescriptorSet modelSet, VkBuffer instances, VkBuffer modelVertices,
               VkBuffer modelIndices, float pixelFootprint);
-  // GPU milliseconds of the last frame whose timings are known: depth pass (small triangles,
-  // tiles), id pass (small, tiles), shading, resolve, copy into the target. Zero until two frames
-  // have been drawn.
+  // GPU milliseconds of the last frame whose timings are known: the occluders (both sizes, and
+  // their depth pyramid), the depth pass of the rest (small triangles, tiles), the id pass (none
+  // with 64-bit atomics), shading, resolve, copy into the target. Zero until two frames have been
+  // drawn.
   static constexpr int kTimedSteps = 7;
   const std::array<double, kTimedSteps>& lastTimings() const { return timings_; }
   // Writes the result of the slot's last record() (with the sky) into the whole target image
@@ -91,9 +98,10 @@ class ComputeRaster {
   VkDescriptorPool pool_ = VK_NULL_HANDLE;
   VkPipelineLayout layout_ = VK_NULL_HANDLE;
   VkPipeline small_ = VK_NULL_HANDLE, big_ = VK_NULL_HANDLE, shade_ = VK_NULL_HANDLE,
-             resolve_ = VK_NULL_HANDLE;
+             resolve_ = VK_NULL_HANDLE, hzb_ = VK_NULL_HANDLE;
   vk::Buffer depth_, colour_, tiles_, dummy_;
-  vk::Image output_;  // the target's size, RGBA8 holding sRGB values (copied into the target)
+  vk::Buffer hzbLevels_;  // the occluders' farthest depth per 8x8 and 32x32 block
+  vk::Image output_;      // the target's size, RGBA8 holding sRGB values (copied into the target)
   bool bgra_ = false;
   bool atomic64_ = false;  // depth and fragment id in one word: no id pass
   VkExtent2D internal_{0, 0};

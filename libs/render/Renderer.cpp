@@ -676,9 +676,17 @@ void Renderer::listComputeWork() {
     rasterLists_.addTerrain(g.buffer.address, g.buffer.address + indices,
                             (d.simplified ? g.lodIndexCount : g.indexCount) / 3);
   }
-  for (const ModelDraw& d : mainDraws_)
-    rasterLists_.addModels(d.push, d.indexed, d.count, d.firstIndex, d.vertexOffset, d.instances,
-                           d.firstInstance);
+  // The occluders, drawn first: the terrain and the models' full-detail meshes (the nearest).
+  auto nearMesh = [](const ModelDraw& d) {
+    return d.indexed && (int(d.push.shape.x) & int(flags::kFadeIn)) == 0;
+  };
+  for (bool occluders : {true, false}) {
+    for (const ModelDraw& d : mainDraws_)
+      if (nearMesh(d) == occluders)
+        rasterLists_.addModels(d.push, d.indexed, d.count, d.firstIndex, d.vertexOffset, d.instances,
+                               d.firstInstance);
+    if (occluders) rasterLists_.markOccluders();
+  }
 }
 
 void Renderer::recordPipelineFrame(VkCommandBuffer cmd, const Frame& f, const TargetImage& ti, VkExtent2D e,

@@ -7,14 +7,15 @@
 layout(local_size_x = 64) in;
 
 void main() {
-  uint b = gl_WorkGroupID.x + gl_WorkGroupID.y * gl_NumWorkGroups.x;
-  if (b >= rp.size.w) return;
+  uint b = rp.range.x + gl_WorkGroupID.x + gl_WorkGroupID.y * gl_NumWorkGroups.x;
+  if (b >= rp.range.y) return;
   uint count = batches[b].w;
   for (uint local = gl_LocalInvocationID.x; local < count; local += 64u) {
     Tri t = setupTriangle(b, local);
     for (int sub = 0; sub + 2 < t.corners; ++sub) {
       Edges e = setupEdges(t, sub);
       if (e.box.z < e.box.x || e.box.w < e.box.y) continue;
+      if (hiddenBehindOccluders(e.box, nearestDepth(e))) continue;
       ivec2 extent = e.box.zw - e.box.xy + 1;
       if (t.corners == 3 && max(extent.x, extent.y) <= int(rp.params.z)) {
         rasterSpans(t, e, fragmentId(b, local, sub));

@@ -50,7 +50,11 @@ uint depthAt(uint index) { return depthBuffer[index]; }
 #endif
 // Pass 1 stores the winning fragment's id (without 64-bit atomics), shade.comp its colour.
 layout(set = 2, binding = 6, std430) buffer Colour { uint colourBuffer[]; };
-layout(set = 2, binding = 7, std430) buffer BigTiles { uint bigCount, bigCapacity, bigPad0, bigPad1; uvec4 bigTiles[]; };
+// bigStart: where the tile pass of the second phase starts (the first phase's count).
+layout(set = 2, binding = 7, std430) buffer BigTiles { uint bigCount, bigCapacity, bigStart, bigPad; uvec4 bigTiles[]; };
+// The farthest depth (bits) of each 8x8-pixel block, then of each 32x32 block, after the first
+// phase (the occluders): a triangle of the second phase nearer than none of them is hidden.
+layout(set = 2, binding = 8, std430) buffer Hzb { uint hzb[]; };
 
 layout(buffer_reference, std430, buffer_reference_align = 4) readonly buffer Floats { float v[]; };
 layout(buffer_reference, std430, buffer_reference_align = 4) readonly buffer Uints { uint v[]; };
@@ -59,6 +63,8 @@ layout(buffer_reference, std430, buffer_reference_align = 4) readonly buffer Uin
 layout(push_constant) uniform RasterPush {
   uvec4 size;    // x, y: internal image size; z: pass (0 depth, 1 colour); w: batch count
   vec4 params;   // x: pixel footprint per metre of distance; y: big workgroups; z: small-size limit
+  uvec4 range;   // x, y: batches [x, y) of this dispatch; z: 1 to test against hzb; w: 1 for the
+                 // tile pass to start at bigStart; as hzb.comp's level (0: 8x8 blocks, 1: 32x32)
 } rp;
 
 const uint kEmptyDepth = 0xFFFFFFFFu;
@@ -243,6 +249,23 @@ bool tileOverlaps(Edges e, ivec2 origin) {
   }
   return true;
 }
+
+// The hzb levels: 8x8-pixel blocks from index 0, 32x32 blocks after them.
+uvec2 hzbSize(int level) { return (rp.size.xy + uvec2(level == 0 ? 7u : 31u)) / uvec2(level == 0 ? 8u : 32u); }
+uint hzbOffset(int level) { return level == 0 ? 0u : hzbSize(0).x * hzbSize(0).y; }
+
+// Whether every pixel of `box` is nearer than depth `z` in the first phase's depth (so a surface
+// no nearer than z there is hidden); false without the test.
+bool hiddenBehindOccluders(ivec4 box, float z) {
+  if (rp.range.z == 0u) return false;
+  int level = max(box.z - box.x, box.w - box.y) < 16 ? 0 : 1, shift = level == 0 ? 3 : 5;
+  uint width = hzbSize(level).x, base = hzbOffset(level), zb = floatBitsToUint(max(z, 0.0));
+  for (int y = box.y >> shift; y <= box.w >> shift; ++y)
+    for (int x = box.x >> shift; x <= box.z >> shift; ++x)
+      if (hzb[base + uint(y) * width + uint(x)] >= zb) return false;
+  return true;
+}
+float nearestDepth(Edges e) { return min(e.z.x, min(e.z.y, e.z.z)); }
 
 // An ordered 4x4 Bayer threshold in (0, 1) for dithered fades between levels (as lighting.glsl).
 float bayerAt(ivec2 p) { return bayer4(vec2(p)); }

@@ -8,18 +8,21 @@ const uint kRows = 4u;  // independent rows of 32 threads a workgroup
 layout(local_size_x = 32, local_size_y = 4) in;
 
 void main() {
-  uint n = min(bigCount, bigCapacity);
-  for (uint i = gl_WorkGroupID.x * kRows + gl_LocalInvocationID.y; i < n; i += gl_NumWorkGroups.x * kRows) {
+  uint n = min(bigCount, bigCapacity), first = rp.range.w != 0u ? bigStart : 0u;
+  for (uint i = first + gl_WorkGroupID.x * kRows + gl_LocalInvocationID.y; i < n; i += gl_NumWorkGroups.x * kRows) {
     uvec4 r = bigTiles[i];
     uint local = r.y & 0xFFFFu;
     int sub = int(r.y >> 16u);
     Tri t = setupTriangle(r.x, local);
     Edges e = setupEdges(t, sub);
     uint id = fragmentId(r.x, local, sub);
+    float nearest = nearestDepth(e);
     ivec2 end = min(ivec2(r.zw) + kBigBlock - 1, e.box.zw);
     for (int ty = int(r.w); ty <= end.y; ty += kBigTile)
       for (int tx = int(r.z); tx <= end.x; tx += kBigTile) {
         if (!tileOverlaps(e, ivec2(tx, ty))) continue;
+        ivec4 tile = ivec4(tx, ty, min(ivec2(tx, ty) + kBigTile - 1, end));
+        if (hiddenBehindOccluders(tile, nearest)) continue;
         int x = tx + int(gl_LocalInvocationID.x);
         if (x > end.x) continue;
         for (int y = ty; y < ty + kBigTile && y <= end.y; ++y) rasterPixel(t, e, ivec2(x, y), id);
