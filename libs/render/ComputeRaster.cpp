@@ -75,7 +75,8 @@ void RasterLists::addTerrain(VkDeviceAddress vertexAddress, VkDeviceAddress inde
 }
 
 void RasterLists::addModels(const ModelPush& push, bool indexed, uint32_t indexCount, uint32_t firstIndex,
-                            int32_t vertexOffset, uint32_t instances, uint32_t firstInstance) {
+                            int32_t vertexOffset, uint32_t instances, uint32_t firstInstance,
+                            const std::function<bool(uint32_t instance)>& keep) {
   if (instances == 0) return;
   uint32_t d = uint32_t(draws.size());
   draws.push_back(
@@ -85,10 +86,12 @@ void RasterLists::addModels(const ModelPush& push, bool indexed, uint32_t indexC
        push.shape});
   if (indexed) {
     uint32_t tris = indexCount / 3;
-    for (uint32_t n = 0; n < instances; ++n)
+    for (uint32_t n = 0; n < instances; ++n) {
+      if (keep && !keep(firstInstance + n)) continue;
       for (uint32_t t = 0; t < tris; t += ComputeRaster::kBatchTriangles)
         batches.push_back({d, firstInstance + n, t, std::min(ComputeRaster::kBatchTriangles, tris - t)});
-    triangles += size_t(tris) * instances;
+      triangles += tris;
+    }
   } else {
     // Two triangles a quad: triangle t of a batch belongs to its instance + t / 2.
     constexpr uint32_t perBatch = ComputeRaster::kBatchTriangles / 2;
@@ -296,8 +299,7 @@ void ComputeRaster::record(VkCommandBuffer cmd, uint32_t slot, VkExtent2D extent
   VkDescriptorSet sets[3] = {frameSet, modelSet, s.set};
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_, 0, 3, sets, 0, nullptr);
   timestamp(cmd, slot, 0, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
-  uint32_t n = uint32_t(lists.batches.size()),
-           occluders = uint32_t(std::min(lists.occluderBatches, lists.batches.size()));
+  uint32_t n = uint32_t(lists.batches.size());
   auto push = [&](uint32_t pass, glm::uvec4 range) {
     RasterPush p{
         {internal.width, internal.height, pass, n},
@@ -310,55 +312,52 @@ void ComputeRaster::record(VkCommandBuffer cmd, uint32_t slot, VkExtent2D extent
                    VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
                    VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT);
   };
-  // Batches [first, last) of one pass: small triangles, then the tiles listed (from bigStart with
-  // fromStart; in the depth pass only the tiles that these batches list are new).
-  auto draw = [&](uint32_t pass, uint32_t first, uint32_t last, bool test, bool fromStart) {
-    if (last > first) {
+  // Batches [first, last) of one pass, small triangles then tiles (the tiles from bigStart with
+  // fromStart: in the depth pass, only those that these batches listed), timed apart with `stamp`.
+  auto draw = [&](uint32_t pass, uint32_t first, uint32_t last, bool test, bool fromStart, uint32_t stamp) {
+    bool any = last > first;
+    if (any) {
       uint32_t count = last - first, gx = std::min(count, 32768u), gy = (count + gx - 1) / gx;
       push(pass, {first, last, test ? 1u : 0u, fromStart ? 1u : 0u});
       vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, small_);
       vkCmdDispatch(cmd, gx, gy, 1);
       shaderBarrier();
+    }
+    if (stamp) timestamp(cmd, slot, stamp, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
+    if (any) {
       vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, big_);
       vkCmdDispatch(cmd, bigWorkgroups_, 1, 1);
       shaderBarrier();
     }
   };
-  // Phase 1, the occluders, then their depth pyramid, and where the second phase's tiles start.
-  draw(0, 0, occluders, false, false);
-  for (uint32_t level = 0; level < 2; ++level) {
-    push(0, {0, 0, 0, level});
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, hzb_);
-    uint32_t block = level == 0 ? 64 : 256;  // pixels across a workgroup's blocks
-    vkCmdDispatch(cmd, (internal.width + block - 1) / block, (internal.height + block - 1) / block, 1);
-    shaderBarrier();
+  // Every phase but the last, each followed by the depth pyramid of what is drawn so far and the
+  // start of the next phase's tiles; then the last phase.
+  uint32_t first = 0;
+  for (size_t phase : lists.phaseEnds) {
+    uint32_t last = uint32_t(std::clamp<size_t>(phase, first, n));
+    draw(0, first, last, first > 0, first > 0, 0);
+    first = last;
+    for (uint32_t level = 0; level < 2; ++level) {
+      push(0, {0, 0, 0, level});
+      vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, hzb_);
+      uint32_t block = level == 0 ? 64 : 256;  // pixels across a workgroup's blocks
+      vkCmdDispatch(cmd, (internal.width + block - 1) / block, (internal.height + block - 1) / block, 1);
+      shaderBarrier();
+    }
+    computeBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT,
+                   VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_READ_BIT);
+    VkBufferCopy start{0, 8, 4};  // bigCount to bigStart
+    vkCmdCopyBuffer(cmd, tiles_.buffer, tiles_.buffer, 1, &start);
+    computeBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT,
+                   VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
+                   VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT);
   }
-  computeBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT,
-                 VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_READ_BIT);
-  VkBufferCopy start{0, 8, 4};  // bigCount to bigStart
-  vkCmdCopyBuffer(cmd, tiles_.buffer, tiles_.buffer, 1, &start);
-  computeBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT,
-                 VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
-                 VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT);
   timestamp(cmd, slot, 1, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
-  // Phase 2: the rest, without what the occluders hide (small triangles and tiles timed apart).
-  if (n > occluders) {
-    uint32_t count = n - occluders, gx = std::min(count, 32768u), gy = (count + gx - 1) / gx;
-    push(0, {occluders, n, 1u, 1u});
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, small_);
-    vkCmdDispatch(cmd, gx, gy, 1);
-    shaderBarrier();
-  }
-  timestamp(cmd, slot, 2, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
-  if (n > occluders) {
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, big_);
-    vkCmdDispatch(cmd, bigWorkgroups_, 1, 1);
-    shaderBarrier();
-  }
+  draw(0, first, n, first > 0, first > 0, 2);
   timestamp(cmd, slot, 3, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
   // Without 64-bit atomics, the id pass over everything (the pyramid still holds: nothing it hides
   // can have won a pixel).
-  if (!atomic64_) draw(1, 0, n, true, false);
+  if (!atomic64_) draw(1, 0, n, !lists.phaseEnds.empty(), false, 0);
   timestamp(cmd, slot, 4, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
   if (n > 0) {
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, shade_);

@@ -8,6 +8,7 @@
 // shader; nothing runs on the graphics pipeline.
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include <glm/vec4.hpp>
@@ -33,22 +34,24 @@ struct RasterPush {
   glm::uvec4 range;  // batches [x, y), test against the occluders (z), tiles from bigStart or hzb level (w)
 };
 
-// The frame's work: draws, and batches of up to kBatchTriangles triangles of one draw. The first
-// `occluderBatches` (the terrain and near models) are drawn first; the rest skip the triangles
-// and tiles that those hide.
+// The frame's work: draws, and batches of up to kBatchTriangles triangles of one draw, in phases
+// (nearest first: the terrain and near models): each phase skips the triangles and tiles that the
+// phases before it hide.
 struct RasterLists {
   std::vector<RasterDraw> draws;
   std::vector<glm::uvec4> batches;  // draw, instance, first triangle, triangle count
   size_t triangles = 0;
-  size_t occluderBatches = 0;
-  void clear() { draws.clear(), batches.clear(), triangles = 0, occluderBatches = 0; }
-  // The batches added so far are the occluders.
-  void markOccluders() { occluderBatches = batches.size(); }
+  std::vector<size_t> phaseEnds;  // batch counts at the end of each phase but the last
+  void clear() { draws.clear(), batches.clear(), triangles = 0, phaseEnds.clear(); }
+  // The batches added since the last phase end form a phase, drawn before those added next.
+  void endPhase() { phaseEnds.push_back(batches.size()); }
   // A terrain chunk's triangles (indices at indexAddress, vertices at vertexAddress).
   void addTerrain(VkDeviceAddress vertexAddress, VkDeviceAddress indexAddress, uint32_t triangleCount);
-  // An instanced model draw: a mesh part (indexed) or a billboard / impostor quad per instance.
+  // An instanced model draw: a mesh part (indexed) or a billboard / impostor quad per instance;
+  // of a mesh part, only the instances that `keep` (if given) accepts.
   void addModels(const ModelPush& push, bool indexed, uint32_t indexCount, uint32_t firstIndex,
-                 int32_t vertexOffset, uint32_t instances, uint32_t firstInstance);
+                 int32_t vertexOffset, uint32_t instances, uint32_t firstInstance,
+                 const std::function<bool(uint32_t instance)>& keep = {});
 };
 
 class ComputeRaster {
@@ -70,9 +73,9 @@ class ComputeRaster {
   void record(VkCommandBuffer cmd, uint32_t slot, VkExtent2D extent, const RasterLists& lists,
               VkDescriptorSet frameSet, VkDescriptorSet modelSet, VkBuffer instances, VkBuffer modelVertices,
               VkBuffer modelIndices, float pixelFootprint);
-  // GPU milliseconds of the last frame whose timings are known: the occluders (both sizes, and
-  // their depth pyramid), the depth pass of the rest (small triangles, tiles), the id pass (none
-  // with 64-bit atomics), shading, resolve, copy into the target. Zero until two frames have been
+  // GPU milliseconds of the last frame whose timings are known: the occluders (every phase but the
+  // last, with their depth pyramids), the depth pass of the last phase (small triangles, tiles), the id pass
+  // (none with 64-bit atomics), shading, resolve, copy into the target. Zero until two frames have been
   // drawn.
   static constexpr int kTimedSteps = 7;
   const std::array<double, kTimedSteps>& lastTimings() const { return timings_; }

@@ -676,16 +676,21 @@ void Renderer::listComputeWork() {
     rasterLists_.addTerrain(g.buffer.address, g.buffer.address + indices,
                             (d.simplified ? g.lodIndexCount : g.indexCount) / 3);
   }
-  // The occluders, drawn first: the terrain and the models' full-detail meshes (the nearest).
-  auto nearMesh = [](const ModelDraw& d) {
+  // Nearest first, in phases that each hide what lies behind them from the next: the terrain and
+  // the full-detail meshes within kFirstPhaseMetres, the other full-detail meshes, the rest.
+  constexpr float kFirstPhaseMetres = 8.0f;
+  auto fullDetail = [](const ModelDraw& d) {
     return d.indexed && (int(d.push.shape.x) & int(flags::kFadeIn)) == 0;
   };
-  for (bool occluders : {true, false}) {
+  for (int phase = 0; phase < 3; ++phase) {
+    auto keep = [&, phase](uint32_t i) {
+      return (glm::distance(glm::vec3(stream_[i].posScale), lastEye_) < kFirstPhaseMetres) == (phase == 0);
+    };
     for (const ModelDraw& d : mainDraws_)
-      if (nearMesh(d) == occluders)
+      if (fullDetail(d) == (phase < 2))
         rasterLists_.addModels(d.push, d.indexed, d.count, d.firstIndex, d.vertexOffset, d.instances,
-                               d.firstInstance);
-    if (occluders) rasterLists_.markOccluders();
+                               d.firstInstance, phase < 2 ? std::function<bool(uint32_t)>(keep) : nullptr);
+    if (phase < 2) rasterLists_.endPhase();
   }
 }
 

@@ -50,10 +50,10 @@ uint depthAt(uint index) { return depthBuffer[index]; }
 #endif
 // Pass 1 stores the winning fragment's id (without 64-bit atomics), shade.comp its colour.
 layout(set = 2, binding = 6, std430) buffer Colour { uint colourBuffer[]; };
-// bigStart: where the tile pass of the second phase starts (the first phase's count).
+// bigStart: where the tile pass of a phase after the first starts (the count listed before it).
 layout(set = 2, binding = 7, std430) buffer BigTiles { uint bigCount, bigCapacity, bigStart, bigPad; uvec4 bigTiles[]; };
-// The farthest depth (bits) of each 8x8-pixel block, then of each 32x32 block, after the first
-// phase (the occluders): a triangle of the second phase nearer than none of them is hidden.
+// The farthest depth (bits) of each 8x8-pixel block, then of each 32x32 block, after the phases
+// before this one (the occluders): a triangle nearer than none of them is hidden.
 layout(set = 2, binding = 8, std430) buffer Hzb { uint hzb[]; };
 
 layout(buffer_reference, std430, buffer_reference_align = 4) readonly buffer Floats { float v[]; };
