@@ -677,21 +677,29 @@ void Renderer::listComputeWork() {
                             (d.simplified ? g.lodIndexCount : g.indexCount) / 3);
   }
   // Nearest first, in phases that each hide what lies behind them from the next: the terrain and
-  // the full-detail meshes within kFirstPhaseMetres, the other full-detail meshes, the rest.
-  constexpr float kFirstPhaseMetres = 8.0f;
+  // the full-detail meshes nearer than the first distance, those in each band up to the next, the
+  // remaining full-detail meshes, then the rest.
+  constexpr float kPhaseMetres[] = {6.0f, 12.0f, 1e30f};
   auto fullDetail = [](const ModelDraw& d) {
     return d.indexed && (int(d.push.shape.x) & int(flags::kFadeIn)) == 0;
   };
-  for (int phase = 0; phase < 3; ++phase) {
-    auto keep = [&, phase](uint32_t i) {
-      return (glm::distance(glm::vec3(stream_[i].posScale), lastEye_) < kFirstPhaseMetres) == (phase == 0);
+  float nearer = 0.0f;
+  for (float farther : kPhaseMetres) {
+    auto inBand = [&](uint32_t i) {
+      float d = glm::distance(glm::vec3(stream_[i].posScale), lastEye_);
+      return d >= nearer && d < farther;
     };
     for (const ModelDraw& d : mainDraws_)
-      if (fullDetail(d) == (phase < 2))
+      if (fullDetail(d))
         rasterLists_.addModels(d.push, d.indexed, d.count, d.firstIndex, d.vertexOffset, d.instances,
-                               d.firstInstance, phase < 2 ? std::function<bool(uint32_t)>(keep) : nullptr);
-    if (phase < 2) rasterLists_.endPhase();
+                               d.firstInstance, inBand);
+    rasterLists_.endPhase();
+    nearer = farther;
   }
+  for (const ModelDraw& d : mainDraws_)
+    if (!fullDetail(d))
+      rasterLists_.addModels(d.push, d.indexed, d.count, d.firstIndex, d.vertexOffset, d.instances,
+                             d.firstInstance);
 }
 
 void Renderer::recordPipelineFrame(VkCommandBuffer cmd, const Frame& f, const TargetImage& ti, VkExtent2D e,

@@ -266,6 +266,14 @@ bool hiddenBehindOccluders(ivec4 box, float z) {
   return true;
 }
 float nearestDepth(Edges e) { return min(e.z.x, min(e.z.y, e.z.z)); }
+// The nearest depth of sub-triangle e over the pixel centres of `box` (depth is affine in screen
+// space: its least value over the box is at a corner), no nearer than the triangle's own.
+float nearestDepthIn(Edges e, ivec4 box) {
+  vec3 e2 = vec3(0.0, 0.0, 1.0) - e.e0 - e.e1;
+  vec3 plane = e.z.x * e.e0 + e.z.y * e.e1 + e.z.z * e2;  // depth = plane.x * x + plane.y * y + plane.z
+  vec2 corner = vec2(plane.x > 0.0 ? box.x : box.z, plane.y > 0.0 ? box.y : box.w) + 0.5;
+  return max(dot(plane, vec3(corner, 1.0)), nearestDepth(e));
+}
 
 // An ordered 4x4 Bayer threshold in (0, 1) for dithered fades between levels (as lighting.glsl).
 float bayerAt(ivec2 p) { return bayer4(vec2(p)); }

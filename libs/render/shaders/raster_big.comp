@@ -16,13 +16,12 @@ void main() {
     Tri t = setupTriangle(r.x, local);
     Edges e = setupEdges(t, sub);
     uint id = fragmentId(r.x, local, sub);
-    float nearest = nearestDepth(e);
     ivec2 end = min(ivec2(r.zw) + kBigBlock - 1, e.box.zw);
     for (int ty = int(r.w); ty <= end.y; ty += kBigTile)
       for (int tx = int(r.z); tx <= end.x; tx += kBigTile) {
         if (!tileOverlaps(e, ivec2(tx, ty))) continue;
         ivec4 tile = ivec4(tx, ty, min(ivec2(tx, ty) + kBigTile - 1, end));
-        if (hiddenBehindOccluders(tile, nearest)) continue;
+        if (hiddenBehindOccluders(tile, nearestDepthIn(e, tile))) continue;
         int x = tx + int(gl_LocalInvocationID.x);
         if (x > end.x) continue;
         for (int y = ty; y < ty + kBigTile && y <= end.y; ++y) rasterPixel(t, e, ivec2(x, y), id);
