@@ -214,8 +214,13 @@ void BM_FrameNature(benchmark::State& state) {
   state.counters["draws"] = double(st.modelDrawCalls);
   state.counters["model_tris"] = double(st.modelTriangles);
   state.counters["cpu_ms"] = st.cpuMs;
-  if (const oe::render::ComputeRaster* r = s.renderer->computeRaster()) {
-    // GPU time of the compute rasteriser's steps in the last timed frame (ms).
+  if (oe::render::ComputeRaster* r = s.renderer->computeRaster()) {
+    // GPU time of the compute rasteriser's steps (ms), from frames drawn after the timed loop:
+    // reading timestamps may serialise the host and the device, so the loop runs without them.
+    r->timeSteps(true);
+    for (int i = 0; i < 3; ++i) s.renderer->render(p, *s.target);
+    s.renderer->waitIdle();
+    r->timeSteps(false);
     // One name a timed step: a step added to ComputeRaster without a name here does not compile.
     const std::array<const char*, oe::render::ComputeRaster::kTimedSteps> names = {
         "gpu_occluders", "gpu_depth", "gpu_depth_tiles", "gpu_id", "gpu_shade", "gpu_resolve", "gpu_copy"};

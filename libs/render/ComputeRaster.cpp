@@ -160,7 +160,7 @@ ComputeRaster::ComputeRaster(const vk::VulkanContext& ctx, VkDescriptorSetLayout
 
 void ComputeRaster::timestamp(VkCommandBuffer cmd, uint32_t slot, uint32_t index,
                               VkPipelineStageFlagBits stage) {
-  if (queries_) vkCmdWriteTimestamp(cmd, stage, queries_, slot * (kTimedSteps + 1) + index);
+  if (queries_ && timed_) vkCmdWriteTimestamp(cmd, stage, queries_, slot * (kTimedSteps + 1) + index);
 }
 
 ComputeRaster::~ComputeRaster() {
@@ -246,7 +246,7 @@ void ComputeRaster::record(VkCommandBuffer cmd, uint32_t slot, VkExtent2D extent
   *static_cast<uint32_t*>(s.tileCount.mapped) = 0;
   upload(s, lists);
   // The slot's previous frame is done (the caller waited for it): its timestamps are ready.
-  if (queries_ && queried_[slot]) {
+  if (queries_ && timed_ && queried_[slot]) {
     uint64_t t[kTimedSteps + 1];
     if (vkGetQueryPoolResults(ctx_.device(), queries_, slot * (kTimedSteps + 1), kTimedSteps + 1, sizeof t, t,
                               sizeof(uint64_t), VK_QUERY_RESULT_64_BIT) == VK_SUCCESS) {
@@ -254,7 +254,8 @@ void ComputeRaster::record(VkCommandBuffer cmd, uint32_t slot, VkExtent2D extent
       for (int i = 0; i < kTimedSteps; ++i) timings_[size_t(i)] = double(t[i + 1] - t[i]) * period;
     }
   }
-  if (queries_) {
+  queried_[slot] = false;
+  if (queries_ && timed_) {
     vkCmdResetQueryPool(cmd, queries_, slot * (kTimedSteps + 1), kTimedSteps + 1);
     queried_[slot] = true;
   }

@@ -79,6 +79,9 @@ class ComputeRaster {
   // drawn.
   static constexpr int kTimedSteps = 7;
   const std::array<double, kTimedSteps>& lastTimings() const { return timings_; }
+  // Off by default: reading the timestamps can wait for the frame in flight (lavapipe holds its
+  // queue while it draws), which would serialise the host and the device.
+  void timeSteps(bool on) { timed_ = on; }
   // Writes the result of the slot's last record() (with the sky) into the whole target image
   // (contents discarded; it needs TRANSFER_DST usage and is left in COLOR_ATTACHMENT_OPTIMAL).
   void resolve(VkCommandBuffer cmd, uint32_t slot, VkImage target, VkExtent2D extent);
@@ -113,6 +116,7 @@ class ComputeRaster {
   std::array<Slot, 2> slots_;
   VkQueryPool queries_ = VK_NULL_HANDLE;  // kTimedSteps + 1 timestamps a slot
   std::array<bool, 2> queried_{false, false};
+  bool timed_ = false;
   std::array<double, kTimedSteps> timings_{};
 };
 

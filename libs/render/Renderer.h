@@ -99,6 +99,7 @@ class Renderer {
   const GpuTerrain& terrain() const { return terrain_; }
   // The compute rasteriser, when the options chose it (its GPU timings: ComputeRaster::lastTimings).
   const ComputeRaster* computeRaster() const { return raster_.get(); }
+  ComputeRaster* computeRaster() { return raster_.get(); }
 
   // The unit vector towards the sun for an azimuth and elevation in degrees.
   static glm::vec3 sunDirection(float azimuthDegrees, float elevationDegrees);
