@@ -223,7 +223,7 @@ void BM_FrameNature(benchmark::State& state) {
     r->timeSteps(false);
     // One name a timed step: a step added to ComputeRaster without a name here does not compile.
     const std::array<const char*, oe::render::ComputeRaster::kTimedSteps> names = {
-        "gpu_occluders", "gpu_depth", "gpu_depth_tiles", "gpu_id", "gpu_shade_resolve", "gpu_copy"};
+        "gpu_occluders", "gpu_depth", "gpu_depth_tiles", "gpu_id", "gpu_shade", "gpu_resolve", "gpu_copy"};
     double total = 0;
     for (int i = 0; i < oe::render::ComputeRaster::kTimedSteps; ++i) {
       state.counters[names[i]] = r->lastTimings()[size_t(i)];

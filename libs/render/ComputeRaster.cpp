@@ -15,6 +15,9 @@ const uint32_t kRasterComp[] = {
 const uint32_t kRasterBigComp[] = {
 #include "raster_big.comp.inc"
 };
+const uint32_t kShadeComp[] = {
+#include "shade.comp.inc"
+};
 const uint32_t kResolveComp[] = {
 #include "resolve.comp.inc"
 };
@@ -27,6 +30,9 @@ const uint32_t kRasterComp64[] = {
 };
 const uint32_t kRasterBigComp64[] = {
 #include "raster_big.comp.atomic64.inc"
+};
+const uint32_t kShadeComp64[] = {
+#include "shade.comp.atomic64.inc"
 };
 const uint32_t kResolveComp64[] = {
 #include "resolve.comp.atomic64.inc"
@@ -134,8 +140,10 @@ ComputeRaster::ComputeRaster(const vk::VulkanContext& ctx, VkDescriptorSetLayout
                                      layout_, 0);
   big_ = vk::createComputePipeline(
       dev, atomic64_ ? std::span<const uint32_t>(kRasterBigComp64) : kRasterBigComp, layout_, 0);
+  shade_ = vk::createComputePipeline(dev, atomic64_ ? std::span<const uint32_t>(kShadeComp64) : kShadeComp,
+                                     layout_, 0);
   resolve_ = vk::createComputePipeline(
-      dev, atomic64_ ? std::span<const uint32_t>(kResolveComp64) : kResolveComp, layout_, 0);
+      dev, atomic64_ ? std::span<const uint32_t>(kResolveComp64) : kResolveComp, layout_);
   hzb_ = vk::createComputePipeline(dev, atomic64_ ? std::span<const uint32_t>(kHzbComp64) : kHzbComp, layout_,
                                    0);
   bgra_ = targetFormat == VK_FORMAT_B8G8R8A8_SRGB || targetFormat == VK_FORMAT_B8G8R8A8_UNORM;
@@ -167,6 +175,7 @@ ComputeRaster::~ComputeRaster() {
   if (queries_) vkDestroyQueryPool(dev, queries_, nullptr);
   vkDestroyPipeline(dev, small_, nullptr);
   vkDestroyPipeline(dev, big_, nullptr);
+  vkDestroyPipeline(dev, shade_, nullptr);
   vkDestroyPipeline(dev, resolve_, nullptr);
   vkDestroyPipeline(dev, hzb_, nullptr);
   vkDestroyPipelineLayout(dev, layout_, nullptr);
@@ -351,20 +360,23 @@ void ComputeRaster::record(VkCommandBuffer cmd, uint32_t slot, VkExtent2D extent
   // can have won a pixel).
   if (!atomic64_) draw(1, 0, n, !lists.phaseEnds.empty(), false, 0);
   timestamp(cmd, slot, 4, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
-  resolvePush_ = {{internal.width, internal.height, bgra_ ? 1u : 0u, n},
-                  {pixelFootprint / float(scale_), 0.0f, 0.0f, float(scale_)},
-                  glm::uvec4(0)};
+  if (n > 0) {
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, shade_);
+    vkCmdDispatch(cmd, (internal.width + 7) / 8, (internal.height + 7) / 8, 1);
+  }
+  timestamp(cmd, slot, 5, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
   computeBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT,
                  VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_READ_BIT);
 }
 
 void ComputeRaster::resolve(VkCommandBuffer cmd, uint32_t slot, VkImage target, VkExtent2D extent) {
-  vkCmdPushConstants(cmd, layout_, kStages, 0, sizeof resolvePush_, &resolvePush_);
+  RasterPush p{{internal_.width, internal_.height, bgra_ ? 1u : 0u, 0}, {0.0f, 0.0f, 0.0f, float(scale_)}};
+  vkCmdPushConstants(cmd, layout_, kStages, 0, sizeof p, &p);
   vk::transition(cmd, output_.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                  VK_IMAGE_LAYOUT_GENERAL);
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, resolve_);
   vkCmdDispatch(cmd, (extent.width + 7) / 8, (extent.height + 7) / 8, 1);
-  timestamp(cmd, slot, 5, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
+  timestamp(cmd, slot, 6, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
   vk::transition(cmd, output_.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_GENERAL,
                  VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
   vk::transition(cmd, target, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,

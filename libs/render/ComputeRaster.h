@@ -27,7 +27,7 @@ struct RasterDraw {
 };
 static_assert(sizeof(RasterDraw) == 64);
 
-// Mirrors RasterPush in shaders/raster.glsl.
+// Mirrors RasterPush in shaders/raster.glsl and resolve.frag.
 struct RasterPush {
   glm::uvec4 size;   // internal width, height, pass, batch count
   glm::vec4 params;  // pixel footprint per metre, big-tile workgroups, small-triangle limit, scale
@@ -75,9 +75,9 @@ class ComputeRaster {
               VkBuffer modelIndices, float pixelFootprint);
   // GPU milliseconds of the last frame whose timings are known: the occluders (every phase but the
   // last, with their depth pyramids), the depth pass of the last phase (small triangles, tiles), the id pass
-  // (none with 64-bit atomics), shading with the resolve, copy into the target. Zero until two
-  // frames have been drawn.
-  static constexpr int kTimedSteps = 6;
+  // (none with 64-bit atomics), shading, resolve, copy into the target. Zero until two frames have been
+  // drawn.
+  static constexpr int kTimedSteps = 7;
   const std::array<double, kTimedSteps>& lastTimings() const { return timings_; }
   // Off by default: reading the timestamps can wait for the frame in flight (lavapipe holds its
   // queue while it draws), which would serialise the host and the device.
@@ -103,11 +103,11 @@ class ComputeRaster {
   VkDescriptorSetLayout setLayout_ = VK_NULL_HANDLE;
   VkDescriptorPool pool_ = VK_NULL_HANDLE;
   VkPipelineLayout layout_ = VK_NULL_HANDLE;
-  VkPipeline small_ = VK_NULL_HANDLE, big_ = VK_NULL_HANDLE, resolve_ = VK_NULL_HANDLE, hzb_ = VK_NULL_HANDLE;
-  RasterPush resolvePush_{};                   // the last record()'s sizes and batch count, for resolve()
-  vk::Buffer depth_, colour_, tiles_, dummy_;  // colour_: the id pass's ids (without 64-bit atomics)
-  vk::Buffer hzbLevels_;                       // the occluders' farthest depth per 8x8 and 32x32 block
-  vk::Image output_;  // the target's size, RGBA8 holding sRGB values (copied into the target)
+  VkPipeline small_ = VK_NULL_HANDLE, big_ = VK_NULL_HANDLE, shade_ = VK_NULL_HANDLE,
+             resolve_ = VK_NULL_HANDLE, hzb_ = VK_NULL_HANDLE;
+  vk::Buffer depth_, colour_, tiles_, dummy_;
+  vk::Buffer hzbLevels_;  // the occluders' farthest depth per 8x8 and 32x32 block
+  vk::Image output_;      // the target's size, RGBA8 holding sRGB values (copied into the target)
   bool bgra_ = false;
   bool atomic64_ = false;  // depth and fragment id in one word: no id pass
   VkExtent2D internal_{0, 0};

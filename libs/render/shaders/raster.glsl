@@ -1,10 +1,11 @@
 // The compute rasteriser shared by raster.comp (a thread per small triangle), raster_big.comp
-// (32 threads per 128x128 block of a large or near-clipped triangle) and resolve.comp (a thread per
-// pixel). It draws the same terrain, models, billboards and impostors as the raster pipelines:
-// pass 0 keeps the nearest depth per pixel (atomicMin; with 64-bit atomics, with the fragment's id
-// in the same word), pass 1 (without them) stores the id of the fragment whose depth won; then
-// each pixel's fragments are shaded once. On GPUs whose graphics pipeline runs on a few of their
-// processors only (data-centre parts), this puts every triangle and pixel on all of them.
+// (32 threads per 128x128 block of a large or near-clipped triangle) and shade.comp (a thread per
+// pixel). It draws the same terrain, models, billboards and impostors as the raster pipelines, in
+// two passes over the same triangles: pass 0 keeps the nearest depth per pixel (atomicMin; with
+// 64-bit atomics, with the fragment's id in the same word, and no pass 1), pass 1 stores the id of
+// the fragment whose depth won; then each pixel is shaded once. On GPUs whose graphics pipeline
+// runs on a few of their processors only (data-centre parts), this puts every triangle and pixel
+// on all of them.
 #extension GL_EXT_buffer_reference : require
 #extension GL_EXT_buffer_reference_uvec2 : require
 
@@ -49,7 +50,7 @@ uint idAt(uint index) { return uint(depthBuffer[index]); }
 layout(set = 2, binding = 5, std430) buffer Depth { uint depthBuffer[]; };
 uint depthAt(uint index) { return depthBuffer[index]; }
 #endif
-// Pass 1 stores the winning fragment's id here (without 64-bit atomics) for resolve.comp.
+// Pass 1 stores the winning fragment's id (without 64-bit atomics), shade.comp its colour.
 layout(set = 2, binding = 6, std430) buffer Colour { uint colourBuffer[]; };
 // bigStart: where the tile pass of a phase after the first starts (the count listed before it).
 layout(set = 2, binding = 7, std430) buffer BigTiles { uint bigCount, bigCapacity, bigStart, bigPad; uvec4 bigTiles[]; };
@@ -62,7 +63,7 @@ layout(buffer_reference, std430, buffer_reference_align = 4) readonly buffer Uin
 
 // Mirrors RasterPush in ComputeRaster.h.
 layout(push_constant) uniform RasterPush {
-  uvec4 size;    // x, y: internal image size; z: pass (0 depth, 1 id; resolve: 1 for BGRA); w: batch count
+  uvec4 size;    // x, y: internal image size; z: pass (0 depth, 1 colour); w: batch count
   vec4 params;   // x: pixel footprint per metre of distance; y: big workgroups; z: small-size limit
   uvec4 range;   // x, y: batches [x, y) of this dispatch; z: 1 to test against hzb; w: 1 for the
                  // tile pass to start at bigStart; as hzb.comp's level (0: 8x8 blocks, 1: 32x32)
