@@ -256,8 +256,8 @@ bool tileOverlaps(Edges e, ivec2 origin) {
 uvec2 hzbSize(int level) { return (rp.size.xy + uvec2(level == 0 ? 7u : 31u)) / uvec2(level == 0 ? 8u : 32u); }
 uint hzbOffset(int level) { return level == 0 ? 0u : hzbSize(0).x * hzbSize(0).y; }
 
-// Whether every pixel of `box` is nearer than depth `z` in the first phase's depth (so a surface
-// no nearer than z there is hidden); false without the test.
+// Whether every pixel of `box` is nearer than depth `z` in the depth drawn by the earlier phases
+// (so a surface no nearer than z there is hidden); false without the test.
 bool hiddenBehindOccluders(ivec4 box, float z) {
   if (rp.range.z == 0u) return false;
   int level = max(box.z - box.x, box.w - box.y) < 16 ? 0 : 1, shift = level == 0 ? 3 : 5;
