@@ -4,7 +4,7 @@
 // at 1280x720 on lavapipe, 240 fps at 1920x1080 on an H100).
 //   bench_render [--size WxH] [--msaa N] [--cheap 0|1] [--lod DETAIL,IMPOSTOR,GRASS] [--raster
 //   compute|pipeline]
-//                [--scale N] [--benchmark_* options]
+//                [--scale N] [--shade resolve|pass] [--benchmark_* options]
 // (defaults: RendererOptions::forDevice)
 #include <algorithm>
 #include <array>
@@ -44,6 +44,7 @@ int gCheap = -1;            // < 0: the device default
 float gLod[3] = {0, 0, 0};  // detail, impostor and grass distances (0: the device default)
 int gRaster = -1;           // < 0: the device default; 0 graphics pipeline; 1 compute rasteriser
 int gScale = 0;             // compute rasteriser samples per pixel along each axis (0: the default)
+int gShade = -1;            // < 0: the default; 1 shading in the resolve; 0 in a pass of its own
 
 Scene& scene() {
   static Scene s = [] {
@@ -72,11 +73,13 @@ Scene& scene() {
       o.msaa = oe::render::RendererOptions{}.msaa;  // the pipeline's GPU default
     if (o.computeRaster) o.msaa = VK_SAMPLE_COUNT_1_BIT;
     if (gScale > 0) o.computeScale = uint32_t(gScale);
+    if (gShade >= 0) o.computeShadeInResolve = gShade == 1;
     std::printf("levels: full mesh to %.0f m, simplified to %.0f m, grass to %.0f m\n", o.detailDistance,
                 o.impostorDistance, o.grassDistance);
     std::printf("options: %s, %s sampling\n",
                 o.computeRaster ? ("compute rasteriser, " + std::to_string(o.computeScale) + "x" +
-                                   std::to_string(o.computeScale) + " samples a pixel, " +
+                                   std::to_string(o.computeScale) + " samples a pixel, shading " +
+                                   (o.computeShadeInResolve ? "in the resolve, " : "in its own pass, ") +
                                    (sc.ctx->bufferInt64Atomics() ? "one depth pass (64-bit atomics)"
                                                                  : "depth and id passes"))
                                       .c_str()
@@ -258,6 +261,7 @@ int main(int argc, char** argv) {
     std::sscanf(v, "%f,%f,%f", &gLod[0], &gLod[1], &gLod[2]);
   if (const char* v = takeOption(argc, argv, "--raster")) gRaster = std::strcmp(v, "compute") == 0 ? 1 : 0;
   if (const char* v = takeOption(argc, argv, "--scale")) gScale = std::atoi(v);
+  if (const char* v = takeOption(argc, argv, "--shade")) gShade = std::strcmp(v, "resolve") == 0 ? 1 : 0;
   if (const char* v = takeOption(argc, argv, "--cheap")) gCheap = std::atoi(v);
   benchmark::Initialize(&argc, argv);
   oe::bench::RecordingReporter reporter;

@@ -21,6 +21,9 @@ const uint32_t kShadeComp[] = {
 const uint32_t kResolveComp[] = {
 #include "resolve.comp.inc"
 };
+const uint32_t kResolveShadeComp[] = {
+#include "resolve_shade.comp.inc"
+};
 const uint32_t kHzbComp[] = {
 #include "hzb.comp.inc"
 };
@@ -36,6 +39,9 @@ const uint32_t kShadeComp64[] = {
 };
 const uint32_t kResolveComp64[] = {
 #include "resolve.comp.atomic64.inc"
+};
+const uint32_t kResolveShadeComp64[] = {
+#include "resolve_shade.comp.atomic64.inc"
 };
 const uint32_t kHzbComp64[] = {
 #include "hzb.comp.atomic64.inc"
@@ -102,8 +108,9 @@ void RasterLists::addModels(const ModelPush& push, bool indexed, uint32_t indexC
 }
 
 ComputeRaster::ComputeRaster(const vk::VulkanContext& ctx, VkDescriptorSetLayout frameLayout,
-                             VkDescriptorSetLayout modelLayout, VkFormat targetFormat, uint32_t scale)
-    : ctx_(ctx), scale_(std::clamp(scale, 1u, 4u)) {
+                             VkDescriptorSetLayout modelLayout, VkFormat targetFormat, uint32_t scale,
+                             bool shadeInResolve)
+    : ctx_(ctx), scale_(std::clamp(scale, 1u, 4u)), shadeInResolve_(shadeInResolve) {
   VkDevice dev = ctx.device();
   VkDescriptorSetLayoutBinding b[kBindings];
   for (uint32_t i = 0; i < kBindings; ++i)
@@ -142,8 +149,12 @@ ComputeRaster::ComputeRaster(const vk::VulkanContext& ctx, VkDescriptorSetLayout
       dev, atomic64_ ? std::span<const uint32_t>(kRasterBigComp64) : kRasterBigComp, layout_, 0);
   shade_ = vk::createComputePipeline(dev, atomic64_ ? std::span<const uint32_t>(kShadeComp64) : kShadeComp,
                                      layout_, 0);
-  resolve_ = vk::createComputePipeline(
-      dev, atomic64_ ? std::span<const uint32_t>(kResolveComp64) : kResolveComp, layout_);
+  if (shadeInResolve_)
+    resolve_ = vk::createComputePipeline(
+        dev, atomic64_ ? std::span<const uint32_t>(kResolveShadeComp64) : kResolveShadeComp, layout_, 0);
+  else
+    resolve_ = vk::createComputePipeline(
+        dev, atomic64_ ? std::span<const uint32_t>(kResolveComp64) : kResolveComp, layout_);
   hzb_ = vk::createComputePipeline(dev, atomic64_ ? std::span<const uint32_t>(kHzbComp64) : kHzbComp, layout_,
                                    0);
   bgra_ = targetFormat == VK_FORMAT_B8G8R8A8_SRGB || targetFormat == VK_FORMAT_B8G8R8A8_UNORM;
@@ -360,18 +371,20 @@ void ComputeRaster::record(VkCommandBuffer cmd, uint32_t slot, VkExtent2D extent
   // can have won a pixel).
   if (!atomic64_) draw(1, 0, n, !lists.phaseEnds.empty(), false, 0);
   timestamp(cmd, slot, 4, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
-  if (n > 0) {
+  if (n > 0 && !shadeInResolve_) {
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, shade_);
     vkCmdDispatch(cmd, (internal.width + 7) / 8, (internal.height + 7) / 8, 1);
   }
   timestamp(cmd, slot, 5, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
+  resolvePush_ = {{internal.width, internal.height, bgra_ ? 1u : 0u, n},
+                  {pixelFootprint / float(scale_), 0.0f, 0.0f, float(scale_)},
+                  glm::uvec4(0)};
   computeBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT,
                  VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_READ_BIT);
 }
 
 void ComputeRaster::resolve(VkCommandBuffer cmd, uint32_t slot, VkImage target, VkExtent2D extent) {
-  RasterPush p{{internal_.width, internal_.height, bgra_ ? 1u : 0u, 0}, {0.0f, 0.0f, 0.0f, float(scale_)}};
-  vkCmdPushConstants(cmd, layout_, kStages, 0, sizeof p, &p);
+  vkCmdPushConstants(cmd, layout_, kStages, 0, sizeof resolvePush_, &resolvePush_);
   vk::transition(cmd, output_.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                  VK_IMAGE_LAYOUT_GENERAL);
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, resolve_);

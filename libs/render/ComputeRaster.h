@@ -58,9 +58,12 @@ class ComputeRaster {
  public:
   static constexpr uint32_t kBatchTriangles = 256;
   // frameLayout, modelLayout: the renderer's descriptor sets 0 and 1 (frame constants and maps;
-  // model textures), which must be visible to compute shaders.
+  // model textures), which must be visible to compute shaders. shadeInResolve: shade in the
+  // resolve, once per distinct fragment of a pixel's samples (resolve_shade.comp), instead of once
+  // per sample in a pass of its own (shade.comp).
   ComputeRaster(const vk::VulkanContext& ctx, VkDescriptorSetLayout frameLayout,
-                VkDescriptorSetLayout modelLayout, VkFormat targetFormat, uint32_t scale);
+                VkDescriptorSetLayout modelLayout, VkFormat targetFormat, uint32_t scale,
+                bool shadeInResolve = false);
   ~ComputeRaster();
   ComputeRaster(const ComputeRaster&) = delete;
   ComputeRaster& operator=(const ComputeRaster&) = delete;
@@ -75,8 +78,8 @@ class ComputeRaster {
               VkBuffer modelIndices, float pixelFootprint);
   // GPU milliseconds of the last frame whose timings are known: the occluders (every phase but the
   // last, with their depth pyramids), the depth pass of the last phase (small triangles, tiles), the id pass
-  // (none with 64-bit atomics), shading, resolve, copy into the target. Zero until two frames have been
-  // drawn.
+  // (none with 64-bit atomics), shading (zero with shadeInResolve), resolve, copy into the target. Zero until
+  // two frames have been drawn.
   static constexpr int kTimedSteps = 7;
   const std::array<double, kTimedSteps>& lastTimings() const { return timings_; }
   // Off by default: reading the timestamps can wait for the frame in flight (lavapipe holds its
@@ -100,6 +103,8 @@ class ComputeRaster {
 
   const vk::VulkanContext& ctx_;
   uint32_t scale_;
+  bool shadeInResolve_;
+  RasterPush resolvePush_{};  // the last record()'s sizes and batch count, for resolve()
   VkDescriptorSetLayout setLayout_ = VK_NULL_HANDLE;
   VkDescriptorPool pool_ = VK_NULL_HANDLE;
   VkPipelineLayout layout_ = VK_NULL_HANDLE;

@@ -76,6 +76,8 @@ RendererOptions RendererOptions::forDevice(const vk::VulkanContext& ctx, VkForma
     if (std::strcmp(r, "pipeline") == 0) o.computeRaster = false;
     if (std::strcmp(r, "compute") == 0) o.computeRaster = ctx.bufferDeviceAddress();
   }
+  if (const char* r = std::getenv("OE_RASTER_SHADE"))
+    o.computeShadeInResolve = std::strcmp(r, "resolve") == 0;
   if (o.computeRaster) o.msaa = VK_SAMPLE_COUNT_1_BIT;
   return o;
 }
@@ -227,8 +229,8 @@ Renderer::Renderer(const vk::VulkanContext& ctx, const RendererOptions& opt)
       std::make_unique<GpuModels>(ctx, modelSetLayout_, pipelineLayout_, frames_[0].set, textureSampler_);
   createModelPipelines();
   if (opt_.computeRaster)
-    raster_ =
-        std::make_unique<ComputeRaster>(ctx, setLayout_, modelSetLayout_, opt.targetFormat, opt.computeScale);
+    raster_ = std::make_unique<ComputeRaster>(ctx, setLayout_, modelSetLayout_, opt.targetFormat,
+                                              opt.computeScale, opt.computeShadeInResolve);
 }
 
 void Renderer::createModelPipelines() {

@@ -38,6 +38,7 @@ struct RendererOptions {
   // supersampled computeScale x computeScale per pixel (msaa is then unused).
   bool computeRaster = false;
   uint32_t computeScale = 2;
+  bool computeShadeInResolve = false;  // ComputeRaster's shadeInResolve (OE_RASTER_SHADE=resolve)
 
   // Defaults for this device: GPUs get the above; CPU devices (lavapipe), where every texture
   // sample is expensive and both sides of a branch run, get no MSAA, cheap sampling, a nearer
