@@ -4,7 +4,8 @@
 // at 1280x720 on lavapipe, 240 fps at 1920x1080 on an H100).
 //   bench_render [--size WxH] [--msaa N] [--cheap 0|1] [--lod DETAIL,IMPOSTOR,GRASS] [--raster
 //   compute|pipeline]
-//                [--scale N] [--shade resolve|pass] [--benchmark_* options]
+//                [--scale N] [--shade resolve|pass] [--small PIXELS] [--big-groups N]
+//                [--benchmark_* options]
 // (defaults: RendererOptions::forDevice)
 #include <algorithm>
 #include <array>
@@ -39,12 +40,13 @@ struct Scene {
 };
 
 VkExtent2D gSize{1280, 720};
-int gMsaa = 0;              // 0: the device default
-int gCheap = -1;            // < 0: the device default
-float gLod[3] = {0, 0, 0};  // detail, impostor and grass distances (0: the device default)
-int gRaster = -1;           // < 0: the device default; 0 graphics pipeline; 1 compute rasteriser
-int gScale = 0;             // compute rasteriser samples per pixel along each axis (0: the default)
-int gShade = -1;            // < 0: the default; 1 shading in the resolve; 0 in a pass of its own
+int gMsaa = 0;                   // 0: the device default
+int gCheap = -1;                 // < 0: the device default
+float gLod[3] = {0, 0, 0};       // detail, impostor and grass distances (0: the device default)
+int gRaster = -1;                // < 0: the device default; 0 graphics pipeline; 1 compute rasteriser
+int gScale = 0;                  // compute rasteriser samples per pixel along each axis (0: the default)
+int gSmall = 0, gBigGroups = 0;  // compute rasteriser tuning (0: its defaults)
+int gShade = -1;                 // < 0: the default; 1 shading in the resolve; 0 in a pass of its own
 
 Scene& scene() {
   static Scene s = [] {
@@ -86,6 +88,8 @@ Scene& scene() {
                                 : ("graphics pipeline, " + std::to_string(int(o.msaa)) + "x MSAA").c_str(),
                 o.cheapSampling ? "cheap" : "full tri-planar");
     sc.renderer = std::make_unique<oe::render::Renderer>(*sc.ctx, o);
+    if (oe::render::ComputeRaster* r = sc.renderer->computeRaster())
+      r->tune(uint32_t(std::max(gSmall, 0)), uint32_t(std::max(gBigGroups, 0)));
     sc.target = std::make_unique<oe::render::OffscreenTarget>(*sc.ctx, gSize);
     sc.renderer->updateChunks(*sc.world, *sc.mesh, sc.chunks);
     glm::vec3 lo(b.min), hi(b.max), size = hi - lo, c = 0.5f * (lo + hi);
@@ -261,6 +265,8 @@ int main(int argc, char** argv) {
     std::sscanf(v, "%f,%f,%f", &gLod[0], &gLod[1], &gLod[2]);
   if (const char* v = takeOption(argc, argv, "--raster")) gRaster = std::strcmp(v, "compute") == 0 ? 1 : 0;
   if (const char* v = takeOption(argc, argv, "--scale")) gScale = std::atoi(v);
+  if (const char* v = takeOption(argc, argv, "--small")) gSmall = std::atoi(v);
+  if (const char* v = takeOption(argc, argv, "--big-groups")) gBigGroups = std::atoi(v);
   if (const char* v = takeOption(argc, argv, "--shade")) gShade = std::strcmp(v, "resolve") == 0 ? 1 : 0;
   if (const char* v = takeOption(argc, argv, "--cheap")) gCheap = std::atoi(v);
   benchmark::Initialize(&argc, argv);

@@ -50,9 +50,6 @@ const uint32_t kHzbComp64[] = {
 constexpr uint32_t kBuffers = 9;              // set 2, bindings 0-8 (shaders/raster.glsl)
 constexpr uint32_t kBindings = kBuffers + 1;  // and the output image (resolve.comp)
 constexpr uint32_t kKindTerrain = 0, kKindMesh = 1, kKindBillboard = 2;
-// Pixels across: larger triangles go to the tile pass. Measured on an H200 (forest view, 1080p):
-// with 16, the leaf cards of trees 20 to 60 m away went to tiles and the tile passes took 96 ms.
-constexpr uint32_t kSmallTriangleLimit = 64;
 constexpr VkShaderStageFlags kStages = VK_SHADER_STAGE_COMPUTE_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
 
 glm::uvec2 split(VkDeviceAddress a) {
@@ -313,10 +310,9 @@ void ComputeRaster::record(VkCommandBuffer cmd, uint32_t slot, VkExtent2D extent
   timestamp(cmd, slot, 0, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
   uint32_t n = uint32_t(lists.batches.size());
   auto push = [&](uint32_t pass, glm::uvec4 range) {
-    RasterPush p{
-        {internal.width, internal.height, pass, n},
-        {pixelFootprint / float(scale_), float(bigWorkgroups_), float(kSmallTriangleLimit), float(scale_)},
-        range};
+    RasterPush p{{internal.width, internal.height, pass, n},
+                 {pixelFootprint / float(scale_), float(bigWorkgroups_), float(smallLimit_), float(scale_)},
+                 range};
     vkCmdPushConstants(cmd, layout_, kStages, 0, sizeof p, &p);
   };
   auto shaderBarrier = [&] {

@@ -85,6 +85,12 @@ class ComputeRaster {
   // Off by default: reading the timestamps can wait for the frame in flight (lavapipe holds its
   // queue while it draws), which would serialise the host and the device.
   void timeSteps(bool on) { timed_ = on; }
+  // Tuning, for benchmarks: the small-triangle limit (pixels across) and the tile pass's
+  // workgroup count.
+  void tune(uint32_t smallLimit, uint32_t bigWorkgroups) {
+    if (smallLimit) smallLimit_ = smallLimit;
+    if (bigWorkgroups) bigWorkgroups_ = bigWorkgroups;
+  }
   // Writes the result of the slot's last record() (with the sky) into the whole target image
   // (contents discarded; it needs TRANSFER_DST usage and is left in COLOR_ATTACHMENT_OPTIMAL).
   void resolve(VkCommandBuffer cmd, uint32_t slot, VkImage target, VkExtent2D extent);
@@ -118,6 +124,10 @@ class ComputeRaster {
   VkExtent2D internal_{0, 0};
   uint32_t tileCapacity_ = 0;
   uint32_t bigWorkgroups_;
+  // Pixels across: larger triangles go to the tile pass. Measured on an H200 (forest view, 1080p),
+  // when the tiles were 32x32 and set up by every thread: with 16, the leaf cards of trees 20 to
+  // 60 m away went to tiles and the tile passes took 96 ms.
+  uint32_t smallLimit_ = 64;
   std::array<Slot, 2> slots_;
   VkQueryPool queries_ = VK_NULL_HANDLE;  // kTimedSteps + 1 timestamps a slot
   std::array<bool, 2> queried_{false, false};
