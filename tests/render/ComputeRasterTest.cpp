@@ -23,10 +23,11 @@ class ComputeRaster : public ::testing::Test {
     ASSERT_TRUE(ctx_->bufferDeviceAddress());
   }
   void TearDown() override { test::releaseExpectingNoValidationMessages(ctx_); }
-  Image8 render(const render::FrameParams& p, bool compute, uint32_t scale = 2) {
+  Image8 render(const render::FrameParams& p, bool compute, uint32_t scale = 2, bool shadeInResolve = false) {
     render::RendererOptions o = render::RendererOptions::forDevice(*ctx_);
     o.computeRaster = compute;
     o.computeScale = scale;
+    o.computeShadeInResolve = shadeInResolve;
     o.msaa = VK_SAMPLE_COUNT_1_BIT;
     render::Renderer r(*ctx_, o);
     r.updateChunks(*scene().world, *scene().mesh, scene().chunks);
@@ -36,10 +37,11 @@ class ComputeRaster : public ::testing::Test {
     return target.readPixels();
   }
   // Renders through both paths and checks that they agree.
-  void expectSamePicture(const render::FrameParams& p, uint32_t scale, double maxDiffering) {
+  void expectSamePicture(const render::FrameParams& p, uint32_t scale, double maxDiffering,
+                         bool shadeInResolve = false) {
     Image8 pipeline = render(p, false);
     render::FrameStats pipelineStats = stats_;
-    Image8 compute = render(p, true, scale);
+    Image8 compute = render(p, true, scale, shadeInResolve);
     EXPECT_EQ(stats_.chunksDrawn, pipelineStats.chunksDrawn);
     EXPECT_EQ(stats_.trianglesDrawn, pipelineStats.trianglesDrawn);
     EXPECT_GT(stats_.trianglesDrawn, 1000u);
@@ -69,6 +71,13 @@ TEST_F(ComputeRaster, OneSampleAPixelMatchesToo) {
   render::FrameParams p;
   p.camera = overview();
   expectSamePicture(p, 1, 0.005);  // measured 0.002%
+}
+
+TEST_F(ComputeRaster, ShadingInTheResolveMatchesToo) {
+  // Each distinct fragment of a pixel's 2x2 samples shaded once, at its first sample.
+  render::FrameParams p;
+  p.camera = overview();
+  expectSamePicture(p, 2, 0.01, true);
 }
 
 TEST_F(ComputeRaster, GroundViewWithNearClippedTrianglesMatches) {
