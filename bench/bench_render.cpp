@@ -4,7 +4,7 @@
 // at 1280x720 on lavapipe, 240 fps at 1920x1080 on an H100).
 //   bench_render [--size WxH] [--msaa N] [--cheap 0|1] [--lod DETAIL,IMPOSTOR,GRASS] [--raster
 //   compute|pipeline]
-//                [--scale N] [--shade resolve|pass] [--small PIXELS] [--big-groups N]
+//                [--scale N] [--shade resolve|pass] [--smooth 0|1] [--small PIXELS] [--big-groups N]
 //                [--benchmark_* options]
 // (defaults: RendererOptions::forDevice)
 #include <algorithm>
@@ -46,6 +46,7 @@ float gLod[3] = {0, 0, 0};       // detail, impostor and grass distances (0: the
 int gRaster = -1;                // < 0: the device default; 0 graphics pipeline; 1 compute rasteriser
 int gScale = 0;                  // compute rasteriser samples per pixel along each axis (0: the default)
 int gSmall = 0, gBigGroups = 0;  // compute rasteriser tuning (0: its defaults)
+int gSmooth = -1;                // < 0: the default; else edge smoothing at one sample a pixel off (0) or on
 int gShade = -1;                 // < 0: the default; 1 shading in the resolve; 0 in a pass of its own
 
 Scene& scene() {
@@ -76,12 +77,14 @@ Scene& scene() {
     if (o.computeRaster) o.msaa = VK_SAMPLE_COUNT_1_BIT;
     if (gScale > 0) o.computeScale = uint32_t(gScale);
     if (gShade >= 0) o.computeShadeInResolve = gShade == 1;
+    if (gSmooth >= 0) o.computeSmoothEdges = gSmooth != 0;
     std::printf("levels: full mesh to %.0f m, simplified to %.0f m, grass to %.0f m\n", o.detailDistance,
                 o.impostorDistance, o.grassDistance);
     std::printf("options: %s, %s sampling\n",
                 o.computeRaster ? ("compute rasteriser, " + std::to_string(o.computeScale) + "x" +
                                    std::to_string(o.computeScale) + " samples a pixel, shading " +
                                    (o.computeShadeInResolve ? "in the resolve, " : "in its own pass, ") +
+                                   (o.computeScale == 1 && o.computeSmoothEdges ? "edges smoothed, " : "") +
                                    (sc.ctx->bufferInt64Atomics() ? "one depth pass (64-bit atomics)"
                                                                  : "depth and id passes"))
                                       .c_str()
@@ -267,6 +270,7 @@ int main(int argc, char** argv) {
   if (const char* v = takeOption(argc, argv, "--scale")) gScale = std::atoi(v);
   if (const char* v = takeOption(argc, argv, "--small")) gSmall = std::atoi(v);
   if (const char* v = takeOption(argc, argv, "--big-groups")) gBigGroups = std::atoi(v);
+  if (const char* v = takeOption(argc, argv, "--smooth")) gSmooth = std::atoi(v);
   if (const char* v = takeOption(argc, argv, "--shade")) gShade = std::strcmp(v, "resolve") == 0 ? 1 : 0;
   if (const char* v = takeOption(argc, argv, "--cheap")) gCheap = std::atoi(v);
   benchmark::Initialize(&argc, argv);

@@ -105,9 +105,11 @@ void RasterLists::addModels(const ModelPush& push, bool indexed, uint32_t indexC
 }
 
 ComputeRaster::ComputeRaster(const vk::VulkanContext& ctx, VkDescriptorSetLayout frameLayout,
-                             VkDescriptorSetLayout modelLayout, VkFormat targetFormat, uint32_t scale,
-                             bool shadeInResolve)
-    : ctx_(ctx), scale_(std::clamp(scale, 1u, 4u)), shadeInResolve_(shadeInResolve) {
+                             VkDescriptorSetLayout modelLayout, VkFormat targetFormat, const Options& options)
+    : ctx_(ctx),
+      scale_(std::clamp(options.scale, 1u, 4u)),
+      shadeInResolve_(options.shadeInResolve),
+      smoothEdges_(options.smoothEdges && !options.shadeInResolve) {
   VkDevice dev = ctx.device();
   VkDescriptorSetLayoutBinding b[kBindings];
   for (uint32_t i = 0; i < kBindings; ++i)
@@ -374,7 +376,7 @@ void ComputeRaster::record(VkCommandBuffer cmd, uint32_t slot, VkExtent2D extent
   timestamp(cmd, slot, 5, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
   resolvePush_ = {{internal.width, internal.height, bgra_ ? 1u : 0u, n},
                   {pixelFootprint / float(scale_), 0.0f, 0.0f, float(scale_)},
-                  glm::uvec4(0)};
+                  {smoothEdges_ && scale_ == 1 ? 1u : 0u, 0u, 0u, 0u}};
   computeBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT,
                  VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_READ_BIT);
 }

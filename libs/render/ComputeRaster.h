@@ -57,13 +57,17 @@ struct RasterLists {
 class ComputeRaster {
  public:
   static constexpr uint32_t kBatchTriangles = 256;
+  struct Options {
+    uint32_t scale = 2;  // samples a pixel along each axis, 1 to 4 (supersampling)
+    // Shade in the resolve, once per distinct fragment of a pixel's samples (resolve_shade.comp),
+    // instead of once per sample in a pass of its own (shade.comp).
+    bool shadeInResolve = false;
+    bool smoothEdges = true;  // at one sample a pixel: smooth edges in the resolve (resolve.comp)
+  };
   // frameLayout, modelLayout: the renderer's descriptor sets 0 and 1 (frame constants and maps;
-  // model textures), which must be visible to compute shaders. shadeInResolve: shade in the
-  // resolve, once per distinct fragment of a pixel's samples (resolve_shade.comp), instead of once
-  // per sample in a pass of its own (shade.comp).
+  // model textures), which must be visible to compute shaders.
   ComputeRaster(const vk::VulkanContext& ctx, VkDescriptorSetLayout frameLayout,
-                VkDescriptorSetLayout modelLayout, VkFormat targetFormat, uint32_t scale,
-                bool shadeInResolve = false);
+                VkDescriptorSetLayout modelLayout, VkFormat targetFormat, const Options& options);
   ~ComputeRaster();
   ComputeRaster(const ComputeRaster&) = delete;
   ComputeRaster& operator=(const ComputeRaster&) = delete;
@@ -109,7 +113,7 @@ class ComputeRaster {
 
   const vk::VulkanContext& ctx_;
   uint32_t scale_;
-  bool shadeInResolve_;
+  bool shadeInResolve_, smoothEdges_;
   RasterPush resolvePush_{};  // the last record()'s sizes and batch count, for resolve()
   VkDescriptorSetLayout setLayout_ = VK_NULL_HANDLE;
   VkDescriptorPool pool_ = VK_NULL_HANDLE;

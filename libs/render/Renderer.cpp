@@ -229,8 +229,9 @@ Renderer::Renderer(const vk::VulkanContext& ctx, const RendererOptions& opt)
       std::make_unique<GpuModels>(ctx, modelSetLayout_, pipelineLayout_, frames_[0].set, textureSampler_);
   createModelPipelines();
   if (opt_.computeRaster)
-    raster_ = std::make_unique<ComputeRaster>(ctx, setLayout_, modelSetLayout_, opt.targetFormat,
-                                              opt.computeScale, opt.computeShadeInResolve);
+    raster_ = std::make_unique<ComputeRaster>(
+        ctx, setLayout_, modelSetLayout_, opt.targetFormat,
+        ComputeRaster::Options{opt.computeScale, opt.computeShadeInResolve, opt.computeSmoothEdges});
 }
 
 void Renderer::createModelPipelines() {

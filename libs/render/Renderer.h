@@ -39,6 +39,7 @@ struct RendererOptions {
   bool computeRaster = false;
   uint32_t computeScale = 2;
   bool computeShadeInResolve = false;  // ComputeRaster's shadeInResolve (OE_RASTER_SHADE=resolve)
+  bool computeSmoothEdges = true;      // at computeScale 1: edges smoothed in the resolve
 
   // Defaults for this device: GPUs get the above; CPU devices (lavapipe), where every texture
   // sample is expensive and both sides of a branch run, get no MSAA, cheap sampling, a nearer

@@ -1,6 +1,9 @@
 // The compute rasteriser against the graphics pipeline on the default scene's terrain (lavapipe,
 // validation on): the same picture from far, from the ground (triangles cut by the near plane and
 // large ones drawn as tiles) and with the brush ring; differences only along edges.
+#include <cstdio>
+#include <cstdlib>
+
 #include <gtest/gtest.h>
 
 #include "DefaultScene.h"
@@ -23,11 +26,13 @@ class ComputeRaster : public ::testing::Test {
     ASSERT_TRUE(ctx_->bufferDeviceAddress());
   }
   void TearDown() override { test::releaseExpectingNoValidationMessages(ctx_); }
-  Image8 render(const render::FrameParams& p, bool compute, uint32_t scale = 2, bool shadeInResolve = false) {
+  Image8 render(const render::FrameParams& p, bool compute, uint32_t scale = 2, bool shadeInResolve = false,
+                bool smoothEdges = true) {
     render::RendererOptions o = render::RendererOptions::forDevice(*ctx_);
     o.computeRaster = compute;
     o.computeScale = scale;
     o.computeShadeInResolve = shadeInResolve;
+    o.computeSmoothEdges = smoothEdges;
     o.msaa = VK_SAMPLE_COUNT_1_BIT;
     render::Renderer r(*ctx_, o);
     r.updateChunks(*scene().world, *scene().mesh, scene().chunks);
@@ -78,6 +83,38 @@ TEST_F(ComputeRaster, ShadingInTheResolveMatchesToo) {
   render::FrameParams p;
   p.camera = overview();
   expectSamePicture(p, 2, 0.01, true);
+}
+
+TEST_F(ComputeRaster, EdgeSmoothingAtOneSampleComesCloserToSupersampling) {
+  // From the ground: the horizon and the ridges make long, shallow edges.
+  glm::vec3 eye(-51.0f, surfaceY(-51, 51) + 4.0f, 51.0f);
+  render::FrameParams p;
+  p.camera = Camera::lookAt(eye, eye + glm::vec3(30.0f, 2.0f, -20.0f), 60.0f,
+                            float(kSize.width) / float(kSize.height));
+  Image8 sharp = render(p, true, 1, false, false);
+  Image8 smoothed = render(p, true, 1, false, true);
+  Image8 supersampled = render(p, true, 2);
+  // Few pixels change, and where the sharp picture stands out from the supersampled one (its
+  // staircases), the smoothed one comes nearer to it.
+  double changed = test::fractionDiffering(sharp, smoothed, 8);
+  EXPECT_GT(changed, 0.002);
+  EXPECT_LT(changed, 0.1);
+  double sharpError = 0, smoothedError = 0;
+  size_t edges = 0;
+  for (int y = 0; y < int(kSize.height); ++y)
+    for (int x = 0; x < int(kSize.width); ++x) {
+      test::Rgb8 a = test::pixel(sharp, x, y), b = test::pixel(smoothed, x, y),
+                 r = test::pixel(supersampled, x, y);
+      auto d = [](test::Rgb8 u, test::Rgb8 v) {
+        return std::abs(u.r - v.r) + std::abs(u.g - v.g) + std::abs(u.b - v.b);
+      };
+      if (d(a, r) < 48) continue;
+      ++edges, sharpError += d(a, r), smoothedError += d(b, r);
+    }
+  std::printf("%zu edge pixels: error sharp %.1f, smoothed %.1f\n", edges, sharpError / double(edges),
+              smoothedError / double(edges));
+  EXPECT_GT(edges, 100u);
+  EXPECT_LT(smoothedError, 0.8 * sharpError);
 }
 
 TEST_F(ComputeRaster, GroundViewWithNearClippedTrianglesMatches) {

@@ -33,6 +33,7 @@ Runner addRenderCommand(CLI::App& app) {
   struct Opts {
     std::string scene, out, size = "1280x720", camera, sun, brush, bookmark;
     float fov = 60.0f;
+    int samples = 2;
     bool noShadows = false, validation = false, fast = false;
     std::string raster;
   };
@@ -53,6 +54,10 @@ Runner addRenderCommand(CLI::App& app) {
          "Draw through the graphics 'pipeline' (4x MSAA) or the 'compute' rasteriser (2x2 supersampled); "
          "default: pipeline, or as OE_RASTER says")
       ->check(CLI::IsMember({"pipeline", "compute"}));
+  cmd->add_option("--samples", o->samples,
+                  "With --raster compute: samples a pixel along each axis, 1 to 4 (1: edges smoothed instead)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 4));
   cmd->add_flag(
       "--fast", o->fast,
       "Use the interactive settings of this device instead of full quality (4x MSAA, full tri-planar)");
@@ -131,6 +136,7 @@ Runner addRenderCommand(CLI::App& app) {
         ro.computeRaster = raster == "compute";
         if (ro.computeRaster) ro.msaa = VK_SAMPLE_COUNT_1_BIT;
       }
+      ro.computeScale = uint32_t(o->samples);
       render::Renderer renderer(*ctx.value(), ro);
       render::OffscreenTarget target(*ctx.value(), {uint32_t(size[0]), uint32_t(size[1])});
       renderer.updateChunks(*world, mesh, changed);
