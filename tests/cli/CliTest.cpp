@@ -174,6 +174,8 @@ TEST_F(Cli, RenderRejectsBadParameters) {
   expectOneLineError(run("render" + out + " --size 100"), "--size");
   expectOneLineError(run("render" + out + " --fov 500"), "--fov");
   expectOneLineError(run("render" + out + " --fov nan"), "fov");
+  expectOneLineError(run("render" + out + " --raster compute --samples 0"), "--samples");
+  expectOneLineError(run("render" + out + " --raster compute --samples nan"), "--samples");
   expectOneLineError(run("render" + out + " --camera=1,1,1:1,1,1"), "--camera");
   expectOneLineError(run("render" + out + " --camera=1,2,3"), "--camera");
   expectOneLineError(run("render" + out + " --sun 10,100"), "--sun");
