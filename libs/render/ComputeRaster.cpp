@@ -146,14 +146,15 @@ ComputeRaster::ComputeRaster(const vk::VulkanContext& ctx, VkDescriptorSetLayout
                                      layout_, 0);
   big_ = vk::createComputePipeline(
       dev, atomic64_ ? std::span<const uint32_t>(kRasterBigComp64) : kRasterBigComp, layout_, 0);
-  shade_ = vk::createComputePipeline(dev, atomic64_ ? std::span<const uint32_t>(kShadeComp64) : kShadeComp,
-                                     layout_, 0);
-  if (shadeInResolve_)
+  if (shadeInResolve_) {
     resolve_ = vk::createComputePipeline(
         dev, atomic64_ ? std::span<const uint32_t>(kResolveShadeComp64) : kResolveShadeComp, layout_, 0);
-  else
+  } else {
+    shade_ = vk::createComputePipeline(dev, atomic64_ ? std::span<const uint32_t>(kShadeComp64) : kShadeComp,
+                                       layout_, 0);
     resolve_ = vk::createComputePipeline(
         dev, atomic64_ ? std::span<const uint32_t>(kResolveComp64) : kResolveComp, layout_);
+  }
   hzb_ = vk::createComputePipeline(dev, atomic64_ ? std::span<const uint32_t>(kHzbComp64) : kHzbComp, layout_,
                                    0);
   bgra_ = targetFormat == VK_FORMAT_B8G8R8A8_SRGB || targetFormat == VK_FORMAT_B8G8R8A8_UNORM;

@@ -99,15 +99,15 @@ TEST_F(ComputeRaster, EdgeSmoothingAtOneSampleComesCloserToSupersampling) {
   double changed = test::fractionDiffering(sharp, smoothed, 8);
   EXPECT_GT(changed, 0.002);
   EXPECT_LT(changed, 0.1);
+  auto d = [](test::Rgb8 u, test::Rgb8 v) {
+    return std::abs(u.r - v.r) + std::abs(u.g - v.g) + std::abs(u.b - v.b);
+  };
   double sharpError = 0, smoothedError = 0;
   size_t edges = 0;
   for (int y = 0; y < int(kSize.height); ++y)
     for (int x = 0; x < int(kSize.width); ++x) {
       test::Rgb8 a = test::pixel(sharp, x, y), b = test::pixel(smoothed, x, y),
                  r = test::pixel(supersampled, x, y);
-      auto d = [](test::Rgb8 u, test::Rgb8 v) {
-        return std::abs(u.r - v.r) + std::abs(u.g - v.g) + std::abs(u.b - v.b);
-      };
       if (d(a, r) < 48) continue;
       ++edges, sharpError += d(a, r), smoothedError += d(b, r);
     }

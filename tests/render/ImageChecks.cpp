@@ -32,14 +32,4 @@ double fractionDiffering(const Image8& a, const Image8& b, int threshold) {
   return double(diff) / double(n);
 }
 
-double meanDifference(const Image8& a, const Image8& b) {
-  if (a.width != b.width || a.height != b.height || a.channels != b.channels) return 255.0;
-  size_t n = size_t(a.width) * size_t(a.height);
-  double sum = 0;
-  for (size_t i = 0; i < n; ++i)
-    for (size_t c = 0; c < 3; ++c)
-      sum += std::abs(int(a.pixels[i * size_t(a.channels) + c]) - int(b.pixels[i * size_t(b.channels) + c]));
-  return sum / double(3 * n);
-}
-
 }  // namespace oe::test

@@ -20,7 +20,5 @@ bool isRed(Rgb8 c);    // the brush ring
 
 // Fraction of pixels whose largest channel difference exceeds threshold (images of equal size).
 double fractionDiffering(const Image8& a, const Image8& b, int threshold);
-// Mean absolute channel difference (0 to 255; images of equal size, else 255).
-double meanDifference(const Image8& a, const Image8& b);
 
 }  // namespace oe::test
