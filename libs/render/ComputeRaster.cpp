@@ -47,7 +47,7 @@ const uint32_t kHzbComp64[] = {
 #include "hzb.comp.atomic64.inc"
 };
 
-constexpr uint32_t kBuffers = 9;              // set 2, bindings 0-8 (shaders/raster.glsl)
+constexpr uint32_t kBuffers = 10;             // set 2, bindings 0-9 (shaders/raster.glsl)
 constexpr uint32_t kBindings = kBuffers + 1;  // and the output image (resolve.comp)
 constexpr uint32_t kKindTerrain = 0, kKindMesh = 1, kKindBillboard = 2;
 constexpr VkShaderStageFlags kStages = VK_SHADER_STAGE_COMPUTE_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
@@ -79,12 +79,13 @@ void RasterLists::addTerrain(VkDeviceAddress vertexAddress, VkDeviceAddress inde
 
 void RasterLists::addModels(const ModelPush& push, bool indexed, uint32_t indexCount, uint32_t firstIndex,
                             int32_t vertexOffset, uint32_t instances, uint32_t firstInstance,
-                            const std::function<bool(uint32_t instance)>& keep) {
+                            uint32_t firstCluster, const std::function<bool(uint32_t instance)>& keep) {
   if (instances == 0) return;
   uint32_t d = uint32_t(draws.size());
+  bool clusters = indexed && firstCluster != kNoClusters;
   draws.push_back(
       {{indexed ? kKindMesh : kKindBillboard, uint32_t(push.shape.x), firstIndex, uint32_t(vertexOffset)},
-       glm::uvec4(0),
+       glm::uvec4(clusters ? firstCluster : 0u, clusters ? 1u : 0u, 0u, 0u),
        push.draw,
        push.shape});
   if (indexed) {
@@ -244,7 +245,8 @@ void ComputeRaster::upload(Slot& s, const RasterLists& lists) {
 
 void ComputeRaster::record(VkCommandBuffer cmd, uint32_t slot, VkExtent2D extent, const RasterLists& lists,
                            VkDescriptorSet frameSet, VkDescriptorSet modelSet, VkBuffer instances,
-                           VkBuffer modelVertices, VkBuffer modelIndices, float pixelFootprint) {
+                           VkBuffer modelVertices, VkBuffer modelIndices, VkBuffer modelClusters,
+                           float pixelFootprint) {
   VkExtent2D internal{extent.width * scale_, extent.height * scale_};
   resize(extent);
   Slot& s = slots_[slot];
@@ -278,7 +280,8 @@ void ComputeRaster::record(VkCommandBuffer cmd, uint32_t slot, VkExtent2D extent
                                  depth_.buffer,
                                  colour_.buffer,
                                  tiles_.buffer,
-                                 hzbLevels_.buffer};
+                                 hzbLevels_.buffer,
+                                 modelClusters ? modelClusters : dummy_.buffer};
   VkDescriptorBufferInfo infos[kBuffers];
   VkDescriptorImageInfo image{VK_NULL_HANDLE, output_.view, VK_IMAGE_LAYOUT_GENERAL};
   VkWriteDescriptorSet w[kBindings];

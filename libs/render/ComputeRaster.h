@@ -21,7 +21,8 @@ namespace oe::render {
 // One draw for the compute rasteriser; mirrors Draw in shaders/raster.glsl.
 struct RasterDraw {
   glm::uvec4 info;  // kind (0 terrain, 1 mesh part, 2 billboard), flags, first index, vertex offset
-  glm::uvec4 addr;  // terrain: vertex and index buffer device addresses (low, high words)
+  glm::uvec4 addr;  // terrain: vertex and index buffer device addresses (low, high words); mesh
+                    // part: its first cluster (GpuPart::firstCluster), 1 if it has clusters
   glm::vec4 draw;   // ModelPush::draw
   glm::vec4 shape;  // ModelPush::shape
 };
@@ -48,15 +49,17 @@ struct RasterLists {
   // A terrain chunk's triangles (indices at indexAddress, vertices at vertexAddress).
   void addTerrain(VkDeviceAddress vertexAddress, VkDeviceAddress indexAddress, uint32_t triangleCount);
   // An instanced model draw: a mesh part (indexed) or a billboard / impostor quad per instance;
-  // of a mesh part, only the instances that `keep` (if given) accepts.
+  // of a mesh part, only the instances that `keep` (if given) accepts. firstCluster: the mesh
+  // part's bounding spheres in GpuModels::clusterBuffer (kNoClusters: none, never culled whole).
   void addModels(const ModelPush& push, bool indexed, uint32_t indexCount, uint32_t firstIndex,
                  int32_t vertexOffset, uint32_t instances, uint32_t firstInstance,
+                 uint32_t firstCluster = kNoClusters,
                  const std::function<bool(uint32_t instance)>& keep = {});
 };
 
 class ComputeRaster {
  public:
-  static constexpr uint32_t kBatchTriangles = 256;
+  static constexpr uint32_t kBatchTriangles = kClusterTriangles;  // a batch of a mesh part is a cluster
   struct Options {
     uint32_t scale = 2;  // samples a pixel along each axis, 1 to 4 (supersampling)
     // Shade in the resolve, once per distinct fragment of a pixel's samples (resolve_shade.comp),
@@ -79,7 +82,7 @@ class ComputeRaster {
   // rendering. pixelFootprint: metres a pixel spans at one metre of distance (at the target's size).
   void record(VkCommandBuffer cmd, uint32_t slot, VkExtent2D extent, const RasterLists& lists,
               VkDescriptorSet frameSet, VkDescriptorSet modelSet, VkBuffer instances, VkBuffer modelVertices,
-              VkBuffer modelIndices, float pixelFootprint);
+              VkBuffer modelIndices, VkBuffer modelClusters, float pixelFootprint);
   // GPU milliseconds of the last frame whose timings are known: the occluders (every phase but the
   // last, with their depth pyramids), the depth pass of the last phase (small triangles, tiles), the id pass
   // (none with 64-bit atomics), shading (zero with shadeInResolve), resolve, copy into the target. Zero until

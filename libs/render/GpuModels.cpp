@@ -126,6 +126,7 @@ GpuModels::~GpuModels() {
   vkDeviceWaitIdle(dev);
   vk::destroyBuffer(ctx_, vertices_);
   vk::destroyBuffer(ctx_, indices_);
+  vk::destroyBuffer(ctx_, clusters_);
   vk::destroyImage(ctx_, textures_);
   vk::destroyImage(ctx_, impostors_);
   vkDestroyDescriptorPool(dev, pool_, nullptr);
@@ -247,19 +248,50 @@ bool GpuModels::uploadTypes(ModelLibrary& lib, const std::set<uint32_t>& wanted)
 void GpuModels::rebuildGeometry() {
   vk::destroyBuffer(ctx_, vertices_);
   vk::destroyBuffer(ctx_, indices_);
+  vk::destroyBuffer(ctx_, clusters_);
   if (cpuVertices_.empty()) return;
-  VkDeviceSize vb = cpuVertices_.size() * sizeof(ModelGpuVertex), ib = cpuIndices_.size() * sizeof(uint32_t);
+  std::vector<glm::vec4> clusters = clusterSpheres();
+  VkDeviceSize vb = cpuVertices_.size() * sizeof(ModelGpuVertex), ib = cpuIndices_.size() * sizeof(uint32_t),
+               cb = std::max<size_t>(clusters.size(), 1) * sizeof(glm::vec4);
   vertices_ = vk::createBuffer(ctx_, vb, kMeshUsage | VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, false);
   indices_ = vk::createBuffer(ctx_, ib, kMeshUsage | VK_BUFFER_USAGE_INDEX_BUFFER_BIT, false);
-  vk::Buffer staging = vk::createBuffer(ctx_, vb + ib, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, true);
-  std::memcpy(staging.mapped, cpuVertices_.data(), size_t(vb));
-  std::memcpy(static_cast<uint8_t*>(staging.mapped) + vb, cpuIndices_.data(), size_t(ib));
+  clusters_ = vk::createBuffer(ctx_, cb, kMeshUsage, false);
+  vk::Buffer staging = vk::createBuffer(ctx_, vb + ib + cb, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, true);
+  auto* bytes = static_cast<uint8_t*>(staging.mapped);
+  std::memcpy(bytes, cpuVertices_.data(), size_t(vb));
+  std::memcpy(bytes + vb, cpuIndices_.data(), size_t(ib));
+  std::memcpy(bytes + vb + ib, clusters.data(), clusters.size() * sizeof(glm::vec4));
   ctx_.submitAndWait([&](VkCommandBuffer cmd) {
-    VkBufferCopy a{0, 0, vb}, b{vb, 0, ib};
+    VkBufferCopy a{0, 0, vb}, b{vb, 0, ib}, c{vb + ib, 0, cb};
     vkCmdCopyBuffer(cmd, staging.buffer, vertices_.buffer, 1, &a);
     vkCmdCopyBuffer(cmd, staging.buffer, indices_.buffer, 1, &b);
+    vkCmdCopyBuffer(cmd, staging.buffer, clusters_.buffer, 1, &c);
   });
   vk::destroyBuffer(ctx_, staging);
+}
+
+std::vector<glm::vec4> GpuModels::clusterSpheres() {
+  std::vector<glm::vec4> spheres;
+  auto add = [&](GpuPart& p) {
+    p.firstCluster = uint32_t(spheres.size());
+    for (uint32_t first = 0; first < p.indexCount; first += 3 * kClusterTriangles) {
+      uint32_t end = std::min(p.indexCount, first + 3 * kClusterTriangles);
+      auto at = [&](uint32_t i) {
+        return cpuVertices_[size_t(p.vertexOffset) + cpuIndices_[p.firstIndex + i]].position;
+      };
+      glm::vec3 lo = at(first), hi = lo;
+      for (uint32_t i = first; i < end; ++i) lo = glm::min(lo, at(i)), hi = glm::max(hi, at(i));
+      glm::vec3 centre = 0.5f * (lo + hi);
+      float radius = 0.0f;
+      for (uint32_t i = first; i < end; ++i) radius = std::max(radius, glm::distance(centre, at(i)));
+      spheres.emplace_back(centre, radius * 1.001f + 1e-4f);  // against rounding in the shader
+    }
+  };
+  for (GpuModelType& g : types_) {
+    for (GpuPart& p : g.parts) add(p);
+    for (GpuPart& p : g.lodParts) add(p);
+  }
+  return spheres;
 }
 
 void GpuModels::captureImpostor(uint32_t t, const glm::vec3& background) {

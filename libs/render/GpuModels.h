@@ -44,9 +44,15 @@ struct ModelGpuVertex {
   uint32_t card;
 };
 
+// Triangles a cluster: each part's triangles in runs of this many, each with a bounding sphere
+// (GpuModels::clusterBuffer), so the compute rasteriser can skip a run that nearer surfaces hide.
+inline constexpr uint32_t kClusterTriangles = 256;
+inline constexpr uint32_t kNoClusters = 0xFFFFFFFFu;
+
 struct GpuPart {
   uint32_t firstIndex = 0, indexCount = 0;
   int32_t vertexOffset = 0;
+  uint32_t firstCluster = 0;  // in clusterBuffer()
   float layer = 0;
   bool cutout = false;
 };
@@ -104,11 +110,15 @@ class GpuModels {
   const std::vector<GpuModelType>& types() const { return types_; }
   VkBuffer vertexBuffer() const { return vertices_.buffer; }
   VkBuffer indexBuffer() const { return indices_.buffer; }
+  // A vec4 a cluster of every part (model space: centre, radius), from GpuPart::firstCluster.
+  VkBuffer clusterBuffer() const { return clusters_.buffer; }
   VkDescriptorSet set() const { return set_; }
   size_t instanceCount() const;
 
  private:
   void rebuildGeometry();
+  // The bounding spheres of every part's clusters (setting GpuPart::firstCluster).
+  std::vector<glm::vec4> clusterSpheres();
   uint32_t uploadTexture(const Image8& image);
   void captureImpostor(uint32_t type, const glm::vec3& averageColour);
   // An offscreen sRGB colour and depth target, and an instance buffer holding one instance at the
@@ -132,7 +142,7 @@ class GpuModels {
   std::vector<GpuModelType> types_;
   std::vector<ModelGpuVertex> cpuVertices_;
   std::vector<uint32_t> cpuIndices_;
-  vk::Buffer vertices_, indices_;
+  vk::Buffer vertices_, indices_, clusters_;
   vk::Image textures_, impostors_;
   uint32_t texturesUsed_ = 0, impostorsUsed_ = 0;
   VkSampler sampler_ = VK_NULL_HANDLE;  // the renderer's, not owned

@@ -512,7 +512,7 @@ void Renderer::prepareModelDraws(const Frustum& frustum, glm::vec3 eye, const gl
         ModelPush p{viewProj, glm::vec4(part.layer, g.leafCutoff, fadeOut.x, fadeOut.y),
                     glm::vec4(f, in.x, in.y, 0)};
         mainDraws_.push_back({part.cutout ? modelCutout_ : modelOpaque_, p, part.indexCount, part.firstIndex,
-                              part.vertexOffset, true, n, first});
+                              part.vertexOffset, true, n, first, part.firstCluster});
       }
       stats_.instancesDrawn += n;
       stats_.modelTriangles += size_t(n) * triangles;
@@ -695,14 +695,14 @@ void Renderer::listComputeWork() {
     for (const ModelDraw& d : mainDraws_)
       if (fullDetail(d))
         rasterLists_.addModels(d.push, d.indexed, d.count, d.firstIndex, d.vertexOffset, d.instances,
-                               d.firstInstance, inBand);
+                               d.firstInstance, d.firstCluster, inBand);
     rasterLists_.endPhase();
     nearer = farther;
   }
   for (const ModelDraw& d : mainDraws_)
     if (!fullDetail(d))
       rasterLists_.addModels(d.push, d.indexed, d.count, d.firstIndex, d.vertexOffset, d.instances,
-                             d.firstInstance);
+                             d.firstInstance, d.firstCluster);
 }
 
 void Renderer::recordPipelineFrame(VkCommandBuffer cmd, const Frame& f, const TargetImage& ti, VkExtent2D e,
@@ -821,7 +821,7 @@ bool Renderer::render(const FrameParams& p, RenderTarget& target, const Overlay&
     listComputeWork();
     float footprint = 2.0f * std::tan(glm::radians(cam.fovYDegrees) * 0.5f) / float(e.height);
     raster_->record(cmd, frameIndex_, e, rasterLists_, f.set, models_->set(), f.stream.buffer,
-                    models_->vertexBuffer(), models_->indexBuffer(), footprint);
+                    models_->vertexBuffer(), models_->indexBuffer(), models_->clusterBuffer(), footprint);
     raster_->resolve(cmd, frameIndex_, ti.image, e);
   } else {
     recordPipelineFrame(cmd, f, ti, e, frustum, cam.position);

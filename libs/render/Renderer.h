@@ -123,6 +123,7 @@ class Renderer {
     int32_t vertexOffset = 0;
     bool indexed;
     uint32_t instances, firstInstance;
+    uint32_t firstCluster = kNoClusters;  // of a mesh part: GpuPart::firstCluster
   };
   void prepareModelDraws(const Frustum& frustum, glm::vec3 eye, const glm::mat4& viewProj, bool shadowPass,
                          const glm::mat4& lightViewProj);

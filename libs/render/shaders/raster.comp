@@ -1,14 +1,36 @@
 #version 450
 // Small triangles, a thread each: every pixel it covers, in both passes. Larger ones (and those
 // cut by the near plane) are listed in the depth pass for raster_big.comp, one entry for each
-// 128x128-pixel block of their bounds.
+// 128x128-pixel block of their bounds. A workgroup takes a batch; a batch of a mesh part (a
+// cluster) is skipped whole where its bounding sphere is off screen or hidden.
 #include "raster.glsl"
 
 layout(local_size_x = 64) in;
 
+// Whether the whole batch is hidden: its cluster is off screen, or (testing against the earlier
+// phases) every pyramid block under it is nearer than its nearest depth. Every thread tests the
+// same blocks (the loads are shared); a cluster is rarely more than a few blocks across.
+bool batchHidden(uint b) {
+  ivec4 box;
+  float zNear;
+  if (!clusterBounds(b, box, zNear)) return false;
+  if (box.z < box.x || box.w < box.y) return true;
+  if (rp.range.z == 0u) return false;
+  int level = max(box.z - box.x, box.w - box.y) < 64 ? 0 : 1, shift = level == 0 ? 3 : 5;
+  ivec2 lo = box.xy >> shift, blocks = (box.zw >> shift) - lo + 1;
+  uint n = uint(blocks.x * blocks.y);
+  if (n > 256u) return false;  // much of the image: not worth the test
+  uint width = hzbSize(level).x, base = hzbOffset(level), zb = floatBitsToUint(max(zNear, 0.0));
+  for (int y = lo.y; y < lo.y + blocks.y; ++y)
+    for (int x = lo.x; x < lo.x + blocks.x; ++x)
+      if (hzb[base + uint(y) * width + uint(x)] >= zb) return false;
+  return true;
+}
+
 void main() {
   uint b = rp.range.x + gl_WorkGroupID.x + gl_WorkGroupID.y * gl_NumWorkGroups.x;
   if (b >= rp.range.y) return;
+  if (batchHidden(b)) return;
   uint count = batches[b].w;
   for (uint local = gl_LocalInvocationID.x; local < count; local += 64u) {
     Tri t = setupTriangle(b, local);

@@ -57,6 +57,9 @@ layout(set = 2, binding = 7, std430) buffer BigTiles { uint bigCount, bigCapacit
 // The farthest depth (bits) of each 8x8-pixel block, then of each 32x32 block, after the phases
 // before this one (the occluders): a triangle nearer than none of them is hidden.
 layout(set = 2, binding = 8, std430) buffer Hzb { uint hzb[]; };
+// Bounding spheres (model space: centre, radius) of each mesh part's runs of 256 triangles (a
+// batch of a mesh draw is one such cluster; GpuModels::clusterBuffer).
+layout(set = 2, binding = 9, std430) readonly buffer Clusters { vec4 clusters[]; };
 
 layout(buffer_reference, std430, buffer_reference_align = 4) readonly buffer Floats { float v[]; };
 layout(buffer_reference, std430, buffer_reference_align = 4) readonly buffer Uints { uint v[]; };
@@ -267,6 +270,32 @@ bool hiddenBehindOccluders(ivec4 box, float z) {
       if (hzb[base + uint(y) * width + uint(x)] >= zb) return false;
   return true;
 }
+// The pixels (inclusive, clamped to the image; empty when it is off screen) and the nearest depth
+// of batch b's cluster, from the cube around its bounding sphere (the extremes of depth and of
+// screen position over a box in front of the eye are at its corners). False where the batch is
+// no mesh cluster or its cube reaches behind the near plane: then it cannot be judged whole.
+bool clusterBounds(uint b, out ivec4 box, out float zNear) {
+  uvec4 batch = batches[b];
+  Draw d = draws[batch.x];
+  if (d.info.x != kMesh || d.addr.y == 0u) return false;
+  vec4 sphere = clusters[d.addr.x + batch.z / 256u];
+  vec4 posScale = instances[3u * batch.y], rotation = instances[3u * batch.y + 1u];
+  vec3 c = posScale.xyz + rotateByQuat(rotation, sphere.xyz * posScale.w);
+  float r = sphere.w * posScale.w;
+  vec2 lo = vec2(1e30), hi = vec2(-1e30);
+  zNear = 1.0;
+  for (int i = 0; i < 8; ++i) {
+    vec3 corner = c + r * vec3((i & 1) != 0 ? 1.0 : -1.0, (i & 2) != 0 ? 1.0 : -1.0, (i & 4) != 0 ? 1.0 : -1.0);
+    vec4 q = frame.viewProj * vec4(corner, 1.0);
+    if (q.w <= 1e-6 || q.z < 0.0) return false;
+    vec2 s = (q.xy / q.w * 0.5 + 0.5) * vec2(rp.size.xy);
+    lo = min(lo, s), hi = max(hi, s);
+    zNear = min(zNear, q.z / q.w);
+  }
+  box = ivec4(max(ivec2(floor(lo)), ivec2(0)), min(ivec2(ceil(hi)), ivec2(rp.size.xy) - 1));
+  return true;
+}
+
 float nearestDepth(Edges e) { return min(e.z.x, min(e.z.y, e.z.z)); }
 // The nearest depth of sub-triangle e over the pixel centres of `box` (depth is affine in screen
 // space: its least value over the box is at a corner), no nearer than the triangle's own.

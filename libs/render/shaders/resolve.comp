@@ -19,7 +19,7 @@ layout(set = 2, binding = 5, std430) readonly buffer Depth { uint depthBuffer[];
 bool empty(uint i) { return depthBuffer[i] == 0xFFFFFFFFu; }
 #endif
 layout(set = 2, binding = 6, std430) readonly buffer Colour { uint colourBuffer[]; };
-layout(set = 2, binding = 9, rgba8) uniform writeonly image2D outputImage;
+layout(set = 2, binding = 10, rgba8) uniform writeonly image2D outputImage;
 layout(push_constant) uniform RasterPush {
   uvec4 size;   // x, y: sample image size; z: 1 to store blue first (BGRA targets)
   vec4 params;  // w: samples per pixel along each axis

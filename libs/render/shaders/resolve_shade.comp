@@ -7,7 +7,7 @@
 #include "raster.glsl"
 
 layout(local_size_x = 8, local_size_y = 8) in;
-layout(set = 2, binding = 9, rgba8) uniform writeonly image2D outputImage;
+layout(set = 2, binding = 10, rgba8) uniform writeonly image2D outputImage;
 
 const int kMaxSamples = 16;  // scale 4
 

@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# Runs on the GPU machine of the device tool (carry .devbin from scripts/device-bench-bundle.sh and
+# .gl, the Debian Vulkan loader packages of the device README): times the nature frames at
+# 1920x1080 with the graphics pipeline and each compute-rasteriser variant, in one call so that
+# every figure comes from the same card. Results go to $OUT/bench.txt (CSV, gpu_* counters
+# included).
+#   scripts/device-bench-run.sh [quick|sweep]
+set -uo pipefail
+cd "$(dirname "$0")/.."
+out=${OUT:-/tmp}/bench.txt
+for f in .gl/*.deb; do dpkg -x "$f" /; done
+ldconfig
+nvidia-smi --query-gpu=name,clocks.max.sm --format=csv,noheader | tee -a "$out"
+cd .devbin
+mkdir -p lib2
+for f in lib/*; do
+  case $(basename "$f") in
+  libc.so.6 | libm.so.6 | libdl.so.2 | libpthread.so.0 | librt.so.1 | libvulkan.so.1) ;;
+  *) cp "$f" lib2/ ;;
+  esac
+done
+export VK_DRIVER_FILES=/usr/local/nvidia/share/vulkan/icd.d/nvidia_icd.json
+export LD_LIBRARY_PATH=$PWD/lib2
+filter='BM_FrameNature|BM_Frame/'
+bin=./bench_render
+bench() {
+  echo "== $bin $*" | tee -a "$out"
+  timeout 75 $bin --size 1920x1080 "$@" --benchmark_filter="$filter" \
+    --benchmark_min_time=1 --benchmark_format=csv 2>&1 | grep -v '^$' | tee -a "$out"
+}
+bench --raster pipeline
+bench --raster compute --scale 1
+bench --raster compute --scale 2
+bench --raster compute --scale 2 --shade resolve
+if [[ ${1:-quick} == sweep ]]; then
+  bench --raster compute --scale 1 --smooth 0
+  bench --raster compute --scale 1 --shade resolve
+  for s in 32 128; do bench --raster compute --scale 1 --small "$s"; done
+  for g in 512 8192; do bench --raster compute --scale 1 --big-groups "$g"; done
+  # An earlier build, where one was bundled beside it (to time a change on the same card).
+  if [[ -x ./bench_render_prev ]]; then bin=./bench_render_prev bench --raster compute --scale 1; fi
+fi
+exit 0
