@@ -223,6 +223,7 @@ void BM_FrameNature(benchmark::State& state) {
   state.counters["grass"] = double(st.billboardsDrawn);
   state.counters["draws"] = double(st.modelDrawCalls);
   state.counters["model_tris"] = double(st.modelTriangles);
+  state.counters["terrain_tris"] = double(st.trianglesDrawn);
   state.counters["cpu_ms"] = st.cpuMs;
   if (oe::render::ComputeRaster* r = s.renderer->computeRaster()) {
     // GPU time of the compute rasteriser's steps (ms), from frames drawn after the timed loop:
