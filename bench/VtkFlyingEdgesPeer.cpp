@@ -2,13 +2,13 @@
 
 #include <cstring>
 
+#include <vtkFloatArray.h>
 #include <vtkFlyingEdges3D.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkSMPTools.h>
-#include <vtkFloatArray.h>
 #include <vtkSignedCharArray.h>
 
 namespace oe::bench {
@@ -18,7 +18,8 @@ struct VtkFlyingEdgesPeer::Impl {
   vtkNew<vtkFlyingEdges3D> filter;
 };
 
-VtkFlyingEdgesPeer::VtkFlyingEdgesPeer(const int8_t* samples, int nx, int ny, int nz, double iso, bool asFloat)
+VtkFlyingEdgesPeer::VtkFlyingEdgesPeer(const int8_t* samples, int nx, int ny, int nz, double iso,
+                                       bool asFloat)
     : impl_(std::make_unique<Impl>()) {
   impl_->image->SetDimensions(nx, ny, nz);
   vtkIdType n = vtkIdType(nx) * ny * nz;
@@ -45,13 +46,17 @@ VtkFlyingEdgesPeer::VtkFlyingEdgesPeer(const int8_t* samples, int nx, int ny, in
 
 VtkFlyingEdgesPeer::~VtkFlyingEdgesPeer() = default;
 
-void VtkFlyingEdgesPeer::setThreads(int n) { vtkSMPTools::Initialize(n); }
+void VtkFlyingEdgesPeer::setThreads(int n) {
+  vtkSMPTools::Initialize(n);
+}
 
 void VtkFlyingEdgesPeer::run() {
   impl_->filter->Modified();
   impl_->filter->Update();
 }
 
-long long VtkFlyingEdgesPeer::triangles() const { return impl_->filter->GetOutput()->GetNumberOfCells(); }
+long long VtkFlyingEdgesPeer::triangles() const {
+  return impl_->filter->GetOutput()->GetNumberOfCells();
+}
 
 }  // namespace oe::bench

@@ -86,8 +86,8 @@ int main(int argc, char** argv) {
   benchmark::RunSpecifiedBenchmarks(&reporter);
   if (gResults.count(8)) {
     auto [median, p99] = gResults[8];
-    std::printf("radius 8 on one core: median %.3f ms (bar < 2 ms: %s), p99 %.3f ms (bar < 5 ms: %s)\n", median,
-                median < 2.0 ? "PASS" : "FAIL", p99, p99 < 5.0 ? "PASS" : "FAIL");
+    std::printf("radius 8 on one core: median %.3f ms (bar < 2 ms: %s), p99 %.3f ms (bar < 5 ms: %s)\n",
+                median, median < 2.0 ? "PASS" : "FAIL", p99, p99 < 5.0 ? "PASS" : "FAIL");
   }
   benchmark::Shutdown();
   return 0;

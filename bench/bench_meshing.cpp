@@ -46,7 +46,8 @@ void BM_MarchingCubes(benchmark::State& state) {
     benchmark::DoNotOptimize(mesh.meshes().data());
   }
   double cells = double(kEdge) * kEdge * kEdge;
-  state.counters["Mcells/s"] = benchmark::Counter(cells * 1e-6, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["Mcells/s"] =
+      benchmark::Counter(cells * 1e-6, benchmark::Counter::kIsIterationInvariantRate);
   state.counters["triangles"] = double(mesh.triangleCount());
 }
 BENCHMARK(BM_MarchingCubes)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
@@ -63,11 +64,19 @@ void BM_VtkFlyingEdges3D(benchmark::State& state) {
   fe.run();  // warm up
   for (auto _ : state) fe.run();
   double cells = double(kEdge - 1) * (kEdge - 1) * (kEdge - 1);
-  state.counters["Mcells/s"] = benchmark::Counter(cells * 1e-6, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["Mcells/s"] =
+      benchmark::Counter(cells * 1e-6, benchmark::Counter::kIsIterationInvariantRate);
   state.counters["triangles"] = double(fe.triangles());
 }
 // Args: threads, float32 copy of the samples (1) or the same int8 samples (0).
-BENCHMARK(BM_VtkFlyingEdges3D)->Args({1, 0})->Args({2, 0})->Args({1, 1})->Args({2, 1})->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
+BENCHMARK(BM_VtkFlyingEdges3D)
+    ->Args({1, 0})
+    ->Args({2, 0})
+    ->Args({1, 1})
+    ->Args({2, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(1.0);
 #endif
 
 }  // namespace
@@ -87,8 +96,8 @@ int main(int argc, char** argv) {
     double vtkFloat = reporter.find("BM_VtkFlyingEdges3D/" + std::to_string(t) + "/1");
     if (vtkFloat > 0 && vtkFloat < vtk) vtk = vtkFloat;  // compare with VTK's faster input type
     if (ours > 0 && vtk > 0)
-      std::printf("ratio %d thread(s): vtkFlyingEdges3D time / ours = %.2fx (bar: >= 2.00x) -> %s\n", t, vtk / ours,
-                  vtk / ours >= 2.0 ? "PASS" : "FAIL");
+      std::printf("ratio %d thread(s): vtkFlyingEdges3D time / ours = %.2fx (bar: >= 2.00x) -> %s\n", t,
+                  vtk / ours, vtk / ours >= 2.0 ? "PASS" : "FAIL");
     else if (ours > 0)
       std::printf("ratio %d thread(s): VTK not available, no peer ratio\n", t);
   }

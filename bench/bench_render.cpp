@@ -241,6 +241,19 @@ void BM_FrameNature(benchmark::State& state) {
       total += r->lastTimings()[size_t(i)];
     }
     state.counters["gpu_ms"] = total;
+    // The work done, counted in frames of its own (counting slows them).
+    r->countWork(true);
+    for (int i = 0; i < 3; ++i) s.renderer->render(p, *s.target);
+    s.renderer->waitIdle();
+    r->countWork(false);
+    const oe::render::ComputeRaster::WorkCounts& w = r->lastWork();
+    state.counters["work_clusters_skipped"] = double(w.clustersSkipped);
+    state.counters["work_tris_set_up"] = double(w.trianglesSetUp);
+    state.counters["work_tris_drawn"] = double(w.triangles);
+    state.counters["work_tiles"] = double(w.tiles);
+    state.counters["work_small_px"] = double(w.smallCandidates);
+    state.counters["work_tile_px"] = double(w.tileCandidates);
+    state.counters["work_fragments"] = double(w.fragments);
   }
 }
 BENCHMARK(BM_FrameNature)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);

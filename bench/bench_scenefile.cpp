@@ -25,7 +25,8 @@ Scene& scene() {
     sc.world = std::make_unique<oe::World>(b);
     std::string err;
     oe::generateWorld(*sc.world, *oe::makeGenerator("default", 1, b, &err));
-    sc.path = (std::filesystem::temp_directory_path() / ("oe-bench-" + std::to_string(getpid()) + ".oescene")).string();
+    sc.path = (std::filesystem::temp_directory_path() / ("oe-bench-" + std::to_string(getpid()) + ".oescene"))
+                  .string();
     return sc;
   }();
   return s;
@@ -35,7 +36,8 @@ void BM_SaveFull(benchmark::State& state) {
   Scene& s = scene();
   for (auto _ : state) {
     s.world->markAllUnsaved();
-    if (!oe::saveScene(s.path, *s.world, {"default", 1}, oe::SaveMode::Full).ok()) state.SkipWithError("save failed");
+    if (!oe::saveScene(s.path, *s.world, {"default", 1}, oe::SaveMode::Full).ok())
+      state.SkipWithError("save failed");
   }
   double size = double(std::filesystem::file_size(s.path)), raw = 2.0 * double(s.world->bounds().volume());
   state.counters["file_MB"] = size / 1e6;
@@ -64,7 +66,8 @@ void BM_SaveAfterOneEdit(benchmark::State& state) {
     ++i;
     (void)oe::sculpt(*s.world, undo, st);
     state.ResumeTiming();
-    if (!oe::saveScene(s.path, *s.world, {"default", 1}, oe::SaveMode::ChangedChunks).ok()) state.SkipWithError("save failed");
+    if (!oe::saveScene(s.path, *s.world, {"default", 1}, oe::SaveMode::ChangedChunks).ok())
+      state.SkipWithError("save failed");
   }
 }
 BENCHMARK(BM_SaveAfterOneEdit)->Iterations(20)->Unit(benchmark::kMillisecond)->UseRealTime();
@@ -75,11 +78,14 @@ int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   oe::bench::RecordingReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
-  double save = reporter.find("BM_SaveFull"), load = reporter.find("BM_Load"), edit = reporter.find("BM_SaveAfterOneEdit");
-  double size = double(std::filesystem::file_size(scene().path)), raw = 2.0 * double(scene().world->bounds().volume());
-  std::printf("512x128x512: save %.0f ms (bar 1000), load %.0f ms (bar 1000), file %.1f%% of raw (bar 10%%), "
-              "save after one radius-8 edit %.1f ms (bar 50)\n",
-              save * 1e3, load * 1e3, 100.0 * size / raw, edit * 1e3);
+  double save = reporter.find("BM_SaveFull"), load = reporter.find("BM_Load"),
+         edit = reporter.find("BM_SaveAfterOneEdit");
+  double size = double(std::filesystem::file_size(scene().path)),
+         raw = 2.0 * double(scene().world->bounds().volume());
+  std::printf(
+      "512x128x512: save %.0f ms (bar 1000), load %.0f ms (bar 1000), file %.1f%% of raw (bar 10%%), "
+      "save after one radius-8 edit %.1f ms (bar 50)\n",
+      save * 1e3, load * 1e3, 100.0 * size / raw, edit * 1e3);
   std::filesystem::remove(scene().path);
   benchmark::Shutdown();
   return 0;

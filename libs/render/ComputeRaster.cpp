@@ -49,6 +49,9 @@ const uint32_t kHzbComp64[] = {
 
 constexpr uint32_t kBuffers = 10;             // set 2, bindings 0-9 (shaders/raster.glsl)
 constexpr uint32_t kBindings = kBuffers + 1;  // and the output image (resolve.comp)
+// The tile list's header (BigTiles in shaders/raster.glsl): count, capacity, start, padding and
+// the work counts; the tiles follow.
+constexpr uint32_t kTileHeader = 48;
 constexpr uint32_t kKindTerrain = 0, kKindMesh = 1, kKindBillboard = 2;
 constexpr VkShaderStageFlags kStages = VK_SHADER_STAGE_COMPUTE_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
 
@@ -143,10 +146,7 @@ ComputeRaster::ComputeRaster(const vk::VulkanContext& ctx, VkDescriptorSetLayout
     OE_VK(vkAllocateDescriptorSets(dev, &ai, &s.set));
   }
   atomic64_ = ctx.bufferInt64Atomics();
-  small_ = vk::createComputePipeline(dev, atomic64_ ? std::span<const uint32_t>(kRasterComp64) : kRasterComp,
-                                     layout_, 0);
-  big_ = vk::createComputePipeline(
-      dev, atomic64_ ? std::span<const uint32_t>(kRasterBigComp64) : kRasterBigComp, layout_, 0);
+  createRasterPipelines();
   if (shadeInResolve_) {
     resolve_ = vk::createComputePipeline(
         dev, atomic64_ ? std::span<const uint32_t>(kResolveShadeComp64) : kResolveShadeComp, layout_, 0);
@@ -168,6 +168,24 @@ ComputeRaster::ComputeRaster(const vk::VulkanContext& ctx, VkDescriptorSetLayout
   qi.queryCount = 2 * (kTimedSteps + 1);
   if (ctx.properties().limits.timestampComputeAndGraphics)
     OE_VK(vkCreateQueryPool(dev, &qi, nullptr, &queries_));
+}
+
+void ComputeRaster::createRasterPipelines() {
+  VkDevice dev = ctx_.device();
+  vkDestroyPipeline(dev, small_, nullptr);
+  vkDestroyPipeline(dev, big_, nullptr);
+  int32_t count = countWork_ ? 1 : 0;
+  small_ = vk::createComputePipeline(dev, atomic64_ ? std::span<const uint32_t>(kRasterComp64) : kRasterComp,
+                                     layout_, 0, count);
+  big_ = vk::createComputePipeline(
+      dev, atomic64_ ? std::span<const uint32_t>(kRasterBigComp64) : kRasterBigComp, layout_, 0, count);
+}
+
+void ComputeRaster::countWork(bool on) {
+  if (on == countWork_) return;
+  vkDeviceWaitIdle(ctx_.device());
+  countWork_ = on;
+  createRasterPipelines();
 }
 
 void ComputeRaster::timestamp(VkCommandBuffer cmd, uint32_t slot, uint32_t index,
@@ -223,7 +241,7 @@ void ComputeRaster::growTiles(uint32_t capacity) {
   vkDeviceWaitIdle(ctx_.device());
   vk::destroyBuffer(ctx_, tiles_);
   tileCapacity_ = capacity;
-  tiles_ = vk::createBuffer(ctx_, 16 + VkDeviceSize(tileCapacity_) * 16,
+  tiles_ = vk::createBuffer(ctx_, kTileHeader + VkDeviceSize(tileCapacity_) * 16,
                             VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT |
                                 VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
                             false);
@@ -252,11 +270,17 @@ void ComputeRaster::record(VkCommandBuffer cmd, uint32_t slot, VkExtent2D extent
   Slot& s = slots_[slot];
   // Tiles that did not fit in this slot's previous frame were dropped (holes in that frame): grow
   // the list so that they fit from now on.
-  if (!s.tileCount.mapped)
-    s.tileCount = vk::createBuffer(ctx_, 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT, true);
-  else if (uint32_t needed = *static_cast<const uint32_t*>(s.tileCount.mapped); needed > tileCapacity_)
-    growTiles(std::min(needed + needed / 2, 1u << 24));  // at most 256 MiB
-  *static_cast<uint32_t*>(s.tileCount.mapped) = 0;
+  auto* header = static_cast<uint32_t*>(s.tileCount.mapped);
+  if (!header) {
+    s.tileCount = vk::createBuffer(ctx_, kTileHeader, VK_BUFFER_USAGE_TRANSFER_DST_BIT, true);
+  } else {
+    if (header[0] > tileCapacity_)
+      growTiles(std::min(header[0] + header[0] / 2, 1u << 24));  // at most 256 MiB
+    if (countWork_ && counted_[slot])
+      work_ = {header[4], header[5], header[6], header[7], header[8], header[9], header[10]};
+  }
+  counted_[slot] = countWork_;
+  std::memset(s.tileCount.mapped, 0, kTileHeader);
   upload(s, lists);
   // The slot's previous frame is done (the caller waited for it): its timestamps are ready.
   if (queries_ && timed_ && queried_[slot]) {
@@ -304,8 +328,8 @@ void ComputeRaster::record(VkCommandBuffer cmd, uint32_t slot, VkExtent2D extent
   // The previous frame may still read the shared buffers and the output image.
   computeBarrier(cmd, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT, 0, VK_PIPELINE_STAGE_TRANSFER_BIT, 0);
   vkCmdFillBuffer(cmd, depth_.buffer, 0, VK_WHOLE_SIZE, 0xFFFFFFFFu);
-  uint32_t header[4] = {0, tileCapacity_, 0, 0};
-  vkCmdUpdateBuffer(cmd, tiles_.buffer, 0, sizeof header, header);
+  uint32_t start[kTileHeader / 4] = {0, tileCapacity_};
+  vkCmdUpdateBuffer(cmd, tiles_.buffer, 0, sizeof start, start);
   computeBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT,
                  VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
                  VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT);
@@ -406,7 +430,7 @@ void ComputeRaster::resolve(VkCommandBuffer cmd, uint32_t slot, VkImage target, 
   timestamp(cmd, slot, kTimedSteps, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT);
   computeBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT,
                  VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_READ_BIT);
-  VkBufferCopy count{0, 0, 4};
+  VkBufferCopy count{0, 0, kTileHeader};
   vkCmdCopyBuffer(cmd, tiles_.buffer, slots_[slot].tileCount.buffer, 1, &count);
 }
 

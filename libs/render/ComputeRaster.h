@@ -92,6 +92,17 @@ class ComputeRaster {
   // Off by default: reading the timestamps can wait for the frame in flight (lavapipe holds its
   // queue while it draws), which would serialise the host and the device.
   void timeSteps(bool on) { timed_ = on; }
+  // What a frame did (counted only while countWork is on, for benchmarks: it costs atomics), by
+  // the small-triangle and tile passes: mesh clusters skipped whole (off screen or hidden),
+  // triangles set up, of them drawn (not culled at set-up), 32x32 tiles drawn, candidate pixels
+  // tested of small triangles and of tiles, fragments kept (nearer than the depth so far).
+  struct WorkCounts {
+    uint32_t clustersSkipped = 0, trianglesSetUp = 0, triangles = 0, tiles = 0;
+    uint32_t smallCandidates = 0, tileCandidates = 0, fragments = 0;
+  };
+  void countWork(bool on);
+  // Of the last frame drawn with counting whose results are known (two frames later).
+  const WorkCounts& lastWork() const { return work_; }
   // Tuning, for benchmarks: the small-triangle limit (pixels across) and the tile pass's
   // workgroup count.
   void tune(uint32_t smallLimit, uint32_t bigWorkgroups) {
@@ -109,6 +120,7 @@ class ComputeRaster {
     VkDescriptorSet set = VK_NULL_HANDLE;
     VkDescriptorSet frameSet = VK_NULL_HANDLE, modelSet = VK_NULL_HANDLE;  // of the last record()
   };
+  void createRasterPipelines();  // small_ and big_, counting work or not
   void timestamp(VkCommandBuffer cmd, uint32_t slot, uint32_t index, VkPipelineStageFlagBits stage);
   void resize(VkExtent2D extent);
   void growTiles(uint32_t capacity);
@@ -139,6 +151,9 @@ class ComputeRaster {
   VkQueryPool queries_ = VK_NULL_HANDLE;  // kTimedSteps + 1 timestamps a slot
   std::array<bool, 2> queried_{false, false};
   bool timed_ = false;
+  bool countWork_ = false;
+  std::array<bool, 2> counted_{false, false};  // the slot's last frame counted its work
+  WorkCounts work_{};
   std::array<double, kTimedSteps> timings_{};
 };
 

@@ -91,10 +91,11 @@ VkPipeline createGraphicsPipeline(VkDevice device, const PipelineDesc& d) {
 }
 
 VkPipeline createComputePipeline(VkDevice device, std::span<const uint32_t> spirv, VkPipelineLayout layout,
-                                 int32_t specialization) {
+                                 int32_t specialization, int32_t specialization1) {
   VkShaderModule m = createShaderModule(device, spirv);
-  VkSpecializationMapEntry entry{0, 0, sizeof(int32_t)};
-  VkSpecializationInfo spec{1, &entry, sizeof specialization, &specialization};
+  VkSpecializationMapEntry entries[2] = {{0, 0, sizeof(int32_t)}, {1, sizeof(int32_t), sizeof(int32_t)}};
+  int32_t values[2] = {specialization, specialization1};
+  VkSpecializationInfo spec{specialization1 >= 0 ? 2u : 1u, entries, sizeof values, values};
   VkComputePipelineCreateInfo ci{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
   ci.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
   ci.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;

@@ -29,8 +29,9 @@ struct PipelineDesc {
 
 VkShaderModule createShaderModule(VkDevice device, std::span<const uint32_t> spirv);
 VkPipeline createGraphicsPipeline(VkDevice device, const PipelineDesc& desc);
-// specialization >= 0: the value of the shader's constant_id 0.
+// specialization >= 0: the value of the shader's constant_id 0; specialization1 (>= 0, with it)
+// that of constant_id 1.
 VkPipeline createComputePipeline(VkDevice device, std::span<const uint32_t> spirv, VkPipelineLayout layout,
-                                 int32_t specialization = -1);
+                                 int32_t specialization = -1, int32_t specialization1 = -1);
 
 }  // namespace oe::vk

@@ -1,5 +1,7 @@
 // Placed models drawn by the renderer (lavapipe, validation on): trees and a stag appear where
 // they stand, distant trees as impostors, grass as billboards; nothing else in the image moves.
+#include <cstdio>
+
 #include <gtest/gtest.h>
 
 #include <glm/geometric.hpp>
@@ -77,8 +79,10 @@ class ModelRender : public ::testing::TestWithParam<bool> {
     changed_ = mesh_->update(*scene_.world, MarchingCubes());
   }
   void TearDown() override { test::releaseExpectingNoValidationMessages(ctx_); }
-  // Renders the scene's instances (or none) from `cam`.
-  Image8 render(const Camera& cam, bool withInstances, render::FrameStats* stats = nullptr) {
+  // Renders the scene's instances (or none) from `cam`; with `work`, through the compute
+  // rasteriser, counting what it did.
+  Image8 render(const Camera& cam, bool withInstances, render::FrameStats* stats = nullptr,
+                render::ComputeRaster::WorkCounts* work = nullptr) {
     render::RendererOptions o = render::RendererOptions::forDevice(*ctx_);
     o.computeRaster = GetParam();
     if (o.computeRaster) o.msaa = VK_SAMPLE_COUNT_1_BIT;
@@ -94,7 +98,15 @@ class ModelRender : public ::testing::TestWithParam<bool> {
     render::FrameParams p;
     p.camera = cam;
     p.camera.aspect = float(kSize.width) / float(kSize.height);
+    if (work) {
+      // The counts of a frame are known two frames later.
+      EXPECT_TRUE(r.computeRaster());
+      if (!r.computeRaster()) return {};
+      r.computeRaster()->countWork(true);
+      for (int i = 0; i < 2; ++i) EXPECT_TRUE(r.render(p, target));
+    }
     EXPECT_TRUE(r.render(p, target));
+    if (work) *work = r.computeRaster()->lastWork();
     if (stats) *stats = r.lastFrame();
     return target.readPixels();
   }
@@ -181,6 +193,34 @@ TEST_P(ModelRender, ANearTreeFillsTheView) {
   auto m = diffMask(bare, with);
   size_t changed = countIn(m, 0, 0, int(kSize.width), int(kSize.height));
   EXPECT_GT(changed, size_t(kSize.width * kSize.height) / 2);
+}
+
+TEST_P(ModelRender, TreesBehindAWallChangeNothingAndTheirClustersAreSkipped) {
+  // A wall of terrain 5 m in front of the eye, 6 m high; a row of trees 20 to 30 m behind it, at
+  // the middle level (simplified meshes), which the wall hides whole.
+  glm::vec3 g = scene_.ground(0, 0);
+  for (int x = -40; x <= 40; ++x)
+    for (int z = -9; z <= -6; ++z)
+      for (int y = int(g.y) - 2; y <= int(g.y) + 6; ++y) scene_.world->set({x, y, z}, {kDensitySolid, 0});
+  changed_ = mesh_->update(*scene_.world, MarchingCubes());
+  for (int k = 0; k < 8; ++k)
+    ASSERT_TRUE(placeModel(scene_.refs(), {*scene_.catalog.indexOf(k % 2 ? "broadleaf" : "conifer"),
+                                           scene_.ground(-14.0f + 4.0f * float(k), -28.0f - float(k % 3)),
+                                           {0, 1, 0},
+                                           {0, 0, -1},
+                                           uint32_t(k)}));
+  Camera cam = Camera::lookAt(g + glm::vec3(0, 1.7f, 0), g + glm::vec3(0, 2.5f, -30), 60.0f, 1.6f);
+  render::FrameStats stats;
+  render::ComputeRaster::WorkCounts work;
+  Image8 bare = render(cam, false), with = render(cam, true, &stats, GetParam() ? &work : nullptr);
+  EXPECT_EQ(stats.instancesDrawn, 8u);  // in the view, so drawn: only the rasteriser finds them hidden
+  EXPECT_EQ(countIn(diffMask(bare, with), 0, 0, int(kSize.width), int(kSize.height)), 0u);
+  if (GetParam()) {
+    std::printf("clusters skipped %u, triangles set up %u, drawn %u\n", work.clustersSkipped,
+                work.trianglesSetUp, work.triangles);
+    EXPECT_GE(work.clustersSkipped, 8u);  // at least a cluster a tree
+    EXPECT_GT(work.trianglesSetUp, 0u);   // the wall's
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Raster, ModelRender, ::testing::Bool(), [](const ::testing::TestParamInfo<bool>& p) {

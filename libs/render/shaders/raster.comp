@@ -27,13 +27,15 @@ bool batchHidden(uint b) {
   return true;
 }
 
-void main() {
-  uint b = rp.range.x + gl_WorkGroupID.x + gl_WorkGroupID.y * gl_NumWorkGroups.x;
-  if (b >= rp.range.y) return;
-  if (batchHidden(b)) return;
+void drawBatch(uint b) {
+  if (batchHidden(b)) {
+    if (kCountWork != 0 && gl_LocalInvocationIndex == 0u) atomicAdd(work.x, 1u);
+    return;
+  }
   uint count = batches[b].w;
   for (uint local = gl_LocalInvocationID.x; local < count; local += 64u) {
     Tri t = setupTriangle(b, local);
+    if (kCountWork != 0) gWork.y++, gWork.z += t.corners != 0 ? 1u : 0u;
     for (int sub = 0; sub + 2 < t.corners; ++sub) {
       Edges e = setupEdges(t, sub);
       if (e.box.z < e.box.x || e.box.w < e.box.y) continue;
@@ -53,4 +55,11 @@ void main() {
       }
     }
   }
+}
+
+void main() {
+  uint b = rp.range.x + gl_WorkGroupID.x + gl_WorkGroupID.y * gl_NumWorkGroups.x;
+  if (b >= rp.range.y) return;
+  drawBatch(b);
+  countWork();
 }

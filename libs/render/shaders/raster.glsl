@@ -53,7 +53,24 @@ uint depthAt(uint index) { return depthBuffer[index]; }
 // Pass 1 stores the winning fragment's id (without 64-bit atomics), shade.comp its colour.
 layout(set = 2, binding = 6, std430) buffer Colour { uint colourBuffer[]; };
 // bigStart: where the tile pass of a phase after the first starts (the count listed before it).
-layout(set = 2, binding = 7, std430) buffer BigTiles { uint bigCount, bigCapacity, bigStart, bigPad; uvec4 bigTiles[]; };
+// work: what the frame did, counted with kCountWork (ComputeRaster::WorkCounts).
+layout(set = 2, binding = 7, std430) buffer BigTiles {
+  uint bigCount, bigCapacity, bigStart, bigPad;
+  uvec4 work;   // clusters skipped whole, triangles set up, of them drawn, tiles drawn
+  uvec4 work2;  // candidate pixels of small triangles, of tiles; fragments kept; padding
+  uvec4 bigTiles[];
+};
+// Counting the work (ComputeRaster::countWork) costs atomics; off, it compiles away.
+layout(constant_id = 1) const int kCountWork = 0;
+uvec4 gWork = uvec4(0u), gWork2 = uvec4(0u);  // this thread's share of work, work2
+void countWork() {
+  if (kCountWork == 0) return;
+  for (int i = 0; i < 4; ++i) {
+    if (gWork[i] != 0u) atomicAdd(work[i], gWork[i]);
+    if (gWork2[i] != 0u) atomicAdd(work2[i], gWork2[i]);
+  }
+}
+bool gInTile = false;  // the candidates counted are a tile's
 // The farthest depth (bits) of each 8x8-pixel block, then of each 32x32 block, after the phases
 // before this one (the occluders): a triangle nearer than none of them is hidden.
 layout(set = 2, binding = 8, std430) buffer Hzb { uint hzb[]; };
@@ -213,6 +230,8 @@ Tri setupTriangle(uint b, uint local) {
 
 // Screen-space set-up of sub-triangle `sub` (corners 0, sub+1, sub+2 of the clipped polygon).
 struct Edges {
+  vec2 v[3];             // corners in pixels (snapped to 1/256 pixel), for the inside test
+  float areaSign;        // of the corners' winding in framebuffer coordinates
   vec3 e0, e1;           // barycentrics l0, l1 as affine functions of the pixel centre
   vec3 z;                // depth at the corners
   vec3 invW;             // 1 / w at the corners
@@ -226,9 +245,13 @@ Edges setupEdges(Tri t, int sub) {
   e.c2 = sub + 2;
   vec2 size = vec2(rp.size.xy);
   vec4 a = t.clip[0], b = t.clip[e.c1], c = t.clip[e.c2];
-  vec2 p0 = (a.xy / a.w * 0.5 + 0.5) * size, p1 = (b.xy / b.w * 0.5 + 0.5) * size,
-       p2 = (c.xy / c.w * 0.5 + 0.5) * size;
+  // Snapped, so that a corner shared by triangles drawn in different shaders is the same point.
+  precise vec2 p0 = round((a.xy / a.w * 0.5 + 0.5) * size * 256.0) / 256.0,
+               p1 = round((b.xy / b.w * 0.5 + 0.5) * size * 256.0) / 256.0,
+               p2 = round((c.xy / c.w * 0.5 + 0.5) * size * 256.0) / 256.0;
+  e.v[0] = p0, e.v[1] = p1, e.v[2] = p2;
   float area = (p1.x - p0.x) * (p2.y - p0.y) - (p1.y - p0.y) * (p2.x - p0.x);
+  e.areaSign = area < 0.0 ? -1.0 : 1.0;
   e.box = ivec4(1, 1, 0, 0);
   if (abs(area) < 1e-12) return e;
   // l0 = cross(p2 - p1, p - p1) / area, l1 = cross(p0 - p2, p - p2) / area.
@@ -310,12 +333,28 @@ float nearestDepthIn(Edges e, ivec4 box) {
 float bayerAt(ivec2 p) { return bayer4(vec2(p)); }
 
 
+// Whether p is on the interior side of the triangle's edge from a to b. Both triangles that share
+// an edge evaluate it the same way (its ends in a fixed order, without contraction), so they get
+// the same value of opposite meaning, and a pixel centre on the edge goes to exactly one of them:
+// no cracks between them, and no pixel drawn twice.
+bool insideEdge(vec2 a, vec2 b, vec2 p, float areaSign) {
+  bool swap = a.x > b.x || (a.x == b.x && a.y > b.y);
+  vec2 lo = swap ? b : a, hi = swap ? a : b;
+  precise float e = (hi.x - lo.x) * (p.y - lo.y) - (hi.y - lo.y) * (p.x - lo.x);
+  float side = swap ? -areaSign : areaSign;  // the interior's sign, the edge taken from lo to hi
+  return e * side > 0.0 || (e == 0.0 && side > 0.0);
+}
+
 // Pass 0 keeps the nearest depth of the pixel's fragments that survive the alpha test and the
 // fades; pass 1 stores `id` (batch, triangle, sub-triangle) where this triangle's depth won.
 void rasterPixel(Tri t, Edges e, ivec2 p, uint id) {
-  vec3 pc = vec3(vec2(p) + 0.5, 1.0);
-  float l0 = dot(e.e0, pc), l1 = dot(e.e1, pc), l2 = 1.0 - l0 - l1;
-  if (l0 < 0.0 || l1 < 0.0 || l2 < 0.0) return;
+  if (kCountWork != 0) gWork2[gInTile ? 1 : 0]++;
+  vec2 centre = vec2(p) + 0.5;
+  if (!insideEdge(e.v[1], e.v[2], centre, e.areaSign) || !insideEdge(e.v[2], e.v[0], centre, e.areaSign) ||
+      !insideEdge(e.v[0], e.v[1], centre, e.areaSign))
+    return;
+  vec3 pc = vec3(centre, 1.0);
+  float l0 = max(dot(e.e0, pc), 0.0), l1 = max(dot(e.e1, pc), 0.0), l2 = max(1.0 - l0 - l1, 0.0);
   float z = l0 * e.z.x + l1 * e.z.y + l2 * e.z.z;
   if (z < 0.0 || z > 1.0) return;
   uint zb = floatBitsToUint(z);
@@ -340,6 +379,7 @@ void rasterPixel(Tri t, Edges e, ivec2 p, uint id) {
       if (alpha < 0.5) return;
     }
   }
+  if (kCountWork != 0) gWork2.z++;
 #ifdef OE_ATOMIC64
   atomicMin(depthBuffer[index], (uint64_t(zb) << 32u) | uint64_t(id));
 #else

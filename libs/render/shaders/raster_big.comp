@@ -8,6 +8,7 @@ const uint kRows = 4u;  // independent rows of 32 threads a workgroup
 layout(local_size_x = 32, local_size_y = 4) in;
 
 void main() {
+  gInTile = true;
   uint n = min(bigCount, bigCapacity), first = rp.range.w != 0u ? bigStart : 0u;
   for (uint i = first + gl_WorkGroupID.x * kRows + gl_LocalInvocationID.y; i < n; i += gl_NumWorkGroups.x * kRows) {
     uvec4 r = bigTiles[i];
@@ -22,9 +23,11 @@ void main() {
         if (!tileOverlaps(e, ivec2(tx, ty))) continue;
         ivec4 tile = ivec4(tx, ty, min(ivec2(tx, ty) + kBigTile - 1, end));
         if (hiddenBehindOccluders(tile, nearestDepthIn(e, tile))) continue;
+        if (kCountWork != 0 && gl_LocalInvocationID.x == 0u) gWork.w++;
         int x = tx + int(gl_LocalInvocationID.x);
         if (x > end.x) continue;
         for (int y = ty; y < ty + kBigTile && y <= end.y; ++y) rasterPixel(t, e, ivec2(x, y), id);
       }
   }
+  countWork();
 }
