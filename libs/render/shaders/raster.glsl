@@ -423,6 +423,26 @@ vec3 shadePixel(Tri t, Edges e, ivec2 p) {
 
 uint fragmentId(uint batch, uint local, int sub) { return (batch << 9u) | (local << 1u) | uint(sub); }
 
+// The first and last rows of column `column` within [y0, y1] whose pixel centres the edges may
+// leave inside, one more either side against rounding (rasterPixel tests the edges exactly); none
+// when the last is before the first. A tile's column then costs what the triangle covers of it.
+ivec2 columnSpan(Edges e, int column, int y0, int y1) {
+  vec3 e2 = vec3(0.0, 0.0, 1.0) - e.e0 - e.e1;
+  float px = float(column) + 0.5, lo = float(y0), hi = float(y1) + 1.0;
+  for (int i = 0; i < 3; ++i) {
+    vec3 c = i == 0 ? e.e0 : (i == 1 ? e.e1 : e2);
+    float rest = c.x * px + c.z;  // l = c.y * y + rest >= 0
+    if (abs(c.y) < 1e-12) {
+      if (rest < 0.0) hi = lo - 1.0;
+    } else if (c.y > 0.0) {
+      lo = max(lo, -rest / c.y);
+    } else {
+      hi = min(hi, -rest / c.y);
+    }
+  }
+  return ivec2(max(int(floor(lo - 0.5)), y0), min(int(ceil(hi - 0.5)), y1));
+}
+
 // Every pixel of a sub-triangle in one thread, row by row over the span its edges leave (so the
 // cost follows the covered area, not the bounding box).
 void rasterSpans(Tri t, Edges e, uint id) {

@@ -1,6 +1,7 @@
 #version 450
-// The blocks listed by raster.comp: 32 threads a block (a column of pixels each), so that the
-// triangle's set-up is done once per block by a single row of threads, not once per pixel group.
+// The blocks listed by raster.comp: 32 threads a block (a column of pixels each, over the rows
+// that the triangle covers of it in each 32x32 tile), so that the triangle's set-up is done once
+// per block by a single row of threads, not once per pixel group.
 // A fixed number of workgroups walks the list (its length is only known on the GPU).
 #include "raster.glsl"
 
@@ -26,7 +27,8 @@ void main() {
         if (kCountWork != 0 && gl_LocalInvocationID.x == 0u) gWork.w++;
         int x = tx + int(gl_LocalInvocationID.x);
         if (x > end.x) continue;
-        for (int y = ty; y < ty + kBigTile && y <= end.y; ++y) rasterPixel(t, e, ivec2(x, y), id);
+        ivec2 rows = columnSpan(e, x, ty, min(ty + kBigTile - 1, end.y));
+        for (int y = rows.x; y <= rows.y; ++y) rasterPixel(t, e, ivec2(x, y), id);
       }
   }
   countWork();
