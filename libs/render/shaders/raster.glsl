@@ -423,9 +423,13 @@ vec3 shadePixel(Tri t, Edges e, ivec2 p) {
 
 uint fragmentId(uint batch, uint local, int sub) { return (batch << 9u) | (local << 1u) | uint(sub); }
 
+// How far (pixels) a span's ends, found from the barycentric functions, may be off the exact edge
+// test's: their rounding at coordinates of a few thousand pixels is far below this.
+const float kSpanSlack = 1.0 / 64.0;
+
 // The first and last rows of column `column` within [y0, y1] whose pixel centres the edges may
-// leave inside, one more either side against rounding (rasterPixel tests the edges exactly); none
-// when the last is before the first. A tile's column then costs what the triangle covers of it.
+// leave inside, with kSpanSlack pixels either side against rounding (rasterPixel tests the edges
+// exactly); none when the last is before the first. A tile's column then costs what the triangle covers of it.
 ivec2 columnSpan(Edges e, int column, int y0, int y1) {
   vec3 e2 = vec3(0.0, 0.0, 1.0) - e.e0 - e.e1;
   float px = float(column) + 0.5, lo = float(y0), hi = float(y1) + 1.0;
@@ -440,7 +444,7 @@ ivec2 columnSpan(Edges e, int column, int y0, int y1) {
       hi = min(hi, -rest / c.y);
     }
   }
-  return ivec2(max(int(floor(lo - 0.5)), y0), min(int(ceil(hi - 0.5)), y1));
+  return ivec2(max(int(ceil(lo - 0.5 - kSpanSlack)), y0), min(int(floor(hi - 0.5 + kSpanSlack)), y1));
 }
 
 // Every pixel of a sub-triangle in one thread, row by row over the span its edges leave (so the
@@ -460,9 +464,9 @@ void rasterSpans(Tri t, Edges e, uint id) {
         hi = min(hi, -rest / c.x);
       }
     }
-    // Pixel centres x + 0.5 in [lo, hi], one more either side against rounding (rasterPixel tests
+    // Pixel centres x + 0.5 in [lo, hi], with slack against rounding (rasterPixel tests
     // the edges exactly).
-    int x0 = max(int(floor(lo - 0.5)), e.box.x), x1 = min(int(ceil(hi - 0.5)), e.box.z);
+    int x0 = max(int(ceil(lo - 0.5 - kSpanSlack)), e.box.x), x1 = min(int(floor(hi - 0.5 + kSpanSlack)), e.box.z);
     for (int x = x0; x <= x1; ++x) rasterPixel(t, e, ivec2(x, y), id);
   }
 }
