@@ -13,7 +13,8 @@ layout(local_size_x = 64) in;
 bool batchHidden(uint b) {
   ivec4 box;
   float zNear;
-  if (!clusterBounds(b, box, zNear)) return false;
+  int known = clusterBounds(b, box, zNear);
+  if (known != kClusterInView) return known == kClusterOutside;
   if (box.z < box.x || box.w < box.y) return true;
   if (rp.range.z == 0u) return false;
   int level = max(box.z - box.x, box.w - box.y) < 64 ? 0 : 1, shift = level == 0 ? 3 : 5;

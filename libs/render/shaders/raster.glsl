@@ -293,30 +293,39 @@ bool hiddenBehindOccluders(ivec4 box, float z) {
       if (hzb[base + uint(y) * width + uint(x)] >= zb) return false;
   return true;
 }
-// The pixels (inclusive, clamped to the image; empty when it is off screen) and the nearest depth
-// of batch b's cluster, from the cube around its bounding sphere (the extremes of depth and of
-// screen position over a box in front of the eye are at its corners). False where the batch is
-// no mesh cluster or its cube reaches behind the near plane: then it cannot be judged whole.
-bool clusterBounds(uint b, out ivec4 box, out float zNear) {
+// What is known of batch b's cluster as a whole, from its bounding sphere: kClusterUnknown (the
+// batch is no mesh cluster, or the cube around the sphere reaches behind the near plane),
+// kClusterOutside (the sphere lies outside the view volume), or kClusterInView with its pixels
+// (inclusive, clamped to the image; empty when it is off screen) and its nearest depth, from the
+// cube's corners (the extremes of depth and of screen position over a box in front of the eye
+// are at its corners).
+const int kClusterUnknown = 0, kClusterOutside = 1, kClusterInView = 2;
+int clusterBounds(uint b, out ivec4 box, out float zNear) {
   uvec4 batch = batches[b];
   Draw d = draws[batch.x];
-  if (d.info.x != kMesh || d.addr.y == 0u) return false;
+  if (d.info.x != kMesh || d.addr.y == 0u) return kClusterUnknown;
   vec4 sphere = clusters[d.addr.x + batch.z / 256u];
   vec4 posScale = instances[3u * batch.y], rotation = instances[3u * batch.y + 1u];
   vec3 c = posScale.xyz + rotateByQuat(rotation, sphere.xyz * posScale.w);
   float r = sphere.w * posScale.w;
+  // The view volume's planes from the rows of viewProj (x and y within [-w, w], z within [0, w]).
+  mat4 rows = transpose(frame.viewProj);
+  vec4 planes[6] = vec4[6](rows[3] + rows[0], rows[3] - rows[0], rows[3] + rows[1], rows[3] - rows[1], rows[2],
+                           rows[3] - rows[2]);
+  for (int i = 0; i < 6; ++i)
+    if (dot(planes[i].xyz, c) + planes[i].w < -r * length(planes[i].xyz)) return kClusterOutside;
   vec2 lo = vec2(1e30), hi = vec2(-1e30);
   zNear = 1.0;
   for (int i = 0; i < 8; ++i) {
     vec3 corner = c + r * vec3((i & 1) != 0 ? 1.0 : -1.0, (i & 2) != 0 ? 1.0 : -1.0, (i & 4) != 0 ? 1.0 : -1.0);
     vec4 q = frame.viewProj * vec4(corner, 1.0);
-    if (q.w <= 1e-6 || q.z < 0.0) return false;
+    if (q.w <= 1e-6 || q.z < 0.0) return kClusterUnknown;
     vec2 s = (q.xy / q.w * 0.5 + 0.5) * vec2(rp.size.xy);
     lo = min(lo, s), hi = max(hi, s);
     zNear = min(zNear, q.z / q.w);
   }
   box = ivec4(max(ivec2(floor(lo)), ivec2(0)), min(ivec2(ceil(hi)), ivec2(rp.size.xy) - 1));
-  return true;
+  return kClusterInView;
 }
 
 float nearestDepth(Edges e) { return min(e.z.x, min(e.z.y, e.z.z)); }
