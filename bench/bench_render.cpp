@@ -5,7 +5,7 @@
 //   bench_render [--size WxH] [--msaa N] [--cheap 0|1] [--lod DETAIL,IMPOSTOR,GRASS] [--raster
 //   compute|pipeline]
 //                [--scale N] [--shade resolve|pass] [--smooth 0|1] [--small PIXELS] [--big-groups N]
-//                [--benchmark_* options]
+//                [--phases METRES,...] [--benchmark_* options]
 // (defaults: RendererOptions::forDevice)
 #include <algorithm>
 #include <array>
@@ -46,6 +46,7 @@ float gLod[3] = {0, 0, 0};       // detail, impostor and grass distances (0: the
 int gRaster = -1;                // < 0: the device default; 0 graphics pipeline; 1 compute rasteriser
 int gScale = 0;                  // compute rasteriser samples per pixel along each axis (0: the default)
 int gSmall = 0, gBigGroups = 0;  // compute rasteriser tuning (0: its defaults)
+const char* gPhases = nullptr;   // --phases M,M,...: the compute rasteriser's phase ends (metres)
 int gSmooth = -1;                // < 0: the default; else edge smoothing at one sample a pixel off (0) or on
 int gShade = -1;                 // < 0: the default; 1 shading in the resolve; 0 in a pass of its own
 
@@ -78,6 +79,17 @@ Scene& scene() {
     if (gScale > 0) o.computeScale = uint32_t(gScale);
     if (gShade >= 0) o.computeShadeInResolve = gShade == 1;
     if (gSmooth >= 0) o.computeSmoothEdges = gSmooth != 0;
+    if (gPhases) {
+      o.computePhaseMetres.clear();
+      for (const char* q = gPhases; *q;) {
+        char* end = nullptr;
+        float m = std::strtof(q, &end);
+        if (end == q) break;
+        if (m > 0 && (o.computePhaseMetres.empty() || m > o.computePhaseMetres.back()))
+          o.computePhaseMetres.push_back(m);
+        q = *end == ',' ? end + 1 : end;
+      }
+    }
     std::printf("levels: full mesh to %.0f m, simplified to %.0f m, grass to %.0f m\n", o.detailDistance,
                 o.impostorDistance, o.grassDistance);
     std::printf("options: %s, %s sampling\n",
@@ -287,6 +299,7 @@ int main(int argc, char** argv) {
   if (const char* v = takeOption(argc, argv, "--smooth")) gSmooth = std::atoi(v);
   if (const char* v = takeOption(argc, argv, "--shade")) gShade = std::strcmp(v, "resolve") == 0 ? 1 : 0;
   if (const char* v = takeOption(argc, argv, "--cheap")) gCheap = std::atoi(v);
+  gPhases = takeOption(argc, argv, "--phases");
   benchmark::Initialize(&argc, argv);
   oe::bench::RecordingReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);

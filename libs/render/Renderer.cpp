@@ -682,12 +682,13 @@ void Renderer::listComputeWork() {
   // Nearest first, in phases that each hide what lies behind them from the next: the terrain and
   // the full-detail meshes nearer than the first distance, those in each band up to the next, the
   // remaining full-detail meshes, then the rest.
-  constexpr float kPhaseMetres[] = {6.0f, 12.0f, 1e30f};
+  std::vector<float> phaseEnds = opt_.computePhaseMetres;
+  phaseEnds.push_back(1e30f);
   auto fullDetail = [](const ModelDraw& d) {
     return d.indexed && (int(d.push.shape.x) & int(flags::kFadeIn)) == 0;
   };
   float nearer = 0.0f;
-  for (float farther : kPhaseMetres) {
+  for (float farther : phaseEnds) {
     auto inBand = [&](uint32_t i) {
       float d = glm::distance(glm::vec3(stream_[i].posScale), lastEye_);
       return d >= nearer && d < farther;

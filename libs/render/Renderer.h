@@ -7,6 +7,7 @@
 #include <optional>
 #include <set>
 #include <span>
+#include <vector>
 
 #include <glm/vec4.hpp>
 
@@ -40,6 +41,11 @@ struct RendererOptions {
   uint32_t computeScale = 2;
   bool computeShadeInResolve = false;  // ComputeRaster's shadeInResolve (OE_RASTER_SHADE=resolve)
   bool computeSmoothEdges = true;      // at computeScale 1: edges smoothed in the resolve
+  // The compute rasteriser draws the terrain and the full-detail models nearest first, in phases
+  // that end at these distances (metres, rising); each phase hides what lies behind it from the
+  // later ones. Everything else comes last. Doubling distances: in a forest, the trees a few
+  // metres away hide most of those behind them (bench/RESULTS.md).
+  std::vector<float> computePhaseMetres = {2.0f, 4.0f, 8.0f, 16.0f};
 
   // Defaults for this device: GPUs get the above; CPU devices (lavapipe), where every texture
   // sample is expensive and both sides of a branch run, get no MSAA, cheap sampling, a nearer
