@@ -328,8 +328,8 @@ void ComputeRaster::record(VkCommandBuffer cmd, uint32_t slot, VkExtent2D extent
   // The previous frame may still read the shared buffers and the output image.
   computeBarrier(cmd, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT, 0, VK_PIPELINE_STAGE_TRANSFER_BIT, 0);
   vkCmdFillBuffer(cmd, depth_.buffer, 0, VK_WHOLE_SIZE, 0xFFFFFFFFu);
-  uint32_t start[kTileHeader / 4] = {0, tileCapacity_};
-  vkCmdUpdateBuffer(cmd, tiles_.buffer, 0, sizeof start, start);
+  uint32_t reset[kTileHeader / 4] = {0, tileCapacity_};
+  vkCmdUpdateBuffer(cmd, tiles_.buffer, 0, sizeof reset, reset);
   computeBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT,
                  VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
                  VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT);
