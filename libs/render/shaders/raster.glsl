@@ -436,46 +436,31 @@ uint fragmentId(uint batch, uint local, int sub) { return (batch << 9u) | (local
 // test's: their rounding at coordinates of a few thousand pixels is far below this.
 const float kSpanSlack = 1.0 / 64.0;
 
-// The first and last rows of column `column` within [y0, y1] whose pixel centres the edges may
-// leave inside, with kSpanSlack pixels either side against rounding (rasterPixel tests the edges
-// exactly); none when the last is before the first. A tile's column then costs what the triangle covers of it.
-ivec2 columnSpan(Edges e, int column, int y0, int y1) {
+// The first and last pixels, within [first, last], of the row (alongX) or column at pixel `at`
+// whose centres the edges may leave inside, with kSpanSlack against rounding (rasterPixel tests
+// the edges exactly); none when the last is before the first. A span then costs what the
+// triangle covers of it, not its bounding box.
+ivec2 spanOf(Edges e, bool alongX, int at, int first, int last) {
   vec3 e2 = vec3(0.0, 0.0, 1.0) - e.e0 - e.e1;
-  float px = float(column) + 0.5, lo = float(y0), hi = float(y1) + 1.0;
+  float centre = float(at) + 0.5, lo = float(first), hi = float(last) + 1.0;
   for (int i = 0; i < 3; ++i) {
     vec3 c = i == 0 ? e.e0 : (i == 1 ? e.e1 : e2);
-    float rest = c.x * px + c.z;  // l = c.y * y + rest >= 0
-    if (abs(c.y) < 1e-12) {
+    float slope = alongX ? c.x : c.y, rest = (alongX ? c.y : c.x) * centre + c.z;  // slope * u + rest >= 0
+    if (abs(slope) < 1e-12) {
       if (rest < 0.0) hi = lo - 1.0;
-    } else if (c.y > 0.0) {
-      lo = max(lo, -rest / c.y);
+    } else if (slope > 0.0) {
+      lo = max(lo, -rest / slope);
     } else {
-      hi = min(hi, -rest / c.y);
+      hi = min(hi, -rest / slope);
     }
   }
-  return ivec2(max(int(ceil(lo - 0.5 - kSpanSlack)), y0), min(int(floor(hi - 0.5 + kSpanSlack)), y1));
+  return ivec2(max(int(ceil(lo - 0.5 - kSpanSlack)), first), min(int(floor(hi - 0.5 + kSpanSlack)), last));
 }
 
-// Every pixel of a sub-triangle in one thread, row by row over the span its edges leave (so the
-// cost follows the covered area, not the bounding box).
+// Every pixel of a sub-triangle in one thread, row by row over the span its edges leave.
 void rasterSpans(Tri t, Edges e, uint id) {
-  vec3 e2 = vec3(0.0, 0.0, 1.0) - e.e0 - e.e1;
   for (int y = e.box.y; y <= e.box.w; ++y) {
-    float py = float(y) + 0.5, lo = float(e.box.x), hi = float(e.box.z) + 1.0;
-    for (int i = 0; i < 3; ++i) {
-      vec3 c = i == 0 ? e.e0 : (i == 1 ? e.e1 : e2);
-      float rest = c.y * py + c.z;  // l = c.x * x + rest >= 0
-      if (abs(c.x) < 1e-12) {
-        if (rest < 0.0) hi = lo - 1.0;
-      } else if (c.x > 0.0) {
-        lo = max(lo, -rest / c.x);
-      } else {
-        hi = min(hi, -rest / c.x);
-      }
-    }
-    // Pixel centres x + 0.5 in [lo, hi], with slack against rounding (rasterPixel tests
-    // the edges exactly).
-    int x0 = max(int(ceil(lo - 0.5 - kSpanSlack)), e.box.x), x1 = min(int(floor(hi - 0.5 + kSpanSlack)), e.box.z);
-    for (int x = x0; x <= x1; ++x) rasterPixel(t, e, ivec2(x, y), id);
+    ivec2 span = spanOf(e, true, y, e.box.x, e.box.z);
+    for (int x = span.x; x <= span.y; ++x) rasterPixel(t, e, ivec2(x, y), id);
   }
 }

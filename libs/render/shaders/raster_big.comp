@@ -27,7 +27,7 @@ void main() {
         if (kCountWork != 0 && gl_LocalInvocationID.x == 0u) gWork.w++;
         int x = tx + int(gl_LocalInvocationID.x);
         if (x > end.x) continue;
-        ivec2 rows = columnSpan(e, x, ty, min(ty + kBigTile - 1, end.y));
+        ivec2 rows = spanOf(e, false, x, ty, min(ty + kBigTile - 1, end.y));
         for (int y = rows.x; y <= rows.y; ++y) rasterPixel(t, e, ivec2(x, y), id);
       }
   }
