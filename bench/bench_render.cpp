@@ -224,8 +224,12 @@ void BM_FrameNature(benchmark::State& state) {
     glm::vec3 eye = g->point + glm::vec3(0, 3, 0);
     p.camera = oe::Camera::lookAt(eye, eye + glm::vec3(40, -2, -60), 60.0f, 16.0f / 9.0f);
   }
-  for (int i = 0; i < 3; ++i) s.renderer->render(p, *s.target);
-  s.renderer->waitIdle();
+  // Three frames, finished: both frame slots used, and the results of the first one read back.
+  auto drawThree = [&] {
+    for (int i = 0; i < 3; ++i) s.renderer->render(p, *s.target);
+    s.renderer->waitIdle();
+  };
+  drawThree();
   for (auto _ : state) s.renderer->render(p, *s.target);
   s.renderer->waitIdle();
   const oe::render::FrameStats& st = s.renderer->lastFrame();
@@ -241,8 +245,7 @@ void BM_FrameNature(benchmark::State& state) {
     // GPU time of the compute rasteriser's steps (ms), from frames drawn after the timed loop:
     // reading timestamps may serialise the host and the device, so the loop runs without them.
     r->timeSteps(true);
-    for (int i = 0; i < 3; ++i) s.renderer->render(p, *s.target);
-    s.renderer->waitIdle();
+    drawThree();
     r->timeSteps(false);
     // One name a timed step: a step added to ComputeRaster without a name here does not compile.
     const std::array<const char*, oe::render::ComputeRaster::kTimedSteps> names = {
@@ -255,8 +258,7 @@ void BM_FrameNature(benchmark::State& state) {
     state.counters["gpu_ms"] = total;
     // The work done, counted in frames of its own (counting slows them).
     r->countWork(true);
-    for (int i = 0; i < 3; ++i) s.renderer->render(p, *s.target);
-    s.renderer->waitIdle();
+    drawThree();
     r->countWork(false);
     const oe::render::ComputeRaster::WorkCounts& w = r->lastWork();
     state.counters["work_clusters_skipped"] = double(w.clustersSkipped);
