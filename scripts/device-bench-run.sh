@@ -24,6 +24,8 @@ export LD_LIBRARY_PATH=$PWD/lib2
 filter='BM_FrameNature|BM_Frame/'
 bin=./bench_render
 bench() {
+  # Leave the device call's limit (600 s) time to bring the results back.
+  if ((SECONDS > ${BENCH_BUDGET_S:-470})); then echo "== skipped (time): $*" | tee -a "$out"; return; fi
   echo "== $bin $*" | tee -a "$out"
   timeout 75 $bin --size 1920x1080 "$@" --benchmark_filter="$filter" \
     --benchmark_min_time=1 --benchmark_format=csv 2>&1 | grep -v '^$' | tee -a "$out"
