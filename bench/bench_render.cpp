@@ -5,7 +5,7 @@
 //   bench_render [--size WxH] [--msaa N] [--cheap 0|1] [--lod DETAIL,IMPOSTOR,GRASS] [--raster
 //   compute|pipeline]
 //                [--scale N] [--shade resolve|pass] [--smooth 0|1] [--small PIXELS] [--big-groups N]
-//                [--phases METRES,...] [--benchmark_* options]
+//                [--rows together|own] [--phases METRES,...] [--benchmark_* options]
 // (defaults: RendererOptions::forDevice)
 #include <algorithm>
 #include <array>
@@ -40,15 +40,15 @@ struct Scene {
 };
 
 VkExtent2D gSize{1280, 720};
-int gMsaa = 0;                   // 0: the device default
-int gCheap = -1;                 // < 0: the device default
-float gLod[3] = {0, 0, 0};       // detail, impostor and grass distances (0: the device default)
-int gRaster = -1;                // < 0: the device default; 0 graphics pipeline; 1 compute rasteriser
-int gScale = 0;                  // compute rasteriser samples per pixel along each axis (0: the default)
-int gSmall = 0, gBigGroups = 0;  // compute rasteriser tuning (0: its defaults)
-const char* gPhases = nullptr;   // --phases M,M,...: the compute rasteriser's phase ends (metres)
-int gSmooth = -1;                // < 0: the default; else edge smoothing at one sample a pixel off (0) or on
-int gShade = -1;                 // < 0: the default; 1 shading in the resolve; 0 in a pass of its own
+int gMsaa = 0;              // 0: the device default
+int gCheap = -1;            // < 0: the device default
+float gLod[3] = {0, 0, 0};  // detail, impostor and grass distances (0: the device default)
+int gRaster = -1;           // < 0: the device default; 0 graphics pipeline; 1 compute rasteriser
+int gScale = 0;             // compute rasteriser samples per pixel along each axis (0: the default)
+int gSmall = 0, gBigGroups = 0, gRows = 0;  // compute rasteriser tuning (0: its defaults)
+const char* gPhases = nullptr;              // --phases M,M,...: the compute rasteriser's phase ends (metres)
+int gSmooth = -1;  // < 0: the default; else edge smoothing at one sample a pixel off (0) or on
+int gShade = -1;   // < 0: the default; 1 shading in the resolve; 0 in a pass of its own
 
 Scene& scene() {
   static Scene s = [] {
@@ -72,7 +72,7 @@ Scene& scene() {
     if (gLod[0] > 0) o.detailDistance = gLod[0];
     if (gLod[1] > 0) o.impostorDistance = gLod[1];
     if (gLod[2] > 0) o.grassDistance = gLod[2];
-    if (gRaster >= 0) o.computeRaster = gRaster == 1 && sc.ctx->bufferDeviceAddress();
+    if (gRaster >= 0) o.computeRaster = gRaster == 1 && sc.ctx->computeRasterSupported();
     if (!o.computeRaster && !gMsaa && sc.ctx->properties().deviceType != VK_PHYSICAL_DEVICE_TYPE_CPU)
       o.msaa = oe::render::RendererOptions{}.msaa;  // the pipeline's GPU default
     if (o.computeRaster) o.msaa = VK_SAMPLE_COUNT_1_BIT;
@@ -104,7 +104,7 @@ Scene& scene() {
                 o.cheapSampling ? "cheap" : "full tri-planar");
     sc.renderer = std::make_unique<oe::render::Renderer>(*sc.ctx, o);
     if (oe::render::ComputeRaster* r = sc.renderer->computeRaster())
-      r->tune(uint32_t(std::max(gSmall, 0)), uint32_t(std::max(gBigGroups, 0)));
+      r->tune(uint32_t(std::max(gSmall, 0)), uint32_t(std::max(gBigGroups, 0)), uint32_t(std::max(gRows, 0)));
     sc.target = std::make_unique<oe::render::OffscreenTarget>(*sc.ctx, gSize);
     sc.renderer->updateChunks(*sc.world, *sc.mesh, sc.chunks);
     glm::vec3 lo(b.min), hi(b.max), size = hi - lo, c = 0.5f * (lo + hi);
@@ -298,6 +298,7 @@ int main(int argc, char** argv) {
   if (const char* v = takeOption(argc, argv, "--scale")) gScale = std::atoi(v);
   if (const char* v = takeOption(argc, argv, "--small")) gSmall = std::atoi(v);
   if (const char* v = takeOption(argc, argv, "--big-groups")) gBigGroups = std::atoi(v);
+  if (const char* v = takeOption(argc, argv, "--rows")) gRows = std::strcmp(v, "together") == 0 ? 1 : 2;
   if (const char* v = takeOption(argc, argv, "--smooth")) gSmooth = std::atoi(v);
   if (const char* v = takeOption(argc, argv, "--shade")) gShade = std::strcmp(v, "resolve") == 0 ? 1 : 0;
   if (const char* v = takeOption(argc, argv, "--cheap")) gCheap = std::atoi(v);

@@ -32,15 +32,16 @@ bench() {
 }
 bench --raster pipeline
 bench --raster compute --scale 1
+# An earlier build, where one was bundled beside it (to time a change on the same card).
+if [[ -x ./bench_render_prev ]]; then bin=./bench_render_prev bench --raster compute --scale 1; fi
 bench --raster compute --scale 2
 bench --raster compute --scale 2 --shade resolve
 if [[ ${1:-quick} == sweep ]]; then
+  bench --raster compute --scale 1 --rows own
   bench --raster compute --scale 1 --smooth 0
   bench --raster compute --scale 1 --shade resolve
   for s in 32 128; do bench --raster compute --scale 1 --small "$s"; done
   for g in 512 8192; do bench --raster compute --scale 1 --big-groups "$g"; done
   for p in 6,12 4,8,16; do bench --raster compute --scale 1 --phases "$p"; done
-  # An earlier build, where one was bundled beside it (to time a change on the same card).
-  if [[ -x ./bench_render_prev ]]; then bin=./bench_render_prev bench --raster compute --scale 1; fi
 fi
 exit 0

@@ -163,6 +163,7 @@ ComputeRaster::ComputeRaster(const vk::VulkanContext& ctx, VkDescriptorSetLayout
   // A CPU device runs few workgroups at once; a GPU wants enough to fill every processor.
   bool cpu = ctx.properties().deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU;
   bigWorkgroups_ = cpu ? 16 : 2048;
+  uniformRows_ = !cpu;
   VkQueryPoolCreateInfo qi{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
   qi.queryType = VK_QUERY_TYPE_TIMESTAMP;
   qi.queryCount = 2 * (kTimedSteps + 1);
@@ -175,8 +176,11 @@ void ComputeRaster::createRasterPipelines() {
   vkDestroyPipeline(dev, small_, nullptr);
   vkDestroyPipeline(dev, big_, nullptr);
   int32_t count = countWork_ ? 1 : 0;
+  // A thread a triangle on a GPU; a CPU device runs a 64-thread workgroup faster (fewer threads'
+  // state to keep), each thread taking 4 of a batch's triangles.
+  const int32_t small[3] = {0, count, ctx_.properties().deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU ? 64 : 256};
   small_ = vk::createComputePipeline(dev, atomic64_ ? std::span<const uint32_t>(kRasterComp64) : kRasterComp,
-                                     layout_, 0, count);
+                                     layout_, small);
   big_ = vk::createComputePipeline(
       dev, atomic64_ ? std::span<const uint32_t>(kRasterBigComp64) : kRasterBigComp, layout_, 0, count);
 }
@@ -326,7 +330,9 @@ void ComputeRaster::record(VkCommandBuffer cmd, uint32_t slot, VkExtent2D extent
   vkUpdateDescriptorSets(ctx_.device(), kBindings, w, 0, nullptr);
 
   // The previous frame may still read the shared buffers and the output image.
-  computeBarrier(cmd, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT, 0, VK_PIPELINE_STAGE_TRANSFER_BIT, 0);
+  computeBarrier(cmd, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT,
+                 VK_ACCESS_SHADER_WRITE_BIT | VK_ACCESS_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT,
+                 VK_ACCESS_TRANSFER_WRITE_BIT);
   vkCmdFillBuffer(cmd, depth_.buffer, 0, VK_WHOLE_SIZE, 0xFFFFFFFFu);
   uint32_t reset[kTileHeader / 4] = {0, tileCapacity_};
   vkCmdUpdateBuffer(cmd, tiles_.buffer, 0, sizeof reset, reset);
@@ -340,9 +346,10 @@ void ComputeRaster::record(VkCommandBuffer cmd, uint32_t slot, VkExtent2D extent
   timestamp(cmd, slot, 0, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
   uint32_t n = uint32_t(lists.batches.size());
   auto push = [&](uint32_t pass, glm::uvec4 range) {
-    RasterPush p{{internal.width, internal.height, pass, n},
-                 {pixelFootprint / float(scale_), float(bigWorkgroups_), float(smallLimit_), float(scale_)},
-                 range};
+    RasterPush p{
+        {internal.width, internal.height, pass, n},
+        {pixelFootprint / float(scale_), uniformRows_ ? 1.0f : 0.0f, float(smallLimit_), float(scale_)},
+        range};
     vkCmdPushConstants(cmd, layout_, kStages, 0, sizeof p, &p);
   };
   auto shaderBarrier = [&] {
@@ -373,6 +380,7 @@ void ComputeRaster::record(VkCommandBuffer cmd, uint32_t slot, VkExtent2D extent
   uint32_t first = 0;
   for (size_t phase : lists.phaseEnds) {
     uint32_t last = uint32_t(std::clamp<size_t>(phase, first, n));
+    if (last == first) continue;  // nothing drawn: the pyramid and bigStart still hold
     draw(0, first, last, first > 0, first > 0, 0);
     first = last;
     for (uint32_t level = 0; level < 2; ++level) {
@@ -432,6 +440,9 @@ void ComputeRaster::resolve(VkCommandBuffer cmd, uint32_t slot, VkImage target, 
                  VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_READ_BIT);
   VkBufferCopy count{0, 0, kTileHeader};
   vkCmdCopyBuffer(cmd, tiles_.buffer, slots_[slot].tileCount.buffer, 1, &count);
+  // Read on the host once the frame's fence has signalled.
+  computeBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT,
+                 VK_PIPELINE_STAGE_HOST_BIT, VK_ACCESS_HOST_READ_BIT);
 }
 
 }  // namespace oe::render

@@ -1,5 +1,7 @@
 #include "render/Pipelines.h"
 
+#include <vector>
+
 #include "render/VkCheck.h"
 
 namespace oe::vk {
@@ -91,23 +93,32 @@ VkPipeline createGraphicsPipeline(VkDevice device, const PipelineDesc& d) {
 }
 
 VkPipeline createComputePipeline(VkDevice device, std::span<const uint32_t> spirv, VkPipelineLayout layout,
-                                 int32_t specialization, int32_t specialization1) {
+                                 std::span<const int32_t> constants) {
   VkShaderModule m = createShaderModule(device, spirv);
-  VkSpecializationMapEntry entries[2] = {{0, 0, sizeof(int32_t)}, {1, sizeof(int32_t), sizeof(int32_t)}};
-  int32_t values[2] = {specialization, specialization1};
-  VkSpecializationInfo spec{specialization1 >= 0 ? 2u : 1u, entries, sizeof values, values};
+  std::vector<VkSpecializationMapEntry> entries;
+  for (uint32_t i = 0; i < constants.size(); ++i)
+    entries.push_back({i, uint32_t(i * sizeof(int32_t)), sizeof(int32_t)});
+  VkSpecializationInfo spec{uint32_t(entries.size()), entries.data(), constants.size_bytes(),
+                            constants.data()};
   VkComputePipelineCreateInfo ci{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
   ci.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
   ci.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
   ci.stage.module = m;
   ci.stage.pName = "main";
-  if (specialization >= 0) ci.stage.pSpecializationInfo = &spec;
+  if (!constants.empty()) ci.stage.pSpecializationInfo = &spec;
   ci.layout = layout;
   VkPipeline p;
   VkResult r = vkCreateComputePipelines(device, VK_NULL_HANDLE, 1, &ci, nullptr, &p);
   vkDestroyShaderModule(device, m, nullptr);
   if (r != VK_SUCCESS) fail(r, "vkCreateComputePipelines");
   return p;
+}
+
+VkPipeline createComputePipeline(VkDevice device, std::span<const uint32_t> spirv, VkPipelineLayout layout,
+                                 int32_t specialization, int32_t specialization1) {
+  int32_t values[2] = {specialization, specialization1};
+  size_t n = specialization < 0 ? 0 : specialization1 < 0 ? 1 : 2;
+  return createComputePipeline(device, spirv, layout, std::span<const int32_t>(values, n));
 }
 
 }  // namespace oe::vk

@@ -29,6 +29,9 @@ struct PipelineDesc {
 
 VkShaderModule createShaderModule(VkDevice device, std::span<const uint32_t> spirv);
 VkPipeline createGraphicsPipeline(VkDevice device, const PipelineDesc& desc);
+// constants[i]: the value of the shader's constant_id i.
+VkPipeline createComputePipeline(VkDevice device, std::span<const uint32_t> spirv, VkPipelineLayout layout,
+                                 std::span<const int32_t> constants);
 // specialization >= 0: the value of the shader's constant_id 0; specialization1 (>= 0, with it)
 // that of constant_id 1.
 VkPipeline createComputePipeline(VkDevice device, std::span<const uint32_t> spirv, VkPipelineLayout layout,

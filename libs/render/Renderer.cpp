@@ -74,7 +74,7 @@ RendererOptions RendererOptions::forDevice(const vk::VulkanContext& ctx, VkForma
   // bench/RESULTS.md); the graphics pipeline is the measured default.
   if (const char* r = std::getenv("OE_RASTER")) {
     if (std::strcmp(r, "pipeline") == 0) o.computeRaster = false;
-    if (std::strcmp(r, "compute") == 0) o.computeRaster = ctx.bufferDeviceAddress();
+    if (std::strcmp(r, "compute") == 0) o.computeRaster = ctx.computeRasterSupported();
   }
   if (const char* r = std::getenv("OE_RASTER_SHADE"))
     o.computeShadeInResolve = std::strcmp(r, "resolve") == 0;

@@ -109,6 +109,11 @@ Result<std::unique_ptr<VulkanContext>> VulkanContext::create(const ContextOption
     }
     if (!c->physical_) return Error{"no Vulkan 1.3 device with dynamic rendering and a graphics queue"};
     vkGetPhysicalDeviceProperties(c->physical_, &c->props_);
+    VkPhysicalDeviceVulkan11Properties props11{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_1_PROPERTIES};
+    VkPhysicalDeviceProperties2 props2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, &props11};
+    vkGetPhysicalDeviceProperties2(c->physical_, &props2);
+    c->subgroupArithmetic_ = (props11.subgroupSupportedStages & VK_SHADER_STAGE_COMPUTE_BIT) != 0 &&
+                             (props11.subgroupSupportedOperations & VK_SUBGROUP_FEATURE_ARITHMETIC_BIT) != 0;
     vkGetPhysicalDeviceMemoryProperties(c->physical_, &c->memory_);
 
     float priority = 1.0f;

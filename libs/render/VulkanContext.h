@@ -39,6 +39,9 @@ class VulkanContext {
   // Buffer device addresses are on (Vulkan 1.2 feature): shaders can read any buffer made with
   // VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT (the compute rasteriser reads chunk meshes so).
   bool bufferDeviceAddress() const { return bufferDeviceAddress_; }
+  // What the compute rasteriser needs: buffer device addresses, and subgroup arithmetic in
+  // compute shaders (its tile pass steps a subgroup through rows together).
+  bool computeRasterSupported() const { return bufferDeviceAddress_ && subgroupArithmetic_; }
   // 64-bit integer atomics on storage buffers are on (the compute rasteriser keeps depth and
   // fragment id in one word). OE_NO_ATOMIC64 in the environment turns them off.
   bool bufferInt64Atomics() const { return atomic64_; }
@@ -64,7 +67,7 @@ class VulkanContext {
   VkQueue queue_ = VK_NULL_HANDLE;
   uint32_t queueFamily_ = 0;
   VkCommandPool pool_ = VK_NULL_HANDLE;
-  bool bufferDeviceAddress_ = false, atomic64_ = false;
+  bool bufferDeviceAddress_ = false, atomic64_ = false, subgroupArithmetic_ = false;
   VkPhysicalDeviceProperties props_{};
   VkPhysicalDeviceMemoryProperties memory_{};
   std::atomic<size_t> validationCount_{0};

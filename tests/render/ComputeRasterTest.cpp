@@ -23,7 +23,7 @@ class ComputeRaster : public ::testing::Test {
   void SetUp() override {
     ctx_ = test::makeValidatedContext();
     ASSERT_TRUE(ctx_);
-    ASSERT_TRUE(ctx_->bufferDeviceAddress());
+    ASSERT_TRUE(ctx_->computeRasterSupported());
   }
   void TearDown() override { test::releaseExpectingNoValidationMessages(ctx_); }
   Image8 render(const render::FrameParams& p, bool compute, uint32_t scale = 2, bool shadeInResolve = false,

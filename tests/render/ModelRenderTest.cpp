@@ -69,7 +69,7 @@ class ModelRender : public ::testing::TestWithParam<bool> {
     auto c = vk::VulkanContext::create(o);
     ASSERT_TRUE(c) << c.error();
     ctx_ = std::move(c.value());
-    ASSERT_TRUE(!GetParam() || ctx_->bufferDeviceAddress())
+    ASSERT_TRUE(!GetParam() || ctx_->computeRasterSupported())
         << "the compute rasteriser needs buffer device addresses";
     Box b = presetBounds("flat", {256, 64, 256});
     scene_.world = std::make_unique<World>(b);

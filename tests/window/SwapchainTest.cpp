@@ -47,7 +47,7 @@ TEST_P(Swapchain, PresentsFramesAndSurvivesAResize) {
     ro.targetFormat = render::SwapchainTarget::chooseFormat(*ctx.value(), surface);
     ro.computeRaster = GetParam();
     if (ro.computeRaster) ro.msaa = VK_SAMPLE_COUNT_1_BIT;
-    ASSERT_TRUE(!ro.computeRaster || ctx.value()->bufferDeviceAddress());
+    ASSERT_TRUE(!ro.computeRaster || ctx.value()->computeRasterSupported());
     render::Renderer renderer(*ctx.value(), ro);
     renderer.updateChunks(w, mesh, changed);
     render::SwapchainTarget target(*ctx.value(), surface, {320, 240}, true);

@@ -54,8 +54,9 @@ Runner addRenderCommand(CLI::App& app) {
          "Draw through the graphics 'pipeline' (4x MSAA) or the 'compute' rasteriser (2x2 supersampled); "
          "default: pipeline, or as OE_RASTER says")
       ->check(CLI::IsMember({"pipeline", "compute"}));
-  cmd->add_option("--samples", o->samples,
-                  "With --raster compute: samples a pixel along each axis, 1 to 4 (1: edges smoothed instead)")
+  cmd->add_option(
+         "--samples", o->samples,
+         "With --raster compute: samples a pixel along each axis, 1 to 4 (1: edges smoothed instead)")
       ->capture_default_str()
       ->check(CLI::Range(1, 4));
   cmd->add_flag(
@@ -130,9 +131,10 @@ Runner addRenderCommand(CLI::App& app) {
       const char* env = std::getenv("OE_RASTER");
       std::string raster = !o->raster.empty() ? o->raster : env ? env : "";
       if (raster == "compute" || raster == "pipeline") {
-        if (raster == "compute" && !ctx.value()->bufferDeviceAddress())
+        if (raster == "compute" && !ctx.value()->computeRasterSupported())
           throw UserError(
-              "this Vulkan device cannot run the compute rasteriser (no buffer device addresses)");
+              "this Vulkan device cannot run the compute rasteriser (it needs buffer device addresses and "
+              "subgroup arithmetic)");
         ro.computeRaster = raster == "compute";
         if (ro.computeRaster) ro.msaa = VK_SAMPLE_COUNT_1_BIT;
       }

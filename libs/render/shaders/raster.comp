@@ -5,7 +5,9 @@
 // cluster) is skipped whole where its bounding sphere is off screen or hidden.
 #include "raster.glsl"
 
-layout(local_size_x = 64) in;
+// Threads a workgroup (constant 2): 256 is a thread for each of a batch's triangles (at most
+// ComputeRaster::kBatchTriangles); fewer take several each.
+layout(local_size_x_id = 2) in;
 
 // Whether the whole batch is hidden: its cluster is off screen, or (testing against the earlier
 // phases) every pyramid block under it is nearer than its nearest depth. Every thread tests the
@@ -34,7 +36,7 @@ void drawBatch(uint b) {
     return;
   }
   uint count = batches[b].w;
-  for (uint local = gl_LocalInvocationID.x; local < count; local += 64u) {
+  for (uint local = gl_LocalInvocationID.x; local < count; local += gl_WorkGroupSize.x) {
     Tri t = setupTriangle(b, local);
     if (kCountWork != 0) gWork.y++, gWork.z += t.corners != 0 ? 1u : 0u;
     for (int sub = 0; sub + 2 < t.corners; ++sub) {

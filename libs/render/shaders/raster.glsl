@@ -84,7 +84,8 @@ layout(buffer_reference, std430, buffer_reference_align = 4) readonly buffer Uin
 // Mirrors RasterPush in ComputeRaster.h.
 layout(push_constant) uniform RasterPush {
   uvec4 size;    // x, y: internal image size; z: pass (0 depth, 1 colour); w: batch count
-  vec4 params;   // x: pixel footprint per metre of distance; y: big workgroups; z: small-size limit
+  vec4 params;   // x: pixel footprint per metre of distance; y: 1 for tile rows stepped together
+                 // by a subgroup; z: small-size limit
   uvec4 range;   // x, y: batches [x, y) of this dispatch; z: 1 to test against hzb; w: 1 for the
                  // tile pass to start at bigStart; as hzb.comp's level (0: 8x8 blocks, 1: 32x32)
 } rp;
@@ -287,6 +288,8 @@ uint hzbOffset(int level) { return level == 0 ? 0u : hzbSize(0).x * hzbSize(0).y
 bool hiddenBehindOccluders(ivec4 box, float z) {
   if (rp.range.z == 0u) return false;
   int level = max(box.z - box.x, box.w - box.y) < 16 ? 0 : 1, shift = level == 0 ? 3 : 5;
+  if (((box.z >> shift) - (box.x >> shift) + 1) * ((box.w >> shift) - (box.y >> shift) + 1) > 64)
+    return false;  // much of the image: left to the tests of its tiles
   uint width = hzbSize(level).x, base = hzbOffset(level), zb = floatBitsToUint(max(z, 0.0));
   for (int y = box.y >> shift; y <= box.w >> shift; ++y)
     for (int x = box.x >> shift; x <= box.z >> shift; ++x)

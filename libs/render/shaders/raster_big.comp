@@ -3,6 +3,7 @@
 // that the triangle covers of it in each 32x32 tile), so that the triangle's set-up is done once
 // per block by a single row of threads, not once per pixel group.
 // A fixed number of workgroups walks the list (its length is only known on the GPU).
+#extension GL_KHR_shader_subgroup_arithmetic : require
 #include "raster.glsl"
 
 const uint kRows = 4u;  // independent rows of 32 threads a workgroup
@@ -28,7 +29,15 @@ void main() {
         int x = tx + int(gl_LocalInvocationID.x);
         if (x > end.x) continue;
         ivec2 rows = spanOf(e, false, x, ty, min(ty + kBigTile - 1, end.y));
-        for (int y = rows.x; y <= rows.y; ++y) rasterPixel(t, e, ivec2(x, y), id);
+        if (rp.params.y == 0.0) {
+          for (int y = rows.x; y <= rows.y; ++y) rasterPixel(t, e, ivec2(x, y), id);
+          continue;
+        }
+        // The threads of a subgroup step through the rows together, each drawing its column's
+        // span: their depth loads and atomics at one time fall in one row (coalesced).
+        int top = subgroupMin(rows.x), bottom = subgroupMax(rows.y);
+        for (int y = top; y <= bottom; ++y)
+          if (y >= rows.x && y <= rows.y) rasterPixel(t, e, ivec2(x, y), id);
       }
   }
   countWork();
