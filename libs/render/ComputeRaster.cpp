@@ -146,6 +146,14 @@ ComputeRaster::ComputeRaster(const vk::VulkanContext& ctx, VkDescriptorSetLayout
     OE_VK(vkAllocateDescriptorSets(dev, &ai, &s.set));
   }
   atomic64_ = ctx.bufferInt64Atomics();
+  // A CPU device runs few workgroups at once, and a 64-thread one faster (fewer threads' state to
+  // keep; each thread takes 4 of a batch's triangles); a GPU wants a thread a triangle, and enough
+  // workgroups to fill every processor. Coalesced tile rows cost a GPU nothing but cost a CPU
+  // device the masked-off pixels.
+  bool cpu = ctx.properties().deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU;
+  bigWorkgroups_ = cpu ? 16 : 2048;
+  uniformRows_ = !cpu;
+  smallThreads_ = cpu ? 64 : 256;
   createRasterPipelines();
   if (shadeInResolve_) {
     resolve_ = vk::createComputePipeline(
@@ -160,10 +168,6 @@ ComputeRaster::ComputeRaster(const vk::VulkanContext& ctx, VkDescriptorSetLayout
                                    0);
   bgra_ = targetFormat == VK_FORMAT_B8G8R8A8_SRGB || targetFormat == VK_FORMAT_B8G8R8A8_UNORM;
   dummy_ = vk::createBuffer(ctx, 256, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, false);
-  // A CPU device runs few workgroups at once; a GPU wants enough to fill every processor.
-  bool cpu = ctx.properties().deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU;
-  bigWorkgroups_ = cpu ? 16 : 2048;
-  uniformRows_ = !cpu;
   VkQueryPoolCreateInfo qi{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
   qi.queryType = VK_QUERY_TYPE_TIMESTAMP;
   qi.queryCount = 2 * (kTimedSteps + 1);
@@ -176,13 +180,22 @@ void ComputeRaster::createRasterPipelines() {
   vkDestroyPipeline(dev, small_, nullptr);
   vkDestroyPipeline(dev, big_, nullptr);
   int32_t count = countWork_ ? 1 : 0;
-  // A thread a triangle on a GPU; a CPU device runs a 64-thread workgroup faster (fewer threads'
-  // state to keep), each thread taking 4 of a batch's triangles.
-  const int32_t small[3] = {0, count, ctx_.properties().deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU ? 64 : 256};
+  const int32_t small[3] = {0, count, int32_t(smallThreads_)};
   small_ = vk::createComputePipeline(dev, atomic64_ ? std::span<const uint32_t>(kRasterComp64) : kRasterComp,
                                      layout_, small);
   big_ = vk::createComputePipeline(
       dev, atomic64_ ? std::span<const uint32_t>(kRasterBigComp64) : kRasterBigComp, layout_, 0, count);
+}
+
+void ComputeRaster::tune(uint32_t smallLimit, uint32_t bigWorkgroups, uint32_t rows, uint32_t smallThreads) {
+  if (smallLimit) smallLimit_ = smallLimit;
+  if (bigWorkgroups) bigWorkgroups_ = bigWorkgroups;
+  if (rows) uniformRows_ = rows == 1;
+  if (smallThreads && smallThreads != smallThreads_) {
+    vkDeviceWaitIdle(ctx_.device());
+    smallThreads_ = std::clamp(smallThreads, 1u, kBatchTriangles);
+    createRasterPipelines();
+  }
 }
 
 void ComputeRaster::countWork(bool on) {

@@ -103,14 +103,11 @@ class ComputeRaster {
   void countWork(bool on);
   // Of the last frame drawn with counting whose results are known (two frames later).
   const WorkCounts& lastWork() const { return work_; }
-  // Tuning, for benchmarks: the small-triangle limit (pixels across), the tile pass's workgroup
-  // count, and whether a subgroup steps through a tile's rows together (rows 1) or each thread
-  // through its column's own (rows 2); 0 leaves a value as it is.
-  void tune(uint32_t smallLimit, uint32_t bigWorkgroups, uint32_t rows = 0) {
-    if (smallLimit) smallLimit_ = smallLimit;
-    if (bigWorkgroups) bigWorkgroups_ = bigWorkgroups;
-    if (rows) uniformRows_ = rows == 1;
-  }
+  // Tuning, for benchmarks and tests: the small-triangle limit (pixels across), the tile pass's
+  // workgroup count, whether a subgroup steps through a tile's rows together (GPU settings: 1)
+  // or each thread through its column's own (CPU: 2), and the small-triangle pass's threads a
+  // workgroup (GPU: 256, CPU: 64); 0 leaves a value as it is.
+  void tune(uint32_t smallLimit, uint32_t bigWorkgroups, uint32_t rows = 0, uint32_t smallThreads = 0);
   // Writes the result of the slot's last record() (with the sky) into the whole target image
   // (contents discarded; it needs TRANSFER_DST usage and is left in COLOR_ATTACHMENT_OPTIMAL).
   void resolve(VkCommandBuffer cmd, uint32_t slot, VkImage target, VkExtent2D extent);
@@ -149,8 +146,8 @@ class ComputeRaster {
   // when the tiles were 32x32 and set up by every thread: with 16, the leaf cards of trees 20 to
   // 60 m away went to tiles and the tile passes took 96 ms.
   uint32_t smallLimit_ = 64;
-  // Coalesced rows cost a GPU nothing but cost a CPU device the masked-off pixels.
-  bool uniformRows_ = true;
+  bool uniformRows_ = true;      // tile rows stepped together by a subgroup
+  uint32_t smallThreads_ = 256;  // threads a workgroup of the small-triangle pass
   std::array<Slot, 2> slots_;
   VkQueryPool queries_ = VK_NULL_HANDLE;  // kTimedSteps + 1 timestamps a slot
   std::array<bool, 2> queried_{false, false};

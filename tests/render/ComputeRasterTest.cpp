@@ -26,8 +26,10 @@ class ComputeRaster : public ::testing::Test {
     ASSERT_TRUE(ctx_->computeRasterSupported());
   }
   void TearDown() override { test::releaseExpectingNoValidationMessages(ctx_); }
+  // gpuSettings: the compute rasteriser as it runs on a GPU (ComputeRaster::tune), else as this
+  // device's defaults.
   Image8 render(const render::FrameParams& p, bool compute, uint32_t scale = 2, bool shadeInResolve = false,
-                bool smoothEdges = true) {
+                bool smoothEdges = true, bool gpuSettings = false) {
     render::RendererOptions o = render::RendererOptions::forDevice(*ctx_);
     o.computeRaster = compute;
     o.computeScale = scale;
@@ -35,6 +37,7 @@ class ComputeRaster : public ::testing::Test {
     o.computeSmoothEdges = smoothEdges;
     o.msaa = VK_SAMPLE_COUNT_1_BIT;
     render::Renderer r(*ctx_, o);
+    if (gpuSettings) r.computeRaster()->tune(0, 2048, 1, 256);
     r.updateChunks(*scene().world, *scene().mesh, scene().chunks);
     render::OffscreenTarget target(*ctx_, kSize);
     EXPECT_TRUE(r.render(p, target));
@@ -126,6 +129,22 @@ TEST_F(ComputeRaster, GroundViewWithNearClippedTrianglesMatches) {
                             float(kSize.width) / float(kSize.height));
   p.camera.nearPlane = 0.3f;
   expectSamePicture(p, 2, 0.01);  // measured 0.17%
+}
+
+TEST_F(ComputeRaster, GpuSettingsDrawTheSamePicture) {
+  // A thread a small triangle and tile rows stepped together by a subgroup (as on a GPU) against
+  // 64 threads a workgroup and each column's own rows (as on a CPU device): the same fragments
+  // win, so the same picture (the near triangles of this view go through the tile pass).
+  glm::vec3 eye(-51.0f, surfaceY(-51, 51) + 1.5f, 51.0f);
+  render::FrameParams p;
+  p.camera = Camera::lookAt(eye, eye + glm::vec3(30.0f, -3.0f, -20.0f), 70.0f,
+                            float(kSize.width) / float(kSize.height));
+  p.camera.nearPlane = 0.3f;
+  Image8 gpu = render(p, true, 1, false, false, true);
+  Image8 cpu = render(p, true, 1, false, false, false);
+  // Without 64-bit atomics, which of two fragments at exactly the same depth stores its id is a
+  // race; with them, the pictures are the same.
+  EXPECT_LT(test::fractionDiffering(gpu, cpu, 8), ctx_->bufferInt64Atomics() ? 1e-9 : 1e-3);
 }
 
 TEST_F(ComputeRaster, BrushRingIsDrawn) {
