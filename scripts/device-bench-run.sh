@@ -37,11 +37,14 @@ if [[ -x ./bench_render_prev ]]; then bin=./bench_render_prev bench --raster com
 bench --raster compute --scale 2
 bench --raster compute --scale 2 --shade resolve
 if [[ ${1:-quick} == sweep ]]; then
+  # Most telling first: the run stops when its time is short.
   bench --raster compute --scale 1 --rows own
+  bench --raster compute --scale 1 --small 32
+  bench --raster compute --scale 1 --phases 6,12
   bench --raster compute --scale 1 --smooth 0
   bench --raster compute --scale 1 --shade resolve
-  for s in 32 128; do bench --raster compute --scale 1 --small "$s"; done
+  bench --raster compute --scale 1 --small 128
   for g in 512 8192; do bench --raster compute --scale 1 --big-groups "$g"; done
-  for p in 6,12 4,8,16; do bench --raster compute --scale 1 --phases "$p"; done
+  bench --raster compute --scale 1 --phases 4,8,16
 fi
 exit 0
