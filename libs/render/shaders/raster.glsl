@@ -237,15 +237,17 @@ struct Edges {
   vec3 z;                // depth at the corners
   vec3 invW;             // 1 / w at the corners
   ivec4 box;             // pixel bounds, inclusive: x0, y0, x1, y1 (empty when x1 < x0)
-  int c1, c2;            // polygon corners of this sub-triangle (with corner 0)
+  vec3 bary1, bary2;     // barycentrics of the polygon corners sub+1, sub+2 (with corner 0),
+                         // copied: indexed per pixel, the polygon's array would sit in slow
+                         // memory on a GPU
 };
 
 Edges setupEdges(Tri t, int sub) {
   Edges e;
-  e.c1 = sub + 1;
-  e.c2 = sub + 2;
+  e.bary1 = t.bary[sub + 1];
+  e.bary2 = t.bary[sub + 2];
   vec2 size = vec2(rp.size.xy);
-  vec4 a = t.clip[0], b = t.clip[e.c1], c = t.clip[e.c2];
+  vec4 a = t.clip[0], b = t.clip[sub + 1], c = t.clip[sub + 2];
   // Snapped, so that a corner shared by triangles drawn in different shaders is the same point.
   precise vec2 p0 = round((a.xy / a.w * 0.5 + 0.5) * size * 256.0) / 256.0,
                p1 = round((b.xy / b.w * 0.5 + 0.5) * size * 256.0) / 256.0,
@@ -384,7 +386,7 @@ void rasterPixel(Tri t, Edges e, ivec2 p, uint id) {
     if (fadeOutHides || bayer >= t.fadeIn) return;
     if (t.cutout) {
       vec3 q = vec3(l0, l1, l2) * e.invW;
-      vec3 w = (q.x * t.bary[0] + q.y * t.bary[e.c1] + q.z * t.bary[e.c2]) / (q.x + q.y + q.z);
+      vec3 w = (q.x * t.bary[0] + q.y * e.bary1 + q.z * e.bary2) / (q.x + q.y + q.z);
       vec2 uv = w.x * t.uv[0] + w.y * t.uv[1] + w.z * t.uv[2];
       float alpha = (t.flags & kImpostor) != 0u ? textureLod(impostors, vec3(uv, t.layer), t.lod).a
                                                 : textureLod(modelTextures, vec3(uv, t.layer), t.lod).a;
@@ -405,7 +407,7 @@ vec3 shadePixel(Tri t, Edges e, ivec2 p) {
   float l0 = dot(e.e0, pc), l1 = dot(e.e1, pc);
   // Perspective-correct barycentrics of the source triangle.
   vec3 q = vec3(l0, l1, 1.0 - l0 - l1) * e.invW;
-  vec3 w = (q.x * t.bary[0] + q.y * t.bary[e.c1] + q.z * t.bary[e.c2]) / (q.x + q.y + q.z);
+  vec3 w = (q.x * t.bary[0] + q.y * e.bary1 + q.z * e.bary2) / (q.x + q.y + q.z);
   vec3 world = w.x * t.world[0] + w.y * t.world[1] + w.z * t.world[2];
   vec3 n = normalize(w.x * t.normal[0] + w.y * t.normal[1] + w.z * t.normal[2]);
   if (t.kind == kTerrain) {
