@@ -64,6 +64,15 @@ class ComputeRaster : public ::testing::Test {
   }
   static float surfaceY(int x, int z) { return scene().surfaceY(x, z); }
   static Camera overview() { return scene().overview(float(kSize.width) / float(kSize.height)); }
+  // Just above the meadow, looking along it: the nearest triangles cross the near plane and cover
+  // much of the image, so they go through clipping and the tile pass.
+  static Camera nearTheGround() {
+    glm::vec3 eye(-51.0f, surfaceY(-51, 51) + 1.5f, 51.0f);
+    Camera c = Camera::lookAt(eye, eye + glm::vec3(30.0f, -3.0f, -20.0f), 70.0f,
+                              float(kSize.width) / float(kSize.height));
+    c.nearPlane = 0.3f;
+    return c;
+  }
 
   std::unique_ptr<vk::VulkanContext> ctx_;
   render::FrameStats stats_;
@@ -121,13 +130,8 @@ TEST_F(ComputeRaster, EdgeSmoothingAtOneSampleComesCloserToSupersampling) {
 }
 
 TEST_F(ComputeRaster, GroundViewWithNearClippedTrianglesMatches) {
-  // Half a metre above the meadow, looking along it: the nearest triangles cross the near plane
-  // and cover much of the image, so they go through clipping and the tile pass.
-  glm::vec3 eye(-51.0f, surfaceY(-51, 51) + 1.5f, 51.0f);
   render::FrameParams p;
-  p.camera = Camera::lookAt(eye, eye + glm::vec3(30.0f, -3.0f, -20.0f), 70.0f,
-                            float(kSize.width) / float(kSize.height));
-  p.camera.nearPlane = 0.3f;
+  p.camera = nearTheGround();
   expectSamePicture(p, 2, 0.01);  // measured 0.17%
 }
 
@@ -135,11 +139,8 @@ TEST_F(ComputeRaster, GpuSettingsDrawTheSamePicture) {
   // A thread a small triangle and tile rows stepped together by a subgroup (as on a GPU) against
   // 64 threads a workgroup and each column's own rows (as on a CPU device): the same fragments
   // win, so the same picture (the near triangles of this view go through the tile pass).
-  glm::vec3 eye(-51.0f, surfaceY(-51, 51) + 1.5f, 51.0f);
   render::FrameParams p;
-  p.camera = Camera::lookAt(eye, eye + glm::vec3(30.0f, -3.0f, -20.0f), 70.0f,
-                            float(kSize.width) / float(kSize.height));
-  p.camera.nearPlane = 0.3f;
+  p.camera = nearTheGround();
   Image8 gpu = render(p, true, 1, false, false, true);
   Image8 cpu = render(p, true, 1, false, false, false);
   // Without 64-bit atomics, which of two fragments at exactly the same depth stores its id is a
