@@ -269,7 +269,7 @@ void ComputeRaster::upload(Slot& s, const RasterLists& lists) {
     VkDeviceSize room = std::max<VkDeviceSize>(bytes, 64);  // never an empty buffer
     if (b.size < room) {
       vk::destroyBuffer(ctx_, b);  // the caller waited for this slot's previous frame
-      b = vk::createBuffer(ctx_, room + room / 2, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true);
+      b = vk::createStreamBuffer(ctx_, room + room / 2, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
     }
     if (data) std::memcpy(b.mapped, data, size_t(bytes));
   };

@@ -1,10 +1,17 @@
 #include "render/GpuResources.h"
 
+#include <optional>
+
 #include "render/VkCheck.h"
 
 namespace oe::vk {
 
-Buffer createBuffer(const VulkanContext& ctx, VkDeviceSize size, VkBufferUsageFlags usage, bool host) {
+namespace {
+
+// A buffer in the first memory type among `typeBits` with all of `flags`; VK_NULL_HANDLE memory
+// (and no buffer) where the allocation fails and `mayFail` is set.
+Buffer allocateBuffer(const VulkanContext& ctx, VkDeviceSize size, VkBufferUsageFlags usage,
+                      VkMemoryPropertyFlags flags, bool mayFail) {
   Buffer b;
   b.size = size;
   VkBufferCreateInfo bi{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
@@ -16,25 +23,46 @@ Buffer createBuffer(const VulkanContext& ctx, VkDeviceSize size, VkBufferUsageFl
   vkGetBufferMemoryRequirements(ctx.device(), b.buffer, &req);
   VkMemoryAllocateInfo ai{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
   ai.allocationSize = req.size;
-  VkMemoryAllocateFlagsInfo flags{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_FLAGS_INFO};
-  flags.flags = VK_MEMORY_ALLOCATE_DEVICE_ADDRESS_BIT;
-  if (usage & VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT) ai.pNext = &flags;
-  ai.memoryTypeIndex = ctx.memoryType(
-      req.memoryTypeBits, host ? VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT
-                               : VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
-  VkResult r = vkAllocateMemory(ctx.device(), &ai, nullptr, &b.memory);
+  VkMemoryAllocateFlagsInfo allocFlags{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_FLAGS_INFO};
+  allocFlags.flags = VK_MEMORY_ALLOCATE_DEVICE_ADDRESS_BIT;
+  if (usage & VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT) ai.pNext = &allocFlags;
+  std::optional<uint32_t> type = ctx.findMemoryType(req.memoryTypeBits, flags);
+  VkResult r = VK_ERROR_OUT_OF_DEVICE_MEMORY;
+  if (type) {
+    ai.memoryTypeIndex = *type;
+    r = vkAllocateMemory(ctx.device(), &ai, nullptr, &b.memory);
+  }
   if (r != VK_SUCCESS) {
     vkDestroyBuffer(ctx.device(), b.buffer, nullptr);
+    if (mayFail) return {};
+    if (!type) throw VulkanError("no Vulkan memory type with the required properties");
     fail(r, "vkAllocateMemory(buffer)");
   }
   OE_VK(vkBindBufferMemory(ctx.device(), b.buffer, b.memory, 0));
-  if (host) OE_VK(vkMapMemory(ctx.device(), b.memory, 0, VK_WHOLE_SIZE, 0, &b.mapped));
+  if (flags & VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT)
+    OE_VK(vkMapMemory(ctx.device(), b.memory, 0, VK_WHOLE_SIZE, 0, &b.mapped));
   if (usage & VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT) {
     VkBufferDeviceAddressInfo info{VK_STRUCTURE_TYPE_BUFFER_DEVICE_ADDRESS_INFO};
     info.buffer = b.buffer;
     b.address = vkGetBufferDeviceAddress(ctx.device(), &info);
   }
   return b;
+}
+
+constexpr VkMemoryPropertyFlags kHostFlags =
+    VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
+
+}  // namespace
+
+Buffer createBuffer(const VulkanContext& ctx, VkDeviceSize size, VkBufferUsageFlags usage, bool host) {
+  return allocateBuffer(ctx, size, usage,
+                        host ? kHostFlags : VkMemoryPropertyFlags(VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT),
+                        false);
+}
+
+Buffer createStreamBuffer(const VulkanContext& ctx, VkDeviceSize size, VkBufferUsageFlags usage) {
+  Buffer b = allocateBuffer(ctx, size, usage, kHostFlags | VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, true);
+  return b.buffer ? b : createBuffer(ctx, size, usage, true);
 }
 
 void destroyBuffer(const VulkanContext& ctx, Buffer& b) {

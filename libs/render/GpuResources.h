@@ -16,6 +16,10 @@ struct Buffer {
 
 // host: host-visible, coherent and mapped; otherwise device-local.
 Buffer createBuffer(const VulkanContext& ctx, VkDeviceSize size, VkBufferUsageFlags usage, bool host);
+// Host-visible, coherent and mapped, and device-local where the device has such memory with room
+// left (a GPU's BAR window, or an integrated GPU): for what the host writes every frame and
+// shaders read many times (instances, work lists), which would otherwise cross the bus each read.
+Buffer createStreamBuffer(const VulkanContext& ctx, VkDeviceSize size, VkBufferUsageFlags usage);
 void destroyBuffer(const VulkanContext& ctx, Buffer& b);
 
 struct ImageDesc {

@@ -198,7 +198,7 @@ Renderer::Renderer(const vk::VulkanContext& ctx, const RendererOptions& opt)
     VkFenceCreateInfo fi{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
     fi.flags = VK_FENCE_CREATE_SIGNALED_BIT;
     OE_VK(vkCreateFence(dev, &fi, nullptr, &f.fence));
-    f.uniforms = vk::createBuffer(ctx, sizeof(FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, true);
+    f.uniforms = vk::createStreamBuffer(ctx, sizeof(FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
     VkDescriptorSetAllocateInfo dai{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
     dai.descriptorPool = descriptorPool_;
     dai.descriptorSetCount = 1;
@@ -554,8 +554,8 @@ void Renderer::streamInstances(Frame& f) {
   if (bytes == 0) return;
   if (f.stream.size < bytes) {
     vk::destroyBuffer(ctx_, f.stream);  // this frame's fence was waited for: the GPU is done with it
-    f.stream = vk::createBuffer(ctx_, std::max<VkDeviceSize>(bytes + bytes / 2, VkDeviceSize(1) << 16),
-                                VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true);
+    f.stream = vk::createStreamBuffer(ctx_, std::max<VkDeviceSize>(bytes + bytes / 2, VkDeviceSize(1) << 16),
+                                      VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
   }
   std::memcpy(f.stream.mapped, stream_.data(), size_t(bytes));
 }

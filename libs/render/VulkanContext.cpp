@@ -173,9 +173,14 @@ VulkanContext::~VulkanContext() {
   if (instance_) vkDestroyInstance(instance_, nullptr);
 }
 
-uint32_t VulkanContext::memoryType(uint32_t typeBits, VkMemoryPropertyFlags flags) const {
+std::optional<uint32_t> VulkanContext::findMemoryType(uint32_t typeBits, VkMemoryPropertyFlags flags) const {
   for (uint32_t i = 0; i < memory_.memoryTypeCount; ++i)
     if ((typeBits & (1u << i)) && (memory_.memoryTypes[i].propertyFlags & flags) == flags) return i;
+  return std::nullopt;
+}
+
+uint32_t VulkanContext::memoryType(uint32_t typeBits, VkMemoryPropertyFlags flags) const {
+  if (std::optional<uint32_t> t = findMemoryType(typeBits, flags)) return *t;
   throw VulkanError("no Vulkan memory type with the required properties");
 }
 

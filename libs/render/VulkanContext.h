@@ -4,6 +4,7 @@
 #include <functional>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -48,6 +49,7 @@ class VulkanContext {
 
   // A memory type index with all of `flags` among `typeBits`; throws if there is none.
   uint32_t memoryType(uint32_t typeBits, VkMemoryPropertyFlags flags) const;
+  std::optional<uint32_t> findMemoryType(uint32_t typeBits, VkMemoryPropertyFlags flags) const;
   // Records f into a one-time command buffer, submits it and waits for it.
   void submitAndWait(const std::function<void(VkCommandBuffer)>& f) const;
 
