@@ -41,6 +41,7 @@ if [[ ${1:-quick} == sweep ]]; then
   bench --raster compute --scale 1 --rows own
   bench --raster compute --scale 1 --small 32
   bench --raster compute --scale 1 --phases 6,12
+  bench --raster compute --scale 1 --lod 12,40,60
   bench --raster compute --scale 1 --smooth 0
   bench --raster compute --scale 1 --shade resolve
   bench --raster compute --scale 1 --small 128
