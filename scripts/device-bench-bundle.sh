@@ -18,5 +18,22 @@ cp "$bin" .devbin/ && strip .devbin/bench_render
 for l in $(ldd "$bin" | awk '/=>/ {print $3}'); do cp -L "$l" .devbin/lib/; done
 cp -L /lib64/ld-linux-x86-64.so.2 .devbin/
 for l in libdl.so.2 libpthread.so.0 librt.so.1; do cp -L "/usr/lib/x86_64-linux-gnu/$l" .devbin/lib/; done
+# The editor too (to render pictures on that GPU with the validation layer), its libraries that the
+# bench does not link, the validation layer and a forest scene, xz-packed to fit the call's 64 MiB.
+editor=build/apps/outdoor-editor/outdoor-editor
+if [[ -x $editor ]]; then
+  x=$(mktemp -d)
+  mkdir -p "$x/lib" "$x/layers"
+  cp "$editor" "$x/" && strip "$x/outdoor-editor"
+  for l in $(ldd "$editor" | awk '/=>/ {print $3}'); do
+    [[ -e .devbin/lib/$(basename "$l") ]] || cp -L "$l" "$x/lib/"
+  done
+  cp -L /usr/lib/x86_64-linux-gnu/libVkLayer_khronos_validation.so "$x/lib/"
+  cp /usr/share/vulkan/explicit_layer.d/VkLayer_khronos_validation.json "$x/layers/"
+  "$editor" new "$x/forest.oescene" >/dev/null
+  "$editor" apply "$x/forest.oescene" scripts/device-forest.json >/dev/null
+  tar -C "$x" -cf - . | xz -T2 -6 >.devbin/extra.tar.xz
+  rm -rf "$x"
+fi
 grep -qx '/.devbin/' .git/info/exclude 2>/dev/null || { mkdir -p .git/info; echo '/.devbin/' >> .git/info/exclude; }
 du -sh .devbin

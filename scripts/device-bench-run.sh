@@ -7,7 +7,8 @@
 #   scripts/device-bench-run.sh [quick|sweep]
 set -uo pipefail
 cd "$(dirname "$0")/.."
-out=${OUT:-/tmp}/bench.txt
+dir=${OUT:-/tmp}
+out=$dir/bench.txt
 for f in .gl/*.deb; do dpkg -x "$f" /; done
 ldconfig
 nvidia-smi --query-gpu=name,clocks.max.sm --format=csv,noheader | tee -a "$out"
@@ -34,6 +35,23 @@ bench --raster pipeline
 bench --raster compute --scale 1
 # An earlier build, where one was bundled beside it (to time a change on the same card).
 if [[ -x ./bench_render_prev ]]; then bin=./bench_render_prev bench --raster compute --scale 1; fi
+# Pictures from that GPU, with the validation layer on (any message fails a render, exit 3).
+if [[ -f extra.tar.xz ]] && ((SECONDS < ${BENCH_BUDGET_S:-470} - 60)); then
+  mkdir -p extra && xz -dc extra.tar.xz | tar -C extra -xf -
+  cp extra/lib/* lib2/
+  export VK_LAYER_PATH=$PWD/extra/layers
+  shot() {
+    echo "== render $*" | tee -a "$out"
+    timeout 60 ./extra/outdoor-editor render --size 1920x1080 --validation "$@" 2>&1 | tail -5 | tee -a "$out"
+    echo "exit ${PIPESTATUS[0]}" | tee -a "$out"
+  }
+  ground="-60,36,40:-20,30,-20"
+  shot --out "$dir/default-compute.png" --raster compute --samples 1
+  shot extra/forest.oescene --out "$dir/forest-compute.png" --camera "$ground" --raster compute --samples 1
+  shot extra/forest.oescene --out "$dir/forest-pipeline.png" --camera "$ground" --raster pipeline
+  shot extra/forest.oescene --out "$dir/overview-compute.png" --raster compute --samples 1
+  unset VK_LAYER_PATH
+fi
 bench --raster compute --scale 2
 bench --raster compute --scale 2 --shade resolve
 if [[ ${1:-quick} == sweep ]]; then
