@@ -244,7 +244,8 @@ void ComputeRaster::resize(VkExtent2D extent) {
   VkDeviceSize pixels = VkDeviceSize(internal.width) * internal.height;
   depth_ = vk::createBuffer(ctx_, pixels * (atomic64_ ? 8 : 4),
                             VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, false);
-  colour_ = vk::createBuffer(ctx_, pixels * 4, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, false);
+  colour_ = vk::createBuffer(ctx_, pixels * 4,
+                             VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, false);
   auto blocks = [&](uint32_t n) {
     return VkDeviceSize((internal.width + n - 1) / n) * ((internal.height + n - 1) / n);
   };
@@ -347,6 +348,8 @@ void ComputeRaster::record(VkCommandBuffer cmd, uint32_t slot, VkExtent2D extent
                  VK_ACCESS_SHADER_WRITE_BIT | VK_ACCESS_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT,
                  VK_ACCESS_TRANSFER_WRITE_BIT);
   vkCmdFillBuffer(cmd, depth_.buffer, 0, VK_WHOLE_SIZE, 0xFFFFFFFFu);
+  if (!atomic64_)
+    vkCmdFillBuffer(cmd, colour_.buffer, 0, VK_WHOLE_SIZE, 0xFFFFFFFFu);  // the id pass's atomicMin
   uint32_t reset[kTileHeader / 4] = {0, tileCapacity_};
   vkCmdUpdateBuffer(cmd, tiles_.buffer, 0, sizeof reset, reset);
   computeBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT,

@@ -143,9 +143,26 @@ TEST_F(ComputeRaster, GpuSettingsDrawTheSamePicture) {
   p.camera = nearTheGround();
   Image8 gpu = render(p, true, 1, false, false, true);
   Image8 cpu = render(p, true, 1, false, false, false);
-  // Without 64-bit atomics, which of two fragments at exactly the same depth stores its id is a
-  // race; with them, the pictures are the same.
-  EXPECT_LT(test::fractionDiffering(gpu, cpu, 8), ctx_->bufferInt64Atomics() ? 1e-9 : 1e-3);
+  EXPECT_EQ(test::fractionDiffering(gpu, cpu, 8), 0.0);
+}
+
+TEST_F(ComputeRaster, BothDepthPathsDrawTheSamePicture) {
+  // Depth and id in one 64-bit atomicMin, or a depth pass and then an id pass: of the fragments at
+  // a pixel's nearest depth (two triangles meeting on a pixel centre), both keep the least id.
+  render::FrameParams p;
+  p.camera = nearTheGround();
+  Image8 oneWord = render(p, true, 1, false, false, true);
+  std::unique_ptr<vk::VulkanContext> own = std::move(ctx_);
+  bool wasSet = std::getenv("OE_NO_ATOMIC64") != nullptr;  // by the ctest entry without them
+  setenv("OE_NO_ATOMIC64", "1", 1);
+  ctx_ = test::makeValidatedContext();
+  if (!wasSet) unsetenv("OE_NO_ATOMIC64");
+  ASSERT_TRUE(ctx_);
+  EXPECT_FALSE(ctx_->bufferInt64Atomics());
+  Image8 twoPasses = render(p, true, 1, false, false, true);
+  test::releaseExpectingNoValidationMessages(ctx_);
+  ctx_ = std::move(own);
+  EXPECT_EQ(test::fractionDiffering(oneWord, twoPasses, 0), 0.0);
 }
 
 TEST_F(ComputeRaster, BrushRingIsDrawn) {

@@ -2,8 +2,8 @@
 // (32 threads per 128x128 block of a large or near-clipped triangle) and shade.comp (a thread per
 // pixel). It draws the same terrain, models, billboards and impostors as the raster pipelines, in
 // two passes over the same triangles: pass 0 keeps the nearest depth per pixel (atomicMin; with
-// 64-bit atomics, with the fragment's id in the same word, and no pass 1), pass 1 stores the id of
-// the fragment whose depth won; then each pixel is shaded once. On GPUs whose graphics pipeline
+// 64-bit atomics, with the fragment's id in the same word, and no pass 1), pass 1 the least id of
+// the fragments at that depth (as the 64-bit word keeps); then each pixel is shaded once. On GPUs whose graphics pipeline
 // runs on a few of their processors only (data-centre parts), this puts every triangle and pixel
 // on all of them.
 #extension GL_EXT_buffer_reference : require
@@ -360,7 +360,7 @@ bool insideEdge(vec2 a, vec2 b, vec2 p, float areaSign) {
 }
 
 // Pass 0 keeps the nearest depth of the pixel's fragments that survive the alpha test and the
-// fades; pass 1 stores `id` (batch, triangle, sub-triangle) where this triangle's depth won.
+// fades; pass 1 keeps the least `id` (batch, triangle, sub-triangle) of those at that depth.
 void rasterPixel(Tri t, Edges e, ivec2 p, uint id) {
   if (kCountWork != 0) gWork2[gInTile ? 1 : 0]++;
   vec2 centre = vec2(p) + 0.5;
@@ -374,11 +374,8 @@ void rasterPixel(Tri t, Edges e, ivec2 p, uint id) {
   uint zb = floatBitsToUint(z);
   uint index = uint(p.y) * rp.size.x + uint(p.x);
   uint stored = depthAt(index);
-  if (rp.size.z == 1u) {
-    if (zb == stored) colourBuffer[index] = id;
-    return;
-  }
-  if (zb >= stored) return;
+  bool idPass = rp.size.z == 1u;
+  if (idPass ? zb != stored : zb >= stored) return;
   // Fades between levels: the same dither as the raster pipelines.
   if (t.kind != kTerrain) {
     float bayer = bayerAt(p);
@@ -392,6 +389,11 @@ void rasterPixel(Tri t, Edges e, ivec2 p, uint id) {
                                                 : textureLod(modelTextures, vec3(uv, t.layer), t.lod).a;
       if (alpha < 0.5) return;
     }
+  }
+  if (idPass) {
+    // Of the fragments at the pixel's depth, the least id: what the 64-bit word's atomicMin keeps.
+    atomicMin(colourBuffer[index], id);
+    return;
   }
   if (kCountWork != 0) gWork2.z++;
 #ifdef OE_ATOMIC64
