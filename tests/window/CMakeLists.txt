@@ -6,7 +6,10 @@ target_link_libraries(oe_window_tests PRIVATE oe_render oe_core oe_warnings glfw
 find_program(XVFB_RUN xvfb-run REQUIRED)
 add_test(NAME window.SwapchainPresentsAndSurvivesResize
          COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:oe_window_tests>)
-set_tests_properties(window.SwapchainPresentsAndSurvivesResize PROPERTIES LABELS window ENVIRONMENT "XDG_RUNTIME_DIR=/tmp")
+# Never two at once: two `xvfb-run -a` started together can pick the same display number, and the
+# loser's X server takes the winner's down (seen once: glfwInit failed half-way through a test).
+set_tests_properties(window.SwapchainPresentsAndSurvivesResize PROPERTIES LABELS window ENVIRONMENT "XDG_RUNTIME_DIR=/tmp"
+                     RESOURCE_LOCK xvfb)
 
 # The editor end to end: the real executable in a real window, driven by recorded input.
 add_executable(oe_editor_e2e_tests EditorE2ETest.cpp)
@@ -16,4 +19,5 @@ add_dependencies(oe_editor_e2e_tests outdoor-editor)
 target_compile_options(oe_editor_e2e_tests PRIVATE -Wno-restrict)  # GCC 12 false positive in std::string (bug 105329)
 add_test(NAME window.EditorEndToEnd
          COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:oe_editor_e2e_tests>)
-set_tests_properties(window.EditorEndToEnd PROPERTIES LABELS window ENVIRONMENT "XDG_RUNTIME_DIR=/tmp" TIMEOUT 600)
+set_tests_properties(window.EditorEndToEnd PROPERTIES LABELS window ENVIRONMENT "XDG_RUNTIME_DIR=/tmp" TIMEOUT 600
+                     RESOURCE_LOCK xvfb)
