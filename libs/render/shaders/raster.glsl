@@ -3,9 +3,9 @@
 // pixel). It draws the same terrain, models, billboards and impostors as the raster pipelines, in
 // two passes over the same triangles: pass 0 keeps the nearest depth per pixel (atomicMin; with
 // 64-bit atomics, with the fragment's id in the same word, and no pass 1), pass 1 the least id of
-// the fragments at that depth (as the 64-bit word keeps); then each pixel is shaded once. On GPUs whose graphics pipeline
-// runs on a few of their processors only (data-centre parts), this puts every triangle and pixel
-// on all of them.
+// the fragments at that depth (as the 64-bit word keeps); then each pixel is shaded once. On GPUs
+// whose graphics pipeline runs on a few of their processors only (data-centre parts), this puts
+// every triangle and pixel on all of them.
 #extension GL_EXT_buffer_reference : require
 #extension GL_EXT_buffer_reference_uvec2 : require
 
