@@ -23,21 +23,34 @@ bool hasLayer(const char* name) {
 VkBool32 VulkanContext::onMessage(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
                                   VkDebugUtilsMessageTypeFlagsEXT,
                                   const VkDebugUtilsMessengerCallbackDataEXT* data, void* user) {
-  auto* self = static_cast<VulkanContext*>(user);
-  if (severity &
-      (VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT)) {
-    self->validationCount_++;
-    std::lock_guard lock(self->messagesMutex_);
-    if (self->messages_.size() < 100)
-      self->messages_.push_back(data->pMessage ? data->pMessage : "(no message)");
-    std::fprintf(stderr, "vulkan validation: %s\n", data->pMessage ? data->pMessage : "");
-  }
+  auto* log = static_cast<ValidationLog*>(user);
+  if (severity & (VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT))
+    log->add(data->pMessage ? data->pMessage : "(no message)");
   return VK_FALSE;
 }
 
-std::vector<std::string> VulkanContext::validationMessages() const {
-  std::lock_guard lock(messagesMutex_);
+void ValidationLog::add(const char* message) {
+  count_++;
+  std::lock_guard lock(mutex_);
+  if (messages_.size() < 100) messages_.push_back(message);
+  std::fprintf(stderr, "vulkan validation: %s\n", message);
+}
+
+std::vector<std::string> ValidationLog::messages() const {
+  std::lock_guard lock(mutex_);
   return messages_;
+}
+
+std::string ValidationLog::first() const {
+  std::lock_guard lock(mutex_);
+  return messages_.empty() ? "" : messages_.front();
+}
+
+std::shared_ptr<const ValidationLog> destroyContext(std::unique_ptr<VulkanContext>& context) {
+  if (!context) return std::make_shared<ValidationLog>();
+  std::shared_ptr<const ValidationLog> log = context->validationLog();
+  context.reset();
+  return log;
 }
 
 Result<std::unique_ptr<VulkanContext>> VulkanContext::create(const ContextOptions& opt) {
@@ -64,7 +77,7 @@ Result<std::unique_ptr<VulkanContext>> VulkanContext::create(const ContextOption
                       VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
                       VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT;
     dbg.pfnUserCallback = &VulkanContext::onMessage;
-    dbg.pUserData = c.get();
+    dbg.pUserData = c->log_.get();  // the log outlives the context
     VkInstanceCreateInfo ici{VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO};
     ici.pNext = opt.validation ? &dbg : nullptr;  // also reports instance creation and destruction
     ici.pApplicationInfo = &app;

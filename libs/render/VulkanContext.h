@@ -14,6 +14,22 @@
 
 namespace oe::vk {
 
+// Validation messages of warning or error severity (thread-safe). It outlives the context that
+// fills it: the layer reports leaked objects while the device and instance are destroyed, so a
+// leak check reads the log after destroyContext.
+class ValidationLog {
+ public:
+  void add(const char* message);
+  size_t count() const { return count_.load(); }
+  std::vector<std::string> messages() const;  // the first 100
+  std::string first() const;                  // "" when there is none
+
+ private:
+  std::atomic<size_t> count_{0};
+  mutable std::mutex mutex_;
+  std::vector<std::string> messages_;
+};
+
 struct ContextOptions {
   bool validation = false;                      // enable VK_LAYER_KHRONOS_validation
   std::vector<const char*> instanceExtensions;  // e.g. from glfwGetRequiredInstanceExtensions
@@ -53,9 +69,9 @@ class VulkanContext {
   // Records f into a one-time command buffer, submits it and waits for it.
   void submitAndWait(const std::function<void(VkCommandBuffer)>& f) const;
 
-  // Validation messages of warning or error severity seen so far (thread-safe).
-  size_t validationMessageCount() const { return validationCount_.load(); }
-  std::vector<std::string> validationMessages() const;
+  // Validation messages seen so far. Leaks are reported only when the context is destroyed: to
+  // check for them, keep this pointer, destroy the context, then read it (or use destroyContext).
+  std::shared_ptr<const ValidationLog> validationLog() const { return log_; }
 
  private:
   VulkanContext() = default;
@@ -72,9 +88,11 @@ class VulkanContext {
   bool bufferDeviceAddress_ = false, atomic64_ = false, subgroupArithmetic_ = false;
   VkPhysicalDeviceProperties props_{};
   VkPhysicalDeviceMemoryProperties memory_{};
-  std::atomic<size_t> validationCount_{0};
-  mutable std::mutex messagesMutex_;
-  std::vector<std::string> messages_;
+  std::shared_ptr<ValidationLog> log_ = std::make_shared<ValidationLog>();
 };
+
+// Destroys the context (every object made on it must be gone) and returns its validation log,
+// complete with the leaked-object reports of vkDestroyDevice and vkDestroyInstance.
+std::shared_ptr<const ValidationLog> destroyContext(std::unique_ptr<VulkanContext>& context);
 
 }  // namespace oe::vk

@@ -4,15 +4,18 @@
 #include <unistd.h>
 
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
 #include "core/io/Png.h"
+#include "core/io/SceneFile.h"
 
 namespace {
 
@@ -57,6 +60,42 @@ void expectOneLineError(const Result& r, const std::string& needle) {
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   EXPECT_NE(r.err.find(needle), std::string::npos) << r.err;
+}
+
+oe::Image8 png(const std::string& path) {
+  auto im = oe::readPng(path);
+  EXPECT_TRUE(im) << im.error();
+  return im ? im.value() : oe::Image8{};
+}
+// Share of pixels whose colour differs by more than 30 in some channel (images of one size).
+double differing(const oe::Image8& a, const oe::Image8& b) {
+  if (a.pixels.size() != b.pixels.size() || a.pixels.empty()) return 1.0;
+  size_t n = 0, pixels = a.pixels.size() / size_t(a.channels);
+  for (size_t i = 0; i < a.pixels.size(); i += size_t(a.channels))
+    for (size_t c = 0; c < 3; ++c)
+      if (std::abs(int(a.pixels[i + c]) - int(b.pixels[i + c])) > 30) {
+        ++n;
+        break;
+      }
+  return double(n) / double(pixels);
+}
+// A picture of something: its luminance varies (a blank or one-colour image fails).
+double luminanceSpread(const oe::Image8& im) {
+  double sum = 0, sq = 0;
+  size_t n = 0;
+  for (size_t i = 0; i + 2 < im.pixels.size(); i += size_t(im.channels), ++n) {
+    double l = 0.2126 * im.pixels[i] + 0.7152 * im.pixels[i + 1] + 0.0722 * im.pixels[i + 2];
+    sum += l, sq += l * l;
+  }
+  if (n == 0) return 0.0;
+  double mean = sum / double(n);
+  return std::sqrt(std::max(0.0, sq / double(n) - mean * mean));
+}
+int redPixels(const oe::Image8& im) {
+  int n = 0;
+  for (size_t i = 0; i + 2 < im.pixels.size(); i += size_t(im.channels))
+    n += im.pixels[i] > 150 && im.pixels[i + 1] < 90 && im.pixels[i + 2] < 90;
+  return n;
 }
 
 TEST_F(Cli, NewThenInfoJsonIsDeterministic) {
@@ -138,12 +177,16 @@ TEST_F(Cli, RenderWritesAPngOfTheRequestedSizeWithValidationOn) {
       run("render " + path("r.oevox") + " --out " + path("r.png") + " --size 96x54 --validation --fast " +
           "--camera=0,90,90:0,20,0 --sun 200,30 --brush 0,30,0,6");
   ASSERT_EQ(r.code, 0) << r.err;
-  std::ifstream f(path("r.png"), std::ios::binary);
-  unsigned char h[24] = {};
-  f.read(reinterpret_cast<char*>(h), 24);
-  EXPECT_EQ(h[1], 'P');  // PNG signature, then the IHDR width and height (big-endian)
-  EXPECT_EQ((h[16] << 24) | (h[17] << 16) | (h[18] << 8) | h[19], 96);
-  EXPECT_EQ((h[20] << 24) | (h[21] << 16) | (h[22] << 8) | h[23], 54);
+  Result plain = run("render " + path("r.oevox") + " --out " + path("plain.png") +
+                     " --size 96x54 --validation --fast --camera=0,90,90:0,20,0 --sun 200,30");
+  ASSERT_EQ(plain.code, 0) << plain.err;
+  oe::Image8 im = png(path("r.png")), without = png(path("plain.png"));
+  EXPECT_EQ(im.width, 96);
+  EXPECT_EQ(im.height, 54);
+  EXPECT_GT(luminanceSpread(im), 10.0) << "terrain and sky, not a blank picture";
+  EXPECT_GT(redPixels(im), 5) << "the brush ring";
+  EXPECT_EQ(redPixels(without), 0);
+  EXPECT_LT(differing(im, without), 0.2) << "the same view, but for the ring";
 }
 
 TEST_F(Cli, RenderThroughTheComputeRasteriserGivesTheSamePicture) {
@@ -189,7 +232,12 @@ TEST_F(Cli, MaterialsSheetHasSixteenSwatches) {
   Result r = run("materials --out " + path("m.png"));
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("16 materials"), std::string::npos);
-  EXPECT_TRUE(fs::exists(path("m.png")));
+  oe::Image8 im = png(path("m.png"));
+  EXPECT_GT(luminanceSpread(im), 10.0) << "swatches, not a blank sheet";
+  std::set<uint32_t> colours;
+  for (size_t i = 0; i + 2 < im.pixels.size(); i += size_t(im.channels))
+    colours.insert(uint32_t(im.pixels[i] >> 4) << 8 | uint32_t(im.pixels[i + 1] >> 4) << 4 | (im.pixels[i + 2] >> 4));
+  EXPECT_GT(colours.size(), 64u) << "sixteen textured swatches";
 }
 
 std::string hashOf(const std::string& scene) {
@@ -220,10 +268,28 @@ TEST_F(Cli, ApplyRunsStrokesPickedStrokesUndoAndRedo) {
 
 TEST_F(Cli, ApplyPlacesScattersAndErasesModels) {
   ASSERT_EQ(run("new " + path("m.oescene") + " --preset flat --size 96,64,96").code, 0);
-  writeText(path("models.json"), R"({"operations": [
+  const std::string placeAndScatter = R"({"operations": [
     {"place": "stag", "at": [0, 17, 0], "view": [1, 0, 0]},
     {"place": "broadleaf", "pixel": [320, 180], "camera": {"eye": [20, 40, 30], "target": [20, 16, 0], "size": [640, 360]}},
-    {"scatter": "grass", "centre": [0, 16, 0], "radius": 20, "density": 0.5, "spacing": 0.6, "seed": 4},
+    {"scatter": "grass", "centre": [0, 16, 0], "radius": 20, "density": 0.5, "spacing": 0.6, "seed": 4})";
+  // The same placements and scatter alone, to know exactly which grass the erase must take.
+  writeText(path("scatter.json"), placeAndScatter + "]}");
+  ASSERT_EQ(run("apply " + path("m.oescene") + " " + path("scatter.json") + " --out " + path("s.oescene")).code,
+            0);
+  ASSERT_EQ(run("export-json " + path("s.oescene") + " --out " + path("s.json")).code, 0);
+  size_t scattered = 0, inErase = 0;
+  for (const auto& i : nlohmann::json::parse(std::ifstream(path("s.json")))["instances"]) {
+    if (i["type"] != "grass") continue;
+    ++scattered;
+    float x = i["position"][0], y = float(i["position"][1]) - 16.0f, z = i["position"][2];
+    inErase += x * x + y * y + z * z <= 36.0f;
+  }
+  // The brush asked for 0.5 a square metre over a 20 m disc: dart throwing with 0.6 m spacing
+  // gets most of them (no overlapping footprints, the stag's taken out).
+  EXPECT_GT(scattered, size_t(0.5 * 0.5 * 3.14159 * 400));
+  EXPECT_LE(scattered, size_t(0.5 * 3.14159 * 400) + 1);
+  ASSERT_GT(inErase, 10u);
+  writeText(path("models.json"), placeAndScatter + R"(,
     {"erase": "grass", "centre": [0, 16, 0], "radius": 6},
     {"erase": true, "centre": [0, 16, 0], "radius": 3},
     {"undo": 1}]})");
@@ -235,8 +301,7 @@ TEST_F(Cli, ApplyPlacesScattersAndErasesModels) {
   EXPECT_EQ(j["instances_by_type"]["stag"], 1);  // its erase was undone
   EXPECT_EQ(j["instances_by_type"]["broadleaf"], 1);
   size_t grass = j["instances_by_type"]["grass"];
-  EXPECT_GT(grass, 300u);
-  EXPECT_LT(grass, 629u);  // some were erased
+  EXPECT_EQ(grass, scattered - inErase) << "exactly the grass within the erase sphere went";
   EXPECT_EQ(j["instances"], grass + 2);
   // Rendering the scene draws them (validation on).
   Result shot =
@@ -277,11 +342,13 @@ TEST_F(Cli, ApplyImportsAUsersModelAndPlacesIt) {
   EXPECT_EQ(j["instances_by_type"]["pyramid"], 2);
   EXPECT_EQ(j["user_model_types"], 1);
   // Reopened, the type is still there (by its relative path) and renders.
+  std::string view = " --size 160x90 --validation --camera=-10,22,9:-10,17,0";
+  ASSERT_EQ(run("render " + path("m.oescene") + " --out " + path("p0.png") + view).code, 0);
   writeText(path("more.json"), R"({"operations": [{"place": "pyramid", "at": [-10, 17, 0]}]})");
   ASSERT_EQ(run("apply " + path("m.oescene") + " " + path("more.json")).code, 0);
-  Result shot =
-      run("render " + path("m.oescene") + " --out " + path("p.png") + " --size 160x90 --validation");
+  Result shot = run("render " + path("m.oescene") + " --out " + path("p.png") + view);
   ASSERT_EQ(shot.code, 0) << shot.err;
+  EXPECT_GT(differing(png(path("p0.png")), png(path("p.png"))), 0.03) << "the pyramid is drawn where it stands";
   std::string h = hashOf(path("m.oescene"));
   writeText(path("bad.json"), R"({"operations": [{"import_model": "../outside.obj", "name": "x"}]})");
   Result out = run("apply " + path("m.oescene") + " " + path("bad.json"));
@@ -307,6 +374,10 @@ TEST_F(Cli, ScenesKeepTheirSunAndCameraBookmarks) {
   Result r =
       run("render " + path("c.oescene") + " --out " + path("c.png") + " --size 64x36 --bookmark close");
   EXPECT_EQ(r.code, 0) << r.err;
+  ASSERT_EQ(run("render " + path("c.oescene") + " --out " + path("overview.png") + " --size 64x36").code, 0);
+  ASSERT_EQ(run("render " + path("b.oescene") + " --out " + path("b.png") + " --size 64x36").code, 0);
+  EXPECT_GT(differing(png(path("c.png")), png(path("overview.png"))), 0.2) << "the bookmark's view";
+  EXPECT_GT(differing(png(path("overview.png")), png(path("b.png"))), 0.05) << "the scene's own sun";
   expectOneLineError(run("render " + path("c.oescene") + " --out " + path("d.png") + " --bookmark far"),
                      "bookmark");
   ASSERT_EQ(run("export-json " + path("c.oescene") + " --out " + path("d.json")).code, 0);
@@ -380,6 +451,25 @@ TEST_F(Cli, JsonExportAndImportRoundTripBitExactly) {
   EXPECT_FALSE(fs::exists(path("x.oescene")));
 }
 
+// A scene file is never replaced by a fresh one without --force (an edited scene was lost so).
+TEST_F(Cli, CommandsThatCreateAFileRefuseToReplaceOneWithoutForce) {
+  ASSERT_EQ(run("new " + path("e.oescene") + " --preset flat --size 64,64,64").code, 0);
+  writeText(path("dig.json"), R"({"operations": [{"brush": "sphere-full", "operation": "subtract", "centre": [0, 16, 0], "radius": 6}]})");
+  ASSERT_EQ(run("apply " + path("e.oescene") + " " + path("dig.json")).code, 0);
+  std::string edited = hashOf(path("e.oescene"));
+  ASSERT_EQ(run("export-json " + path("e.oescene") + " --out " + path("e.json")).code, 0);
+  ASSERT_EQ(run("export-heightmap " + path("e.oescene") + " --out " + path("e.png")).code, 0);
+  expectOneLineError(run("new " + path("e.oescene") + " --preset hills --size 64,64,64"), "--force");
+  expectOneLineError(run("import-json " + path("e.json") + " --out " + path("e.oescene")), "--force");
+  expectOneLineError(run("import-heightmap " + path("e.png") + " --out " + path("e.oescene")), "--force");
+  EXPECT_EQ(hashOf(path("e.oescene")), edited) << "the edited scene is untouched";
+  ASSERT_EQ(run("new " + path("e.oescene") + " --preset flat --size 64,64,64 --force").code, 0);
+  EXPECT_NE(hashOf(path("e.oescene")), edited);
+  ASSERT_EQ(run("import-json " + path("e.json") + " --out " + path("e.oescene") + " --force").code, 0);
+  EXPECT_EQ(hashOf(path("e.oescene")), edited);
+  EXPECT_EQ(run("import-heightmap " + path("e.png") + " --out " + path("e.oescene") + " --force").code, 0);
+}
+
 TEST_F(Cli, HeightmapsExportAndImport) {
   ASSERT_EQ(run("new " + path("h.oescene") + " --preset hills --size 64,64,64").code, 0);
   Result e = run("export-heightmap " + path("h.oescene") + " --out " + path("h.png"));
@@ -388,8 +478,22 @@ TEST_F(Cli, HeightmapsExportAndImport) {
   Result i =
       run("import-heightmap " + path("h.png") + " --out " + path("i.oescene") + " --height 64 --cell 1");
   ASSERT_EQ(i.code, 0) << i.err;
-  auto info = nlohmann::json::parse(run("info --json " + path("i.oescene")).out);
-  EXPECT_GT(info["triangles"].get<int>(), 1000);
+  // The imported terrain has the original's surface, column by column, to within a voxel.
+  auto original = oe::loadScene(path("h.oescene")), imported = oe::loadScene(path("i.oescene"));
+  ASSERT_TRUE(original && imported);
+  auto top = [](const oe::World& w, int i, int k) {
+    oe::Box b = w.bounds();
+    for (int y = b.max.y - 1; y >= b.min.y; --y)
+      if (w.get({b.min.x + i, y, b.min.z + k}).solid()) return y - b.min.y;
+    return -1;
+  };
+  const oe::World &a = *original.value().world, &b = *imported.value().world;
+  ASSERT_EQ(a.bounds().size().x, b.bounds().size().x);
+  ASSERT_EQ(a.bounds().size().z, b.bounds().size().z);
+  int off = 0, columns = 0;
+  for (int i = 0; i < a.bounds().size().x; ++i)
+    for (int k = 0; k < a.bounds().size().z; ++k, ++columns) off += std::abs(top(a, i, k) - top(b, i, k)) > 1;
+  EXPECT_EQ(off, 0) << "columns whose surface moved by more than a voxel, of " << columns;
   expectOneLineError(
       run("import-heightmap " + path("h-splat.png") + " --out " + path("j.oescene") + " --height nan"),
       "height");

@@ -333,18 +333,24 @@ TEST(Undo, MergingNeedsTwoStepsAndNothingUndoneSinceTheMark) {
 TEST(Undo, BudgetDropsTheOldestStepsFirst) {
   auto w = makeWorld("flat", {64, 64, 64});
   UndoStack undo(64 << 10);  // 64 KiB
+  std::vector<uint64_t> hashes;  // after each stamp
   for (int i = 0; i < 200; ++i) {
     BrushStroke s =
         stroke("sphere-smooth", {float(i % 20) - 10, 16, float(i / 20) - 5}, 6.0f, Operation::Add);
-    ASSERT_TRUE(sculpt(*w, undo, s).ok());
+    ASSERT_TRUE(sculpt(*w, undo, s, std::to_string(i)).ok());
+    hashes.push_back(w->contentHash());
   }
   EXPECT_LE(undo.bytes(), size_t(64 << 10));
   EXPECT_LT(undo.size(), 200u);
   EXPECT_GT(undo.size(), 5u);
+  // The steps kept are the newest ones, in order: stamp i is labelled "i".
+  for (size_t k = 0; k < undo.size(); ++k)
+    EXPECT_EQ(undo.label(k), std::to_string(200 - undo.size() + k)) << "step " << k;
   // What remains still undoes and redoes cleanly.
   uint64_t now = w->contentHash();
   size_t n = undo.undoCount();
   while (undo.canUndo()) undo.undo(*w);
+  EXPECT_EQ(w->contentHash(), hashes[200 - n - 1]) << "undoing every kept step leaves the oldest dropped one";
   for (size_t i = 0; i < n; ++i) undo.redo(*w);
   EXPECT_EQ(w->contentHash(), now);
 }

@@ -89,12 +89,23 @@ TEST(VoxelFile, FailedSaveLeavesTheOldFileIntact) {
   auto w = smallWorld();
   std::string path = tempPath("keep.oevox");
   ASSERT_TRUE(saveVoxelFile(path, *w, {"default", 5}).ok());
-  // A save into a missing directory fails without touching anything.
-  Status s = saveVoxelFile("/nonexistent/dir/x.oevox", *w, {"default", 5});
-  EXPECT_FALSE(s.ok());
-  EXPECT_NE(s.error().find("cannot write"), std::string::npos);
+  auto before = readFileBytes(path);
+  ASSERT_TRUE(before);
+  // A save of another world to the same path that cannot write its temporary file (a directory
+  // stands in its place) fails, and the file keeps its old bytes.
+  World other(w->bounds());
+  std::string tmp = path + ".tmp-" + std::to_string(getpid());
+  ASSERT_TRUE(std::filesystem::create_directory(tmp));
+  Status s = saveVoxelFile(path, other, {"flat", 9});
+  std::filesystem::remove(tmp);
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.error().find("cannot write"), std::string::npos) << s.error();
+  auto after = readFileBytes(path);
+  ASSERT_TRUE(after);
+  EXPECT_EQ(after.value(), before.value());
   auto r = loadVoxelFile(path);
-  EXPECT_TRUE(r.ok());
+  ASSERT_TRUE(r.ok()) << r.error();
+  EXPECT_EQ(r->world->contentHash(), w->contentHash());
   std::remove(path.c_str());
 }
 

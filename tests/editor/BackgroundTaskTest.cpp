@@ -45,9 +45,13 @@ TEST(BackgroundTask, ReportsProgressAndFinishesOnTheCallingThread) {
 }
 
 TEST(BackgroundTask, CancelReachesTheWorkOnlyWhenItIsCancellable) {
+  // The work would run until cancelled (or for ever): it ends only because the cancel reached it.
   auto work = [](Progress& p) {
-    for (int i = 0; i < 20000 && !p.cancelled(); ++i)
+    int steps = 0;
+    while (!p.cancelled() && steps < 100000000) {
       std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      ++steps;
+    }
     bool stopped = p.cancelled();
     return BackgroundTask::Finish([stopped] { EXPECT_TRUE(stopped); });
   };
@@ -56,7 +60,6 @@ TEST(BackgroundTask, CancelReachesTheWorkOnlyWhenItIsCancellable) {
   t.cancel();
   waitFor(t);
   ASSERT_TRUE(t.done());
-  EXPECT_LT(t.seconds(), 10.0);
   t.finish([](const std::string& e) { ADD_FAILURE() << e; });
   BackgroundTask save(
       "save", [](Progress& p) { return BackgroundTask::Finish([c = p.cancelled()] { EXPECT_FALSE(c); }); });

@@ -48,6 +48,27 @@ TEST(EditorDocument, ADragOfManyStampsIsOneUndoStep) {
   EXPECT_EQ(doc.undoStack().label(2), "sculpt");
 }
 
+// The History panel names a drag by what it did: a paint drag is "paint", not "sculpt".
+TEST(EditorDocument, StepsAreNamedByTheirOperation) {
+  auto d = EditorDocument::create("flat", {64, 64, 64}, 1);
+  ASSERT_TRUE(d) << d.error();
+  EditorDocument& doc = *d.value();
+  doc.beginStroke();
+  for (int i = 0; i < 9; ++i) {
+    BrushStroke s = hillAt(float(i), 0);
+    s.operation = Operation::Paint;
+    s.material = 3;
+    ASSERT_TRUE(doc.sculpt(s));
+  }
+  doc.endStroke();
+  BrushStroke noise = hillAt(0, 10);
+  noise.operation = Operation::Noise;
+  ASSERT_TRUE(doc.sculpt(noise));
+  ASSERT_EQ(doc.undoStack().size(), 2u);
+  EXPECT_EQ(doc.undoStack().label(0), "paint (9 stamps)");
+  EXPECT_EQ(doc.undoStack().label(1), "noise");
+}
+
 TEST(EditorDocument, GeneratingAndSavingReportProgressAndMeshEverything) {
   Progress p;
   auto d = EditorDocument::create("hills", {128, 64, 128}, 3, &p);

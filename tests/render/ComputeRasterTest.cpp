@@ -149,19 +149,32 @@ TEST_F(ComputeRaster, GpuSettingsDrawTheSamePicture) {
 TEST_F(ComputeRaster, BothDepthPathsDrawTheSamePicture) {
   // Depth and id in one 64-bit atomicMin, or a depth pass and then an id pass: of the fragments at
   // a pixel's nearest depth (two triangles meeting on a pixel centre), both keep the least id.
+  // Each path on a context of its own, whatever this run's environment asks for (the ctest entry
+  // without 64-bit atomics sets OE_NO_ATOMIC64 for the whole program).
   render::FrameParams p;
   p.camera = nearTheGround();
-  Image8 oneWord = render(p, true, 1, false, false, true);
   std::unique_ptr<vk::VulkanContext> own = std::move(ctx_);
-  bool wasSet = std::getenv("OE_NO_ATOMIC64") != nullptr;  // by the ctest entry without them
-  setenv("OE_NO_ATOMIC64", "1", 1);
-  ctx_ = test::makeValidatedContext();
-  if (!wasSet) unsetenv("OE_NO_ATOMIC64");
-  ASSERT_TRUE(ctx_);
-  EXPECT_FALSE(ctx_->bufferInt64Atomics());
-  Image8 twoPasses = render(p, true, 1, false, false, true);
-  test::releaseExpectingNoValidationMessages(ctx_);
+  bool wasSet = std::getenv("OE_NO_ATOMIC64") != nullptr;
+  auto renderOn = [&](bool atomics) {
+    if (atomics)
+      unsetenv("OE_NO_ATOMIC64");
+    else
+      setenv("OE_NO_ATOMIC64", "1", 1);
+    ctx_ = test::makeValidatedContext();
+    EXPECT_TRUE(ctx_);
+    if (!ctx_) return Image8{};
+    EXPECT_EQ(ctx_->bufferInt64Atomics(), atomics) << "the device must offer 64-bit buffer atomics";
+    Image8 im = render(p, true, 1, false, false, true);
+    test::releaseExpectingNoValidationMessages(ctx_);
+    return im;
+  };
+  Image8 oneWord = renderOn(true), twoPasses = renderOn(false);
+  if (wasSet)
+    setenv("OE_NO_ATOMIC64", "1", 1);
+  else
+    unsetenv("OE_NO_ATOMIC64");
   ctx_ = std::move(own);
+  ASSERT_FALSE(oneWord.pixels.empty());
   EXPECT_EQ(test::fractionDiffering(oneWord, twoPasses, 0), 0.0);
 }
 

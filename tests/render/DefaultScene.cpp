@@ -42,10 +42,8 @@ std::unique_ptr<vk::VulkanContext> makeValidatedContext() {
 }
 
 void releaseExpectingNoValidationMessages(std::unique_ptr<vk::VulkanContext>& ctx) {
-  size_t n = ctx ? ctx->validationMessageCount() : 0;
-  auto msgs = ctx ? ctx->validationMessages() : std::vector<std::string>{};
-  ctx.reset();
-  EXPECT_EQ(n, 0u) << (msgs.empty() ? "" : msgs[0]);
+  auto log = vk::destroyContext(ctx);  // leaked objects are reported now
+  EXPECT_EQ(log->count(), 0u) << log->first();
 }
 
 }  // namespace oe::test

@@ -23,7 +23,7 @@ const DefaultScene& defaultScene();
 
 // A context with the validation layer on (a test failure when there is none).
 std::unique_ptr<vk::VulkanContext> makeValidatedContext();
-// Releases the context; any validation message it collected fails the test.
+// Destroys the context; any validation message, leaked objects included, fails the test.
 void releaseExpectingNoValidationMessages(std::unique_ptr<vk::VulkanContext>& ctx);
 
 }  // namespace oe::test

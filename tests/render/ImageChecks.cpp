@@ -32,4 +32,14 @@ double fractionDiffering(const Image8& a, const Image8& b, int threshold) {
   return double(diff) / double(n);
 }
 
+double meanAbsDifference(const Image8& a, const Image8& b) {
+  double sum = 0;
+  for (int y = 0; y < a.height; ++y)
+    for (int x = 0; x < a.width; ++x) {
+      Rgb8 p = pixel(a, x, y), q = pixel(b, x, y);
+      sum += std::abs(p.r - q.r) + std::abs(p.g - q.g) + std::abs(p.b - q.b);
+    }
+  return sum / (3.0 * double(a.width) * double(a.height));
+}
+
 }  // namespace oe::test

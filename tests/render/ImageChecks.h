@@ -20,5 +20,7 @@ bool isRed(Rgb8 c);    // the brush ring
 
 // Fraction of pixels whose largest channel difference exceeds threshold (images of equal size).
 double fractionDiffering(const Image8& a, const Image8& b, int threshold);
+// Mean absolute difference of the colour channels, in 0..255 (images of equal size).
+double meanAbsDifference(const Image8& a, const Image8& b);
 
 }  // namespace oe::test

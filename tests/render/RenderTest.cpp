@@ -12,6 +12,7 @@
 #include "ImageChecks.h"
 #include "core/mesh/MarchingCubes.h"
 #include "core/voxel/generators/Generator.h"
+#include "render/GpuResources.h"
 #include "render/OffscreenTarget.h"
 #include "render/Renderer.h"
 #include "render/VulkanContext.h"
@@ -185,10 +186,13 @@ TEST_F(RenderDefaultScene, MatchesTheGoldenImage) {
   ASSERT_EQ(golden->width, im.width);
   ASSERT_EQ(golden->height, im.height);
   if (golden->channels != im.channels) GTEST_FAIL() << "golden has " << golden->channels << " channels";
-  double f = test::fractionDiffering(golden.value(), im, 24);
-  if (f >= 0.02) (void)writePng(path + ".actual.png", im);
-  EXPECT_LT(f, 0.02)
+  // A few pixels may differ where a triangle edge or a shadow-map texel falls on the other side
+  // of a sample; on the whole the picture must be the same.
+  double f = test::fractionDiffering(golden.value(), im, 24), mean = test::meanAbsDifference(golden.value(), im);
+  if (f >= 0.005 || mean >= 1.0) (void)writePng(path + ".actual.png", im);
+  EXPECT_LT(f, 0.005)
       << "fraction of pixels differing by more than 24/255; actual image written beside the golden";
+  EXPECT_LT(mean, 1.0) << "mean difference per channel (of 255); actual image written beside the golden";
 }
 
 TEST_F(RenderDefaultScene, FrustumCullingSkipsChunksBehindTheCamera) {
@@ -242,10 +246,22 @@ TEST(RenderLifetime, RepeatedCreateUploadDestroyLeaksNothing) {
     r.clearChunks();
     EXPECT_TRUE(r.terrain().chunks().empty());
   }
-  size_t n = ctx->validationMessageCount();
-  auto msgs = ctx->validationMessages();
-  ctx.reset();  // leaked objects would be reported now
-  EXPECT_EQ(n, 0u) << (msgs.empty() ? "" : msgs[0]);
+  test::releaseExpectingNoValidationMessages(ctx);
+}
+
+// The check above can fail: a buffer left behind on purpose is reported when the device goes.
+TEST(RenderLifetime, ALeakedBufferIsReportedWhenTheContextIsDestroyed) {
+  auto ctx = makeContext();
+  ASSERT_TRUE(ctx);
+  vk::Buffer leaked = vk::createBuffer(*ctx, 256, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true);
+  ASSERT_NE(leaked.buffer, VkBuffer(VK_NULL_HANDLE));
+  EXPECT_EQ(ctx->validationLog()->count(), 0u) << "nothing is reported while the device lives";
+  auto log = vk::destroyContext(ctx);
+  EXPECT_FALSE(ctx);
+  ASSERT_GT(log->count(), 0u) << "the leaked VkBuffer was not reported";
+  bool named = false;
+  for (const std::string& m : log->messages()) named |= m.find("VkBuffer") != std::string::npos;
+  EXPECT_TRUE(named) << log->first();
 }
 
 }  // namespace

@@ -21,3 +21,14 @@ add_test(NAME window.EditorEndToEnd
          COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:oe_editor_e2e_tests>)
 set_tests_properties(window.EditorEndToEnd PROPERTIES LABELS window ENVIRONMENT "XDG_RUNTIME_DIR=/tmp" TIMEOUT 600
                      RESOURCE_LOCK xvfb)
+
+# The editor driven by real X input (xdotool through the X server and GLFW), one test a flow.
+add_executable(oe_real_input_tests RealInputTest.cpp)
+target_link_libraries(oe_real_input_tests PRIVATE oe_core oe_warnings GTest::gtest GTest::gtest_main)
+target_compile_definitions(oe_real_input_tests PRIVATE OE_EDITOR_EXE="$<TARGET_FILE:outdoor-editor>")
+add_dependencies(oe_real_input_tests outdoor-editor)
+target_compile_options(oe_real_input_tests PRIVATE -Wno-restrict)  # GCC 12 false positive in std::string (bug 105329)
+add_test(NAME window.RealInput
+         COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:oe_real_input_tests>)
+set_tests_properties(window.RealInput PROPERTIES LABELS window ENVIRONMENT "XDG_RUNTIME_DIR=/tmp" TIMEOUT 600
+                     RESOURCE_LOCK xvfb)

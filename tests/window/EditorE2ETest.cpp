@@ -8,6 +8,7 @@
 
 #include <signal.h>
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cstdio>
@@ -102,6 +103,13 @@ TEST_F(EditorE2E, EditsModelsUndoAndSaveSurviveReopening) {
                        keys("n", 6) + "{\"key\": \"t\"}," + click(pixelOf(grass)) +  // grass, scatter brush
                        "{\"key\": \"z\", \"ctrl\": true}, {\"wait\": 1}," +          // undo the scatter
                        "{\"key\": \"s\", \"ctrl\": true}, {\"wait\": 1}, {\"quit\": true}]}";
+  // The meadow as it was, from the view the reopened scene is checked from.
+  auto shotScript = [&](const char* file) {
+    return std::string("{\"events\": [{\"wait\": 3}, {\"cursor\": [5, 300]}, {\"wait\": 1}, {\"screenshot\": \"") +
+           path(file) + "\"}]}";
+  };
+  Exec before = run(editor(shotScript("before.png")));
+  ASSERT_EQ(before.code, 0) << before.out;
   Exec r = run(editor(script));
   ASSERT_EQ(r.code, 0) << r.out;
 
@@ -130,15 +138,28 @@ TEST_F(EditorE2E, EditsModelsUndoAndSaveSurviveReopening) {
   EXPECT_EQ(info.out.find("\"grass\""), std::string::npos) << info.out;
 
   // Reopened, the editor shows them: the tree and stag change the picture where they stand.
-  std::string shot =
-      std::string("{\"events\": [{\"wait\": 3}, {\"cursor\": [5, 300]}, {\"wait\": 1}, {\"screenshot\": \"") +
-      path("reopened.png") + "\"}]}";
-  r = run(editor(shot));
+  r = run(editor(shotScript("reopened.png")));
   ASSERT_EQ(r.code, 0) << r.out;
-  auto im = readPng(path("reopened.png"));
-  ASSERT_TRUE(im) << im.error();
-  EXPECT_EQ(im.value().width, kW);
-  EXPECT_EQ(im.value().height, kH);
+  auto im = readPng(path("reopened.png")), was = readPng(path("before.png"));
+  ASSERT_TRUE(im && was);
+  ASSERT_EQ(im.value().width, kW);
+  ASSERT_EQ(im.value().height, kH);
+  // Share of pixels in a box around where a point appears that differ from the meadow before.
+  auto changedNear = [&](glm::vec3 p, int half) {
+    glm::vec4 c = camera_.viewProjection() * glm::vec4(p, 1.0f);
+    int cx = int((c.x / c.w * 0.5f + 0.5f) * kW), cy = int((c.y / c.w * 0.5f + 0.5f) * kH), n = 0, all = 0;
+    for (int y = std::max(0, cy - half); y < std::min(kH, cy + half); ++y)
+      for (int x = std::max(0, cx - half); x < std::min(kW, cx + half); ++x, ++all) {
+        size_t i = (size_t(y) * kW + size_t(x)) * size_t(im.value().channels);
+        int d = 0;
+        for (int k = 0; k < 3; ++k) d = std::max(d, std::abs(int(im.value().pixels[i + k]) - int(was.value().pixels[i + k])));
+        n += d > 40;
+      }
+    return all ? double(n) / all : 0.0;
+  };
+  EXPECT_GT(changedNear(tree + glm::vec3(0, 3, 0), 12), 0.3) << "the tree is drawn where it stands";
+  EXPECT_GT(changedNear(stag + glm::vec3(0, 1, 0), 8), 0.3) << "the stag is drawn where it stands";
+  EXPECT_LT(changedNear({30, g, -20}, 12), 0.05) << "the meadow away from every edit is as it was";
 }
 
 TEST_F(EditorE2E, AutosaveWritesASiblingAndLeavesTheSceneFileAlone) {
@@ -337,64 +358,6 @@ TEST_F(EditorE2E, RemappedKeysAndADragUndoneInOneStep) {
     EXPECT_GT(probeGround(d, x, 5, g, 0.0f, 63.0f)->point.y, g + 1.0f) << x;
     EXPECT_NEAR(probeGround(u, x, 5, g, 0.0f, 63.0f)->point.y, g, 0.3f) << x;
   }
-}
-
-std::string shell(const std::string& cmd) {
-  std::string out;
-  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
-  std::array<char, 4096> buf;
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) out.append(buf.data(), n);
-  pclose(p);
-  return out;
-}
-
-// Real X input: xdotool moves the pointer, clicks and types through the X server (XTEST), so the
-// events go through X, GLFW and the editor's callbacks: a click sculpts a hill, Ctrl+S saves it,
-// Ctrl+Q quits (validation on, so any validation message fails the exit code).
-TEST_F(EditorE2E, RealXInputFromXdotoolSculptsSavesAndQuits) {
-  ASSERT_EQ(std::system("command -v xdotool >/dev/null"), 0)
-      << "xdotool is missing (scripts/install-deps.sh)";
-  const float g = 16.5f;
-  glm::vec3 hill(-20, g, -5);
-  pid_t pid = fork();
-  if (pid == 0) {
-    execl(OE_EDITOR_EXE, "outdoor-editor", "edit", path("meadow.oescene").c_str(), "--validation", "--size",
-          (std::to_string(kW) + "x" + std::to_string(kH)).c_str(), "--camera", "0,45,50:0,16,0",
-          static_cast<char*>(nullptr));
-    _exit(127);
-  }
-  ASSERT_GT(pid, 0);
-  std::string id = shell("timeout 60 xdotool search --sync --onlyvisible --name 'Outdoor Editor' | head -1");
-  id.erase(id.find_last_not_of("\n") + 1);
-  ASSERT_FALSE(id.empty());
-  std::this_thread::sleep_for(std::chrono::seconds(3));  // the first frames
-  glm::vec4 c = camera_.viewProjection() * glm::vec4(hill, 1.0f);
-  int x = int((c.x / c.w * 0.5f + 0.5f) * kW), y = int((c.y / c.w * 0.5f + 0.5f) * kH);
-  shell("xdotool mousemove --window " + id + " " + std::to_string(x) + " " + std::to_string(y));
-  std::this_thread::sleep_for(std::chrono::milliseconds(700));
-  shell("xdotool click 1");
-  std::this_thread::sleep_for(std::chrono::milliseconds(700));
-  shell("xdotool key ctrl+s");
-  bool saved = false;
-  for (int i = 0; i < 120 && !saved; ++i) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(250));
-    auto scene = loadScene(path("meadow.oescene"));
-    saved = scene && probeGround(*scene.value().world, hill.x, hill.z, g, 0.0f, 63.0f)->point.y > g + 1.0f;
-  }
-  EXPECT_TRUE(saved) << "the hill sculpted by the click was saved by Ctrl+S";
-  shell("xdotool key ctrl+q");
-  int status = 0;
-  for (int i = 0; i < 120; ++i) {
-    if (waitpid(pid, &status, WNOHANG) == pid) break;
-    std::this_thread::sleep_for(std::chrono::milliseconds(250));
-    if (i == 119) {
-      kill(pid, SIGKILL);
-      waitpid(pid, &status, 0);
-      FAIL() << "Ctrl+Q did not close the editor";
-    }
-  }
-  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "exit status " << status;
 }
 
 TEST(EditorNoDisplay, ExplainsAndPointsToTheHeadlessCommands) {

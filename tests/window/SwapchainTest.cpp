@@ -80,12 +80,10 @@ TEST_P(Swapchain, PresentsFramesAndSurvivesAResize) {
     renderer.waitIdle();
   }
   vkDestroySurfaceKHR(ctx.value()->instance(), surface, nullptr);
-  size_t messages = ctx.value()->validationMessageCount();
-  auto list = ctx.value()->validationMessages();
-  ctx.value().reset();
+  auto log = vk::destroyContext(ctx.value());  // leaked objects are reported now
   glfwDestroyWindow(window);
   glfwTerminate();
-  EXPECT_EQ(messages, 0u) << (list.empty() ? "" : list[0]);
+  EXPECT_EQ(log->count(), 0u) << log->first();
 }
 
 INSTANTIATE_TEST_SUITE_P(Raster, Swapchain, ::testing::Bool(), [](const ::testing::TestParamInfo<bool>& p) {

@@ -1,5 +1,6 @@
 #pragma once
 // Each headless command registers itself on the CLI11 app; its callback returns the exit code.
+#include <filesystem>
 #include <functional>
 #include <stdexcept>
 #include <string>
@@ -17,6 +18,18 @@ struct UserError : std::runtime_error {
 };
 
 using Runner = std::function<int()>;
+
+// Commands that create a scene file refuse to replace one that exists unless --force is given: a
+// name typed twice must not swap an edited scene for a fresh one. (A directory there is left to
+// the save, which cannot write it.)
+inline void addForceFlag(CLI::App* cmd, bool& force) {
+  cmd->add_flag("--force", force, "Replace the output file if it exists");
+}
+inline void refuseToReplace(const std::string& path, bool force) {
+  std::error_code ec;
+  if (!force && std::filesystem::exists(path, ec) && !std::filesystem::is_directory(path, ec))
+    throw UserError("'" + path + "' exists; pass --force to replace it");
+}
 
 Runner addNewCommand(CLI::App& app);
 Runner addInfoCommand(CLI::App& app);

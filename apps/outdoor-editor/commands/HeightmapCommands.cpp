@@ -1,4 +1,4 @@
-// outdoor-editor import-heightmap IMAGE --out SCENE [--height H] [--cell C] [--raw-size WxH]
+// outdoor-editor import-heightmap IMAGE --out SCENE [--height H] [--cell C] [--raw-size WxH] [--force]
 // outdoor-editor export-heightmap SCENE --out h.png [--splat splat.png]
 #include <cstdio>
 
@@ -15,6 +15,7 @@ Runner addImportHeightmapCommand(CLI::App& app) {
   struct Opts {
     std::string image, out, rawSize;
     float height = 64.0f, cell = 1.0f;
+    bool force = false;
   };
   auto o = std::make_shared<Opts>();
   cmd->add_option("IMAGE", o->image, "Heightmap (.png, or .raw with --raw-size)")->required();
@@ -22,7 +23,9 @@ Runner addImportHeightmapCommand(CLI::App& app) {
   cmd->add_option("--height", o->height, "Voxels between black and white")->capture_default_str();
   cmd->add_option("--cell", o->cell, "Voxels between neighbouring pixels")->capture_default_str();
   cmd->add_option("--raw-size", o->rawSize, "WxH of a RAW16 (little-endian) heightmap");
+  addForceFlag(cmd, o->force);
   return [o]() {
+    refuseToReplace(o->out, o->force);
     Result<HeightField> f = Error{""};
     if (!o->rawSize.empty()) {
       auto s = parseFloats(o->rawSize, 2, "--raw-size", "x");

@@ -1,5 +1,5 @@
 // outdoor-editor export-json SCENE --out scene.json
-// outdoor-editor import-json scene.json --out SCENE
+// outdoor-editor import-json scene.json --out SCENE [--force]
 #include <cstdio>
 
 #include "commands/Command.h"
@@ -32,11 +32,14 @@ Runner addImportJsonCommand(CLI::App& app) {
       app.add_subcommand("import-json", "Read a scene JSON (from export-json) and save it as a scene file");
   struct Opts {
     std::string json, out;
+    bool force = false;
   };
   auto o = std::make_shared<Opts>();
   cmd->add_option("JSON", o->json, "Scene JSON")->required();
   cmd->add_option("--out", o->out, "Scene file to write (.oescene)")->required();
+  addForceFlag(cmd, o->force);
   return [o]() {
+    refuseToReplace(o->out, o->force);
     auto r = importSceneJson(o->json);
     if (!r) throw UserError(r.error());
     SceneObjects objects{r->catalog, r->instances};

@@ -1,4 +1,4 @@
-// outdoor-editor new OUT --preset P [--size X,Y,Z] [--seed N]
+// outdoor-editor new OUT --preset P [--size X,Y,Z] [--seed N] [--force]
 #include <algorithm>
 #include <charconv>
 #include <chrono>
@@ -39,6 +39,7 @@ Runner addNewCommand(CLI::App& app) {
   struct Opts {
     std::string out, preset = "default", size;
     std::string seed = "1";
+    bool force = false;
   };
   auto o = std::make_shared<Opts>();
   cmd->add_option("OUT", o->out, "Scene file to write (.oescene; .oevox for the provisional format)")
@@ -47,6 +48,7 @@ Runner addNewCommand(CLI::App& app) {
   cmd->add_option("--size", o->size,
                   "World size in voxels X,Y,Z, multiples of 32 (default 256,128,256; planet 192,192,192)");
   cmd->add_option("--seed", o->seed, "Random seed, 0..4294967295")->capture_default_str();
+  addForceFlag(cmd, o->force);
   return [o]() {
     auto names = presetNames();
     if (std::find(names.begin(), names.end(), o->preset) == names.end())
@@ -59,6 +61,7 @@ Runner addNewCommand(CLI::App& app) {
       throw UserError("--seed must be an integer from 0 to 4294967295 (got '" + o->seed + "')");
     Box bounds = presetBounds(o->preset, size);
     if (const char* why = validateWorldBounds(bounds); *why) throw UserError(std::string("--size: ") + why);
+    refuseToReplace(o->out, o->force);
 
     auto t0 = std::chrono::steady_clock::now();
     World world(bounds);

@@ -163,8 +163,7 @@ Runner addRenderCommand(CLI::App& app) {
           st.chunksCulled, st.trianglesDrawn, st.instancesDrawn, st.impostorsDrawn, st.billboardsDrawn,
           st.modelDrawCalls, ms);
     }
-    messages = ctx.value()->validationMessageCount();
-    ctx.value().reset();  // the validation layer reports leaks when the device is destroyed
+    messages = vk::destroyContext(ctx.value())->count();  // leaked objects are reported now
     if (validation && messages > 0) {
       std::fprintf(stderr, "outdoor-editor: error: %zu Vulkan validation messages\n", messages);
       return 3;

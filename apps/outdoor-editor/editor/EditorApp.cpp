@@ -68,6 +68,7 @@ struct App {
   bool discardOnQuit = false;  // the user chose to drop the unsaved changes
   std::optional<TerrainHit> hover;
   std::optional<glm::vec3> lastStamp;
+  uint64_t strokeStart = 0;  // the history's mark when the button went down
   std::string screenshotPath;  // captured at the end of the next frame
   vk::Buffer screenshotBuffer;
   VkExtent2D screenshotExtent{0, 0};
@@ -357,11 +358,13 @@ struct App {
       pickUnderCursor();
       painting = true;
       lastStamp.reset();
+      strokeStart = doc->undoStack().mark();
       doc->beginStroke();
       applyTool(mods & GLFW_MOD_SHIFT);
     } else if (painting) {
       painting = false;
       doc->endStroke();  // the whole drag is one undo step
+      if (doc->undoStack().mark() != strokeStart) logHistory("");
     }
   }
 
@@ -390,14 +393,23 @@ struct App {
   void undo() {
     if (refuseWhileBusy()) return;
     editedSinceAutosave = true;
-    if (doc->undo()) state.status = "undone";
+    if (doc->undo()) state.status = "undone", logHistory("undone ", 0);
     syncScene();
   }
   void redo() {
     if (refuseWhileBusy()) return;
     editedSinceAutosave = true;
-    if (doc->redo()) state.status = "redone";
+    if (doc->redo()) state.status = "redone", logHistory("redone ", -1);
     syncScene();
+  }
+  // One line on stdout per History entry made, undone or redone (for the terminal and for tests
+  // that drive the window): the newest step, or with `offset` 0 the one just undone.
+  void logHistory(const char* what, int offset = -1) {
+    const UndoStack& u = doc->undoStack();
+    size_t at = u.undoCount() + size_t(offset + 1);
+    if (at == 0 || at > u.size()) return;
+    std::printf("history: %s%s\n", what, u.label(at - 1).c_str());
+    std::fflush(stdout);
   }
   void save() {
     if (doc->path().empty()) {
@@ -804,9 +816,8 @@ int runEditor(const EditorOptions& options) {
     app.gui.reset();
     app.target.reset();
     app.renderer.reset();
-    size_t messages = app.ctx->validationMessageCount();
     vkDestroySurfaceKHR(app.ctx->instance(), app.surface, nullptr);
-    app.ctx.reset();
+    size_t messages = vk::destroyContext(app.ctx)->count();  // leaked objects are reported now
     if (co.validation && messages > 0) {
       std::fprintf(stderr, "outdoor-editor: error: %zu Vulkan validation messages\n", messages);
       code = 3;

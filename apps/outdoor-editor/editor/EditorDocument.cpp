@@ -131,7 +131,7 @@ auto EditorDocument::timed(F&& f) {
 }
 
 Result<SceneSculptResult> EditorDocument::sculpt(const BrushStroke& s) {
-  return timed([&] { return sculptScene(refs(), s, "sculpt"); });
+  return timed([&] { return sculptScene(refs(), s, strokeLabel(s.operation)); });
 }
 Result<uint32_t> EditorDocument::place(const PlaceParams& p) {
   return timed([&] { return placeModel(refs(), p); });

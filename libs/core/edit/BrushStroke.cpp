@@ -24,6 +24,21 @@ constexpr float kAddRate = 3.0f * kDensityScale;
 
 }  // namespace
 
+const char* strokeLabel(Operation op) {
+  switch (op) {
+    case Operation::Paint:
+      return "paint";
+    case Operation::Smooth:
+      return "smooth";
+    case Operation::Flatten:
+      return "flatten";
+    case Operation::Noise:
+      return "noise";
+    default:
+      return "sculpt";
+  }
+}
+
 std::optional<Operation> operationByName(std::string_view n) {
   if (n == "add") return Operation::Add;
   if (n == "subtract") return Operation::Subtract;

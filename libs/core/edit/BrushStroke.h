@@ -38,6 +38,8 @@ struct BrushStroke {
 // "smooth", "flatten", "noise" (sphere, cosine with that operation). Unknown names: nullopt.
 std::optional<BrushStroke> brushPreset(std::string_view name);
 std::optional<Operation> operationByName(std::string_view name);
+// How an undo history names a stroke of the operation: "sculpt" (add, subtract), "paint", "smooth", ...
+const char* strokeLabel(Operation op);
 
 // Finite numbers, radius and strength in range, a non-zero flatten normal. The message names the
 // offending parameter.
