@@ -1,12 +1,22 @@
-// The scene JSON importer on arbitrary text.
+// The scene JSON importer on arbitrary text: an error, or a scene that round-trips. What decodes
+// encodes to JSON that decodes to the same scene, and encoding that again gives the same text.
 #include <cstddef>
 #include <cstdint>
+#include <cstdlib>
 #include <string>
 
+#include "SceneFingerprint.h"
 #include "core/io/SceneJson.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   auto r = oe::sceneFromJson(std::string(reinterpret_cast<const char*>(data), size));
-  if (r.ok()) (void)r->world->contentHash();
+  if (!r.ok()) return 0;
+  oe::SceneObjects objects{r->catalog, r->instances};
+  std::string once = oe::sceneToJson(*r->world, r->meta, &objects);
+  auto back = oe::sceneFromJson(once);
+  if (!back.ok()) std::abort();  // what we wrote must read back
+  if (oe::test::sceneFingerprint(back.value()) != oe::test::sceneFingerprint(r.value())) std::abort();
+  oe::SceneObjects again{back->catalog, back->instances};
+  if (oe::sceneToJson(*back->world, back->meta, &again) != once) std::abort();
   return 0;
 }

@@ -1,20 +1,30 @@
-// The native scene loader (SQLite) on arbitrary file contents: an error or a world.
+// The native scene loader (SQLite) on arbitrary file contents: an error, or a scene that
+// round-trips: saved again in full and reloaded, it is the same scene.
 #include <unistd.h>
 
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 
+#include "SceneFingerprint.h"
 #include "core/io/SceneFile.h"
 #include "core/util/Files.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   static const std::string path = "/tmp/oe-fuzz-scene-" + std::to_string(getpid()) + ".oescene";
+  static const std::string copy = "/tmp/oe-fuzz-scene-" + std::to_string(getpid()) + "-copy.oescene";
   std::remove(path.c_str());
   std::remove((path + "-journal").c_str());
   if (!oe::writeFileAtomic(path, data, size).ok()) return 0;
   auto r = oe::loadScene(path);
-  if (r.ok()) (void)r->world->contentHash();
+  if (!r.ok()) return 0;
+  oe::SceneObjects objects{r->catalog, r->instances};
+  if (!oe::saveScene(copy, *r->world, r->meta, oe::SaveMode::Full, nullptr, &objects).ok()) std::abort();
+  auto back = oe::loadScene(copy);
+  std::remove(copy.c_str());
+  if (!back.ok()) std::abort();  // what we wrote must read back
+  if (oe::test::sceneFingerprint(back.value()) != oe::test::sceneFingerprint(r.value())) std::abort();
   return 0;
 }

@@ -7,9 +7,9 @@
 #include <unistd.h>
 
 #include <filesystem>
-#include <sstream>
 
 #include "FaultyVfs.h"
+#include "SceneFingerprint.h"
 #include "core/edit/Sculpt.h"
 #include "core/io/SceneFile.h"
 #include "core/scene/Placement.h"
@@ -22,24 +22,8 @@ namespace {
 namespace fs = std::filesystem;
 using test::FaultyVfs;
 
-// Everything a save writes, as text: any difference between two scenes shows.
-std::string fingerprint(World& world, const VoxelFileMeta& meta, const Catalog& catalog,
-                        const InstanceSet& instances) {
-  std::ostringstream s;
-  s.precision(9);
-  s << world.contentHash() << ' ' << meta.generator << ' ' << meta.seed << ' ' << meta.sunAzimuthDegrees << ' '
-    << meta.sunElevationDegrees << ' ' << meta.cameras.size() << '\n'
-    << catalog.toJson(true) << '\n';
-  std::vector<Instance> all(instances.all().begin(), instances.all().end());
-  std::sort(all.begin(), all.end(), [](const Instance& a, const Instance& b) { return a.id < b.id; });
-  for (const Instance& i : all)
-    s << i.id << ' ' << catalog[i.type].name << ' ' << i.position.x << ' ' << i.position.y << ' '
-      << i.position.z << ' ' << i.rotation.x << ' ' << i.rotation.y << ' ' << i.rotation.z << ' ' << i.rotation.w
-      << ' ' << i.scale << ' ' << i.seed << '\n';
-  return s.str();
-}
-std::string fingerprint(VoxelFileContents& c) {
-  return fingerprint(*c.world, c.meta, c.catalog, c.instances);
+std::string fingerprint(const VoxelFileContents& c) {
+  return test::sceneFingerprint(c);
 }
 
 class SaveFaultInjection : public ::testing::TestWithParam<SaveMode> {

@@ -1,4 +1,5 @@
-// The editor driven by real X input: xdotool moves the pointer, clicks, drags, scrolls and types
+// The editor driven by real X input (the tool panel covers the window's left third, so the
+// terrain is clicked right of it): xdotool moves the pointer, clicks, drags, scrolls and types
 // through the X server (XTEST), so every event goes through X, GLFW's callbacks, the GUI's capture
 // of the mouse and keyboard and then the editor's tools, as a user's would. Each test checks what
 // changed: the voxels and models of the saved scene, the History entries the editor reports on
@@ -16,6 +17,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <sstream>
 #include <thread>
 
 #include <glm/geometric.hpp>
@@ -114,7 +116,12 @@ class RealInput : public ::testing::Test {
     for (int i = 1; i <= steps; ++i) moveTo(from + (to - from) * (float(i) / float(steps)));
     xdo("mouseup 1");
   }
-  void key(const std::string& combo) { xdo("key " + combo, 500ms); }
+  // Held for 150 ms as a person would: the GUI (Dear ImGui 1.86) reads keys once a frame and
+  // misses a press and release that fall within one frame, which `xdotool key` sends.
+  void key(const std::string& combo) {
+    xdo("keydown " + combo, 150ms);
+    xdo("keyup " + combo, 400ms);
+  }
   // Ctrl+S, then waits for the editor to report the save done (the n-th of this run).
   void save(int n = 1) {
     key("ctrl+s");
@@ -195,11 +202,11 @@ TEST_F(RealInput, AClickSculptsCtrlSSavesCtrlQQuits) {
 TEST_F(RealInput, ADragSculptsARidgeAsOneHistoryEntry) {
   launch();
   key("1");
-  drag({-25, kGround, 5}, {25, kGround, 5}, 12);
+  drag({-8, kGround, 5}, {32, kGround, 5}, 12);
   save();
   auto s = saved();
-  for (float x = -21; x <= 21; x += 6) EXPECT_GT(top(*s.world, x, 5), kGround + 1.0f) << "the ridge at x = " << x;
-  EXPECT_NEAR(top(*s.world, 0, -20), kGround, 0.3f) << "nothing away from the drag";
+  for (float x = -4; x <= 28; x += 8) EXPECT_GT(top(*s.world, x, 5), kGround + 1.0f) << "the ridge at x = " << x;
+  EXPECT_NEAR(top(*s.world, 10, -20), kGround, 0.3f) << "nothing away from the drag";
   auto h = history();
   ASSERT_EQ(h.size(), 1u) << log();
   EXPECT_EQ(h[0].rfind("sculpt (", 0), 0u) << h[0];
@@ -209,12 +216,19 @@ TEST_F(RealInput, ADragSculptsARidgeAsOneHistoryEntry) {
 TEST_F(RealInput, APaintDragPaintsRockAndIsListedAsPaint) {
   launch();
   key("2");  // Paint: rock by default
-  drag({-20, kGround, -10}, {20, kGround, -10}, 10);
+  drag({-6, kGround, -10}, {30, kGround, -10}, 10);
   save();
   auto s = saved();
-  for (int x = -16; x <= 16; x += 8)
-    EXPECT_EQ(s.world->get({x, 16, -10}).material, id(Material::Rock)) << "painted at x = " << x;
-  EXPECT_EQ(s.world->get({0, 16, 20}).material, id(Material::Grass)) << "not painted away from the drag";
+  // The top voxels along the drag turn to rock (a soft brush leaves some grass between: the
+  // material is one per voxel); none away from it.
+  auto rockShare = [&](int z0, int z1) {
+    int rock = 0, all = 0;
+    for (int z = z0; z <= z1; ++z)
+      for (int x = -2; x <= 26; ++x, ++all) rock += s.world->get({x, 16, z}).material == id(Material::Rock);
+    return double(rock) / all;
+  };
+  EXPECT_GT(rockShare(-11, -9), 0.3) << "painted along the drag";
+  EXPECT_EQ(rockShare(18, 22), 0.0) << "not painted away from the drag";
   EXPECT_EQ(s.world->contentHash() == original_, false);
   auto h = history();
   ASSERT_EQ(h.size(), 1u) << log();
@@ -241,7 +255,7 @@ TEST_F(RealInput, PlaceModelsThenShiftClickErasesOne) {
 
 TEST_F(RealInput, ScrollingGrowsTheBrush) {
   launch();
-  glm::vec3 small(-25, kGround, -5), large(20, kGround, -5);
+  glm::vec3 small(-6, kGround, -5), large(26, kGround, -5);
   key("1");
   click(small);
   moveTo(large);
@@ -274,6 +288,102 @@ TEST_F(RealInput, CtrlZUndoesAndCtrlYRedoes) {
   EXPECT_GT(top(*saved().world, hill.x, hill.z), kGround + 1.0f) << "redone";
   EXPECT_EQ(history(), (std::vector<std::string>{"sculpt", "undone sculpt", "redone sculpt"}));
   quit();
+}
+
+
+// File > Save As through the menu and its dialog: a typed name, OK clicked. Saving as a file
+// that exists asks first: Escape keeps the file, Enter replaces it.
+TEST_F(RealInput, SaveAsFromTheMenuWithATypedNameAsksBeforeReplacing) {
+  launch();
+  glm::vec3 first(0, kGround, -5), second(20, kGround, 8);
+  key("1");
+  click(first);
+  auto saveAs = [&](const std::string& name) {
+    moveTo(20, 10);  // the File menu
+    xdo("click 1");
+    moveTo(40, 101);  // its Save As... item
+    xdo("click 1");
+    moveTo(300, 387);  // the dialog's name field
+    xdo("click 1");
+    key("ctrl+a");
+    xdo("type --delay 20 " + name);
+    moveTo(238, 410);  // OK
+    xdo("click 1");
+  };
+  saveAs("copy.oescene");
+  ASSERT_TRUE(waitForLog("task \"Saving copy.oescene\" finished")) << log();
+  auto copy = loadScene((dir_ / "copy.oescene").string());
+  ASSERT_TRUE(copy) << copy.error();
+  EXPECT_GT(top(*copy.value().world, first.x, first.z), kGround + 1.0f) << "the copy holds the edit";
+  EXPECT_EQ(saved().world->contentHash(), original_) << "the scene it came from is untouched";
+  click(second);
+  saveAs("meadow.oescene");  // exists: the editor asks
+  std::this_thread::sleep_for(1s);
+  EXPECT_FALSE(waitForLog("task \"Saving meadow.oescene\" finished", 1, 2s)) << "saved without asking";
+  key("Escape");
+  EXPECT_EQ(saved().world->contentHash(), original_) << "Escape keeps the file";
+  saveAs("meadow.oescene");
+  key("Return");
+  ASSERT_TRUE(waitForLog("task \"Saving meadow.oescene\" finished")) << log();
+  auto s = saved();
+  EXPECT_GT(top(*s.world, first.x, first.z), kGround + 1.0f);
+  EXPECT_GT(top(*s.world, second.x, second.z), kGround + 1.0f);
+  quit();
+}
+
+// Ctrl+Q with unsaved edits asks; Escape cancels (the editor stays), Enter saves and quits.
+TEST_F(RealInput, QuittingWithUnsavedEditsAsksFirst) {
+  launch();
+  glm::vec3 hill(10, kGround, -5);
+  key("1");
+  click(hill);
+  key("ctrl+q");
+  std::this_thread::sleep_for(1s);
+  ASSERT_TRUE(running()) << "quit without asking: " << log();
+  key("Escape");
+  std::this_thread::sleep_for(1s);
+  ASSERT_TRUE(running()) << "Escape should cancel the quit";
+  EXPECT_EQ(saved().world->contentHash(), original_);
+  key("ctrl+q");
+  key("Return");
+  EXPECT_EQ(waitForExit(), 0) << log();
+  EXPECT_GT(top(*saved().world, hill.x, hill.z), kGround + 1.0f) << "Save in the prompt saved the edit";
+}
+
+// An editor killed with unsaved edits leaves its autosave; reopening the scene offers it, and
+// the recovered edits save into the scene file.
+TEST_F(RealInput, AnEditorKilledAfterAnAutosaveIsRecovered) {
+  fs::create_directories(dir_ / "config" / "outdoor-editor");
+  std::ofstream(dir_ / "config" / "outdoor-editor" / "settings.json") << R"({"autosaveSeconds": 1})";
+  launch();
+  glm::vec3 hill(8, kGround, -5);
+  key("1");
+  click(hill);
+  std::string autosave = (dir_ / "meadow.autosave.oescene").string();
+  bool written = false;
+  for (int i = 0; i < 100 && !written; ++i) {
+    std::this_thread::sleep_for(200ms);
+    auto a = loadScene(autosave);
+    written = a && top(*a.value().world, hill.x, hill.z) > kGround + 1.0f;
+  }
+  ASSERT_TRUE(written) << "no autosave with the hill: " << log();
+  kill(pid_, SIGKILL);
+  waitpid(pid_, nullptr, 0);
+  pid_ = -1;
+  EXPECT_EQ(saved().world->contentHash(), original_) << "the kill lost the edit from the scene file";
+
+  launch();
+  ASSERT_TRUE(waitForLog("offering to recover " + autosave)) << log();
+  key("Return");  // Recover
+  ASSERT_TRUE(waitForLog("task \"Recovering meadow.autosave.oescene\" finished")) << log();
+  save();
+  EXPECT_GT(top(*saved().world, hill.x, hill.z), kGround + 1.0f) << "the recovered edit, saved";
+  quit();
+  // Opened again, nothing is offered: the scene file is newer than its autosave now.
+  launch();
+  key("ctrl+q");
+  EXPECT_EQ(waitForExit(), 0) << log();
+  EXPECT_EQ(log().find("offering to recover"), std::string::npos) << log();
 }
 
 }  // namespace

@@ -151,6 +151,13 @@ struct App {
     camera->speed = settings.cameraSpeed;
     state.status = doc->path().empty() ? "new scene" : "opened " + doc->path();
     if (!doc->path().empty()) settings.addRecent(doc->path());
+    // A crash left edits in the autosave: offer them (a recovered document is modified already).
+    if (!doc->path().empty() && !doc->modified() && EditorDocument::hasNewerAutosave(doc->path())) {
+      state.recoverOffer = EditorDocument::autosaveOf(doc->path());
+      state.recoverScene = doc->path();
+      std::printf("offering to recover %s\n", state.recoverOffer.c_str());
+      std::fflush(stdout);
+    }
     syncScene(true);
   }
 
@@ -462,6 +469,19 @@ struct App {
         true);
   }
 
+  // An autosave's edits become the document of `scenePath`, unsaved until the user saves.
+  void recover(const std::string& autosave, const std::string& scenePath) {
+    startTask(
+        "Recovering " + std::filesystem::path(autosave).filename().string(),
+        [this, autosave, scenePath](Progress& p) {
+          auto r = EditorDocument::recover(autosave, scenePath, &p);
+          BackgroundTask::Finish f;
+          adoptWhenDone(r, f);
+          return f;
+        },
+        true);
+  }
+
   void newScene(const std::string& preset, IVec3 size, uint32_t seed) {
     startTask(
         "Generating a " + preset + " world",
@@ -513,7 +533,8 @@ struct App {
     state.status = "imported " + doc->catalog()[r.value()].name;
   }
 
-  // A heightmap PNG becomes a new scene saved beside it (NAME.oescene), then opened.
+  // A heightmap PNG becomes a new scene saved beside it (NAME.oescene, or NAME-2.oescene and so on
+  // where that exists: an import never replaces a scene), then opened.
   void importHeightmap(const std::string& path) {
     startTask(
         "Importing " + std::filesystem::path(path).filename().string(),
@@ -523,7 +544,12 @@ struct App {
           if (!hf) return BackgroundTask::Finish([this, e = hf.error()] { state.status = e; });
           auto w = worldFromHeightmap(hf.value(), 64.0f, 1.0f);
           if (!w) return BackgroundTask::Finish([this, e = w.error()] { state.status = e; });
-          std::string out = std::filesystem::path(path).replace_extension(".oescene").string();
+          namespace fs = std::filesystem;
+          std::string out = fs::path(path).replace_extension(".oescene").string();
+          std::error_code ec;
+          for (int k = 2; fs::exists(out, ec); ++k)
+            out = (fs::path(path).parent_path() / (fs::path(path).stem().string() + "-" + std::to_string(k) + ".oescene"))
+                      .string();
           Status s = saveScene(out, *w.value().world, w.value().meta, SaveMode::Full, nullptr, nullptr, &p);
           if (!s) return BackgroundTask::Finish([this, e = s.error()] { state.status = e; });
           auto r = EditorDocument::open(out, &p);
@@ -711,6 +737,7 @@ int runEditor(const EditorOptions& options) {
       app.newScene(preset, size, seed);
     };
     actions.exportGltf = [&](const std::string& p) { app.exportGltf(p); };
+    actions.recover = [&](const std::string& autosave, const std::string& scene) { app.recover(autosave, scene); };
     actions.importHeightmap = [&](const std::string& p) { app.importHeightmap(p); };
     actions.importModel = [&](const std::string& p) { app.importModel(p); };
     actions.cancelTask = [&] {

@@ -41,11 +41,39 @@ Result<std::unique_ptr<EditorDocument>> EditorDocument::open(const std::string& 
   return d;
 }
 
+std::string EditorDocument::autosaveOf(const std::string& scenePath) {
+  std::filesystem::path p(scenePath);
+  return (p.parent_path() / (p.stem().string() + ".autosave.oescene")).string();
+}
+
+bool EditorDocument::hasNewerAutosave(const std::string& scenePath) {
+  namespace fs = std::filesystem;
+  std::error_code ec, ec2;
+  auto autosave = fs::last_write_time(autosaveOf(scenePath), ec), scene = fs::last_write_time(scenePath, ec2);
+  return !ec && !ec2 && autosave > scene;
+}
+
+Result<std::unique_ptr<EditorDocument>> EditorDocument::recover(const std::string& autosave,
+                                                                const std::string& scenePath, Progress* progress) {
+  auto d = open(autosave, progress);
+  if (!d) return d;
+  EditorDocument& doc = *d.value();
+  doc.path_ = scenePath;
+  doc.library_ = std::make_unique<ModelLibrary>(doc.contents_.catalog,
+                                                ModelLoadContext{std::filesystem::path(scenePath).parent_path()});
+  doc.world().markAllUnsaved();
+  doc.instances().markAllUnsaved();
+  doc.fullSave_ = true;
+  doc.modified_ = true;
+  return d;
+}
+
 Status EditorDocument::save(Progress* progress) {
   if (path_.empty()) return Error{"the scene has no file yet: use Save As"};
   SceneObjects objects{contents_.catalog, contents_.instances};
-  Status s = saveAnyScene(path_, world(), contents_.meta, SaveMode::ChangedChunks, &objects, progress);
-  if (s) modified_ = false;
+  Status s = saveAnyScene(path_, world(), contents_.meta, fullSave_ ? SaveMode::Full : SaveMode::ChangedChunks,
+                          &objects, progress);
+  if (s) modified_ = false, fullSave_ = false;
   return s;
 }
 
@@ -90,6 +118,7 @@ void EditorDocument::adoptPath(const std::string& path) {
         std::make_unique<ModelLibrary>(contents_.catalog, ModelLoadContext{fs::path(path).parent_path()});
   path_ = path;
   modified_ = false;
+  fullSave_ = false;
 }
 
 Result<uint32_t> EditorDocument::importModel(const std::string& file) {
@@ -117,8 +146,7 @@ Status EditorDocument::saveCopy(const std::string& path) {
 std::string EditorDocument::autosavePath(const std::string& configFolder) const {
   namespace fs = std::filesystem;
   if (path_.empty()) return (fs::path(configFolder) / "untitled.autosave.oescene").string();
-  fs::path p(path_);
-  return (p.parent_path() / (p.stem().string() + ".autosave.oescene")).string();
+  return autosaveOf(path_);
 }
 
 template <class F>

@@ -25,6 +25,14 @@ class EditorDocument {
   // A scene file, meshed; on failure nothing is changed and the error says why.
   static Result<std::unique_ptr<EditorDocument>> open(const std::string& path, Progress* progress = nullptr);
 
+  // After a crash: the autosave beside a scene file (NAME.autosave.oescene), whether one newer
+  // than the file is there, and that autosave opened as the document of `scenePath` (empty: a new
+  // scene), modified, so that the next save writes all of it to the scene file.
+  static std::string autosaveOf(const std::string& scenePath);
+  static bool hasNewerAutosave(const std::string& scenePath);
+  static Result<std::unique_ptr<EditorDocument>> recover(const std::string& autosave, const std::string& scenePath,
+                                                         Progress* progress = nullptr);
+
   // Saves to the file it came from (only what changed) / to a new file (all of it).
   Status save(Progress* progress = nullptr);
   Status saveAs(const std::string& path, Progress* progress = nullptr);
@@ -87,6 +95,7 @@ class EditorDocument {
   std::vector<ChunkCoord> meshedNotTaken_;
   std::optional<uint64_t> strokeMark_;
   std::atomic<bool> modified_{false};  // read by the window while a save runs on a worker
+  bool fullSave_ = false;              // the file does not hold the rest (a recovered autosave)
   double lastEditMs_ = 0.0;
 };
 

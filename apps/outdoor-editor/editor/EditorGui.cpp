@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "core/voxel/Materials.h"
+#include "editor/FileSafetyGui.h"
 
 namespace oe::editor {
 namespace {
@@ -39,6 +40,7 @@ void menuBar(GuiState& st, GuiFrame& f, const GuiActions& a) {
     }
     if (ImGui::MenuItem("Save", f.settings.keys.label(Action::Save).c_str())) a.save();
     if (ImGui::MenuItem("Save As...")) st.fileDialog = GuiState::FileDialog::SaveAs;
+    recoverMenu(st, f, a);
     ImGui::Separator();
     if (ImGui::MenuItem("Export glTF...")) st.fileDialog = GuiState::FileDialog::ExportGltf;
     if (ImGui::MenuItem("Import heightmap...")) st.fileDialog = GuiState::FileDialog::ImportHeightmap;
@@ -246,9 +248,10 @@ void fileDialog(GuiState& st, GuiFrame&, const GuiActions& a) {
   char buf[512];
   std::snprintf(buf, sizeof buf, "%s", st.dialogName.c_str());
   if (ImGui::InputText("File", buf, sizeof buf)) st.dialogName = buf;
-  bool go = ImGui::Button("OK");
+  // Enter (also while typing the name) is OK, Escape cancels.
+  bool go = ImGui::Button("OK") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter), false);
   ImGui::SameLine();
-  bool cancel = ImGui::Button("Cancel");
+  bool cancel = ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape), false);
   if (go && !st.dialogName.empty()) {
     std::string path = (fs::path(st.dialogFolder) / st.dialogName).string();
     switch (st.fileDialog) {
@@ -256,11 +259,15 @@ void fileDialog(GuiState& st, GuiFrame&, const GuiActions& a) {
         st.pendingOpen = path;
         break;
       case D::SaveAs:
-        a.saveAs(path);
+      case D::ExportGltf: {
+        if (fs::exists(path, ec)) {  // asks first
+          st.confirmReplace = path;
+          st.replaceIsExport = st.fileDialog == D::ExportGltf;
+        } else {
+          (st.fileDialog == D::SaveAs ? a.saveAs : a.exportGltf)(path);
+        }
         break;
-      case D::ExportGltf:
-        a.exportGltf(path);
-        break;
+      }
       case D::ImportHeightmap:
         a.importHeightmap(path);
         break;
@@ -334,11 +341,13 @@ void confirmQuit(GuiState& st, GuiFrame& f, const GuiActions& a) {
   if (!ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
   ImGui::Text("Save the changes to %s before quitting?",
               f.doc.path().empty() ? "the new scene" : f.doc.path().c_str());
-  bool save = ImGui::Button("Save"), discard = false, cancel = false;
+  // Enter saves, Escape cancels.
+  bool save = ImGui::Button("Save") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter), false),
+       discard = false, cancel = false;
   ImGui::SameLine();
   discard = ImGui::Button("Don't save");
   ImGui::SameLine();
-  cancel = ImGui::Button("Cancel");
+  cancel = ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape), false);
   if (save) a.saveAndQuit();
   if (discard) a.discardAndQuit();
   if (save || discard || cancel) {
@@ -398,6 +407,8 @@ void drawGui(GuiState& st, GuiFrame& f, const GuiActions& a) {
   newSceneDialog(st);
   confirmDiscard(st, f, a);
   confirmQuit(st, f, a);
+  confirmReplace(st, a);
+  offerRecovery(st, a);
   progressDialog(f, a);
 }
 

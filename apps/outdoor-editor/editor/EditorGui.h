@@ -29,6 +29,9 @@ struct GuiState {
   bool wantModelImages = false;            // the palette is on screen without them
   bool openSaveAs = false, confirmQuit = false;
   std::string pendingOpen;  // a scene to open once the user agreed to drop unsaved changes
+  std::string recoverOffer, recoverScene;  // an autosave offered for recovery, and its scene file
+  std::string confirmReplace;              // Save As or Export asked to replace this file
+  bool replaceIsExport = false;
   bool pendingNew = false;
   // Dialogs.
   enum class FileDialog {
@@ -58,6 +61,7 @@ struct GuiActions {
   std::function<void()> undo, redo, save, saveAndQuit, discardAndQuit, quit, cancelTask;
   std::function<void(const std::string&)> saveAs, open, exportGltf, importHeightmap, importModel;
   std::function<void(const std::string& preset, IVec3 size, uint32_t seed)> newScene;
+  std::function<void(const std::string& autosave, const std::string& scenePath)> recover;
 };
 
 void drawGui(GuiState& state, GuiFrame& frame, const GuiActions& actions);
