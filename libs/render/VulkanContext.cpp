@@ -24,7 +24,8 @@ VkBool32 VulkanContext::onMessage(VkDebugUtilsMessageSeverityFlagBitsEXT severit
                                   VkDebugUtilsMessageTypeFlagsEXT,
                                   const VkDebugUtilsMessengerCallbackDataEXT* data, void* user) {
   auto* log = static_cast<ValidationLog*>(user);
-  if (severity & (VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT))
+  if (severity &
+      (VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT))
     log->add(data->pMessage ? data->pMessage : "(no message)");
   return VK_FALSE;
 }

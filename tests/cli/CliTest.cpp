@@ -236,7 +236,8 @@ TEST_F(Cli, MaterialsSheetHasSixteenSwatches) {
   EXPECT_GT(luminanceSpread(im), 10.0) << "swatches, not a blank sheet";
   std::set<uint32_t> colours;
   for (size_t i = 0; i + 2 < im.pixels.size(); i += size_t(im.channels))
-    colours.insert(uint32_t(im.pixels[i] >> 4) << 8 | uint32_t(im.pixels[i + 1] >> 4) << 4 | (im.pixels[i + 2] >> 4));
+    colours.insert(uint32_t(im.pixels[i] >> 4) << 8 | uint32_t(im.pixels[i + 1] >> 4) << 4 |
+                   (im.pixels[i + 2] >> 4));
   EXPECT_GT(colours.size(), 64u) << "sixteen textured swatches";
 }
 
@@ -274,8 +275,8 @@ TEST_F(Cli, ApplyPlacesScattersAndErasesModels) {
     {"scatter": "grass", "centre": [0, 16, 0], "radius": 20, "density": 0.5, "spacing": 0.6, "seed": 4})";
   // The same placements and scatter alone, to know exactly which grass the erase must take.
   writeText(path("scatter.json"), placeAndScatter + "]}");
-  ASSERT_EQ(run("apply " + path("m.oescene") + " " + path("scatter.json") + " --out " + path("s.oescene")).code,
-            0);
+  ASSERT_EQ(
+      run("apply " + path("m.oescene") + " " + path("scatter.json") + " --out " + path("s.oescene")).code, 0);
   ASSERT_EQ(run("export-json " + path("s.oescene") + " --out " + path("s.json")).code, 0);
   size_t scattered = 0, inErase = 0;
   const auto exported = nlohmann::json::parse(std::ifstream(path("s.json")));
@@ -349,7 +350,8 @@ TEST_F(Cli, ApplyImportsAUsersModelAndPlacesIt) {
   ASSERT_EQ(run("apply " + path("m.oescene") + " " + path("more.json")).code, 0);
   Result shot = run("render " + path("m.oescene") + " --out " + path("p.png") + view);
   ASSERT_EQ(shot.code, 0) << shot.err;
-  EXPECT_GT(differing(png(path("p0.png")), png(path("p.png"))), 0.03) << "the pyramid is drawn where it stands";
+  EXPECT_GT(differing(png(path("p0.png")), png(path("p.png"))), 0.03)
+      << "the pyramid is drawn where it stands";
   std::string h = hashOf(path("m.oescene"));
   writeText(path("bad.json"), R"({"operations": [{"import_model": "../outside.obj", "name": "x"}]})");
   Result out = run("apply " + path("m.oescene") + " " + path("bad.json"));
@@ -455,7 +457,9 @@ TEST_F(Cli, JsonExportAndImportRoundTripBitExactly) {
 // A scene file is never replaced by a fresh one without --force (an edited scene was lost so).
 TEST_F(Cli, CommandsThatCreateAFileRefuseToReplaceOneWithoutForce) {
   ASSERT_EQ(run("new " + path("e.oescene") + " --preset flat --size 64,64,64").code, 0);
-  writeText(path("dig.json"), R"({"operations": [{"brush": "sphere-full", "operation": "subtract", "centre": [0, 16, 0], "radius": 6}]})");
+  writeText(
+      path("dig.json"),
+      R"({"operations": [{"brush": "sphere-full", "operation": "subtract", "centre": [0, 16, 0], "radius": 6}]})");
   ASSERT_EQ(run("apply " + path("e.oescene") + " " + path("dig.json")).code, 0);
   std::string edited = hashOf(path("e.oescene"));
   ASSERT_EQ(run("export-json " + path("e.oescene") + " --out " + path("e.json")).code, 0);

@@ -1,6 +1,6 @@
 find_package(GTest REQUIRED)
 file(GLOB OE_CORE_TEST_SOURCES CONFIGURE_DEPENDS *.cpp)
-add_executable(oe_core_tests ${OE_CORE_TEST_SOURCES})
+add_executable(oe_core_tests ${OE_CORE_TEST_SOURCES} ${CMAKE_SOURCE_DIR}/tests/support/FaultyVfs.cpp)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SQLITE_T REQUIRED IMPORTED_TARGET sqlite3)
 target_link_libraries(oe_core_tests PRIVATE oe_core oe_warnings GTest::gtest GTest::gtest_main PkgConfig::SQLITE_T)

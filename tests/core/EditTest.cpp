@@ -332,7 +332,7 @@ TEST(Undo, MergingNeedsTwoStepsAndNothingUndoneSinceTheMark) {
 
 TEST(Undo, BudgetDropsTheOldestStepsFirst) {
   auto w = makeWorld("flat", {64, 64, 64});
-  UndoStack undo(64 << 10);  // 64 KiB
+  UndoStack undo(64 << 10);      // 64 KiB
   std::vector<uint64_t> hashes;  // after each stamp
   for (int i = 0; i < 200; ++i) {
     BrushStroke s =

@@ -118,6 +118,41 @@ TEST(Placement, ScatterIsDeterministicAndKeepsItsSpacing) {
     }
 }
 
+// Where all the ground qualifies and the spacing leaves room, the brush places what its density
+// asks for over the disc, no more and no fewer; a denser request than the spacing allows stops
+// short of it, never over.
+TEST(Placement, ScatterMeetsTheRequestedDensityOnOpenGround) {
+  for (float density : {0.02f, 0.1f, 0.4f}) {
+    Fixture f;
+    f.world = makeWorld("flat", {128, 64, 128});
+    ScatterParams p;
+    p.type = f.type("grass");
+    p.centre = centreOf(*f.world);
+    p.radius = 20;
+    p.density = density;
+    p.spacing = 0.5f;
+    auto n = scatter(f.refs(), p);
+    ASSERT_TRUE(n) << n.error();
+    size_t wanted = size_t(std::lround(density * 3.14159265 * 400.0));
+    EXPECT_EQ(n.value(), wanted) << "density " << density;
+    EXPECT_EQ(f.instances.size(), wanted);
+    for (const Instance& i : f.instances.all())
+      EXPECT_LE(glm::length(glm::vec2(i.position.x - p.centre.x, i.position.z - p.centre.z)), p.radius + 1e-3f);
+  }
+  Fixture f;
+  f.world = makeWorld("flat", {128, 64, 128});
+  ScatterParams p;
+  p.type = f.type("grass");
+  p.centre = centreOf(*f.world);
+  p.radius = 10;
+  p.density = 5.0f;  // 1571 asked for; 1 m spacing fits about 360
+  p.spacing = 1.0f;
+  auto n = scatter(f.refs(), p);
+  ASSERT_TRUE(n) << n.error();
+  EXPECT_GT(n.value(), 150u);
+  EXPECT_LT(n.value(), 500u);
+}
+
 TEST(Placement, ScatterRespectsSlopeHeightAndMaterialFilters) {
   Fixture f;
   f.world = makeWorld("default", {160, 96, 160});
@@ -322,7 +357,8 @@ TEST(Placement, InstancesLeftFloatingOverAVoidAreRemovedInTheSameUndoStep) {
   EXPECT_NE(dug, undug);
   undoScene(f.refs());
   ASSERT_TRUE(f.instances.find(stag.value()));
-  EXPECT_EQ(f.instances.find(stag.value())->position, stagBefore.position) << "the stag stands where it stood";
+  EXPECT_EQ(f.instances.find(stag.value())->position, stagBefore.position)
+      << "the stag stands where it stood";
   EXPECT_EQ(f.world->contentHash(), undug) << "undo restores the voxels bit for bit";
   redoScene(f.refs());
   EXPECT_FALSE(f.instances.find(stag.value()));

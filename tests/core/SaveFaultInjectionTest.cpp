@@ -30,8 +30,8 @@ class SaveFaultInjection : public ::testing::TestWithParam<SaveMode> {
  protected:
   void SetUp() override {
     vfs_ = &FaultyVfs::install();
-    dir_ = fs::temp_directory_path() / ("oe-faults-" + std::to_string(getpid()) + "-" +
-                                        std::to_string(int(GetParam())));
+    dir_ = fs::temp_directory_path() /
+           ("oe-faults-" + std::to_string(getpid()) + "-" + std::to_string(int(GetParam())));
     fs::create_directories(dir_);
     // The scene as saved before: terrain, a user model type and models standing on it.
     Box b = presetBounds("default", {64, 64, 64});
@@ -74,7 +74,8 @@ class SaveFaultInjection : public ::testing::TestWithParam<SaveMode> {
     s.centre = {-10, 30, -10};
     s.radius = 9;
     EXPECT_TRUE(sculptScene(refs, s, "sculpt"));
-    EXPECT_TRUE(c.catalog.addJson(R"({"types": [{"name": "new pine", "source": {"procedural": "conifer"}}]})"));
+    EXPECT_TRUE(
+        c.catalog.addJson(R"({"types": [{"name": "new pine", "source": {"procedural": "conifer"}}]})"));
     EXPECT_TRUE(placeModel(refs, {*c.catalog.indexOf("stag"), {12, 30, -12}, {0, 1, 0}, {1, 0, 0}, 9}));
     auto erased = eraseInstances(refs, {{0, 30, 0}, 6.0f, std::nullopt});
     EXPECT_TRUE(erased && erased.value() > 0) << "the erase should take some grass";

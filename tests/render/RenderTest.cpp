@@ -188,7 +188,8 @@ TEST_F(RenderDefaultScene, MatchesTheGoldenImage) {
   if (golden->channels != im.channels) GTEST_FAIL() << "golden has " << golden->channels << " channels";
   // A few pixels may differ where a triangle edge or a shadow-map texel falls on the other side
   // of a sample; on the whole the picture must be the same.
-  double f = test::fractionDiffering(golden.value(), im, 24), mean = test::meanAbsDifference(golden.value(), im);
+  double f = test::fractionDiffering(golden.value(), im, 24),
+         mean = test::meanAbsDifference(golden.value(), im);
   if (f >= 0.005 || mean >= 1.0) (void)writePng(path + ".actual.png", im);
   EXPECT_LT(f, 0.005)
       << "fraction of pixels differing by more than 24/255; actual image written beside the golden";

@@ -14,15 +14,15 @@ inline std::string sceneFingerprint(const World& world, const VoxelFileMeta& met
                                     const InstanceSet& instances) {
   std::ostringstream s;
   s.precision(9);
-  s << world.contentHash() << ' ' << meta.generator << ' ' << meta.seed << ' ' << meta.sunAzimuthDegrees << ' '
-    << meta.sunElevationDegrees << ' ' << cameraBookmarksJson(meta.cameras) << '\n'
+  s << world.contentHash() << ' ' << meta.generator << ' ' << meta.seed << ' ' << meta.sunAzimuthDegrees
+    << ' ' << meta.sunElevationDegrees << ' ' << cameraBookmarksJson(meta.cameras) << '\n'
     << catalog.toJson(true) << '\n';
   std::vector<Instance> all(instances.all().begin(), instances.all().end());
   std::sort(all.begin(), all.end(), [](const Instance& a, const Instance& b) { return a.id < b.id; });
   for (const Instance& i : all)
-    s << i.id << ' ' << catalog[i.type].name << ' ' << i.position.x << ' ' << i.position.y << ' ' << i.position.z
-      << ' ' << i.rotation.x << ' ' << i.rotation.y << ' ' << i.rotation.z << ' ' << i.rotation.w << ' '
-      << i.scale << ' ' << i.seed << '\n';
+    s << i.id << ' ' << catalog[i.type].name << ' ' << i.position.x << ' ' << i.position.y << ' '
+      << i.position.z << ' ' << i.rotation.x << ' ' << i.rotation.y << ' ' << i.rotation.z << ' '
+      << i.rotation.w << ' ' << i.scale << ' ' << i.seed << '\n';
   return s.str();
 }
 inline std::string sceneFingerprint(const VoxelFileContents& c) {

@@ -105,7 +105,8 @@ TEST_F(EditorE2E, EditsModelsUndoAndSaveSurviveReopening) {
                        "{\"key\": \"s\", \"ctrl\": true}, {\"wait\": 1}, {\"quit\": true}]}";
   // The meadow as it was, from the view the reopened scene is checked from.
   auto shotScript = [&](const char* file) {
-    return std::string("{\"events\": [{\"wait\": 3}, {\"cursor\": [5, 300]}, {\"wait\": 1}, {\"screenshot\": \"") +
+    return std::string(
+               "{\"events\": [{\"wait\": 3}, {\"cursor\": [5, 300]}, {\"wait\": 1}, {\"screenshot\": \"") +
            path(file) + "\"}]}";
   };
   Exec before = run(editor(shotScript("before.png")));
@@ -152,7 +153,8 @@ TEST_F(EditorE2E, EditsModelsUndoAndSaveSurviveReopening) {
       for (int x = std::max(0, cx - half); x < std::min(kW, cx + half); ++x, ++all) {
         size_t i = (size_t(y) * kW + size_t(x)) * size_t(im.value().channels);
         int d = 0;
-        for (int k = 0; k < 3; ++k) d = std::max(d, std::abs(int(im.value().pixels[i + k]) - int(was.value().pixels[i + k])));
+        for (int k = 0; k < 3; ++k)
+          d = std::max(d, std::abs(int(im.value().pixels[i + k]) - int(was.value().pixels[i + k])));
         n += d > 40;
       }
     return all ? double(n) / all : 0.0;

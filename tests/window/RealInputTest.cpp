@@ -54,12 +54,14 @@ std::string readText(const fs::path& p) {
 class RealInput : public ::testing::Test {
  protected:
   void SetUp() override {
-    ASSERT_EQ(std::system("command -v xdotool >/dev/null"), 0) << "xdotool is missing (scripts/install-deps.sh)";
+    ASSERT_EQ(std::system("command -v xdotool >/dev/null"), 0)
+        << "xdotool is missing (scripts/install-deps.sh)";
     dir_ = fs::temp_directory_path() / ("oe-x-" + std::to_string(getpid()) + "-" +
                                         ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::create_directories(dir_);
     setenv("XDG_CONFIG_HOME", (dir_ / "config").c_str(), 1);
-    std::string made = shell(std::string(OE_EDITOR_EXE) + " new " + scene() + " --preset flat --size 128,64,128");
+    std::string made =
+        shell(std::string(OE_EDITOR_EXE) + " new " + scene() + " --preset flat --size 128,64,128");
     ASSERT_TRUE(fs::exists(scene())) << made;
     original_ = loadScene(scene()).value().world->contentHash();
     camera_ = Camera::lookAt({0, 45, 50}, {0, 16, 0}, 60.0f, float(kW) / float(kH));
@@ -98,7 +100,9 @@ class RealInput : public ::testing::Test {
     shell("xdotool " + args);
     std::this_thread::sleep_for(settle);
   }
-  void moveTo(int x, int y) { xdo("mousemove --window " + window_ + " " + std::to_string(x) + " " + std::to_string(y)); }
+  void moveTo(int x, int y) {
+    xdo("mousemove --window " + window_ + " " + std::to_string(x) + " " + std::to_string(y));
+  }
   void moveTo(glm::vec3 p) {
     glm::vec2 s = pixelOf(p);
     moveTo(int(s.x), int(s.y));
@@ -205,7 +209,8 @@ TEST_F(RealInput, ADragSculptsARidgeAsOneHistoryEntry) {
   drag({-8, kGround, 5}, {32, kGround, 5}, 12);
   save();
   auto s = saved();
-  for (float x = -4; x <= 28; x += 8) EXPECT_GT(top(*s.world, x, 5), kGround + 1.0f) << "the ridge at x = " << x;
+  for (float x = -4; x <= 28; x += 8)
+    EXPECT_GT(top(*s.world, x, 5), kGround + 1.0f) << "the ridge at x = " << x;
   EXPECT_NEAR(top(*s.world, 10, -20), kGround, 0.3f) << "nothing away from the drag";
   auto h = history();
   ASSERT_EQ(h.size(), 1u) << log();
@@ -266,12 +271,14 @@ TEST_F(RealInput, ScrollingGrowsTheBrush) {
   auto raisedArea = [&](glm::vec3 c) {
     int n = 0;
     for (int dz = -20; dz <= 20; ++dz)
-      for (int dx = -20; dx <= 20; ++dx) n += top(*s.world, c.x + float(dx), c.z + float(dz)) > kGround + 0.25f;
+      for (int dx = -20; dx <= 20; ++dx)
+        n += top(*s.world, c.x + float(dx), c.z + float(dz)) > kGround + 0.25f;
     return n;
   };
   int a = raisedArea(small), b = raisedArea(large);
   EXPECT_GT(a, 10);
-  EXPECT_GT(double(b), 1.6 * double(a)) << "radius x 1.77 should give about 3x the area: " << a << " -> " << b;
+  EXPECT_GT(double(b), 1.6 * double(a))
+      << "radius x 1.77 should give about 3x the area: " << a << " -> " << b;
   quit();
 }
 
@@ -289,7 +296,6 @@ TEST_F(RealInput, CtrlZUndoesAndCtrlYRedoes) {
   EXPECT_EQ(history(), (std::vector<std::string>{"sculpt", "undone sculpt", "redone sculpt"}));
   quit();
 }
-
 
 // File > Save As through the menu and its dialog: a typed name, OK clicked. Saving as a file
 // that exists asks first: Escape keeps the file, Enter replaces it.

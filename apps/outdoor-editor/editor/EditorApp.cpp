@@ -68,7 +68,7 @@ struct App {
   bool discardOnQuit = false;  // the user chose to drop the unsaved changes
   std::optional<TerrainHit> hover;
   std::optional<glm::vec3> lastStamp;
-  uint64_t strokeStart = 0;  // the history's mark when the button went down
+  uint64_t strokeStart = 0;    // the history's mark when the button went down
   std::string screenshotPath;  // captured at the end of the next frame
   vk::Buffer screenshotBuffer;
   VkExtent2D screenshotExtent{0, 0};
@@ -548,7 +548,8 @@ struct App {
           std::string out = fs::path(path).replace_extension(".oescene").string();
           std::error_code ec;
           for (int k = 2; fs::exists(out, ec); ++k)
-            out = (fs::path(path).parent_path() / (fs::path(path).stem().string() + "-" + std::to_string(k) + ".oescene"))
+            out = (fs::path(path).parent_path() /
+                   (fs::path(path).stem().string() + "-" + std::to_string(k) + ".oescene"))
                       .string();
           Status s = saveScene(out, *w.value().world, w.value().meta, SaveMode::Full, nullptr, nullptr, &p);
           if (!s) return BackgroundTask::Finish([this, e = s.error()] { state.status = e; });
@@ -737,7 +738,9 @@ int runEditor(const EditorOptions& options) {
       app.newScene(preset, size, seed);
     };
     actions.exportGltf = [&](const std::string& p) { app.exportGltf(p); };
-    actions.recover = [&](const std::string& autosave, const std::string& scene) { app.recover(autosave, scene); };
+    actions.recover = [&](const std::string& autosave, const std::string& scene) {
+      app.recover(autosave, scene);
+    };
     actions.importHeightmap = [&](const std::string& p) { app.importHeightmap(p); };
     actions.importModel = [&](const std::string& p) { app.importModel(p); };
     actions.cancelTask = [&] {

@@ -54,13 +54,14 @@ bool EditorDocument::hasNewerAutosave(const std::string& scenePath) {
 }
 
 Result<std::unique_ptr<EditorDocument>> EditorDocument::recover(const std::string& autosave,
-                                                                const std::string& scenePath, Progress* progress) {
+                                                                const std::string& scenePath,
+                                                                Progress* progress) {
   auto d = open(autosave, progress);
   if (!d) return d;
   EditorDocument& doc = *d.value();
   doc.path_ = scenePath;
-  doc.library_ = std::make_unique<ModelLibrary>(doc.contents_.catalog,
-                                                ModelLoadContext{std::filesystem::path(scenePath).parent_path()});
+  doc.library_ = std::make_unique<ModelLibrary>(
+      doc.contents_.catalog, ModelLoadContext{std::filesystem::path(scenePath).parent_path()});
   doc.world().markAllUnsaved();
   doc.instances().markAllUnsaved();
   doc.fullSave_ = true;
@@ -71,8 +72,8 @@ Result<std::unique_ptr<EditorDocument>> EditorDocument::recover(const std::strin
 Status EditorDocument::save(Progress* progress) {
   if (path_.empty()) return Error{"the scene has no file yet: use Save As"};
   SceneObjects objects{contents_.catalog, contents_.instances};
-  Status s = saveAnyScene(path_, world(), contents_.meta, fullSave_ ? SaveMode::Full : SaveMode::ChangedChunks,
-                          &objects, progress);
+  Status s = saveAnyScene(path_, world(), contents_.meta,
+                          fullSave_ ? SaveMode::Full : SaveMode::ChangedChunks, &objects, progress);
   if (s) modified_ = false, fullSave_ = false;
   return s;
 }

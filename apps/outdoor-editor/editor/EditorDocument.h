@@ -30,7 +30,8 @@ class EditorDocument {
   // scene), modified, so that the next save writes all of it to the scene file.
   static std::string autosaveOf(const std::string& scenePath);
   static bool hasNewerAutosave(const std::string& scenePath);
-  static Result<std::unique_ptr<EditorDocument>> recover(const std::string& autosave, const std::string& scenePath,
+  static Result<std::unique_ptr<EditorDocument>> recover(const std::string& autosave,
+                                                         const std::string& scenePath,
                                                          Progress* progress = nullptr);
 
   // Saves to the file it came from (only what changed) / to a new file (all of it).

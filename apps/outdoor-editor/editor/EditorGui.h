@@ -28,7 +28,7 @@ struct GuiState {
   const void* modelImagesOf = nullptr;     // the document they were rendered for
   bool wantModelImages = false;            // the palette is on screen without them
   bool openSaveAs = false, confirmQuit = false;
-  std::string pendingOpen;  // a scene to open once the user agreed to drop unsaved changes
+  std::string pendingOpen;                 // a scene to open once the user agreed to drop unsaved changes
   std::string recoverOffer, recoverScene;  // an autosave offered for recovery, and its scene file
   std::string confirmReplace;              // Save As or Export asked to replace this file
   bool replaceIsExport = false;

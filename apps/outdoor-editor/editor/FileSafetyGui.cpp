@@ -19,16 +19,19 @@ bool keyPressed(ImGuiKey key) {
 std::string sceneOfAutosave(const fs::path& autosave) {
   std::string name = autosave.filename().string();
   if (name == std::string("untitled") + kAutosaveSuffix) return "";
-  return (autosave.parent_path() / (name.substr(0, name.size() - std::string(kAutosaveSuffix).size()) + ".oescene"))
+  return (autosave.parent_path() /
+          (name.substr(0, name.size() - std::string(kAutosaveSuffix).size()) + ".oescene"))
       .string();
 }
 
 std::vector<fs::path> autosavesIn(const fs::path& folder) {
   std::vector<fs::path> out;
   std::error_code ec;
-  for (auto it = fs::directory_iterator(folder, ec); !ec && it != fs::directory_iterator(); it.increment(ec)) {
+  for (auto it = fs::directory_iterator(folder, ec); !ec && it != fs::directory_iterator();
+       it.increment(ec)) {
     std::string n = it->path().filename().string();
-    if (n.size() > std::string(kAutosaveSuffix).size() && n.ends_with(kAutosaveSuffix)) out.push_back(it->path());
+    if (n.size() > std::string(kAutosaveSuffix).size() && n.ends_with(kAutosaveSuffix))
+      out.push_back(it->path());
   }
   std::sort(out.begin(), out.end());
   return out;
@@ -57,8 +60,7 @@ void offerRecovery(GuiState& st, const GuiActions& a) {
   const char* title = "Recover autosave?";
   if (!ImGui::IsPopupOpen(title)) ImGui::OpenPopup(title);
   if (!ImGui::BeginPopupModal(title, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
-  ImGui::Text("%s holds edits that were never saved",
-              fs::path(st.recoverOffer).filename().string().c_str());
+  ImGui::Text("%s holds edits that were never saved", fs::path(st.recoverOffer).filename().string().c_str());
   ImGui::Text("(the editor closed before saving them). Recover them?");
   bool recover = ImGui::Button("Recover") || keyPressed(ImGuiKey_Enter);
   ImGui::SameLine();

@@ -12,12 +12,18 @@
 namespace oe {
 namespace {
 
-bool finite(glm::vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+bool finite(glm::vec3 v) {
+  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
 
-int clampDensity(float v) { return int(std::lround(std::clamp(v, float(kDensityAir), float(kDensitySolid)))); }
+int clampDensity(float v) {
+  return int(std::lround(std::clamp(v, float(kDensityAir), float(kDensitySolid))));
+}
 
 // Deterministic dither threshold in [0, 1) per voxel, for soft paint edges.
-float dither(IVec3 p, uint32_t seed) { return float(noise::hash(p.x, p.y, p.z, seed ^ 0x5EEDu) >> 8) / 16777216.0f; }
+float dither(IVec3 p, uint32_t seed) {
+  return float(noise::hash(p.x, p.y, p.z, seed ^ 0x5EEDu) >> 8) / 16777216.0f;
+}
 
 // How much a falloff brush adds per stroke at full weight and strength: 3 voxels.
 constexpr float kAddRate = 3.0f * kDensityScale;
@@ -111,7 +117,8 @@ Box applyStroke(World& world, const BrushStroke& s) {
   out.resize(size_t(box.volume()));
   glm::vec3 normal = s.operation == Operation::Flatten ? glm::normalize(s.planeNormal) : glm::vec3(0, 1, 0);
   auto at = [&](int x, int y, int z) -> const Voxel& {
-    return in[size_t(x - src.min.x) + size_t(n.x) * (size_t(y - src.min.y) + size_t(n.y) * size_t(z - src.min.z))];
+    return in[size_t(x - src.min.x) +
+              size_t(n.x) * (size_t(y - src.min.y) + size_t(n.y) * size_t(z - src.min.z))];
   };
   size_t o = 0;
   forEachWeightedVoxel(s, box, [&](IVec3 ip, float w, const ShapeSample& sh) {

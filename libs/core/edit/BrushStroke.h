@@ -26,11 +26,11 @@ struct BrushStroke {
   BrushShape shape = BrushShape::Sphere;
   Falloff falloff = Falloff::Cosine;
   glm::vec3 centre{0.0f};
-  float radius = 8.0f;        // voxels, kMinBrushRadius..kMaxBrushRadius
-  float strength = 1.0f;      // 0..1
-  MaterialId material = 0;    // Add: material of voxels that become solid; Paint: the paint
+  float radius = 8.0f;                      // voxels, kMinBrushRadius..kMaxBrushRadius
+  float strength = 1.0f;                    // 0..1
+  MaterialId material = 0;                  // Add: material of voxels that become solid; Paint: the paint
   glm::vec3 planeNormal{0.0f, 1.0f, 0.0f};  // Flatten: the plane through centre (need not be unit)
-  uint32_t seed = 1;          // Noise
+  uint32_t seed = 1;                        // Noise
 };
 
 // Named brushes of the editor: "sphere-full" (sphere, constant), "sphere-smooth" (sphere, cosine),

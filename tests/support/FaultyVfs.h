@@ -24,7 +24,7 @@ class FaultyVfs {
 
   int writes() const { return writes_; }
   int syncs() const { return syncs_; }
-  bool fired() const { return fired_; }   // the armed operation was reached
+  bool fired() const { return fired_; }  // the armed operation was reached
   bool stopped() const { return stopped_; }
 
   // Called by the VFS for every write or sync: true when it must not happen.
