@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
-# Runs on the GPU machine of the device tool (carry .devbin from scripts/device-bench-bundle.sh and
-# .gl, the Debian Vulkan loader packages of the device README): times the nature frames at
-# 1920x1080 with the graphics pipeline and each compute-rasteriser variant, in one call so that
-# every figure comes from the same card. Results go to $OUT/bench.txt (CSV, gpu_* counters
-# included).
+# Runs on a machine with an NVIDIA GPU, in a copy of the repository that holds .devbin (from
+# scripts/device-bench-bundle.sh) and .gl (Debian's Vulkan loader packages): times the nature
+# frames at 1920x1080 with the graphics pipeline and each compute-rasteriser variant, in one run so
+# that every figure comes from the same card, and renders pictures with the validation layer on.
+# Results go to $OUT/bench.txt (/tmp/bench.txt without OUT): Google Benchmark's tables, gpu_* and
+# work_* counters included; the pictures go beside it.
 #   scripts/device-bench-run.sh [quick|sweep]
 set -uo pipefail
 cd "$(dirname "$0")/.."
@@ -25,7 +26,8 @@ export LD_LIBRARY_PATH=$PWD/lib2
 filter='BM_FrameNature|BM_Frame/'
 bin=./bench_render
 bench() {
-  # Leave the device call's limit (600 s) time to bring the results back.
+  # Start no run after BENCH_BUDGET_S seconds (470 by default), so that a job limited to 600 s
+  # still has time to copy the results back.
   if ((SECONDS > ${BENCH_BUDGET_S:-470})); then echo "== skipped (time): $*" | tee -a "$out"; return; fi
   echo "== $bin $*" | tee -a "$out"
   timeout 75 $bin --size 1920x1080 "$@" --benchmark_filter="$filter" \

@@ -23,7 +23,7 @@ mutation "skip undo's restore" libs/core/edit/UndoStack.cpp \
 mutation "leak a buffer" libs/render/GpuResources.cpp \
   'if (b.buffer) vkDestroyBuffer(ctx.device(), b.buffer, nullptr);' '(void)0;' oe_render_tests 'RenderLifetime.*'
 mutation "drop a sync in save" libs/core/io/SceneFile.cpp \
-  'PRAGMA journal_mode = DELETE;' 'PRAGMA journal_mode = DELETE; PRAGMA synchronous = OFF;' \
+  'if (!exec(db.get(), "BEGIN IMMEDIATE", &err))' 'if (!exec(db.get(), "PRAGMA synchronous = OFF; BEGIN IMMEDIATE", &err))' \
   oe_core_tests '*SaveFaultInjection*'
 mutation "swap a brush falloff" libs/core/edit/falloffs/Falloffs.cpp \
   'return 0.5f * (1.0f + std::cos(3.14159265f * t));' 'return 1.0f - t;' oe_core_tests 'Brush.*'

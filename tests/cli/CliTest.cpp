@@ -486,19 +486,19 @@ TEST_F(Cli, HeightmapsExportAndImport) {
   // The imported terrain has the original's surface, column by column, to within a voxel.
   auto original = oe::loadScene(path("h.oescene")), imported = oe::loadScene(path("i.oescene"));
   ASSERT_TRUE(original && imported);
-  auto top = [](const oe::World& w, int i, int k) {
-    oe::Box b = w.bounds();
-    for (int y = b.max.y - 1; y >= b.min.y; --y)
-      if (w.get({b.min.x + i, y, b.min.z + k}).solid()) return y - b.min.y;
+  auto top = [](const oe::World& w, int column, int row) {
+    oe::Box box = w.bounds();
+    for (int y = box.max.y - 1; y >= box.min.y; --y)
+      if (w.get({box.min.x + column, y, box.min.z + row}).solid()) return y - box.min.y;
     return -1;
   };
   const oe::World &a = *original.value().world, &b = *imported.value().world;
   // The import keeps a border: pixel (0, 0) stands at the second column, the floor two voxels up.
   ASSERT_EQ(a.bounds().min, b.bounds().min);
   int off = 0, columns = 0;
-  for (int i = 0; i < a.bounds().size().x; ++i)
-    for (int k = 0; k < a.bounds().size().z; ++k, ++columns)
-      off += std::abs(top(a, i, k) - (top(b, i + 1, k + 1) - 2)) > 1;
+  for (int x = 0; x < a.bounds().size().x; ++x)
+    for (int z = 0; z < a.bounds().size().z; ++z, ++columns)
+      off += std::abs(top(a, x, z) - (top(b, x + 1, z + 1) - 2)) > 1;
   EXPECT_EQ(off, 0) << "columns whose surface moved by more than a voxel, of " << columns;
   expectOneLineError(
       run("import-heightmap " + path("h-splat.png") + " --out " + path("j.oescene") + " --height nan"),

@@ -10,6 +10,7 @@
 #include <glm/geometric.hpp>
 
 #include "MeshTestUtil.h"
+#include "core/edit/BrushPresets.h"
 #include "core/edit/Sculpt.h"
 #include "core/mesh/MarchingCubes.h"
 #include "core/pick/TerrainPick.h"
@@ -34,7 +35,10 @@ BrushStroke stroke(const char* preset, glm::vec3 c, float r, Operation op) {
 TEST(Brush, PresetsAndOperationsByName) {
   EXPECT_EQ(brushPreset("sphere-full")->falloff, Falloff::Constant);
   EXPECT_EQ(brushPreset("sphere-smooth")->falloff, Falloff::Cosine);
-  EXPECT_EQ(brushPreset("drill")->radius, kDrillRadius);
+  ASSERT_TRUE(findBrushPreset("drill"));
+  EXPECT_GT(findBrushPreset("drill")->fixedRadius, 0.0f);
+  EXPECT_EQ(brushPreset("drill")->radius, findBrushPreset("drill")->fixedRadius);
+  EXPECT_FALSE(findBrushPreset("drill")->sculptChoosesOperation);
   EXPECT_EQ(brushPreset("drill")->operation, Operation::Subtract);
   EXPECT_EQ(brushPreset("cube")->shape, BrushShape::Cube);
   EXPECT_FALSE(brushPreset("banana"));
@@ -58,6 +62,9 @@ TEST(Brush, TheFootprintGivesEachVoxelItsFalloffWeight) {
   collect();
   EXPECT_FLOAT_EQ(at(0, 0, 0), 0.8f);
   EXPECT_NEAR(at(2, 0, 0), 0.4f, 1e-5f);  // cosine falloff at half the radius
+  // A quarter and three quarters out, where the cosine is not the linear falloff (0.6, 0.2).
+  EXPECT_NEAR(at(1, 0, 0), 0.8f * 0.5f * (1.0f + std::cos(3.14159265f * 0.25f)), 1e-5f);
+  EXPECT_NEAR(at(0, 3, 0), 0.8f * 0.5f * (1.0f + std::cos(3.14159265f * 0.75f)), 1e-5f);
   EXPECT_EQ(at(4, 0, 0), 0.0f);
   EXPECT_EQ(at(3, 3, 0), 0.0f);  // outside the sphere
   s.shape = BrushShape::Cube;
@@ -252,12 +259,14 @@ TEST(Undo, TenThousandRandomEditsUndoAndRedoBitForBit) {
   uint64_t initial = w->contentHash();
   std::mt19937 rng(1234);
   std::uniform_real_distribution<float> ux(-70, 70), uy(-5, 70), ur(0.5f, 9.0f), us(0, 1);
-  const char* presets[] = {"sphere-full", "sphere-smooth", "drill", "cube", "smooth", "flatten", "noise"};
+  auto presets = brushPresets();
+  ASSERT_EQ(presets.size(), 7u);
   int applied = 0;
   for (int i = 0; i < 10000; ++i) {
-    BrushStroke s = *brushPreset(presets[rng() % 7]);
+    const BrushPreset& preset = presets[rng() % presets.size()];
+    BrushStroke s = presetStroke(preset);
     s.centre = {ux(rng), uy(rng), ux(rng)};  // includes negative coordinates and beyond the borders
-    if (s.radius != kDrillRadius) s.radius = ur(rng);
+    if (preset.fixedRadius == 0.0f) s.radius = ur(rng);
     s.strength = us(rng);
     if (s.operation == Operation::Add && rng() % 3 == 0) s.operation = Operation::Subtract;
     if (rng() % 7 == 0) s.operation = Operation::Paint;

@@ -1,6 +1,6 @@
 // Crash safety of the scene file, proven by fault injection: every write and every sync of a real
-// save of a scene with models is made to fail, and to stop dead as a kill there would, one at a
-// time. After each, the file on disk opens with exactly the scene it held before, and the scene in
+// save of a scene with models is made to fail, to stop dead as a kill there would, and to cut the
+// power (the journal's unsynced writes lost), one at a time. After each, the file on disk opens with exactly the scene it held before, and the scene in
 // memory still saves in full afterwards (nothing edited is lost). Covers the in-place save (Ctrl+S),
 // the full save over an existing file (Save As, a first save) and the copy (the editor's autosave).
 #include <gtest/gtest.h>
@@ -112,9 +112,11 @@ TEST_P(SaveFaultInjection, EveryWriteAndSyncFailingOrStoppingLeavesTheOldSceneAn
 
   int cases = 0;
   for (FaultyVfs::Op op : {FaultyVfs::Op::Write, FaultyVfs::Op::Sync})
-    for (FaultyVfs::Fault fault : {FaultyVfs::Fault::Fail, FaultyVfs::Fault::Stop})
+    for (FaultyVfs::Fault fault : {FaultyVfs::Fault::Fail, FaultyVfs::Fault::Stop, FaultyVfs::Fault::PowerLoss})
       for (int n = 1; n <= (op == FaultyVfs::Op::Write ? writes : syncs); ++n) {
-        std::string where = std::string(fault == FaultyVfs::Fault::Fail ? "failing" : "stopping at") +
+        std::string where = std::string(fault == FaultyVfs::Fault::Fail   ? "failing"
+                                        : fault == FaultyVfs::Fault::Stop ? "stopping at"
+                                                                          : "power lost at") +
                             (op == FaultyVfs::Op::Write ? " write " : " sync ") + std::to_string(n);
         fs::copy_file(base(), target(), fs::copy_options::overwrite_existing);
         VoxelFileContents c = edited();
@@ -131,8 +133,9 @@ TEST_P(SaveFaultInjection, EveryWriteAndSyncFailingOrStoppingLeavesTheOldSceneAn
         EXPECT_EQ(onDisk(), wanted) << where << ": the save after the failed one lost edits";
         ++cases;
       }
-  EXPECT_EQ(cases, 2 * (writes + syncs));
-  std::printf("%d writes and %d syncs, each failed and stopped: %d cases\n", writes, syncs, cases);
+  EXPECT_EQ(cases, 3 * (writes + syncs));
+  std::printf("%d writes and %d syncs, each failed, stopped and cut by a power loss: %d cases\n", writes, syncs,
+              cases);
 }
 
 INSTANTIATE_TEST_SUITE_P(Modes, SaveFaultInjection,

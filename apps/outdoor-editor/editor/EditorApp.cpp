@@ -195,15 +195,16 @@ struct App {
     switch (t.mode) {
       case Mode::Sculpt:
       case Mode::Paint: {
-        BrushStroke s = *brushPreset(kBrushPresets[t.brush]);
+        const BrushPreset& brush = toolBrush(t);
+        BrushStroke s = presetStroke(brush);
         s.centre = p;
-        s.radius = t.mode == Mode::Sculpt && t.brush == 3 ? s.radius : t.radius;
+        s.radius = toolRadius(t);
         s.strength = t.strength;
         s.falloff = t.falloff;
         s.material = t.material;
         if (t.mode == Mode::Paint)
           s.operation = Operation::Paint;
-        else if (t.brush <= 2)
+        else if (brush.sculptChoosesOperation)
           s.operation = t.sculptOperation;
         if (invert && s.operation == Operation::Add)
           s.operation = Operation::Subtract;
@@ -341,7 +342,7 @@ struct App {
     else if (t.mode == Mode::Paint)
       t.material = MaterialId((t.material + d + kMaterialCount) % kMaterialCount);
     else
-      t.brush = (t.brush + d + kBrushPresetCount) % kBrushPresetCount;
+      t.brush = (t.brush + d + int(brushPresets().size())) % int(brushPresets().size());
   }
 
   void onMouseButton(int button, int action, int mods) {
@@ -809,9 +810,7 @@ int runEditor(const EditorOptions& options) {
       fp.sunAzimuthDegrees = app.doc->meta().sunAzimuthDegrees;
       fp.sunElevationDegrees = app.doc->meta().sunElevationDegrees;
       if (app.hover && !app.guiWantsMouse()) {
-        float r = app.state.tool.mode == Mode::Sculpt && app.state.tool.brush == 3 ? kDrillRadius
-                                                                                   : app.state.tool.radius;
-        fp.brush = glm::vec4(app.hover->position, r);
+        fp.brush = glm::vec4(app.hover->position, toolRadius(app.state.tool));
       }
       auto overlay = [&](VkCommandBuffer cmd, const render::TargetImage& ti, VkExtent2D e) {
         app.gui->record(cmd, ti.view, e);

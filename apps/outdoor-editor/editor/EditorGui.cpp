@@ -74,8 +74,12 @@ void toolPanel(GuiState& st, GuiFrame& f) {
   }
   ImGui::Separator();
   if (t.mode == Mode::Sculpt) {
-    ImGui::Combo("Brush", &t.brush, kBrushPresets, kBrushPresetCount);
-    if (t.brush <= 2) {
+    auto name = [](void*, int i, const char** out) {
+      *out = brushPresets()[size_t(i)].name;
+      return true;
+    };
+    ImGui::Combo("Brush", &t.brush, name, nullptr, int(brushPresets().size()));
+    if (toolBrush(t).sculptChoosesOperation) {
       int op = t.sculptOperation == Operation::Add ? 0 : 1;
       const char* ops[] = {"Add", "Subtract"};
       if (ImGui::Combo("Operation", &op, ops, 2))

@@ -3,7 +3,7 @@
 #include <cstdint>
 #include <string>
 
-#include "core/edit/BrushStroke.h"
+#include "core/edit/BrushPresets.h"
 
 namespace oe::editor {
 
@@ -24,7 +24,7 @@ inline const char* modeName(Mode m) {
 
 struct ToolSettings {
   Mode mode = Mode::Sculpt;
-  int brush = 1;  // index into kBrushPresets
+  int brush = 1;  // index into brushPresets(): sphere-smooth
   Operation sculptOperation = Operation::Add;
   float radius = 6.0f, strength = 0.6f;
   Falloff falloff = Falloff::Cosine;
@@ -35,8 +35,14 @@ struct ToolSettings {
   float spacingFraction = 0.25f;  // stroke stamps are this fraction of the radius apart
 };
 
-inline constexpr const char* kBrushPresets[] = {"sphere-full", "sphere-smooth", "cube", "drill",
-                                                "smooth",      "flatten",       "noise"};
-inline constexpr int kBrushPresetCount = 7;
+inline const BrushPreset& toolBrush(const ToolSettings& t) {
+  return brushPresets()[size_t(t.brush)];
+}
+// The radius a stroke of the tool has: the brush's own where it has one (the drill sculpts a
+// narrow tunnel), else the tool's.
+inline float toolRadius(const ToolSettings& t) {
+  const BrushPreset& b = toolBrush(t);
+  return t.mode == Mode::Sculpt && b.fixedRadius > 0.0f ? b.fixedRadius : t.radius;
+}
 
 }  // namespace oe::editor

@@ -1,5 +1,7 @@
 #include "core/edit/BrushStroke.h"
 
+#include "core/edit/BrushPresets.h"
+
 #include <algorithm>
 #include <cassert>
 #include <cmath>
@@ -56,24 +58,9 @@ std::optional<Operation> operationByName(std::string_view n) {
 }
 
 std::optional<BrushStroke> brushPreset(std::string_view name) {
-  BrushStroke s;
-  if (name == "sphere-full") {
-    s.falloff = Falloff::Constant;
-  } else if (name == "sphere-smooth") {
-    s.falloff = Falloff::Cosine;
-  } else if (name == "drill") {
-    s.falloff = Falloff::Constant;
-    s.radius = kDrillRadius;
-    s.operation = Operation::Subtract;
-  } else if (name == "cube") {
-    s.shape = BrushShape::Cube;
-    s.falloff = Falloff::Constant;
-  } else if (name == "smooth" || name == "flatten" || name == "noise") {
-    s.operation = *operationByName(name);
-  } else {
-    return std::nullopt;
-  }
-  return s;
+  const BrushPreset* p = findBrushPreset(name);
+  if (!p) return std::nullopt;
+  return presetStroke(*p);
 }
 
 Status validateStroke(const BrushStroke& s) {

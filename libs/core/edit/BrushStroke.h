@@ -19,7 +19,6 @@ enum class Operation : uint8_t { Add, Subtract, Paint, Smooth, Flatten, Noise };
 
 inline constexpr float kMinBrushRadius = 0.5f;
 inline constexpr float kMaxBrushRadius = 64.0f;
-inline constexpr float kDrillRadius = 1.5f;
 
 struct BrushStroke {
   Operation operation = Operation::Add;
@@ -33,9 +32,8 @@ struct BrushStroke {
   uint32_t seed = 1;                        // Noise
 };
 
-// Named brushes of the editor: "sphere-full" (sphere, constant), "sphere-smooth" (sphere, cosine),
-// "drill" (sphere, constant, radius kDrillRadius, subtract), "cube" (cube, constant),
-// "smooth", "flatten", "noise" (sphere, cosine with that operation). Unknown names: nullopt.
+// The stroke of a named brush (the table in BrushPresets.cpp): "sphere-full", "sphere-smooth",
+// "cube", "drill", "smooth", "flatten", "noise". Unknown names: nullopt.
 std::optional<BrushStroke> brushPreset(std::string_view name);
 std::optional<Operation> operationByName(std::string_view name);
 // How an undo history names a stroke of the operation: "sculpt" (add, subtract), "paint", "smooth", ...

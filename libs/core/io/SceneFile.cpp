@@ -1,6 +1,7 @@
 #include "core/io/SceneFile.h"
 
 #include "core/scene/InstanceRotation.h"
+#include "core/util/Files.h"
 
 #include <sqlite3.h>
 #include <unistd.h>
@@ -309,6 +310,7 @@ Status writeAll(const std::string& path, World& world, const VoxelFileMeta& meta
   db.reset();
   if (st.ok() && std::rename(tmp.c_str(), path.c_str()) != 0)
     st = Error{"cannot write '" + path + "': " + std::strerror(errno)};
+  if (st.ok()) syncParentDirectory(path);  // the rename itself survives a power loss
   if (!st.ok()) std::remove(tmp.c_str());
   return st;
 }

@@ -66,7 +66,17 @@ Status writeFileAtomic(const std::string& path, const void* data, size_t size) {
     ::unlink(tmp.c_str());
     return Error{"cannot write '" + path + "': " + why};
   }
+  syncParentDirectory(path);
   return {};
+}
+
+void syncParentDirectory(const std::string& path) {
+  size_t slash = path.find_last_of('/');
+  std::string dir = slash == std::string::npos ? "." : slash == 0 ? "/" : path.substr(0, slash);
+  int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) return;
+  (void)::fsync(fd);
+  ::close(fd);
 }
 
 }  // namespace oe

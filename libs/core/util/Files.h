@@ -15,4 +15,8 @@ Result<std::vector<uint8_t>> readFileBytes(const std::string& path, uint64_t max
 // path. On failure path is untouched and the temporary file is removed.
 Status writeFileAtomic(const std::string& path, const void* data, size_t size);
 
+// Flushes the directory holding path, so that a rename or a new file in it survives a power loss.
+// Best effort: a file system that cannot sync directories is not an error.
+void syncParentDirectory(const std::string& path);
+
 }  // namespace oe
