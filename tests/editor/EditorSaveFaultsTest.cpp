@@ -60,12 +60,14 @@ TEST(EditorSaveFaults, AutosaveAndSaveAsLeaveTheOldFileAndKeepTheEdits) {
     ASSERT_GT(writes, 3) << sv.what;
     ASSERT_GE(syncs, 1) << sv.what;
     for (FaultyVfs::Op op : {FaultyVfs::Op::Write, FaultyVfs::Op::Sync})
-      for (FaultyVfs::Fault fault : {FaultyVfs::Fault::Fail, FaultyVfs::Fault::Stop, FaultyVfs::Fault::PowerLoss})
+      for (FaultyVfs::Fault fault :
+           {FaultyVfs::Fault::Fail, FaultyVfs::Fault::Stop, FaultyVfs::Fault::PowerLoss})
         for (int n = 1; n <= (op == FaultyVfs::Op::Write ? writes : syncs); ++n) {
           std::string where = std::string(sv.what) + (op == FaultyVfs::Op::Write ? ", write " : ", sync ") +
-                              std::to_string(n) + (fault == FaultyVfs::Fault::Fail   ? " failing"
-                                                  : fault == FaultyVfs::Fault::Stop ? " stopping"
-                                                                                    : " losing power");
+                              std::to_string(n) +
+                              (fault == FaultyVfs::Fault::Fail   ? " failing"
+                               : fault == FaultyVfs::Fault::Stop ? " stopping"
+                                                                 : " losing power");
           fs::copy_file(scene, sv.target, fs::copy_options::overwrite_existing);
           vfs.arm(op, n, fault);
           Status st = sv.run();

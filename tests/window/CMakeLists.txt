@@ -11,24 +11,19 @@ add_test(NAME window.SwapchainPresentsAndSurvivesResize
 set_tests_properties(window.SwapchainPresentsAndSurvivesResize PROPERTIES LABELS window ENVIRONMENT "XDG_RUNTIME_DIR=/tmp"
                      RESOURCE_LOCK xvfb)
 
-# The editor end to end: the real executable in a real window, driven by recorded input.
-add_executable(oe_editor_e2e_tests EditorE2ETest.cpp)
-target_link_libraries(oe_editor_e2e_tests PRIVATE oe_core oe_warnings GTest::gtest GTest::gtest_main)
-target_compile_definitions(oe_editor_e2e_tests PRIVATE OE_EDITOR_EXE="$<TARGET_FILE:outdoor-editor>")
-add_dependencies(oe_editor_e2e_tests outdoor-editor)
-target_compile_options(oe_editor_e2e_tests PRIVATE -Wno-restrict)  # GCC 12 false positive in std::string (bug 105329)
-add_test(NAME window.EditorEndToEnd
-         COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:oe_editor_e2e_tests>)
-set_tests_properties(window.EditorEndToEnd PROPERTIES LABELS window ENVIRONMENT "XDG_RUNTIME_DIR=/tmp" TIMEOUT 600
-                     RESOURCE_LOCK xvfb)
-
+# Tests that run the real editor executable in a window under Xvfb (validation layer on).
+function(add_editor_window_test name source)
+  set(exe oe_${name}_tests)
+  add_executable(${exe} ${source})
+  target_link_libraries(${exe} PRIVATE oe_core oe_warnings GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${exe} PRIVATE OE_EDITOR_EXE="$<TARGET_FILE:outdoor-editor>")
+  add_dependencies(${exe} outdoor-editor)
+  target_compile_options(${exe} PRIVATE -Wno-restrict)  # GCC 12 false positive in std::string (bug 105329)
+  add_test(NAME window.${name} COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:${exe}>)
+  set_tests_properties(window.${name} PROPERTIES LABELS window ENVIRONMENT "XDG_RUNTIME_DIR=/tmp" TIMEOUT 600
+                       RESOURCE_LOCK xvfb)
+endfunction()
+# The editor end to end, driven by recorded input fed to its handlers (scripts, menus as actions).
+add_editor_window_test(EditorEndToEnd EditorE2ETest.cpp)
 # The editor driven by real X input (xdotool through the X server and GLFW), one test a flow.
-add_executable(oe_real_input_tests RealInputTest.cpp)
-target_link_libraries(oe_real_input_tests PRIVATE oe_core oe_warnings GTest::gtest GTest::gtest_main)
-target_compile_definitions(oe_real_input_tests PRIVATE OE_EDITOR_EXE="$<TARGET_FILE:outdoor-editor>")
-add_dependencies(oe_real_input_tests outdoor-editor)
-target_compile_options(oe_real_input_tests PRIVATE -Wno-restrict)  # GCC 12 false positive in std::string (bug 105329)
-add_test(NAME window.RealInput
-         COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:oe_real_input_tests>)
-set_tests_properties(window.RealInput PROPERTIES LABELS window ENVIRONMENT "XDG_RUNTIME_DIR=/tmp" TIMEOUT 600
-                     RESOURCE_LOCK xvfb)
+add_editor_window_test(RealInput RealInputTest.cpp)

@@ -120,10 +120,11 @@ class RealInput : public ::testing::Test {
     for (int i = 1; i <= steps; ++i) moveTo(from + (to - from) * (float(i) / float(steps)));
     xdo("mouseup 1");
   }
-  // Held for 150 ms as a person would: the GUI (Dear ImGui 1.86) reads keys once a frame and
-  // misses a press and release that fall within one frame, which `xdotool key` sends.
+  // Held for 300 ms as a person would: the GUI (Dear ImGui 1.86) reads keys once a frame and
+  // misses a press and release that fall within one frame, which `xdotool key` sends (and frames
+  // of a busy lavapipe can take 100 ms and more).
   void key(const std::string& combo) {
-    xdo("keydown " + combo, 150ms);
+    xdo("keydown " + combo, 300ms);
     xdo("keyup " + combo, 400ms);
   }
   // Ctrl+S, then waits for the editor to report the save done (the n-th of this run).

@@ -37,6 +37,20 @@ std::vector<fs::path> autosavesIn(const fs::path& folder) {
   return out;
 }
 
+// A modal question with two buttons; Enter takes the first, Escape the second. Returns 1 or 2 for
+// the one chosen, 0 while it is still open.
+int ask(const char* title, const std::string& text, const char* first, const char* second) {
+  if (!ImGui::IsPopupOpen(title)) ImGui::OpenPopup(title);
+  if (!ImGui::BeginPopupModal(title, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return 0;
+  ImGui::TextUnformatted(text.c_str());
+  int answer = ImGui::Button(first) || keyPressed(ImGuiKey_Enter) ? 1 : 0;
+  ImGui::SameLine();
+  if (ImGui::Button(second) || keyPressed(ImGuiKey_Escape)) answer = 2;
+  if (answer != 0) ImGui::CloseCurrentPopup();
+  ImGui::EndPopup();
+  return answer;
+}
+
 }  // namespace
 
 void recoverMenu(GuiState& st, GuiFrame& f, const GuiActions& a) {
@@ -57,37 +71,20 @@ void recoverMenu(GuiState& st, GuiFrame& f, const GuiActions& a) {
 
 void offerRecovery(GuiState& st, const GuiActions& a) {
   if (st.recoverOffer.empty()) return;
-  const char* title = "Recover autosave?";
-  if (!ImGui::IsPopupOpen(title)) ImGui::OpenPopup(title);
-  if (!ImGui::BeginPopupModal(title, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
-  ImGui::Text("%s holds edits that were never saved", fs::path(st.recoverOffer).filename().string().c_str());
-  ImGui::Text("(the editor closed before saving them). Recover them?");
-  bool recover = ImGui::Button("Recover") || keyPressed(ImGuiKey_Enter);
-  ImGui::SameLine();
-  bool ignore = ImGui::Button("Ignore") || keyPressed(ImGuiKey_Escape);
-  if (recover) a.recover(st.recoverOffer, st.recoverScene);
-  if (recover || ignore) {
-    st.recoverOffer.clear();
-    ImGui::CloseCurrentPopup();
-  }
-  ImGui::EndPopup();
+  std::string text =
+      fs::path(st.recoverOffer).filename().string() +
+      " holds edits that were never saved\n(the editor closed before saving them). Recover them?";
+  int answer = ask("Recover autosave?", text, "Recover", "Ignore");
+  if (answer == 1) a.recover(st.recoverOffer, st.recoverScene);
+  if (answer != 0) st.recoverOffer.clear();
 }
 
 void confirmReplace(GuiState& st, const GuiActions& a) {
   if (st.confirmReplace.empty()) return;
-  const char* title = "Replace file?";
-  if (!ImGui::IsPopupOpen(title)) ImGui::OpenPopup(title);
-  if (!ImGui::BeginPopupModal(title, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
-  ImGui::Text("%s exists. Replace it?", fs::path(st.confirmReplace).filename().string().c_str());
-  bool replace = ImGui::Button("Replace") || keyPressed(ImGuiKey_Enter);
-  ImGui::SameLine();
-  bool cancel = ImGui::Button("Cancel") || keyPressed(ImGuiKey_Escape);
-  if (replace) (st.replaceIsExport ? a.exportGltf : a.saveAs)(st.confirmReplace);
-  if (replace || cancel) {
-    st.confirmReplace.clear();
-    ImGui::CloseCurrentPopup();
-  }
-  ImGui::EndPopup();
+  int answer = ask("Replace file?", fs::path(st.confirmReplace).filename().string() + " exists. Replace it?",
+                   "Replace", "Cancel");
+  if (answer == 1) (st.replaceIsExport ? a.exportGltf : a.saveAs)(st.confirmReplace);
+  if (answer != 0) st.confirmReplace.clear();
 }
 
 }  // namespace oe::editor

@@ -28,7 +28,8 @@ Result<std::vector<uint8_t>> readFileBytes(const std::string& path, uint64_t max
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) {
       ::close(fd);
-      return Error{"cannot read '" + path + "': " + (n < 0 ? std::strerror(errno) : "unexpected end of file")};
+      return Error{"cannot read '" + path +
+                   "': " + (n < 0 ? std::strerror(errno) : "unexpected end of file")};
     }
     got += size_t(n);
   }
