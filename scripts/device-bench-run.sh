@@ -5,7 +5,7 @@
 # that every figure comes from the same card, and renders pictures with the validation layer on.
 # Results go to $OUT/bench.txt (/tmp/bench.txt without OUT): Google Benchmark's tables, gpu_* and
 # work_* counters included; the pictures go beside it.
-#   scripts/device-bench-run.sh [quick|sweep]
+#   scripts/device-bench-run.sh [quick|best|sweep]
 set -uo pipefail
 cd "$(dirname "$0")/.."
 dir=${OUT:-/tmp}
@@ -53,6 +53,15 @@ if [[ -f extra.tar.xz ]] && ((SECONDS < ${BENCH_BUDGET_S:-470} - 60)); then
   shot extra/forest.oescene --out "$dir/forest-pipeline.png" --camera "$ground" --raster pipeline
   shot extra/forest.oescene --out "$dir/overview-compute.png" --raster compute --samples 1
   unset VK_LAYER_PATH
+fi
+if [[ ${1:-quick} == best ]]; then
+  # The fastest settings measured so far, alone and together.
+  bench --raster compute --scale 1 --small 32 --phases 4,8,16
+  bench --raster compute --scale 1 --small 32
+  bench --raster compute --scale 1 --phases 4,8,16
+  bench --raster compute --scale 1 --small 32 --phases 4,8,16 --rows own
+  bench --raster compute --scale 1 --small 24 --phases 4,8,16
+  exit 0
 fi
 bench --raster compute --scale 2
 bench --raster compute --scale 2 --shade resolve

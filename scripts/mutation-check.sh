@@ -45,6 +45,9 @@ mutation "name every stroke sculpt" libs/core/edit/BrushStroke.cpp \
 echo "mutation-check: copying the working tree to $src"
 mkdir -p "$src"
 git ls-files -co --exclude-standard -z | tar --null -T - -cf - | tar -xf - -C "$src"
+# Files the tree no longer has go from the copy too (a stale header there would still be found).
+git ls-files -co --exclude-standard | sort >"$scratch/files"
+(cd "$src" && find . -type f -printf '%P\n' | sort | comm -23 - "$scratch/files" | xargs -r -d '\n' rm -f)
 cmake -S "$src" -B "$bld" -G Ninja -DCMAKE_BUILD_TYPE=Release -DOE_BENCH=OFF >/dev/null
 echo "mutation-check: building the unmutated tree"
 cmake --build "$bld" -j 2 >"$scratch/build.log" 2>&1 || { tail -30 "$scratch/build.log"; exit 1; }
