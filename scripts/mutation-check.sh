@@ -85,13 +85,21 @@ PY
     tail -20 "$scratch/mutant.log" >&2
     exit 1
   fi
-  if (cd "$bld" && XDG_RUNTIME_DIR=/tmp timeout 600 "$(test_bin "$target")" --gtest_filter="$filter" \
-        >"$scratch/mutant-test.log" 2>&1); then
+  set +e
+  (cd "$bld" && XDG_RUNTIME_DIR=/tmp timeout 600 "$(test_bin "$target")" --gtest_filter="$filter" \
+    >"$scratch/mutant-test.log" 2>&1)
+  status=$?
+  set -e
+  if [[ $status -eq 0 ]]; then
     echo "MISSED  $name ($file; $target $filter)"
     missed=$((missed + 1))
   else
-    failed=$(grep -c '^\[  FAILED  \] [A-Za-z]' "$scratch/mutant-test.log" || true)
-    echo "caught  $name ($file): $failed failing test(s) in $target"
+    failed=$(grep -cE '^\[  FAILED  \] .* \([0-9]+ ms\)$' "$scratch/mutant-test.log" || true)
+    if [[ $failed -gt 0 ]]; then
+      echo "caught  $name ($file): $failed failing test(s) in $target"
+    else
+      echo "caught  $name ($file): $target stopped with status $status (a crash)"
+    fi
     caught=$((caught + 1))
   fi
   cp "$scratch/original" "$src/$file"
