@@ -357,8 +357,8 @@ TEST_F(RealInput, QuittingWithUnsavedEditsAsksFirst) {
   EXPECT_GT(top(*saved().world, hill.x, hill.z), kGround + 1.0f) << "Save in the prompt saved the edit";
 }
 
-// An editor killed with unsaved edits leaves its autosave; reopening the scene offers it, and
-// the recovered edits save into the scene file.
+// An editor killed with unsaved edits leaves its autosave; reopening the scene offers it (here
+// ignored, then taken from File > Recover), and the recovered edits save into the scene file.
 TEST_F(RealInput, AnEditorKilledAfterAnAutosaveIsRecovered) {
   fs::create_directories(dir_ / "config" / "outdoor-editor");
   std::ofstream(dir_ / "config" / "outdoor-editor" / "settings.json") << R"({"autosaveSeconds": 1})";
@@ -381,7 +381,13 @@ TEST_F(RealInput, AnEditorKilledAfterAnAutosaveIsRecovered) {
 
   launch();
   ASSERT_TRUE(waitForLog("offering to recover " + autosave)) << log();
-  key("Return");  // Recover
+  key("Escape");  // Ignore: then File > Recover lists it
+  moveTo(20, 10);
+  xdo("click 1");
+  moveTo(40, 118);  // Recover, whose submenu opens to the right
+  moveTo(250, 119);
+  xdo("click 1");  // meadow.autosave.oescene
+  key("Return");   // the same question again: Recover
   ASSERT_TRUE(waitForLog("task \"Recovering meadow.autosave.oescene\" finished")) << log();
   save();
   EXPECT_GT(top(*saved().world, hill.x, hill.z), kGround + 1.0f) << "the recovered edit, saved";

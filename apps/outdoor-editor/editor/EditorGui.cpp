@@ -40,7 +40,7 @@ void menuBar(GuiState& st, GuiFrame& f, const GuiActions& a) {
     }
     if (ImGui::MenuItem("Save", f.settings.keys.label(Action::Save).c_str())) a.save();
     if (ImGui::MenuItem("Save As...")) st.fileDialog = GuiState::FileDialog::SaveAs;
-    recoverMenu(st, f, a);
+    recoverMenu(st, f);
     ImGui::Separator();
     if (ImGui::MenuItem("Export glTF...")) st.fileDialog = GuiState::FileDialog::ExportGltf;
     if (ImGui::MenuItem("Import heightmap...")) st.fileDialog = GuiState::FileDialog::ImportHeightmap;

@@ -53,20 +53,20 @@ int ask(const char* title, const std::string& text, const char* first, const cha
 
 }  // namespace
 
-void recoverMenu(GuiState& st, GuiFrame& f, const GuiActions& a) {
+void recoverMenu(GuiState& st, GuiFrame& f) {
   std::vector<fs::path> found;
-  if (!f.doc.path().empty()) found = autosavesIn(fs::path(f.doc.path()).parent_path());
-  fs::path untitled = fs::path(Settings::path()).parent_path() / (std::string("untitled") + kAutosaveSuffix);
   std::error_code ec;
+  if (!f.doc.path().empty()) found = autosavesIn(fs::absolute(f.doc.path(), ec).parent_path());
+  fs::path untitled = fs::path(Settings::path()).parent_path() / (std::string("untitled") + kAutosaveSuffix);
   if (fs::exists(untitled, ec)) found.push_back(untitled);
-  if (!ImGui::BeginMenu("Recover", !found.empty())) return;
+  // Recovering replaces the open scene: only once its own edits are saved (or it has none).
+  if (!ImGui::BeginMenu("Recover", !found.empty() && !f.doc.modified())) return;
   for (const fs::path& p : found)
     if (ImGui::MenuItem(p.filename().string().c_str())) {
       st.recoverOffer = p.string();
       st.recoverScene = sceneOfAutosave(p);
     }
   ImGui::EndMenu();
-  (void)a;
 }
 
 void offerRecovery(GuiState& st, const GuiActions& a) {

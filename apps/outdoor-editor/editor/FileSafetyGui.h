@@ -5,8 +5,9 @@
 
 namespace oe::editor {
 
-// The File menu's Recover submenu: every autosave in the scene's folder and the untitled one.
-void recoverMenu(GuiState& st, GuiFrame& f, const GuiActions& a);
+// The File menu's Recover submenu: every autosave in the scene's folder and the untitled one
+// (greyed while the open scene has unsaved edits, which recovering would replace).
+void recoverMenu(GuiState& st, GuiFrame& f);
 // "A newer autosave exists": Recover (Enter) or Ignore (Escape).
 void offerRecovery(GuiState& st, const GuiActions& a);
 // Save As or Export onto a file that exists: Replace (Enter) or Cancel (Escape).
