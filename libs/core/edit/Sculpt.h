@@ -1,6 +1,7 @@
 #pragma once
-// The editor's one entry point for terrain edits: validates a stroke, applies it and records it
-// for undo. Bad input changes nothing.
+// A terrain-only edit: validates a stroke, applies it and records it for undo (bad input changes
+// nothing). Tests and benchmarks use it; the editor and `apply` go through sculptScene
+// (scene/Resnap.h), which also moves the models standing on the changed ground.
 #include "core/edit/BrushStroke.h"
 #include "core/edit/UndoStack.h"
 
