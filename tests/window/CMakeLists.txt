@@ -5,9 +5,11 @@ target_link_libraries(oe_window_tests PRIVATE oe_render oe_core oe_warnings glfw
 # A real X server (Xvfb) and a real swapchain on lavapipe, validation layer on.
 find_program(XVFB_RUN xvfb-run REQUIRED)
 add_test(NAME window.SwapchainPresentsAndSurvivesResize
-         COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:oe_window_tests>)
+         COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24 -noreset" $<TARGET_FILE:oe_window_tests>)
 # Never two at once: two `xvfb-run -a` started together can pick the same display number, and the
-# loser's X server takes the winner's down (seen once: glfwInit failed half-way through a test).
+# loser's X server takes the winner's down. And -noreset: by default the X server resets when its
+# last client disconnects, and a client connecting during the reset fails (glfwInit failed in a
+# test's second window, right after the first test closed its own).
 set_tests_properties(window.SwapchainPresentsAndSurvivesResize PROPERTIES LABELS window ENVIRONMENT "XDG_RUNTIME_DIR=/tmp"
                      RESOURCE_LOCK xvfb)
 
@@ -19,7 +21,7 @@ function(add_editor_window_test name source)
   target_compile_definitions(${exe} PRIVATE OE_EDITOR_EXE="$<TARGET_FILE:outdoor-editor>")
   add_dependencies(${exe} outdoor-editor)
   target_compile_options(${exe} PRIVATE -Wno-restrict)  # GCC 12 false positive in std::string (bug 105329)
-  add_test(NAME window.${name} COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:${exe}>)
+  add_test(NAME window.${name} COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24 -noreset" $<TARGET_FILE:${exe}>)
   set_tests_properties(window.${name} PROPERTIES LABELS window ENVIRONMENT "XDG_RUNTIME_DIR=/tmp" TIMEOUT 600
                        RESOURCE_LOCK xvfb)
 endfunction()
