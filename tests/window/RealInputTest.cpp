@@ -305,7 +305,7 @@ TEST_F(RealInput, SaveAsFromTheMenuWithATypedNameAsksBeforeReplacing) {
   glm::vec3 first(0, kGround, -5), second(20, kGround, 8);
   key("1");
   click(first);
-  auto saveAs = [&](const std::string& name) {
+  auto saveAs = [&](const std::string& name, bool enter = false) {
     moveTo(20, 10);  // the File menu
     xdo("click 1");
     moveTo(40, 101);  // its Save As... item
@@ -314,7 +314,8 @@ TEST_F(RealInput, SaveAsFromTheMenuWithATypedNameAsksBeforeReplacing) {
     xdo("click 1");
     key("ctrl+a");
     xdo("type --delay 20 " + name);
-    moveTo(238, 410);  // OK
+    if (enter) return key("Return");  // OK by the keyboard
+    moveTo(238, 410);                 // OK
     xdo("click 1");
   };
   saveAs("copy.oescene");
@@ -329,6 +330,11 @@ TEST_F(RealInput, SaveAsFromTheMenuWithATypedNameAsksBeforeReplacing) {
   EXPECT_FALSE(waitForLog("task \"Saving meadow.oescene\" finished", 1, 2s)) << "saved without asking";
   key("Escape");
   EXPECT_EQ(saved().world->contentHash(), original_) << "Escape keeps the file";
+  saveAs("meadow.oescene", true);  // the Enter that confirms the name must not also replace
+  EXPECT_FALSE(waitForLog("task \"Saving meadow.oescene\" finished", 1, 2s))
+      << "Enter replaced without asking";
+  key("Escape");
+  EXPECT_EQ(saved().world->contentHash(), original_);
   saveAs("meadow.oescene");
   key("Return");
   ASSERT_TRUE(waitForLog("task \"Saving meadow.oescene\" finished")) << log();

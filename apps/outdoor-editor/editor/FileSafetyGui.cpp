@@ -40,12 +40,15 @@ std::vector<fs::path> autosavesIn(const fs::path& folder) {
 // A modal question with two buttons; Enter takes the first, Escape the second. Returns 1 or 2 for
 // the one chosen, 0 while it is still open.
 int ask(const char* title, const std::string& text, const char* first, const char* second) {
-  if (!ImGui::IsPopupOpen(title)) ImGui::OpenPopup(title);
+  // Keys count from the frame after it opens: the Enter that confirmed the dialog before it (Save
+  // As onto an existing file) must not answer this one too.
+  bool opening = !ImGui::IsPopupOpen(title);
+  if (opening) ImGui::OpenPopup(title);
   if (!ImGui::BeginPopupModal(title, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return 0;
   ImGui::TextUnformatted(text.c_str());
-  int answer = ImGui::Button(first) || keyPressed(ImGuiKey_Enter) ? 1 : 0;
+  int answer = ImGui::Button(first) || (!opening && keyPressed(ImGuiKey_Enter)) ? 1 : 0;
   ImGui::SameLine();
-  if (ImGui::Button(second) || keyPressed(ImGuiKey_Escape)) answer = 2;
+  if (ImGui::Button(second) || (!opening && keyPressed(ImGuiKey_Escape))) answer = 2;
   if (answer != 0) ImGui::CloseCurrentPopup();
   ImGui::EndPopup();
   return answer;
