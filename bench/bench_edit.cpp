@@ -1,4 +1,5 @@
-// Edit latency: one sculpt stroke (sphere-smooth add, validated, voxels written, undo recorded) and
+// Edit latency: one sculpt stroke (sphere-smooth add, validated, voxels written, models re-snapped,
+// undo recorded: sculptScene, what SceneSession::sculpt runs) and
 // the remeshing of every chunk it touched, on a 512 x 128 x 512 default world, on one core.
 // Reports the median and the 99th percentile per radius (bar at radius 8: median < 2 ms,
 // p99 < 5 ms).
@@ -13,9 +14,9 @@
 #include <tbb/global_control.h>
 
 #include "BenchUtil.h"
-#include "core/edit/Sculpt.h"
 #include "core/mesh/MarchingCubes.h"
 #include "core/mesh/TerrainMesh.h"
+#include "core/scene/Resnap.h"
 #include "core/voxel/generators/Generator.h"
 
 namespace {
@@ -23,6 +24,8 @@ namespace {
 struct Scene {
   std::unique_ptr<oe::World> world;
   std::unique_ptr<oe::TerrainMesh> mesh;
+  oe::InstanceSet instances;
+  oe::Catalog catalog = oe::Catalog::builtIn();
   oe::UndoStack undo{size_t(1) << 30};
 };
 
@@ -65,7 +68,7 @@ void BM_SculptStroke(benchmark::State& state) {
     stroke.centre = {float(x), surfaceY(*s.world, x, z), float(z)};
     state.ResumeTiming();
     auto t0 = std::chrono::steady_clock::now();
-    auto r = oe::sculpt(*s.world, s.undo, stroke);
+    auto r = oe::sculptScene({*s.world, s.instances, s.catalog, s.undo}, stroke);
     s.mesh->update(*s.world, mc);
     ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
     benchmark::DoNotOptimize(r);

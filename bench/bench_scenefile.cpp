@@ -7,22 +7,24 @@
 #include <memory>
 
 #include "BenchUtil.h"
-#include "core/edit/Sculpt.h"
 #include "core/io/SceneFile.h"
+#include "core/scene/Resnap.h"
 #include "core/voxel/generators/Generator.h"
 
 namespace {
 
-struct Scene {
-  std::unique_ptr<oe::World> world;
+struct BenchScene {
+  oe::Scene scene;
+  oe::World* world = nullptr;
   std::string path;
 };
 
-Scene& scene() {
-  static Scene s = [] {
-    Scene sc;
+BenchScene& scene() {
+  static BenchScene s = [] {
+    BenchScene sc;
     oe::Box b = oe::presetBounds("default", {512, 128, 512});
-    sc.world = std::make_unique<oe::World>(b);
+    sc.scene = oe::Scene(std::make_unique<oe::World>(b), {"default", 1});
+    sc.world = sc.scene.world.get();
     std::string err;
     oe::generateWorld(*sc.world, *oe::makeGenerator("default", 1, b, &err));
     sc.path = (std::filesystem::temp_directory_path() / ("oe-bench-" + std::to_string(getpid()) + ".oescene"))
@@ -33,11 +35,10 @@ Scene& scene() {
 }
 
 void BM_SaveFull(benchmark::State& state) {
-  Scene& s = scene();
+  BenchScene& s = scene();
   for (auto _ : state) {
     s.world->markAllUnsaved();
-    if (!oe::saveScene(s.path, *s.world, {"default", 1}, oe::SaveMode::Full).ok())
-      state.SkipWithError("save failed");
+    if (!oe::saveScene(s.path, s.scene, oe::SaveMode::Full).ok()) state.SkipWithError("save failed");
   }
   double size = double(std::filesystem::file_size(s.path)), raw = 2.0 * double(s.world->bounds().volume());
   state.counters["file_MB"] = size / 1e6;
@@ -46,7 +47,7 @@ void BM_SaveFull(benchmark::State& state) {
 BENCHMARK(BM_SaveFull)->Iterations(3)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_Load(benchmark::State& state) {
-  Scene& s = scene();
+  BenchScene& s = scene();
   for (auto _ : state) {
     auto r = oe::loadScene(s.path);
     if (!r.ok()) state.SkipWithError("load failed");
@@ -56,7 +57,7 @@ void BM_Load(benchmark::State& state) {
 BENCHMARK(BM_Load)->Iterations(3)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_SaveAfterOneEdit(benchmark::State& state) {
-  Scene& s = scene();
+  BenchScene& s = scene();
   oe::UndoStack undo;
   int i = 0;
   for (auto _ : state) {
@@ -64,10 +65,9 @@ void BM_SaveAfterOneEdit(benchmark::State& state) {
     oe::BrushStroke st = *oe::brushPreset("sphere-smooth");
     st.centre = {float(-200 + 37 * (i % 11)), 40, float(-150 + 29 * (i % 9))};
     ++i;
-    (void)oe::sculpt(*s.world, undo, st);
+    (void)oe::sculptScene({*s.world, s.scene.instances, s.scene.catalog, undo}, st);
     state.ResumeTiming();
-    if (!oe::saveScene(s.path, *s.world, {"default", 1}, oe::SaveMode::ChangedChunks).ok())
-      state.SkipWithError("save failed");
+    if (!oe::saveScene(s.path, s.scene, oe::SaveMode::ChangedChunks).ok()) state.SkipWithError("save failed");
   }
 }
 BENCHMARK(BM_SaveAfterOneEdit)->Iterations(20)->Unit(benchmark::kMillisecond)->UseRealTime();

@@ -2,8 +2,8 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "core/image/Png.h"
 #include "core/io/Heightmap.h"
-#include "core/io/Png.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   auto g = oe::decodePngGray(data, size);

@@ -11,12 +11,10 @@
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   auto r = oe::sceneFromJson(std::string(reinterpret_cast<const char*>(data), size));
   if (!r.ok()) return 0;
-  oe::SceneObjects objects{r->catalog, r->instances};
-  std::string once = oe::sceneToJson(*r->world, r->meta, &objects);
+  std::string once = oe::sceneToJson(r.value());
   auto back = oe::sceneFromJson(once);
   if (!back.ok()) std::abort();  // what we wrote must read back
   if (oe::test::sceneFingerprint(back.value()) != oe::test::sceneFingerprint(r.value())) std::abort();
-  oe::SceneObjects again{back->catalog, back->instances};
-  if (oe::sceneToJson(*back->world, back->meta, &again) != once) std::abort();
+  if (oe::sceneToJson(back.value()) != once) std::abort();
   return 0;
 }

@@ -20,8 +20,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (!oe::writeFileAtomic(path, data, size).ok()) return 0;
   auto r = oe::loadScene(path);
   if (!r.ok()) return 0;
-  oe::SceneObjects objects{r->catalog, r->instances};
-  if (!oe::saveScene(copy, *r->world, r->meta, oe::SaveMode::Full, nullptr, &objects).ok()) std::abort();
+  if (!oe::saveScene(copy, r.value(), oe::SaveMode::Full).ok()) std::abort();
   auto back = oe::loadScene(copy);
   std::remove(copy.c_str());
   if (!back.ok()) std::abort();  // what we wrote must read back

@@ -17,7 +17,7 @@ names=() files=() froms=() tos=() targets=() filters=()
 mutation() { names+=("$1") files+=("$2") froms+=("$3") tos+=("$4") targets+=("$5") filters+=("$6"); }
 mutation "skip the erase" libs/core/scene/Placement.cpp \
   'for (const Instance& i : d.removed) s.instances.remove(i.id);' '(void)d;' oe_core_tests 'Placement.*'
-mutation "skip undo's restore" libs/core/edit/UndoStack.cpp \
+mutation "skip undo's restore" libs/core/scene/UndoStack.cpp \
   'written = unite(written, restore(world, s.pieces[i].box, s.pieces[i].before));' \
   'written = unite(written, s.pieces[i].box);' oe_core_tests 'Undo.*:Brush.*'
 mutation "leak a buffer" libs/render/GpuResources.cpp \
@@ -25,8 +25,8 @@ mutation "leak a buffer" libs/render/GpuResources.cpp \
 mutation "drop a sync in save" libs/core/io/SceneFile.cpp \
   'if (!exec(db.get(), "BEGIN IMMEDIATE", &err))' 'if (!exec(db.get(), "PRAGMA synchronous = OFF; BEGIN IMMEDIATE", &err))' \
   oe_core_tests '*SaveFaultInjection*'
-mutation "swap a brush falloff" libs/core/edit/falloffs/Falloffs.cpp \
-  'return 0.5f * (1.0f + std::cos(3.14159265f * t));' 'return 1.0f - t;' oe_core_tests 'Brush.*'
+mutation "swap a brush falloff" libs/core/edit/falloffs/Falloffs.h \
+  '{ return 0.5f * (1.0f + std::cos(3.14159265f * t)); }' '{ return 1.0f - t; }' oe_core_tests 'Brush.*'
 mutation "skip a chunk's remesh" libs/core/mesh/TerrainMesh.cpp \
   'tbb::parallel_for(size_t(0), dirty.size(),' \
   'tbb::parallel_for(size_t(0), dirty.size() > 1 ? dirty.size() - 1 : dirty.size(),' \

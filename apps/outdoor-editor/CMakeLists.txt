@@ -6,7 +6,7 @@ pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 
 # The editor's logic without a window or a GPU (document, camera, key bindings, settings, input
 # scripts, background tasks): tested headless by tests/editor.
-set(OE_EDITOR_LOGIC_SOURCES editor/BackgroundTask.cpp editor/EditorDocument.cpp editor/FlyCamera.cpp
+set(OE_EDITOR_LOGIC_SOURCES editor/BackgroundTask.cpp editor/FlyCamera.cpp
                             editor/InputScript.cpp editor/KeyBindings.cpp editor/Settings.cpp)
 add_library(oe_editor_logic STATIC ${OE_EDITOR_LOGIC_SOURCES})
 target_include_directories(oe_editor_logic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -11,6 +11,12 @@ foreach(f IN LISTS OE_CORE_SOURCES OE_CORE_HEADERS)
 endforeach()
 
 add_library(oe_core STATIC ${OE_CORE_SOURCES})
+# Its folders are layers (util <- image <- voxel <- mesh <- pick <- edit <- scene <- io <- session):
+# every build fails while a folder includes one above it (cmake/CheckCoreLayers.cmake).
+add_custom_target(oe_core_layers ALL
+  COMMAND ${CMAKE_COMMAND} -DCORE_DIR=${CMAKE_CURRENT_SOURCE_DIR} -P ${CMAKE_SOURCE_DIR}/cmake/CheckCoreLayers.cmake
+  COMMENT "Checking the layers of oe_core" VERBATIM)
+add_dependencies(oe_core oe_core_layers)
 target_include_directories(oe_core PUBLIC ${CMAKE_SOURCE_DIR}/libs)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 pkg_check_modules(SQLITE REQUIRED IMPORTED_TARGET sqlite3)

@@ -9,9 +9,9 @@
 #include <glm/ext/matrix_transform.hpp>
 #include <glm/geometric.hpp>
 
-#include "core/io/ModelImport.h"
 #include "core/scene/ModelLod.h"
 #include "core/scene/kit/KitTextures.h"
+#include "core/scene/sources/ModelImport.h"
 #include "render/Pipelines.h"
 #include "render/VkCheck.h"
 

@@ -1,6 +1,6 @@
 #pragma once
 // A headless render target: sRGB colour images (one per frame slot) that can be read back to pixels.
-#include "core/io/Png.h"
+#include "core/image/Png.h"
 #include "render/GpuResources.h"
 #include "render/RenderTarget.h"
 

@@ -6,7 +6,7 @@
 
 #include <glm/vec3.hpp>
 
-#include "core/io/Png.h"
+#include "core/image/Png.h"
 #include "core/voxel/Materials.h"
 
 namespace oe::render {

@@ -14,7 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/io/Png.h"
+#include "core/image/Png.h"
 #include "core/io/SceneFile.h"
 
 namespace {

@@ -11,12 +11,12 @@
 
 #include <unistd.h>
 
-#include "core/io/ModelImport.h"
-#include "core/io/Png.h"
+#include "core/image/Png.h"
 #include "core/scene/Catalog.h"
 #include "core/scene/ModelLibrary.h"
 #include "core/scene/ModelLod.h"
 #include "core/scene/ScenePaths.h"
+#include "core/scene/sources/ModelImport.h"
 #include "core/util/Base64.h"
 
 namespace oe {

@@ -10,8 +10,8 @@
 #include <glm/geometric.hpp>
 
 #include "MeshTestUtil.h"
+#include "TerrainSculpt.h"
 #include "core/edit/BrushPresets.h"
-#include "core/edit/Sculpt.h"
 #include "core/mesh/MarchingCubes.h"
 #include "core/pick/TerrainPick.h"
 #include "core/voxel/Materials.h"
@@ -19,6 +19,7 @@
 
 namespace oe {
 namespace {
+using test::sculpt;
 
 using test::makeWorld;
 

@@ -5,8 +5,8 @@
 #include <filesystem>
 
 #include "MeshTestUtil.h"
+#include "core/image/Png.h"
 #include "core/io/Heightmap.h"
-#include "core/io/Png.h"
 #include "core/util/Files.h"
 
 namespace oe {
@@ -29,7 +29,9 @@ class HeightmapTest : public ::testing::Test {
 };
 
 // A cone: 1 at the centre pixel (32, 32), 0 from 32 pixels away.
-float cone(int i, int j) { return std::max(0.0f, 1.0f - std::hypot(float(i - 32), float(j - 32)) / 32.0f); }
+float cone(int i, int j) {
+  return std::max(0.0f, 1.0f - std::hypot(float(i - 32), float(j - 32)) / 32.0f);
+}
 
 TEST_F(HeightmapTest, Sixteen_BitPngBecomesTerrainAtTheRightHeights) {
   Gray16 g{65, 65, 16, std::vector<uint16_t>(65 * 65)};
@@ -110,7 +112,8 @@ TEST_F(HeightmapTest, ExportThenImportKeepsTheSurface) {
   const Box& b2 = again->world->bounds();
   for (auto [x, z] : {std::pair{0, 0}, std::pair{5, -3}, std::pair{-12, 9}}) {
     float s1 = surfaceY(*w->world, x, z) - float(a.min.y);
-    float s2 = surfaceY(*again->world, x - a.min.x + b2.min.x + 1, z - a.min.z + b2.min.z + 1) - float(b2.min.y) - 2.0f;
+    float s2 = surfaceY(*again->world, x - a.min.x + b2.min.x + 1, z - a.min.z + b2.min.z + 1) -
+               float(b2.min.y) - 2.0f;
     EXPECT_NEAR(s1, s2, 1.0f) << x << "," << z;
   }
 }

@@ -1,8 +1,9 @@
 // Crash safety of the scene file, proven by fault injection: every write and every sync of a real
 // save of a scene with models is made to fail, to stop dead as a kill there would, and to cut the
-// power (the journal's unsynced writes lost), one at a time. After each, the file on disk opens with exactly the scene it held before, and the scene in
-// memory still saves in full afterwards (nothing edited is lost). Covers the in-place save (Ctrl+S),
-// the full save over an existing file (Save As, a first save) and the copy (the editor's autosave).
+// power (the journal's unsynced writes lost), one at a time. After each, the file on disk opens with exactly
+// the scene it held before, and the scene in memory still saves in full afterwards (nothing edited is lost).
+// Covers the in-place save (Ctrl+S), the full save over an existing file (Save As, a first save) and the copy
+// (the editor's autosave).
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -10,7 +11,7 @@
 
 #include "FaultyVfs.h"
 #include "SceneFingerprint.h"
-#include "core/edit/Sculpt.h"
+#include "TerrainSculpt.h"
 #include "core/io/SceneFile.h"
 #include "core/scene/Placement.h"
 #include "core/scene/Resnap.h"
@@ -18,11 +19,12 @@
 
 namespace oe {
 namespace {
+using test::sculpt;
 
 namespace fs = std::filesystem;
 using test::FaultyVfs;
 
-std::string fingerprint(const VoxelFileContents& c) {
+std::string fingerprint(const Scene& c) {
   return test::sceneFingerprint(c);
 }
 
@@ -35,7 +37,7 @@ class SaveFaultInjection : public ::testing::TestWithParam<SaveMode> {
     fs::create_directories(dir_);
     // The scene as saved before: terrain, a user model type and models standing on it.
     Box b = presetBounds("default", {64, 64, 64});
-    VoxelFileContents c{std::make_unique<World>(b), VoxelFileMeta{"default", 3}};
+    Scene c{std::make_unique<World>(b), SceneSettings{"default", 3}};
     std::string err;
     generateWorld(*c.world, *makeGenerator("default", 3, b, &err));
     ASSERT_TRUE(c.catalog.addJson(
@@ -50,8 +52,7 @@ class SaveFaultInjection : public ::testing::TestWithParam<SaveMode> {
     ASSERT_TRUE(scatter(refs, p));
     ASSERT_TRUE(placeModel(refs, {*c.catalog.indexOf("old oak"), {5, 30, 5}, {0, 1, 0}, {1, 0, 0}, 4}));
     ASSERT_GT(c.instances.size(), 20u);
-    SceneObjects objects{c.catalog, c.instances};
-    ASSERT_TRUE(saveScene(base(), *c.world, c.meta, SaveMode::Full, nullptr, &objects));
+    ASSERT_TRUE(saveScene(base(), c, SaveMode::Full));
     auto back = loadScene(base());
     ASSERT_TRUE(back) << back.error();
     old_ = fingerprint(back.value());
@@ -64,10 +65,10 @@ class SaveFaultInjection : public ::testing::TestWithParam<SaveMode> {
   std::string target() const { return (dir_ / "target.oescene").string(); }
 
   // The scene reopened and edited: a sculpt, a placed stag, erased grass, a new type, the sun.
-  VoxelFileContents edited() {
+  Scene edited() {
     auto r = loadScene(base());
     EXPECT_TRUE(r) << r.error();
-    VoxelFileContents c = std::move(r.value());
+    Scene c = std::move(r.value());
     UndoStack undo;
     SceneRefs refs{*c.world, c.instances, c.catalog, undo};
     BrushStroke s = *brushPreset("sphere-full");
@@ -79,13 +80,10 @@ class SaveFaultInjection : public ::testing::TestWithParam<SaveMode> {
     EXPECT_TRUE(placeModel(refs, {*c.catalog.indexOf("stag"), {12, 30, -12}, {0, 1, 0}, {1, 0, 0}, 9}));
     auto erased = eraseInstances(refs, {{0, 30, 0}, 6.0f, std::nullopt});
     EXPECT_TRUE(erased && erased.value() > 0) << "the erase should take some grass";
-    c.meta.sunAzimuthDegrees = 77;
+    c.settings.sunAzimuthDegrees = 77;
     return c;
   }
-  Status save(VoxelFileContents& c) {
-    SceneObjects objects{c.catalog, c.instances};
-    return saveScene(target(), *c.world, c.meta, GetParam(), nullptr, &objects);
-  }
+  Status save(Scene& c) { return saveScene(target(), c, GetParam()); }
   std::string onDisk() {
     auto r = loadScene(target());
     EXPECT_TRUE(r) << r.error();
@@ -100,7 +98,7 @@ class SaveFaultInjection : public ::testing::TestWithParam<SaveMode> {
 TEST_P(SaveFaultInjection, EveryWriteAndSyncFailingOrStoppingLeavesTheOldSceneAndLosesNothing) {
   // A clean save first, counting its writes and syncs.
   fs::copy_file(base(), target(), fs::copy_options::overwrite_existing);
-  VoxelFileContents clean = edited();
+  Scene clean = edited();
   std::string wanted = fingerprint(clean);
   ASSERT_NE(wanted, old_);
   vfs_->reset();
@@ -112,14 +110,15 @@ TEST_P(SaveFaultInjection, EveryWriteAndSyncFailingOrStoppingLeavesTheOldSceneAn
 
   int cases = 0;
   for (FaultyVfs::Op op : {FaultyVfs::Op::Write, FaultyVfs::Op::Sync})
-    for (FaultyVfs::Fault fault : {FaultyVfs::Fault::Fail, FaultyVfs::Fault::Stop, FaultyVfs::Fault::PowerLoss})
+    for (FaultyVfs::Fault fault :
+         {FaultyVfs::Fault::Fail, FaultyVfs::Fault::Stop, FaultyVfs::Fault::PowerLoss})
       for (int n = 1; n <= (op == FaultyVfs::Op::Write ? writes : syncs); ++n) {
         std::string where = std::string(fault == FaultyVfs::Fault::Fail   ? "failing"
                                         : fault == FaultyVfs::Fault::Stop ? "stopping at"
                                                                           : "power lost at") +
                             (op == FaultyVfs::Op::Write ? " write " : " sync ") + std::to_string(n);
         fs::copy_file(base(), target(), fs::copy_options::overwrite_existing);
-        VoxelFileContents c = edited();
+        Scene c = edited();
         vfs_->arm(op, n, fault);
         Status st = save(c);
         bool fired = vfs_->fired();
@@ -134,8 +133,8 @@ TEST_P(SaveFaultInjection, EveryWriteAndSyncFailingOrStoppingLeavesTheOldSceneAn
         ++cases;
       }
   EXPECT_EQ(cases, 3 * (writes + syncs));
-  std::printf("%d writes and %d syncs, each failed, stopped and cut by a power loss: %d cases\n", writes, syncs,
-              cases);
+  std::printf("%d writes and %d syncs, each failed, stopped and cut by a power loss: %d cases\n", writes,
+              syncs, cases);
 }
 
 INSTANTIATE_TEST_SUITE_P(Modes, SaveFaultInjection,

@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "core/edit/Sculpt.h"
+#include "TerrainSculpt.h"
 #include "core/io/SceneFile.h"
 #include "core/scene/InstanceRotation.h"
 #include "core/scene/Placement.h"
@@ -17,6 +17,7 @@
 
 namespace oe {
 namespace {
+using test::sculpt;
 
 namespace fs = std::filesystem;
 
@@ -27,29 +28,31 @@ class SceneFileTest : public ::testing::Test {
                                         ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::create_directories(dir_);
     Box b = presetBounds("default", {128, 64, 128});
-    world_ = std::make_unique<World>(b);
+    scene_ = Scene(std::make_unique<World>(b), {"default", 7});
+    world_ = scene_.world.get();
     std::string err;
     generateWorld(*world_, *makeGenerator("default", 7, b, &err));
   }
   void TearDown() override { fs::remove_all(dir_); }
   std::string path(const char* n) const { return (dir_ / n).string(); }
   fs::path dir_;
-  std::unique_ptr<World> world_;
+  Scene scene_;
+  World* world_ = nullptr;  // scene_'s
 };
 
 TEST_F(SceneFileTest, RoundTripIsBitExactAndClearsUnsaved) {
   EXPECT_FALSE(world_->unsavedChunks().empty());
-  ASSERT_TRUE(saveScene(path("a.oescene"), *world_, {"default", 7}, SaveMode::Full).ok());
+  ASSERT_TRUE(saveScene(path("a.oescene"), scene_, SaveMode::Full).ok());
   EXPECT_TRUE(world_->unsavedChunks().empty());
   auto r = loadScene(path("a.oescene"));
   ASSERT_TRUE(r.ok()) << r.error();
   EXPECT_EQ(r->world->contentHash(), world_->contentHash());
-  EXPECT_EQ(r->meta.generator, "default");
-  EXPECT_EQ(r->meta.seed, 7u);
+  EXPECT_EQ(r->settings.generator, "default");
+  EXPECT_EQ(r->settings.seed, 7u);
   EXPECT_TRUE(r->world->unsavedChunks().empty());
   auto any = loadAnyScene(path("a.oescene"));
   ASSERT_TRUE(any.ok());
-  ASSERT_TRUE(saveVoxelFile(path("b.oevox"), *world_, {"default", 7}).ok());
+  ASSERT_TRUE(saveVoxelFile(path("b.oevox"), scene_).ok());
   auto legacy = loadAnyScene(path("b.oevox"));  // the provisional format is still read
   ASSERT_TRUE(legacy.ok()) << legacy.error();
   EXPECT_EQ(legacy->world->contentHash(), world_->contentHash());
@@ -57,7 +60,7 @@ TEST_F(SceneFileTest, RoundTripIsBitExactAndClearsUnsaved) {
 
 TEST_F(SceneFileTest, SavingAfterAnEditWritesOnlyTheChangedChunks) {
   size_t all = 0, changed = 0;
-  ASSERT_TRUE(saveScene(path("a.oescene"), *world_, {"default", 7}, SaveMode::Full, &all).ok());
+  ASSERT_TRUE(saveScene(path("a.oescene"), scene_, SaveMode::Full, nullptr, &all).ok());
   auto r = loadScene(path("a.oescene"));
   ASSERT_TRUE(r.ok());
   World& w = *r->world;
@@ -69,7 +72,7 @@ TEST_F(SceneFileTest, SavingAfterAnEditWritesOnlyTheChangedChunks) {
   size_t unsaved = w.unsavedChunks().size();
   EXPECT_GE(unsaved, 1u);
   EXPECT_LE(unsaved, 8u);
-  ASSERT_TRUE(saveScene(path("a.oescene"), w, r->meta, SaveMode::ChangedChunks, &changed).ok());
+  ASSERT_TRUE(saveScene(path("a.oescene"), r.value(), SaveMode::ChangedChunks, nullptr, &changed).ok());
   EXPECT_EQ(changed, unsaved);
   EXPECT_LT(changed, all / 4);
   auto again = loadScene(path("a.oescene"));
@@ -79,7 +82,7 @@ TEST_F(SceneFileTest, SavingAfterAnEditWritesOnlyTheChangedChunks) {
 }
 
 TEST_F(SceneFileTest, ASaveKilledAtAnyMomentLeavesTheOldOrTheNewScene) {
-  ASSERT_TRUE(saveScene(path("a.oescene"), *world_, {"default", 7}, SaveMode::Full).ok());
+  ASSERT_TRUE(saveScene(path("a.oescene"), scene_, SaveMode::Full).ok());
   uint64_t before = world_->contentHash();
   // The edit every child makes and then saves in place, touching most chunks.
   auto edit = [&](World& w) {
@@ -109,7 +112,7 @@ TEST_F(SceneFileTest, ASaveKilledAtAnyMomentLeavesTheOldOrTheNewScene) {
       edit(*r->world);
       char go = 1;
       if (write(fds[1], &go, 1) != 1) _exit(5);
-      _exit(saveScene(path("a.oescene"), *r->world, r->meta, SaveMode::ChangedChunks).ok() ? 0 : 4);
+      _exit(saveScene(path("a.oescene"), r.value(), SaveMode::ChangedChunks).ok() ? 0 : 4);
     }
     close(fds[1]);
     char go = 0;
@@ -126,7 +129,7 @@ TEST_F(SceneFileTest, ASaveKilledAtAnyMomentLeavesTheOldOrTheNewScene) {
     sawOld += h == before;
     sawNew += h == after;
     if (h == after) {  // put the old scene back for the next round
-      ASSERT_TRUE(saveScene(path("a.oescene"), *world_, {"default", 7}, SaveMode::Full).ok());
+      ASSERT_TRUE(saveScene(path("a.oescene"), scene_, SaveMode::Full).ok());
     }
   }
   EXPECT_GT(sawOld, 0);  // killed before the commit
@@ -143,7 +146,7 @@ TEST_F(SceneFileTest, ForeignNewerTruncatedAndDamagedFilesAreRefused) {
   ASSERT_FALSE(r.ok());
   EXPECT_NE(r.error().find("not an Outdoor Editor scene"), std::string::npos) << r.error();
   // A newer format version.
-  ASSERT_TRUE(saveScene(path("new.oescene"), *world_, {"default", 7}, SaveMode::Full).ok());
+  ASSERT_TRUE(saveScene(path("new.oescene"), scene_, SaveMode::Full).ok());
   ASSERT_EQ(sqlite3_open(path("new.oescene").c_str(), &db), SQLITE_OK);
   sqlite3_exec(db, "PRAGMA user_version = 9", nullptr, nullptr, nullptr);
   sqlite3_close(db);
@@ -152,7 +155,7 @@ TEST_F(SceneFileTest, ForeignNewerTruncatedAndDamagedFilesAreRefused) {
   EXPECT_NE(r.error().find("newer"), std::string::npos) << r.error();
   // Truncations and flipped bytes: an error, or (for bytes SQLite never reads) the same world;
   // never a different world or a crash.
-  ASSERT_TRUE(saveScene(path("good.oescene"), *world_, {"default", 7}, SaveMode::Full).ok());
+  ASSERT_TRUE(saveScene(path("good.oescene"), scene_, SaveMode::Full).ok());
   auto bytes = readFileBytes(path("good.oescene"));
   ASSERT_TRUE(bytes.ok());
   uint64_t h = world_->contentHash();
@@ -179,10 +182,10 @@ TEST_F(SceneFileTest, ForeignNewerTruncatedAndDamagedFilesAreRefused) {
 }
 
 TEST_F(SceneFileTest, InstancesAndUserTypesRoundTrip) {
-  Catalog catalog = Catalog::builtIn();
+  Catalog& catalog = scene_.catalog;
   ASSERT_TRUE(catalog.addJson(
       R"({"types": [{"name": "tall oak", "source": {"procedural": "broadleaf", "seed": 4}, "scale": 1.5}]})"));
-  InstanceSet set;
+  InstanceSet& set = scene_.instances;
   UndoStack undo;
   SceneRefs refs{*world_, set, catalog, undo};
   glm::vec3 c = 0.5f * (glm::vec3(world_->bounds().min) + glm::vec3(world_->bounds().max));
@@ -198,8 +201,7 @@ TEST_F(SceneFileTest, InstancesAndUserTypesRoundTrip) {
   ASSERT_TRUE(scatter(refs, p));
   ASSERT_TRUE(placeModel(refs, {*catalog.indexOf("stag"), c, {0.3f, 1, 0}, {1, 0, 0}, 3}));
   ASSERT_GT(set.size(), 50u);
-  SceneObjects objects{catalog, set};
-  ASSERT_TRUE(saveScene(path("m.oescene"), *world_, {"default", 7}, SaveMode::Full, nullptr, &objects).ok());
+  ASSERT_TRUE(saveScene(path("m.oescene"), scene_, SaveMode::Full).ok());
   auto back = loadScene(path("m.oescene"));
   ASSERT_TRUE(back) << back.error();
   ASSERT_TRUE(back.value().catalog.find("tall oak"));
@@ -216,23 +218,20 @@ TEST_F(SceneFileTest, InstancesAndUserTypesRoundTrip) {
   }
   // In place: erase some and save only what changed; the file follows.
   ASSERT_TRUE(eraseInstances(refs, {c, 6.0f, std::nullopt}));
-  ASSERT_TRUE(
-      saveScene(path("m.oescene"), *world_, {"default", 7}, SaveMode::ChangedChunks, nullptr, &objects).ok());
+  ASSERT_TRUE(saveScene(path("m.oescene"), scene_, SaveMode::ChangedChunks).ok());
   EXPECT_EQ(loadScene(path("m.oescene")).value().instances.size(), set.size());
   // A terrain-only format refuses to drop the models.
-  EXPECT_FALSE(saveAnyScene(path("m.oevox"), *world_, {"default", 7}, SaveMode::Full, &objects));
+  EXPECT_FALSE(saveAnyScene(path("m.oevox"), scene_, SaveMode::Full));
   EXPECT_FALSE(fs::exists(path("m.oevox")));
 }
 
 TEST_F(SceneFileTest, DamagedInstanceRowsAreRefused) {
-  Catalog catalog = Catalog::builtIn();
-  InstanceSet set;
+  InstanceSet& set = scene_.instances;
   Instance i;
   i.position = {10, 20, 30};
   i.type = 2;
   set.add(i);
-  SceneObjects objects{catalog, set};
-  ASSERT_TRUE(saveScene(path("d.oescene"), *world_, {"default", 7}, SaveMode::Full, nullptr, &objects).ok());
+  ASSERT_TRUE(saveScene(path("d.oescene"), scene_, SaveMode::Full).ok());
   const char* damage[] = {
       "UPDATE instances SET type = 'palm'", "UPDATE instances SET x = 1e30",
       "UPDATE instances SET scale = -1",    "UPDATE instances SET yaw = 'abc'",

@@ -29,12 +29,14 @@ class SceneJson : public ::testing::Test {
  protected:
   void SetUp() override {
     Box b = presetBounds("default", {96, 64, 96});
-    world_ = std::make_unique<World>(b);
+    scene_ = Scene(std::make_unique<World>(b), {"default", 3});
+    world_ = scene_.world.get();
     std::string err;
     generateWorld(*world_, *makeGenerator("default", 3, b, &err));
-    text_ = sceneToJson(*world_, {"default", 3});
+    text_ = sceneToJson(scene_);
   }
-  std::unique_ptr<World> world_;
+  Scene scene_;
+  World* world_ = nullptr;  // scene_'s
   std::string text_;
 };
 
@@ -42,8 +44,8 @@ TEST_F(SceneJson, RoundTripIsBitExact) {
   auto r = sceneFromJson(text_);
   ASSERT_TRUE(r.ok()) << r.error();
   EXPECT_EQ(r->world->contentHash(), world_->contentHash());
-  EXPECT_EQ(r->meta.generator, "default");
-  EXPECT_EQ(r->meta.seed, 3u);
+  EXPECT_EQ(r->settings.generator, "default");
+  EXPECT_EQ(r->settings.seed, 3u);
   auto doc = nlohmann::json::parse(text_);
   EXPECT_EQ(doc["version"], 1);
   EXPECT_TRUE(doc["instances"].is_array());
@@ -143,13 +145,14 @@ TEST_F(SceneJson, WrongTypesAndDamageAreRefused) {
 
 TEST(SceneJsonModels, InstancesSettingsAndUserTypesRoundTripExactly) {
   Box b = presetBounds("flat", {96, 64, 96});
-  World w(b);
+  Scene scene(std::make_unique<World>(b), {"flat", 1});
+  World& w = *scene.world;
   std::string err;
   generateWorld(w, *makeGenerator("flat", 1, b, &err));
-  Catalog catalog = Catalog::builtIn();
+  Catalog& catalog = scene.catalog;
   ASSERT_TRUE(
       catalog.addJson(R"({"types": [{"name": "big bush", "source": {"procedural": "bush"}, "scale": 2}]})"));
-  InstanceSet set;
+  InstanceSet& set = scene.instances;
   UndoStack undo;
   SceneRefs refs{w, set, catalog, undo};
   ScatterParams p;
@@ -162,17 +165,16 @@ TEST(SceneJsonModels, InstancesSettingsAndUserTypesRoundTripExactly) {
   p.type = *catalog.indexOf("rock_boulder");
   ASSERT_TRUE(scatter(refs, p));
   ASSERT_GT(set.size(), 20u);
-  VoxelFileMeta meta{"flat", 1};
+  SceneSettings& meta = scene.settings;
   meta.sunAzimuthDegrees = 200.5f;
   meta.sunElevationDegrees = 12.25f;
   meta.cameras.push_back({"meadow", {1.5f, 30, -2}, 0.7f, -0.3f, 55.0f});
-  SceneObjects objects{catalog, set};
-  std::string text = sceneToJson(w, meta, &objects);
+  std::string text = sceneToJson(scene);
   auto back = sceneFromJson(text);
   ASSERT_TRUE(back) << back.error();
   EXPECT_EQ(back.value().world->contentHash(), w.contentHash());
-  EXPECT_EQ(back.value().meta.sunAzimuthDegrees, 200.5f);
-  EXPECT_EQ(back.value().meta.cameras, meta.cameras);
+  EXPECT_EQ(back.value().settings.sunAzimuthDegrees, 200.5f);
+  EXPECT_EQ(back.value().settings.cameras, meta.cameras);
   ASSERT_EQ(back.value().instances.size(), set.size());
   for (const Instance& i : set.all()) {
     const Instance* j = back.value().instances.find(i.id);
@@ -182,8 +184,7 @@ TEST(SceneJsonModels, InstancesSettingsAndUserTypesRoundTripExactly) {
     k.type = i.type;
     EXPECT_EQ(k, i);  // bit for bit: position, quaternion, scale, seed
   }
-  SceneObjects again{back.value().catalog, back.value().instances};
-  EXPECT_EQ(sceneToJson(*back.value().world, back.value().meta, &again), text);
+  EXPECT_EQ(sceneToJson(back.value()), text);
   // Damaged instance entries are refused.
   auto doc = nlohmann::json::parse(text);
   for (const char* bad : {R"({"id": 0})", R"({"type": "palm"})", R"({"rotation": [0, 0, 0, 3]})",

@@ -25,29 +25,31 @@ std::string tempPath(const char* name) {
 }
 
 TEST(VoxelFile, RoundTripIsBitExact) {
-  auto w = smallWorld();
+  Scene sc(smallWorld(), {"default", 5});
+  World* w = sc.world.get();
   std::string path = tempPath("roundtrip.oevox");
-  ASSERT_TRUE(saveVoxelFile(path, *w, {"default", 5}).ok());
+  ASSERT_TRUE(saveVoxelFile(path, sc).ok());
   auto r = loadVoxelFile(path);
   ASSERT_TRUE(r.ok()) << r.error();
   EXPECT_EQ(r->world->contentHash(), w->contentHash());
   EXPECT_EQ(r->world->bounds(), w->bounds());
-  EXPECT_EQ(r->meta.generator, "default");
-  EXPECT_EQ(r->meta.seed, 5u);
+  EXPECT_EQ(r->settings.generator, "default");
+  EXPECT_EQ(r->settings.seed, 5u);
   EXPECT_EQ(r->world->stats().denseChunks, w->stats().denseChunks);  // uniform chunks stay compact
   std::remove(path.c_str());
 }
 
 TEST(VoxelFile, FileIsSmallComparedToRawVoxels) {
-  auto w = smallWorld();
-  auto bytes = encodeVoxelFile(*w, {"default", 5});
+  Scene sc(smallWorld(), {"default", 5});
+  World* w = sc.world.get();
+  auto bytes = encodeVoxelFile(sc);
   // A small world is mostly surface; large ones compress further (see bench/RESULTS.md).
   EXPECT_LT(double(bytes.size()), 0.25 * 2.0 * double(w->bounds().volume()));
 }
 
 TEST(VoxelFile, EveryTruncationIsRejected) {
-  auto w = smallWorld();
-  auto bytes = encodeVoxelFile(*w, {"default", 5});
+  Scene sc(smallWorld(), {"default", 5});
+  auto bytes = encodeVoxelFile(sc);
   for (size_t n = 0; n < bytes.size(); n += (n < 256 ? 1 : 97)) {
     auto r = decodeVoxelFile(bytes.data(), n);
     ASSERT_FALSE(r.ok()) << "accepted a file cut at " << n << " of " << bytes.size() << " bytes";
@@ -56,8 +58,8 @@ TEST(VoxelFile, EveryTruncationIsRejected) {
 }
 
 TEST(VoxelFile, FlippedBytesAreRejected) {
-  auto w = smallWorld();
-  auto bytes = encodeVoxelFile(*w, {"default", 5});
+  Scene sc(smallWorld(), {"default", 5});
+  auto bytes = encodeVoxelFile(sc);
   for (size_t i = 0; i < bytes.size(); i += (i < 512 ? 1 : 61)) {
     bytes[i] ^= 0x5A;
     auto r = decodeVoxelFile(bytes.data(), bytes.size());
@@ -67,8 +69,8 @@ TEST(VoxelFile, FlippedBytesAreRejected) {
 }
 
 TEST(VoxelFile, NewerVersionSaysSo) {
-  auto w = smallWorld();
-  auto bytes = encodeVoxelFile(*w, {"default", 5});
+  Scene sc(smallWorld(), {"default", 5});
+  auto bytes = encodeVoxelFile(sc);
   bytes[8] = 99;  // the version field follows the 8-byte signature
   auto r = decodeVoxelFile(bytes.data(), bytes.size());
   ASSERT_FALSE(r.ok());
@@ -86,17 +88,18 @@ TEST(VoxelFile, ForeignAndMissingFilesGiveClearErrors) {
 }
 
 TEST(VoxelFile, FailedSaveLeavesTheOldFileIntact) {
-  auto w = smallWorld();
+  Scene sc(smallWorld(), {"default", 5});
+  World* w = sc.world.get();
   std::string path = tempPath("keep.oevox");
-  ASSERT_TRUE(saveVoxelFile(path, *w, {"default", 5}).ok());
+  ASSERT_TRUE(saveVoxelFile(path, sc).ok());
   auto before = readFileBytes(path);
   ASSERT_TRUE(before);
   // A save of another world to the same path that cannot write its temporary file (a directory
   // stands in its place) fails, and the file keeps its old bytes.
-  World other(w->bounds());
+  Scene other(std::make_unique<World>(w->bounds()), {"flat", 9});
   std::string tmp = path + ".tmp-" + std::to_string(getpid());
   ASSERT_TRUE(std::filesystem::create_directory(tmp));
-  Status s = saveVoxelFile(path, other, {"flat", 9});
+  Status s = saveVoxelFile(path, other);
   std::filesystem::remove(tmp);
   ASSERT_FALSE(s.ok());
   EXPECT_NE(s.error().find("cannot write"), std::string::npos) << s.error();

@@ -8,6 +8,7 @@
 
 #include "FaultyVfs.h"
 #include "SceneFingerprint.h"
+#include "core/io/SceneFile.h"
 #include "editor/EditorDocument.h"
 
 namespace oe::editor {
@@ -43,7 +44,8 @@ TEST(EditorSaveFaults, AutosaveAndSaveAsLeaveTheOldFileAndKeepTheEdits) {
   s.radius = 7;
   ASSERT_TRUE(doc.sculpt(s));
   ASSERT_TRUE(doc.place({*doc.catalog().indexOf("stag"), {10, 17, 10}, {0, 1, 0}, {1, 0, 0}, 3}));
-  const std::string edited = test::sceneFingerprint(doc.world(), doc.meta(), doc.catalog(), doc.instances());
+  const std::string edited =
+      test::sceneFingerprint(doc.world(), doc.settings(), doc.catalog(), doc.instances());
   ASSERT_NE(edited, old);
 
   struct Save {
@@ -77,7 +79,8 @@ TEST(EditorSaveFaults, AutosaveAndSaveAsLeaveTheOldFileAndKeepTheEdits) {
           EXPECT_FALSE(st.ok()) << where;
           EXPECT_EQ(onDisk(sv.target), old) << where;
           EXPECT_TRUE(doc.modified()) << where << ": the edits must stay unsaved";
-          EXPECT_EQ(test::sceneFingerprint(doc.world(), doc.meta(), doc.catalog(), doc.instances()), edited);
+          EXPECT_EQ(test::sceneFingerprint(doc.world(), doc.settings(), doc.catalog(), doc.instances()),
+                    edited);
         }
     ASSERT_TRUE(sv.run()) << sv.what;
     EXPECT_EQ(onDisk(sv.target), edited) << sv.what << " once the disk works again";

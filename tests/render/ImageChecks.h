@@ -2,7 +2,7 @@
 // Pixel classification and image comparison for render tests.
 #include <cstdint>
 
-#include "core/io/Png.h"
+#include "core/image/Png.h"
 
 namespace oe::test {
 

@@ -6,11 +6,12 @@
 #include <string>
 #include <vector>
 
-#include "core/io/VoxelFile.h"
+#include "core/io/CameraBookmarks.h"
+#include "core/scene/Scene.h"
 
 namespace oe::test {
 
-inline std::string sceneFingerprint(const World& world, const VoxelFileMeta& meta, const Catalog& catalog,
+inline std::string sceneFingerprint(const World& world, const SceneSettings& meta, const Catalog& catalog,
                                     const InstanceSet& instances) {
   std::ostringstream s;
   s.precision(9);
@@ -25,8 +26,8 @@ inline std::string sceneFingerprint(const World& world, const VoxelFileMeta& met
       << i.rotation.w << ' ' << i.scale << ' ' << i.seed << '\n';
   return s.str();
 }
-inline std::string sceneFingerprint(const VoxelFileContents& c) {
-  return sceneFingerprint(*c.world, c.meta, c.catalog, c.instances);
+inline std::string sceneFingerprint(const Scene& c) {
+  return sceneFingerprint(*c.world, c.settings, c.catalog, c.instances);
 }
 
 }  // namespace oe::test

@@ -20,7 +20,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "core/io/Png.h"
+#include "core/image/Png.h"
 #include "core/io/SceneFile.h"
 #include "core/pick/Camera.h"
 #include "core/scene/GroundProbe.h"
@@ -181,8 +181,8 @@ TEST_F(EditorE2E, AutosaveWritesASiblingAndLeavesTheSceneFileAlone) {
   auto saved = loadScene(path("meadow.autosave.oescene"));
   ASSERT_TRUE(saved) << saved.error();
   EXPECT_GT(probeGround(*saved.value().world, hill.x, hill.z, g, 0.0f, 63.0f)->point.y, g + 1.0f);
-  ASSERT_EQ(saved.value().meta.cameras.size(), 1u);
-  EXPECT_EQ(saved.value().meta.cameras[0].name, "F5");
+  ASSERT_EQ(saved.value().settings.cameras.size(), 1u);
+  EXPECT_EQ(saved.value().settings.cameras[0].name, "F5");
   std::ifstream f(path("meadow.oescene"), std::ios::binary);
   EXPECT_EQ(std::string(std::istreambuf_iterator<char>(f), {}), before)
       << "the scene file itself was not saved";
@@ -308,7 +308,7 @@ TEST_F(EditorE2E, LongOperationsRunWhileTheWindowKeepsDrawing) {
   auto big = loadScene(path("big.oescene"));
   ASSERT_TRUE(big) << big.error();
   EXPECT_EQ(big.value().world->bounds().size(), IVec3(512, 128, 384));
-  EXPECT_EQ(big.value().meta.generator, "hills");
+  EXPECT_EQ(big.value().settings.generator, "hills");
   std::ifstream glb(path("big.glb"), std::ios::binary);
   char magic[4] = {};
   glb.read(magic, 4);

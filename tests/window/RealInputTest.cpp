@@ -171,16 +171,16 @@ class RealInput : public ::testing::Test {
     glm::vec4 c = camera_.viewProjection() * glm::vec4(p, 1.0f);
     return {(c.x / c.w * 0.5f + 0.5f) * kW, (c.y / c.w * 0.5f + 0.5f) * kH};
   }
-  VoxelFileContents saved() {
+  Scene saved() {
     auto r = loadScene(scene());
     EXPECT_TRUE(r) << r.error();
-    return r ? std::move(r.value()) : VoxelFileContents{};
+    return r ? std::move(r.value()) : Scene{};
   }
   static float top(const World& w, float x, float z) {
     auto g = probeGround(w, x, z, kGround, 0.0f, 63.0f);
     return g ? g->point.y : -1.0f;
   }
-  static std::map<std::string, std::vector<glm::vec3>> modelsByType(const VoxelFileContents& c) {
+  static std::map<std::string, std::vector<glm::vec3>> modelsByType(const Scene& c) {
     std::map<std::string, std::vector<glm::vec3>> out;
     for (const Instance& i : c.instances.all()) out[c.catalog[i.type].name].push_back(i.position);
     return out;

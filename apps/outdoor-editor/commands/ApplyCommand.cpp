@@ -25,14 +25,8 @@
 #include <nlohmann/json.hpp>
 
 #include "commands/Command.h"
-#include "commands/SceneLoading.h"
-#include "core/edit/Sculpt.h"
-#include "core/mesh/MarchingCubes.h"
-#include "core/pick/TerrainPick.h"
 #include "core/scene/GroundProbe.h"
-#include "core/scene/ModelLibrary.h"
-#include "core/scene/Placement.h"
-#include "core/scene/Resnap.h"
+#include "core/session/SceneSession.h"
 #include "core/voxel/Materials.h"
 
 namespace oe::cli {
@@ -253,143 +247,154 @@ void parseCentre(const json& e, Step& s, glm::vec3& centre) {
   }
 }
 
+// Reads and checks the whole script before the scene is touched.
+std::vector<Step> readScript(const std::string& path) {
+  std::ifstream f(path);
+  if (!f) throw UserError("cannot open '" + path + "'");
+  std::stringstream ss;
+  ss << f.rdbuf();
+  std::string text = ss.str();
+  json doc;
+  try {
+    doc = json::parse(text);
+  } catch (const json::parse_error& e) {
+    size_t line =
+        1 + size_t(std::count(text.begin(), text.begin() + std::min(text.size(), size_t(e.byte)), '\n'));
+    throw UserError(path + ": line " + std::to_string(line) + ": not valid JSON");
+  } catch (const json::exception& e) {
+    throw UserError(path + ": not readable JSON (a number out of range?)");
+  }
+  if (!doc.is_object() || !doc.contains("operations") || !doc["operations"].is_array())
+    throw UserError(path + ": needs an \"operations\" array");
+  if (doc.contains("version") && (!doc["version"].is_number_integer() || doc["version"].get<int>() != 1))
+    throw UserError(path + ": unsupported script version (this program reads version 1)");
+  std::vector<Step> steps;
+  for (size_t i = 0; i < doc["operations"].size(); ++i) {
+    try {
+      steps.push_back(parseStep(doc["operations"][i]));
+    } catch (const UserError& e) {
+      throw UserError(path + ": entry " + std::to_string(i + 1) + ": " + e.what());
+    } catch (const json::exception&) {
+      throw UserError(path + ": entry " + std::to_string(i + 1) + ": a value has the wrong type");
+    }
+  }
+  return steps;
+}
+
+struct Tally {
+  size_t strokes = 0, imported = 0, placed = 0, erased = 0;
+};
+
+// Model imports run first and every model type named is looked up, so that a bad file or name
+// stops the script before the scene changes. Returns each entry's type (empty: none or every type).
+std::vector<std::optional<uint32_t>> importAndResolveTypes(SceneSession& session,
+                                                           const std::string& scenePath,
+                                                           const std::vector<Step>& steps, Tally& tally) {
+  std::vector<std::optional<uint32_t>> types(steps.size());
+  auto folder = std::filesystem::path(scenePath).parent_path();
+  for (size_t i = 0; i < steps.size(); ++i) {
+    const Step& s = steps[i];
+    if (s.kind == Step::Kind::Import) {
+      auto t = session.importModel((folder / s.file).string(), s.model);
+      if (!t) throw UserError("entry " + std::to_string(i + 1) + ": " + t.error());
+      ++tally.imported;
+      continue;
+    }
+    bool usesType =
+        s.kind == Step::Kind::Place || s.kind == Step::Kind::Scatter || s.kind == Step::Kind::Erase;
+    if (!usesType || s.model.empty()) continue;
+    types[i] = session.catalog().indexOf(s.model);
+    if (!types[i])
+      throw UserError("entry " + std::to_string(i + 1) + ": unknown model type '" + s.model + "'");
+  }
+  return types;
+}
+
+void runHistory(SceneSession& session, const Step& s) {
+  for (int k = 0; k < s.undo; ++k)
+    if (!session.undo()) throw UserError("nothing to undo");
+  for (int k = 0; k < s.redo; ++k)
+    if (!session.redo()) throw UserError("nothing to redo");
+}
+
+// A "pixel" entry aims where a click there would: the centre, the normal and the view direction.
+glm::vec3 aimAtPixel(SceneSession& session, Step& s) {
+  Ray ray = s.camera.rayThroughPixel(s.pixel.x, s.pixel.y, s.width, s.height);
+  auto hit = session.pick(ray);
+  if (!hit) throw UserError("the pixel does not hit the terrain");
+  s.stroke.centre = s.scatter.centre = hit->position;
+  if (s.hitNormal) s.stroke.planeNormal = hit->normal;
+  if (!s.hasView) s.view = ray.direction;
+  return hit->normal;
+}
+
+void runStep(SceneSession& session, Step& s, std::optional<uint32_t> type, size_t entry, Tally& tally) {
+  if (s.kind == Step::Kind::Import) return;  // done before the first step
+  if (s.kind == Step::Kind::History) return runHistory(session, s);
+  std::optional<glm::vec3> hitNormal;
+  if (s.usePixel) hitNormal = aimAtPixel(session, s);
+  if (s.kind == Step::Kind::Place) {
+    glm::vec3 at = s.stroke.centre;
+    auto g = probeGround(session.world(), at.x, at.z, at.y, at.y - 8.0f, at.y + 8.0f);
+    if (!g) throw UserError("there is no ground within 8 m of the point");
+    auto r = session.place({*type, g->point, hitNormal.value_or(g->normal), s.view, s.stroke.seed});
+    if (!r) throw UserError(r.error());
+    ++tally.placed;
+  } else if (s.kind == Step::Kind::Scatter) {
+    s.scatter.type = *type;
+    auto r = session.scatterModels(s.scatter);
+    if (!r) throw UserError(r.error());
+    tally.placed += r.value();
+  } else if (s.kind == Step::Kind::Erase) {
+    auto r = session.erase({s.scatter.centre, s.scatter.radius, type});
+    if (!r) throw UserError(r.error());
+    tally.erased += r.value();
+  } else {
+    auto r = session.sculpt(s.stroke, "entry " + std::to_string(entry));
+    if (!r) throw UserError(r.error());
+    ++tally.strokes;
+  }
+}
+
 }  // namespace
 
 Runner addApplyCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand(
-      "apply", "Apply an edit script (JSON: brush strokes, undo, redo) to a scene and save it");
+      "apply", "Apply an edit script (JSON: brush strokes, models, undo, redo) to a scene and save it");
   struct Opts {
     std::string scene, script, out;
   };
   auto o = std::make_shared<Opts>();
-  cmd->add_option("SCENE", o->scene, "Scene file (.oevox)")->required();
+  cmd->add_option("SCENE", o->scene, "Scene file (.oescene or .oevox)")->required();
   cmd->add_option("SCRIPT", o->script, "Edit script (JSON)")->required();
   cmd->add_option("--out", o->out, "Where to save (default: over SCENE)");
   return [o]() {
-    std::ifstream f(o->script);
-    if (!f) throw UserError("cannot open '" + o->script + "'");
-    std::stringstream ss;
-    ss << f.rdbuf();
-    std::string text = ss.str();
-    json doc;
-    try {
-      doc = json::parse(text);
-    } catch (const json::parse_error& e) {
-      size_t line =
-          1 + size_t(std::count(text.begin(), text.begin() + std::min(text.size(), size_t(e.byte)), '\n'));
-      throw UserError(o->script + ": line " + std::to_string(line) + ": not valid JSON");
-    } catch (const json::exception& e) {
-      throw UserError(o->script + ": not readable JSON (a number out of range?)");
-    }
-    if (!doc.is_object() || !doc.contains("operations") || !doc["operations"].is_array())
-      throw UserError(o->script + ": needs an \"operations\" array");
-    if (doc.contains("version") && (!doc["version"].is_number_integer() || doc["version"].get<int>() != 1))
-      throw UserError(o->script + ": unsupported script version (this program reads version 1)");
-    std::vector<Step> steps;
-    for (size_t i = 0; i < doc["operations"].size(); ++i) {
+    std::vector<Step> steps = readScript(o->script);
+    auto opened = SceneSession::open(o->scene);
+    if (!opened) throw UserError(opened.error());
+    SceneSession& session = *opened.value();
+    Tally tally;
+    auto inEntry = [&](size_t i, auto&& f) {
       try {
-        steps.push_back(parseStep(doc["operations"][i]));
+        f();
       } catch (const UserError& e) {
-        throw UserError(o->script + ": entry " + std::to_string(i + 1) + ": " + e.what());
-      } catch (const json::exception&) {
-        throw UserError(o->script + ": entry " + std::to_string(i + 1) + ": a value has the wrong type");
+        throw UserError(o->script + ": " + (i ? "entry " + std::to_string(i) + ": " : std::string()) +
+                        e.what());
       }
-    }
-    VoxelFileContents sc = loadSceneOrThrow(o->scene);
-    World& w = *sc.world;
-    // Model types are checked against the scene's catalog before anything runs; imports are read
-    // now too (a bad file stops everything before the scene changes).
-    std::vector<std::optional<uint32_t>> types(steps.size());
-    size_t imported = 0;
-    for (size_t i = 0; i < steps.size(); ++i) {
-      if (steps[i].kind == Step::Kind::Import) {
-        auto t = addUserModel(sc.catalog, {std::filesystem::path(o->scene).parent_path()}, steps[i].file,
-                              steps[i].model);
-        if (!t) throw UserError(o->script + ": entry " + std::to_string(i + 1) + ": " + t.error());
-        ++imported;
-        continue;
-      }
-      if (steps[i].kind != Step::Kind::Place && steps[i].kind != Step::Kind::Scatter &&
-          steps[i].kind != Step::Kind::Erase)
-        continue;
-      if (steps[i].model.empty()) continue;
-      types[i] = sc.catalog.indexOf(steps[i].model);
-      if (!types[i])
-        throw UserError(o->script + ": entry " + std::to_string(i + 1) + ": unknown model type '" +
-                        steps[i].model + "'");
-    }
-    TerrainMesh mesh(w);
-    MarchingCubes mc;
-    mesh.update(w, mc);
-    UndoStack undo;
-    SceneRefs refs{w, sc.instances, sc.catalog, undo};
-    size_t strokes = 0, placed = 0, erased = 0;
-    for (size_t i = 0; i < steps.size(); ++i) {
-      Step& s = steps[i];
-      auto where = [&](const std::string& why) {
-        return UserError(o->script + ": entry " + std::to_string(i + 1) + ": " + why);
-      };
-      if (s.kind == Step::Kind::Import) continue;  // done above
-      if (s.kind == Step::Kind::History) {
-        for (int k = 0; k < s.undo; ++k) {
-          if (!undo.canUndo()) throw where("nothing to undo");
-          undoScene(refs);
-        }
-        for (int k = 0; k < s.redo; ++k) {
-          if (!undo.canRedo()) throw where("nothing to redo");
-          redoScene(refs);
-        }
-        mesh.update(w, mc);
-        continue;
-      }
-      glm::vec3 hitNormal(0, 1, 0);
-      if (s.usePixel) {
-        Ray ray = s.camera.rayThroughPixel(s.pixel.x, s.pixel.y, s.width, s.height);
-        auto hit = pickTerrain(w, mesh, ray);
-        if (!hit) throw where("the pixel does not hit the terrain");
-        s.stroke.centre = s.scatter.centre = hit->position;
-        hitNormal = hit->normal;
-        if (s.hitNormal) s.stroke.planeNormal = hit->normal;
-        if (!s.hasView) s.view = ray.direction;
-      }
-      if (s.kind == Step::Kind::Place) {
-        glm::vec3 at = s.stroke.centre;
-        auto g = probeGround(w, at.x, at.z, at.y, at.y - 8.0f, at.y + 8.0f);
-        if (!g) throw where("there is no ground within 8 m of the point");
-        auto r = placeModel(refs,
-                            {*types[i], g->point, s.usePixel ? hitNormal : g->normal, s.view, s.stroke.seed});
-        if (!r) throw where(r.error());
-        ++placed;
-        continue;
-      }
-      if (s.kind == Step::Kind::Scatter) {
-        s.scatter.type = *types[i];
-        auto r = scatter(refs, s.scatter);
-        if (!r) throw where(r.error());
-        placed += r.value();
-        continue;
-      }
-      if (s.kind == Step::Kind::Erase) {
-        auto r = eraseInstances(refs, {s.scatter.centre, s.scatter.radius, types[i]});
-        if (!r) throw where(r.error());
-        erased += r.value();
-        continue;
-      }
-      auto r = sculptScene(refs, s.stroke, "entry " + std::to_string(i + 1));
-      if (!r) throw where(r.error());
-      mesh.update(w, mc);
-      ++strokes;
-    }
-    std::string out = o->out.empty() ? o->scene : o->out;
+    };
+    std::vector<std::optional<uint32_t>> types;
+    inEntry(0, [&] { types = importAndResolveTypes(session, o->scene, steps, tally); });
+    for (size_t i = 0; i < steps.size(); ++i)
+      inEntry(i + 1, [&] { runStep(session, steps[i], types[i], i + 1, tally); });
     // In place, only the changed chunks are written (in one transaction); elsewhere, the whole scene.
-    SceneObjects objects{sc.catalog, sc.instances};
-    Status st =
-        saveAnyScene(out, w, sc.meta, out == o->scene ? SaveMode::ChangedChunks : SaveMode::Full, &objects);
+    std::string out = o->out.empty() ? o->scene : o->out;
+    Status st = out == o->scene ? session.save() : session.saveAs(out);
     if (!st) throw UserError(st.error());
     std::printf(
         "applied %zu strokes, imported %zu model types, placed %zu and erased %zu models (%zu undo steps "
         "left; %zu models in the scene), wrote %s\n",
-        strokes, imported, placed, erased, undo.undoCount(), sc.instances.size(), out.c_str());
+        tally.strokes, tally.imported, tally.placed, tally.erased, session.undoStack().undoCount(),
+        session.instances().size(), out.c_str());
     return 0;
   };
 }

@@ -3,8 +3,8 @@
 #include <cstring>
 #include <filesystem>
 
-#include "commands/Command.h"
 #include "GltfTerrainMaterials.h"
+#include "commands/Command.h"
 #include "commands/SceneLoading.h"
 #include "core/io/GltfExport.h"
 #include "core/mesh/MarchingCubes.h"
@@ -31,7 +31,7 @@ Runner addExportCommand(CLI::App& app) {
       return o->out.size() >= n && o->out.compare(o->out.size() - n, n, ext) == 0;
     };
     if (!ends(".glb") && !ends(".gltf")) throw UserError("--out must end in .glb or .gltf");
-    VoxelFileContents sc = loadSceneOrThrow(o->scene);
+    Scene sc = loadSceneOrThrow(o->scene);
     TerrainMesh mesh(*sc.world);
     mesh.update(*sc.world, MarchingCubes());
     GltfOptions opt;

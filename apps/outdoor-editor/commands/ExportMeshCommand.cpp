@@ -19,7 +19,7 @@ Runner addExportMeshCommand(CLI::App& app) {
   cmd->add_option("SCENE", o->scene, "Scene file (.oevox)")->required();
   cmd->add_option("--out", o->out, "OBJ file to write")->required();
   return [o]() {
-    VoxelFileContents sc = loadSceneOrThrow(o->scene);
+    Scene sc = loadSceneOrThrow(o->scene);
     TerrainMesh mesh(*sc.world);
     mesh.update(*sc.world, MarchingCubes());
     Status s = exportObj(o->out, *sc.world, mesh);

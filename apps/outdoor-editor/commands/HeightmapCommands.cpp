@@ -36,7 +36,7 @@ Runner addImportHeightmapCommand(CLI::App& app) {
     if (!f) throw UserError(f.error());
     auto w = worldFromHeightmap(f.value(), o->height, o->cell);
     if (!w) throw UserError(w.error());
-    Status s = saveAnyScene(o->out, *w->world, w->meta, SaveMode::Full);
+    Status s = saveAnyScene(o->out, w.value(), SaveMode::Full);
     if (!s) throw UserError(s.error());
     IVec3 size = w->world->bounds().size();
     std::printf("wrote %s: %dx%d heightmap, world %d x %d x %d voxels\n", o->out.c_str(), f->width, f->height,
@@ -57,7 +57,7 @@ Runner addExportHeightmapCommand(CLI::App& app) {
       ->required();
   cmd->add_option("--splat", o->splat, "8-bit PNG of the top voxel's material id (default: OUT with -splat)");
   return [o]() {
-    VoxelFileContents sc = loadSceneOrThrow(o->scene);
+    Scene sc = loadSceneOrThrow(o->scene);
     std::string splat = o->splat;
     if (splat.empty()) {
       size_t dot = o->out.rfind('.');

@@ -23,7 +23,7 @@ Runner addInfoCommand(CLI::App& app) {
   cmd->add_option("SCENE", o->scene, "Scene file (.oevox)")->required();
   cmd->add_flag("--json", o->json, "Print one JSON object instead of text");
   return [o]() {
-    VoxelFileContents sc = loadSceneOrThrow(o->scene);
+    Scene sc = loadSceneOrThrow(o->scene);
     World& w = *sc.world;
     TerrainMesh mesh(w);
     mesh.update(w, MarchingCubes());
@@ -40,8 +40,8 @@ Runner addInfoCommand(CLI::App& app) {
     if (o->json) {
       nlohmann::json j = {
           {"file", o->scene},
-          {"generator", sc.meta.generator},
-          {"seed", sc.meta.seed},
+          {"generator", sc.settings.generator},
+          {"seed", sc.settings.seed},
           {"size", {size.x, size.y, size.z}},
           {"bounds_min", {w.bounds().min.x, w.bounds().min.y, w.bounds().min.z}},
           {"bounds_max", {w.bounds().max.x, w.bounds().max.y, w.bounds().max.z}},
@@ -61,7 +61,7 @@ Runner addInfoCommand(CLI::App& app) {
       std::printf("%s\n", j.dump(2).c_str());
     } else {
       std::printf("scene          %s\n", o->scene.c_str());
-      std::printf("generator      %s (seed %u)\n", sc.meta.generator.c_str(), sc.meta.seed);
+      std::printf("generator      %s (seed %u)\n", sc.settings.generator.c_str(), sc.settings.seed);
       std::printf("size           %d x %d x %d voxels, from (%d, %d, %d)\n", size.x, size.y, size.z,
                   w.bounds().min.x, w.bounds().min.y, w.bounds().min.z);
       std::printf("chunks         %zu stored, %zu uniform, %zu dense, %zu with surface\n", st.chunks,

@@ -18,9 +18,8 @@ Runner addExportJsonCommand(CLI::App& app) {
   cmd->add_option("SCENE", o->scene, "Scene file")->required();
   cmd->add_option("--out", o->out, "JSON file to write")->required();
   return [o]() {
-    VoxelFileContents sc = loadSceneOrThrow(o->scene);
-    SceneObjects objects{sc.catalog, sc.instances};
-    Status s = exportSceneJson(o->out, *sc.world, sc.meta, &objects);
+    Scene sc = loadSceneOrThrow(o->scene);
+    Status s = exportSceneJson(o->out, sc);
     if (!s) throw UserError(s.error());
     std::printf("wrote %s\n", o->out.c_str());
     return 0;
@@ -42,8 +41,7 @@ Runner addImportJsonCommand(CLI::App& app) {
     refuseToReplace(o->out, o->force);
     auto r = importSceneJson(o->json);
     if (!r) throw UserError(r.error());
-    SceneObjects objects{r->catalog, r->instances};
-    Status s = saveAnyScene(o->out, *r->world, r->meta, SaveMode::Full, &objects);
+    Status s = saveAnyScene(o->out, r.value(), SaveMode::Full);
     if (!s) throw UserError(s.error());
     std::printf("wrote %s\n", o->out.c_str());
     return 0;

@@ -3,7 +3,7 @@
 #include <cstdio>
 
 #include "commands/Command.h"
-#include "core/io/Png.h"
+#include "core/image/Png.h"
 #include "render/TerrainTextures.h"
 
 namespace oe::cli {

@@ -64,12 +64,12 @@ Runner addNewCommand(CLI::App& app) {
     refuseToReplace(o->out, o->force);
 
     auto t0 = std::chrono::steady_clock::now();
-    World world(bounds);
+    Scene scene(std::make_unique<World>(bounds), {o->preset, uint32_t(seed)});
     std::string err;
     auto gen = makeGenerator(o->preset, uint32_t(seed), bounds, &err);
     if (!gen) throw UserError(err);
-    generateWorld(world, *gen);
-    Status s = saveAnyScene(o->out, world, {o->preset, uint32_t(seed)}, SaveMode::Full);
+    generateWorld(*scene.world, *gen);
+    Status s = saveAnyScene(o->out, scene, SaveMode::Full);
     if (!s) throw UserError(s.error());
     double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     std::printf("wrote %s: preset %s, seed %llu, %d x %d x %d voxels (%.0f ms)\n", o->out.c_str(),

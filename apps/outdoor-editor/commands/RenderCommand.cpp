@@ -10,7 +10,7 @@
 #include "commands/Command.h"
 #include "commands/Parse.h"
 #include "commands/SceneLoading.h"
-#include "core/io/Png.h"
+#include "core/image/Png.h"
 #include "core/mesh/MarchingCubes.h"
 #include "core/voxel/generators/Generator.h"
 #include "render/OffscreenTarget.h"
@@ -76,7 +76,7 @@ Runner addRenderCommand(CLI::App& app) {
       if (sun[1] < -90 || sun[1] > 90) throw UserError("--sun elevation must be between -90 and 90 degrees");
     }
 
-    VoxelFileContents scene;
+    Scene scene;
     if (o->scene.empty()) {
       Box b = presetBounds("default", {256, 128, 256});
       scene.world = std::make_unique<World>(b);
@@ -96,17 +96,17 @@ Runner addRenderCommand(CLI::App& app) {
       cam = Camera::lookAt(eye, target, o->fov, aspect);
     }
     if (!o->bookmark.empty()) {
-      auto it = std::find_if(scene.meta.cameras.begin(), scene.meta.cameras.end(),
+      auto it = std::find_if(scene.settings.cameras.begin(), scene.settings.cameras.end(),
                              [&](const CameraBookmark& b) { return b.name == o->bookmark; });
-      if (it == scene.meta.cameras.end())
+      if (it == scene.settings.cameras.end())
         throw UserError("the scene has no camera bookmark named '" + o->bookmark + "'");
       cam.position = it->position, cam.yaw = it->yaw, cam.pitch = it->pitch,
       cam.fovYDegrees = it->fovYDegrees;
     }
     render::FrameParams fp;
     fp.camera = cam;
-    fp.sunAzimuthDegrees = sun.empty() ? scene.meta.sunAzimuthDegrees : sun[0];
-    fp.sunElevationDegrees = sun.empty() ? scene.meta.sunElevationDegrees : sun[1];
+    fp.sunAzimuthDegrees = sun.empty() ? scene.settings.sunAzimuthDegrees : sun[0];
+    fp.sunElevationDegrees = sun.empty() ? scene.settings.sunElevationDegrees : sun[1];
     fp.shadows = !o->noShadows;
     if (!o->brush.empty()) {
       auto b = parseFloats(o->brush, 4, "--brush");

@@ -7,7 +7,7 @@
 
 namespace oe::cli {
 
-inline VoxelFileContents loadSceneOrThrow(const std::string& path) {
+inline Scene loadSceneOrThrow(const std::string& path) {
   auto r = loadAnyScene(path);
   if (!r) throw UserError(r.error());
   return std::move(r.value());

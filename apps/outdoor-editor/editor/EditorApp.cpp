@@ -15,9 +15,10 @@
 #include <glm/geometric.hpp>
 
 #include "GltfTerrainMaterials.h"
+#include "core/image/Png.h"
 #include "core/io/GltfExport.h"
 #include "core/io/Heightmap.h"
-#include "core/io/Png.h"
+#include "core/io/SceneFile.h"
 #include "core/pick/TerrainPick.h"
 #include "core/voxel/Materials.h"
 #include "editor/BackgroundTask.h"
@@ -93,12 +94,12 @@ struct App {
   // F5..F8 go to a camera bookmark; Ctrl+F5..F8 store the current view in it.
   void bookmark(int slot, bool store) {
     std::string name = "F" + std::to_string(5 + slot);
-    const auto& cams = doc->meta().cameras;
+    const auto& cams = doc->settings().cameras;
     auto it = std::find_if(cams.begin(), cams.end(), [&](const CameraBookmark& b) { return b.name == name; });
     const Camera& c = camera->camera();
     if (store) {
       if (refuseWhileBusy()) return;  // a save may be reading the settings
-      auto& list = doc->editMeta().cameras;
+      auto& list = doc->editSettings().cameras;
       CameraBookmark b{name, c.position, c.yaw, c.pitch, c.fovYDegrees};
       auto at =
           std::find_if(list.begin(), list.end(), [&](const CameraBookmark& x) { return x.name == name; });
@@ -552,7 +553,7 @@ struct App {
             out = (fs::path(path).parent_path() /
                    (fs::path(path).stem().string() + "-" + std::to_string(k) + ".oescene"))
                       .string();
-          Status s = saveScene(out, *w.value().world, w.value().meta, SaveMode::Full, nullptr, nullptr, &p);
+          Status s = saveScene(out, w.value(), SaveMode::Full, &p);
           if (!s) return BackgroundTask::Finish([this, e = s.error()] { state.status = e; });
           auto r = EditorDocument::open(out, &p);
           adoptWhenDone(r, f);
@@ -807,8 +808,8 @@ int runEditor(const EditorOptions& options) {
       app.autosave();
       render::FrameParams fp;
       fp.camera = app.camera->camera();
-      fp.sunAzimuthDegrees = app.doc->meta().sunAzimuthDegrees;
-      fp.sunElevationDegrees = app.doc->meta().sunElevationDegrees;
+      fp.sunAzimuthDegrees = app.doc->settings().sunAzimuthDegrees;
+      fp.sunElevationDegrees = app.doc->settings().sunElevationDegrees;
       if (app.hover && !app.guiWantsMouse()) {
         fp.brush = glm::vec4(app.hover->position, toolRadius(app.state.tool));
       }

@@ -158,11 +158,11 @@ void toolPanel(GuiState& st, GuiFrame& f) {
   if (t.mode == Mode::Erase) ImGui::TextUnformatted("Click to erase models in the brush");
   if (ImGui::CollapsingHeader("Scene")) {
     ImGui::BeginDisabled(f.task != nullptr);  // a save may be reading the settings
-    float az = f.doc.meta().sunAzimuthDegrees, el = f.doc.meta().sunElevationDegrees;
+    float az = f.doc.settings().sunAzimuthDegrees, el = f.doc.settings().sunElevationDegrees;
     if (ImGui::SliderFloat("Sun azimuth", &az, 0.0f, 360.0f, "%.0f deg"))
-      f.doc.editMeta().sunAzimuthDegrees = az;
+      f.doc.editSettings().sunAzimuthDegrees = az;
     if (ImGui::SliderFloat("Sun elevation", &el, 2.0f, 90.0f, "%.0f deg"))
-      f.doc.editMeta().sunElevationDegrees = el;
+      f.doc.editSettings().sunElevationDegrees = el;
     ImGui::EndDisabled();
     ImGui::TextDisabled("F5-F8: camera bookmarks (Ctrl+F5-F8 store)");
   }

@@ -9,7 +9,7 @@
 
 #include <vulkan/vulkan.h>
 
-#include "core/io/Png.h"
+#include "core/image/Png.h"
 #include "render/VulkanContext.h"
 
 struct GLFWwindow;

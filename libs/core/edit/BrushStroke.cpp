@@ -108,57 +108,60 @@ Box applyStroke(World& world, const BrushStroke& s) {
               size_t(n.x) * (size_t(y - src.min.y) + size_t(n.y) * size_t(z - src.min.z))];
   };
   size_t o = 0;
-  forEachWeightedVoxel(s, box, [&](IVec3 ip, float w, const ShapeSample& sh) {
-    const int x = ip.x, y = ip.y, z = ip.z;
-    Voxel v = at(x, y, z);
-    glm::vec3 p{float(x), float(y), float(z)};
-    float d = float(v.density);
-    switch (s.operation) {
-      case Operation::Add:
-      case Operation::Subtract: {
-        bool add = s.operation == Operation::Add;
-        float nd;
-        if (s.falloff == Falloff::Constant) {
-          // Union with (or removal of) the shape itself: its signed distance keeps the surface smooth.
-          float shapeD = std::clamp(-sh.sdf * float(kDensityScale), float(kDensityAir), float(kDensitySolid));
-          float target = add ? std::max(d, shapeD) : std::min(d, -shapeD);
-          nd = d + (target - d) * s.strength;
-        } else {
-          nd = d + (add ? 1.0f : -1.0f) * w * kAddRate;
+  // Inlined into each of the kernel's shape and falloff variants (GCC would otherwise call it per voxel).
+  forEachWeightedVoxel(
+      s, box, [&](IVec3 ip, float w, const ShapeSample& sh) __attribute__((always_inline)) {
+        const int x = ip.x, y = ip.y, z = ip.z;
+        Voxel v = at(x, y, z);
+        glm::vec3 p{float(x), float(y), float(z)};
+        float d = float(v.density);
+        switch (s.operation) {
+          case Operation::Add:
+          case Operation::Subtract: {
+            bool add = s.operation == Operation::Add;
+            float nd;
+            if (s.falloff == Falloff::Constant) {
+              // Union with (or removal of) the shape itself: its signed distance keeps the surface smooth.
+              float shapeD =
+                  std::clamp(-sh.sdf * float(kDensityScale), float(kDensityAir), float(kDensitySolid));
+              float target = add ? std::max(d, shapeD) : std::min(d, -shapeD);
+              nd = d + (target - d) * s.strength;
+            } else {
+              nd = d + (add ? 1.0f : -1.0f) * w * kAddRate;
+            }
+            int q = clampDensity(nd);
+            if (add && q > kIsoValue && v.density <= kIsoValue) v.material = s.material;
+            v.density = int8_t(q);
+            break;
+          }
+          case Operation::Paint:
+            if (w > 0.0f && w > dither({x, y, z}, s.seed)) v.material = s.material;
+            break;
+          case Operation::Smooth: {
+            if (w <= 0.0f) break;
+            int sum = 0;
+            for (int dz = -1; dz <= 1; ++dz)
+              for (int dy = -1; dy <= 1; ++dy)
+                for (int dx = -1; dx <= 1; ++dx) sum += at(x + dx, y + dy, z + dz).density;
+            v.density = int8_t(clampDensity(d + (float(sum) / 27.0f - d) * w));
+            break;
+          }
+          case Operation::Flatten: {
+            if (w <= 0.0f) break;
+            float plane = -glm::dot(p - s.centre, normal) * float(kDensityScale);  // solid below the plane
+            float target = std::clamp(plane, float(kDensityAir), float(kDensitySolid));
+            v.density = int8_t(clampDensity(d + (target - d) * w));
+            break;
+          }
+          case Operation::Noise: {
+            if (w <= 0.0f) break;
+            float nz = noise::gradient3(p.x / 5.0f, p.y / 5.0f, p.z / 5.0f, s.seed);
+            v.density = int8_t(clampDensity(d + w * nz * 2.5f * float(kDensityScale)));
+            break;
+          }
         }
-        int q = clampDensity(nd);
-        if (add && q > kIsoValue && v.density <= kIsoValue) v.material = s.material;
-        v.density = int8_t(q);
-        break;
-      }
-      case Operation::Paint:
-        if (w > 0.0f && w > dither({x, y, z}, s.seed)) v.material = s.material;
-        break;
-      case Operation::Smooth: {
-        if (w <= 0.0f) break;
-        int sum = 0;
-        for (int dz = -1; dz <= 1; ++dz)
-          for (int dy = -1; dy <= 1; ++dy)
-            for (int dx = -1; dx <= 1; ++dx) sum += at(x + dx, y + dy, z + dz).density;
-        v.density = int8_t(clampDensity(d + (float(sum) / 27.0f - d) * w));
-        break;
-      }
-      case Operation::Flatten: {
-        if (w <= 0.0f) break;
-        float plane = -glm::dot(p - s.centre, normal) * float(kDensityScale);  // solid below the plane
-        float target = std::clamp(plane, float(kDensityAir), float(kDensitySolid));
-        v.density = int8_t(clampDensity(d + (target - d) * w));
-        break;
-      }
-      case Operation::Noise: {
-        if (w <= 0.0f) break;
-        float nz = noise::gradient3(p.x / 5.0f, p.y / 5.0f, p.z / 5.0f, s.seed);
-        v.density = int8_t(clampDensity(d + w * nz * 2.5f * float(kDensityScale)));
-        break;
-      }
-    }
-    out[o++] = v;
-  });
+        out[o++] = v;
+      });
   world.writeVoxels(box, out.data());
   return box;
 }

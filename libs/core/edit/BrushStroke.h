@@ -9,6 +9,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "core/edit/BrushKernel.h"
 #include "core/edit/BrushShapes.h"
 #include "core/util/Result.h"
 #include "core/voxel/World.h"
@@ -53,16 +54,16 @@ Box editableBox(const World& world, const Box& b);
 // weight = strength * falloff, 0 outside the shape. Operations are written on top of this.
 template <class F>
 void forEachWeightedVoxel(const BrushStroke& s, const Box& box, F&& f) {
-  const BrushShapeFn& shape = brushShape(s.shape);
-  const FalloffFn& fall = falloff(s.falloff);
-  for (int z = box.min.z; z < box.max.z; ++z)
-    for (int y = box.min.y; y < box.max.y; ++y)
-      for (int x = box.min.x; x < box.max.x; ++x) {
-        glm::vec3 p{float(x), float(y), float(z)};
-        ShapeSample sh = shape.sample(p - s.centre, s.radius);
-        float w = sh.t < 1.0f ? s.strength * fall.weight(sh.t) : 0.0f;
-        f(IVec3(x, y, z), w, sh);
-      }
+  withBrushStrategies(s.shape, s.falloff, [&](const auto& shape, const auto& fall) {
+    for (int z = box.min.z; z < box.max.z; ++z)
+      for (int y = box.min.y; y < box.max.y; ++y)
+        for (int x = box.min.x; x < box.max.x; ++x) {
+          glm::vec3 p{float(x), float(y), float(z)};
+          ShapeSample sh = shape.sample(p - s.centre, s.radius);
+          float w = sh.t < 1.0f ? s.strength * fall.weight(sh.t) : 0.0f;
+          f(IVec3(x, y, z), w, sh);
+        }
+  });
 }
 
 // Applies a valid stroke (asserted). Returns the box of voxels written (empty if the stroke lies

@@ -1,9 +1,8 @@
-// Camera bookmarks as JSON: [{"name": ..., "position": [x, y, z], "yaw": r, "pitch": r, "fov": d}].
+#include "core/io/CameraBookmarks.h"
+
 #include <cmath>
 
 #include <nlohmann/json.hpp>
-
-#include "core/io/VoxelFile.h"
 
 namespace oe {
 

@@ -8,7 +8,7 @@
 #include <glm/common.hpp>
 #include <nlohmann/json.hpp>
 
-#include "core/io/Png.h"
+#include "core/image/Png.h"
 #include "core/util/Files.h"
 #include "core/voxel/Materials.h"
 

@@ -6,7 +6,7 @@
 // node per instance. Written as a single .glb, or as .gltf with a .bin beside it.
 #include <string>
 
-#include "core/io/Png.h"
+#include "core/image/Png.h"
 #include "core/mesh/TerrainMesh.h"
 #include "core/scene/InstanceSet.h"
 #include "core/scene/ModelLibrary.h"

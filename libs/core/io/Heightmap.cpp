@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/io/Png.h"
+#include "core/image/Png.h"
 #include "core/util/Files.h"
 
 namespace oe {
@@ -34,7 +34,7 @@ Result<HeightField> readHeightmapRaw16(const std::string& path, int w, int h) {
   return f;
 }
 
-Result<VoxelFileContents> worldFromHeightmap(const HeightField& f, float height, float cell) {
+Result<Scene> worldFromHeightmap(const HeightField& f, float height, float cell) {
   if (!std::isfinite(height) || height < 1.0f || height > 4000.0f)
     return Error{"--height must be between 1 and 4000 voxels"};
   if (!std::isfinite(cell) || cell < 0.125f || cell > 64.0f)
@@ -44,7 +44,7 @@ Result<VoxelFileContents> worldFromHeightmap(const HeightField& f, float height,
     return Error{"the heightmap makes a world larger than 2^30 voxels; use a smaller --cell or --height"};
   auto world = std::make_unique<World>(b);
   generateWorld(*world, *makeHeightmapGenerator(f, cell, height, b));
-  return VoxelFileContents{std::move(world), {"heightmap", 0}};
+  return Scene{std::move(world), {"heightmap", 0}};
 }
 
 Status exportHeightmap(const World& w, const std::string& path, const std::string& splatPath) {

@@ -4,7 +4,7 @@
 #include <memory>
 #include <string>
 
-#include "core/io/VoxelFile.h"
+#include "core/scene/Scene.h"
 #include "core/voxel/generators/HeightmapGenerator.h"
 
 namespace oe {
@@ -15,7 +15,7 @@ Result<HeightField> readHeightmapRaw16(const std::string& path, int width, int h
 
 // A world whose surface follows the field: heightVoxels for the brightest value, cellVoxels
 // between neighbouring pixels (both > 0 and finite).
-Result<VoxelFileContents> worldFromHeightmap(const HeightField& field, float heightVoxels, float cellVoxels);
+Result<Scene> worldFromHeightmap(const HeightField& field, float heightVoxels, float cellVoxels);
 
 // Writes the top surface of every column as a 16-bit grayscale PNG (0 = the world's floor,
 // 65535 = its ceiling) and, if splatPath is not empty, the material id of the top voxel as an

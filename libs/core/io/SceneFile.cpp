@@ -1,5 +1,7 @@
 #include "core/io/SceneFile.h"
 
+#include "core/io/CameraBookmarks.h"
+
 #include "core/scene/InstanceRotation.h"
 #include "core/util/Files.h"
 
@@ -107,7 +109,7 @@ Status writeChunks(sqlite3* db, World& world, bool onlyUnsaved, size_t* written,
   return result;
 }
 
-Status writeMeta(sqlite3* db, const World& w, const VoxelFileMeta& meta) {
+Status writeMeta(sqlite3* db, const World& w, const SceneSettings& meta) {
   Stmt s = prepare(db, "INSERT OR REPLACE INTO meta(key, value) VALUES(?, ?)");
   if (!s) return Error{dbError(db, "cannot prepare the settings statement")};
   auto putInt = [&](const char* k, int64_t v) {
@@ -155,7 +157,7 @@ Status addMissingColumns(sqlite3* db) {
 
 // Instances as rows (type by name, rotation as yaw, pitch, roll in degrees: R = Ry Rx Rz), and the
 // user model types as catalog JSON in meta plus their files in model_refs.
-Status writeObjects(sqlite3* db, const SceneObjects& o, bool onlyUnsaved) {
+Status writeObjects(sqlite3* db, const Scene& o, bool onlyUnsaved) {
   std::string err;
   if (!exec(db, onlyUnsaved ? "DELETE FROM model_refs;" : "DELETE FROM instances; DELETE FROM model_refs;",
             &err))
@@ -219,7 +221,7 @@ Status writeObjects(sqlite3* db, const SceneObjects& o, bool onlyUnsaved) {
 }
 
 // Reads what writeObjects wrote into `out`; nothing is trusted.
-std::string readObjects(sqlite3* db, const Box& bounds, VoxelFileContents& out) {
+std::string readObjects(sqlite3* db, const Box& bounds, Scene& out) {
   Stmt m = prepare(db, "SELECT value FROM meta WHERE key = 'catalog'");
   if (!m) return sqlite3_errmsg(db);
   if (sqlite3_step(m.get()) == SQLITE_ROW) {
@@ -284,8 +286,8 @@ std::string readObjects(sqlite3* db, const Box& bounds, VoxelFileContents& out) 
   return "";
 }
 
-Status writeAll(const std::string& path, World& world, const VoxelFileMeta& meta, size_t* written,
-                const SceneObjects* objects, Progress* progress) {
+Status writeAll(const std::string& path, Scene& scene, size_t* written, Progress* progress) {
+  World& world = *scene.world;
   std::string tmp = path + ".tmp-" + std::to_string(::getpid());
   std::remove(tmp.c_str());
   sqlite3* raw = nullptr;
@@ -303,9 +305,9 @@ Status writeAll(const std::string& path, World& world, const VoxelFileMeta& meta
   if (!exec(db.get(), pragmas.c_str(), &err) || !exec(db.get(), "BEGIN", &err) ||
       !exec(db.get(), kSchema, &err))
     st = Error{"cannot write '" + path + "': " + err};
-  if (st.ok()) st = writeMeta(db.get(), world, meta);
+  if (st.ok()) st = writeMeta(db.get(), world, scene.settings);
   if (st.ok()) st = writeChunks(db.get(), world, false, written, progress);
-  if (st.ok() && objects) st = writeObjects(db.get(), *objects, false);
+  if (st.ok()) st = writeObjects(db.get(), scene, false);
   if (st.ok() && !exec(db.get(), "COMMIT", &err)) st = Error{"cannot write '" + path + "': " + err};
   db.reset();
   if (st.ok() && std::rename(tmp.c_str(), path.c_str()) != 0)
@@ -317,12 +319,12 @@ Status writeAll(const std::string& path, World& world, const VoxelFileMeta& meta
 
 }  // namespace
 
-Status saveScene(const std::string& path, World& world, const VoxelFileMeta& meta, SaveMode mode,
-                 size_t* written, const SceneObjects* objects, Progress* progress) {
+Status saveScene(const std::string& path, Scene& scene, SaveMode mode, Progress* progress, size_t* written) {
+  World& world = *scene.world;
   Status st;
   if (written) *written = 0;
   if (mode == SaveMode::Full || mode == SaveMode::Copy) {
-    st = writeAll(path, world, meta, written, objects, progress);
+    st = writeAll(path, scene, written, progress);
   } else {
     sqlite3* raw = nullptr;
     if (sqlite3_open_v2(path.c_str(), &raw, SQLITE_OPEN_READWRITE, nullptr) != SQLITE_OK) {
@@ -336,20 +338,20 @@ Status saveScene(const std::string& path, World& world, const VoxelFileMeta& met
     // One transaction: either every changed chunk lands or none does.
     if (!exec(db.get(), "BEGIN IMMEDIATE", &err)) return Error{"cannot save '" + path + "': " + err};
     st = addMissingColumns(db.get());
-    if (st.ok()) st = writeMeta(db.get(), world, meta);
+    if (st.ok()) st = writeMeta(db.get(), world, scene.settings);
     if (st.ok()) st = writeChunks(db.get(), world, true, written, progress);
-    if (st.ok() && objects) st = writeObjects(db.get(), *objects, true);
+    if (st.ok()) st = writeObjects(db.get(), scene, true);
     if (st.ok() && !exec(db.get(), "COMMIT", &err)) st = Error{"cannot save '" + path + "': " + err};
     if (!st.ok()) exec(db.get(), "ROLLBACK", &err);
   }
   if (st.ok() && mode != SaveMode::Copy) {
     world.clearUnsaved();
-    if (objects) objects->instances.clearUnsaved();
+    scene.instances.clearUnsaved();
   }
   return st;
 }
 
-Result<VoxelFileContents> loadScene(const std::string& path, Progress* progress) {
+Result<Scene> loadScene(const std::string& path, Progress* progress) {
   auto fail = [&](const std::string& why) { return Error{path + ": not a valid .oescene scene: " + why}; };
   // Read-write where possible: a save interrupted by a crash leaves a journal that SQLite rolls
   // back on the next open, which needs write access.
@@ -384,7 +386,7 @@ Result<VoxelFileContents> loadScene(const std::string& path, Progress* progress)
   // Settings.
   Stmt m = prepare(db.get(), "SELECT key, value FROM meta");
   if (!m) return fail(sqlite3_errmsg(db.get()));
-  VoxelFileMeta meta;
+  SceneSettings meta;
   int64_t v[6] = {0, 0, 0, 0, 0, 0};
   int have = 0;
   int64_t edge = 0;
@@ -471,12 +473,12 @@ Result<VoxelFileContents> loadScene(const std::string& path, Progress* progress)
   if (rc != SQLITE_DONE) return fail(sqlite3_errmsg(db.get()));
   world->markAllDirty();
   world->clearUnsaved();
-  VoxelFileContents out{std::move(world), std::move(meta)};
+  Scene out{std::move(world), std::move(meta)};
   if (std::string why = readObjects(db.get(), b, out); !why.empty()) return fail(why);
   return out;
 }
 
-Result<VoxelFileContents> loadAnyScene(const std::string& path, Progress* progress) {
+Result<Scene> loadAnyScene(const std::string& path, Progress* progress) {
   char head[16] = {};
   if (FILE* f = std::fopen(path.c_str(), "rb")) {
     size_t n = std::fread(head, 1, sizeof head, f);
@@ -487,18 +489,14 @@ Result<VoxelFileContents> loadAnyScene(const std::string& path, Progress* progre
   return Error{"cannot open '" + path + "': " + std::strerror(errno)};
 }
 
-Status saveAnyScene(const std::string& path, World& world, const VoxelFileMeta& meta, SaveMode mode,
-                    const SceneObjects* objects, Progress* progress) {
+Status saveAnyScene(const std::string& path, Scene& scene, SaveMode mode, Progress* progress) {
   if (path.size() >= 6 && path.compare(path.size() - 6, 6, ".oevox") == 0) {
-    if (objects && (objects->instances.size() > 0 || objects->catalog.size() > Catalog::builtIn().size()))
-      return Error{
-          "'" + path +
-          "': the .oevox format holds terrain only and would lose the placed models; save as .oescene"};
-    Status s = saveVoxelFile(path, world, meta);
-    if (s.ok()) world.clearUnsaved();
+    if (std::string why = whyNotVoxelFile(scene); !why.empty()) return Error{"'" + path + "': " + why};
+    Status s = saveVoxelFile(path, scene);
+    if (s.ok()) scene.world->clearUnsaved();
     return s;
   }
-  return saveScene(path, world, meta, mode, nullptr, objects, progress);
+  return saveScene(path, scene, mode, progress);
 }
 
 }  // namespace oe

@@ -18,27 +18,20 @@ enum class SaveMode {
   Copy,           // like Full, but the unsaved marks stay (autosave to a sibling file)
 };
 
-// The placed models of a scene and the catalog their types come from (its user types are saved).
-struct SceneObjects {
-  const Catalog& catalog;
-  InstanceSet& instances;  // its unsaved marks are cleared by a successful save
-};
 inline constexpr size_t kMaxSceneInstances = 20'000'000;
 
-// On success clears the world's unsaved marks. chunksWritten (optional) counts chunk rows written
-// or deleted. With objects, the instances and user model types are (re)written too; without,
-// a full save writes none and an in-place save leaves the file's as they are.
-Status saveScene(const std::string& path, World& world, const VoxelFileMeta& meta, SaveMode mode,
-                 size_t* chunksWritten = nullptr, const SceneObjects* objects = nullptr,
-                 Progress* progress = nullptr);
+// Writes the terrain, the settings, the scene's own model types and its instances (in place: only
+// the chunks and instances marked unsaved). On success (except for a Copy) clears the unsaved
+// marks. chunksWritten (optional) counts chunk rows written or deleted.
+Status saveScene(const std::string& path, Scene& scene, SaveMode mode, Progress* progress = nullptr,
+                 size_t* chunksWritten = nullptr);
 // The world comes back with no unsaved chunks. Nothing from the file is trusted.
-Result<VoxelFileContents> loadScene(const std::string& path, Progress* progress = nullptr);
+Result<Scene> loadScene(const std::string& path, Progress* progress = nullptr);
 
 // Either format, told apart by the file's first bytes (SQLite or .oevox).
-Result<VoxelFileContents> loadAnyScene(const std::string& path, Progress* progress = nullptr);
+Result<Scene> loadAnyScene(const std::string& path, Progress* progress = nullptr);
 // .oevox paths get the provisional format; everything else the native one.
 // Refuses to save placed models or user model types to .oevox (it holds terrain only).
-Status saveAnyScene(const std::string& path, World& world, const VoxelFileMeta& meta, SaveMode mode,
-                    const SceneObjects* objects = nullptr, Progress* progress = nullptr);
+Status saveAnyScene(const std::string& path, Scene& scene, SaveMode mode, Progress* progress = nullptr);
 
 }  // namespace oe

@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/io/CameraBookmarks.h"
 #include "core/util/Base64.h"
 #include "core/util/Files.h"
 
@@ -16,8 +17,10 @@ constexpr size_t kPayload = 2 * size_t(kChunkVoxels);
 constexpr const char* kFormat = "outdoor-editor-scene-json";
 }  // namespace
 
-std::string sceneToJson(const World& w, const VoxelFileMeta& meta, const SceneObjects* objects) {
+std::string sceneToJson(const Scene& scene) {
   using nlohmann::json;
+  const World& w = *scene.world;
+  const SceneSettings& meta = scene.settings;
   const Box& b = w.bounds();
   json chunks = json::array();
   ZSTD_CCtx* cctx = ZSTD_createCCtx();
@@ -47,15 +50,15 @@ std::string sceneToJson(const World& w, const VoxelFileMeta& meta, const SceneOb
               {"sun", {{"azimuth", meta.sunAzimuthDegrees}, {"elevation", meta.sunElevationDegrees}}},
               {"cameras", json::parse(cameraBookmarksJson(meta.cameras))},
               {"instances", json::array()}};
-  if (objects) {
-    doc["catalog"] = json::parse(objects->catalog.toJson(true));
+  {
+    doc["catalog"] = json::parse(scene.catalog.toJson(true));
     // Sorted by id, so the same scene always gives the same text.
     std::vector<const Instance*> sorted;
-    for (const Instance& i : objects->instances.all()) sorted.push_back(&i);
+    for (const Instance& i : scene.instances.all()) sorted.push_back(&i);
     std::sort(sorted.begin(), sorted.end(), [](auto* x, auto* y) { return x->id < y->id; });
     for (const Instance* i : sorted)
       doc["instances"].push_back({{"id", i->id},
-                                  {"type", objects->catalog[i->type].name},
+                                  {"type", scene.catalog[i->type].name},
                                   {"position", {i->position.x, i->position.y, i->position.z}},
                                   {"rotation", {i->rotation.x, i->rotation.y, i->rotation.z, i->rotation.w}},
                                   {"scale", i->scale},
@@ -65,7 +68,7 @@ std::string sceneToJson(const World& w, const VoxelFileMeta& meta, const SceneOb
 }
 
 namespace {
-Result<VoxelFileContents> sceneFromJsonUnguarded(const std::string& text) {
+Result<Scene> sceneFromJsonUnguarded(const std::string& text) {
   using nlohmann::json;
   auto fail = [](const std::string& why) { return Error{"not a valid scene JSON: " + why}; };
   json doc = json::parse(text, nullptr, false);
@@ -96,7 +99,7 @@ Result<VoxelFileContents> sceneFromJsonUnguarded(const std::string& text) {
       !ivec(doc["bounds"]["max"], &b.max))
     return fail("bounds must be {\"min\": [x, y, z], \"max\": [x, y, z]} in whole voxels");
   if (const char* why = validateWorldBounds(b); *why) return fail(why);
-  VoxelFileMeta meta;
+  SceneSettings meta;
   if (doc.contains("generator")) {
     if (!doc["generator"].is_string()) return fail("generator must be text");
     meta.generator = doc["generator"].get<std::string>().substr(0, 255);
@@ -168,7 +171,7 @@ Result<VoxelFileContents> sceneFromJsonUnguarded(const std::string& text) {
   }
   Box bounds = world->bounds();
   world->markAllDirty();
-  VoxelFileContents out{std::move(world), std::move(meta)};
+  Scene out{std::move(world), std::move(meta)};
   if (doc.contains("catalog")) {
     if (Status st = out.catalog.addJson(doc["catalog"].dump()); !st) return fail("catalog: " + st.error());
   }
@@ -221,7 +224,7 @@ Result<VoxelFileContents> sceneFromJsonUnguarded(const std::string& text) {
 }
 }  // namespace
 
-Result<VoxelFileContents> sceneFromJson(const std::string& text) {
+Result<Scene> sceneFromJson(const std::string& text) {
   // Every field is type-checked above; this catches one that a check missed, so a foreign
   // document gives an error instead of ending the program.
   try {
@@ -231,13 +234,12 @@ Result<VoxelFileContents> sceneFromJson(const std::string& text) {
   }
 }
 
-Status exportSceneJson(const std::string& path, const World& world, const VoxelFileMeta& meta,
-                       const SceneObjects* objects) {
-  std::string text = sceneToJson(world, meta, objects);
+Status exportSceneJson(const std::string& path, const Scene& scene) {
+  std::string text = sceneToJson(scene);
   return writeFileAtomic(path, text.data(), text.size());
 }
 
-Result<VoxelFileContents> importSceneJson(const std::string& path) {
+Result<Scene> importSceneJson(const std::string& path) {
   auto bytes = readFileBytes(path, uint64_t(2) << 30);
   if (!bytes) return Error{bytes.error()};
   auto r = sceneFromJson(std::string(bytes->begin(), bytes->end()));

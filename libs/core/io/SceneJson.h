@@ -11,11 +11,10 @@ namespace oe {
 
 inline constexpr int kSceneJsonVersion = 1;
 
-std::string sceneToJson(const World& world, const VoxelFileMeta& meta, const SceneObjects* objects = nullptr);
-Result<VoxelFileContents> sceneFromJson(const std::string& text);
+std::string sceneToJson(const Scene& scene);
+Result<Scene> sceneFromJson(const std::string& text);
 
-Status exportSceneJson(const std::string& path, const World& world, const VoxelFileMeta& meta,
-                       const SceneObjects* objects = nullptr);
-Result<VoxelFileContents> importSceneJson(const std::string& path);
+Status exportSceneJson(const std::string& path, const Scene& scene);
+Result<Scene> importSceneJson(const std::string& path);
 
 }  // namespace oe

@@ -23,7 +23,9 @@ uint64_t checksum(const uint8_t* p, size_t n) {
 
 }  // namespace
 
-std::vector<uint8_t> encodeVoxelFile(const World& world, const VoxelFileMeta& meta) {
+std::vector<uint8_t> encodeVoxelFile(const Scene& scene) {
+  const World& world = *scene.world;
+  const SceneSettings& meta = scene.settings;
   ByteWriter w;
   w.putBytes(kMagic, sizeof kMagic);
   w.put<uint32_t>(kVoxelFileVersion);
@@ -70,7 +72,7 @@ std::vector<uint8_t> encodeVoxelFile(const World& world, const VoxelFileMeta& me
   return std::move(w.bytes());
 }
 
-Result<VoxelFileContents> decodeVoxelFile(const uint8_t* data, size_t size) {
+Result<Scene> decodeVoxelFile(const uint8_t* data, size_t size) {
   auto fail = [](const std::string& why) { return Error{"not a valid .oevox scene: " + why}; };
   if (size < sizeof kMagic || std::memcmp(data, kMagic, sizeof kMagic) != 0) return fail("wrong signature");
   ByteReader r(data + sizeof kMagic, size - sizeof kMagic);
@@ -91,7 +93,7 @@ Result<VoxelFileContents> decodeVoxelFile(const uint8_t* data, size_t size) {
   Box b;
   for (int i = 0; i < 3; ++i) b.min[i] = body.get<int32_t>();
   for (int i = 0; i < 3; ++i) b.max[i] = body.get<int32_t>();
-  VoxelFileMeta meta;
+  SceneSettings meta;
   meta.seed = body.get<uint32_t>();
   uint8_t genLen = body.get<uint8_t>();
   const uint8_t* gen = body.take(genLen);
@@ -150,15 +152,22 @@ Result<VoxelFileContents> decodeVoxelFile(const uint8_t* data, size_t size) {
   if (!err.empty()) return fail(err);
   if (body.remaining() != 0) return fail("unexpected bytes after the chunks");
   world->markAllDirty();
-  return VoxelFileContents{std::move(world), std::move(meta)};
+  return Scene{std::move(world), std::move(meta)};
 }
 
-Status saveVoxelFile(const std::string& path, const World& world, const VoxelFileMeta& meta) {
-  std::vector<uint8_t> bytes = encodeVoxelFile(world, meta);
+std::string whyNotVoxelFile(const Scene& scene) {
+  if (scene.instances.size() > 0 || scene.catalog.size() > Catalog::builtIn().size())
+    return "the .oevox format holds terrain only and would lose the placed models; save as .oescene";
+  return "";
+}
+
+Status saveVoxelFile(const std::string& path, const Scene& scene) {
+  if (std::string why = whyNotVoxelFile(scene); !why.empty()) return Error{why};
+  std::vector<uint8_t> bytes = encodeVoxelFile(scene);
   return writeFileAtomic(path, bytes.data(), bytes.size());
 }
 
-Result<VoxelFileContents> loadVoxelFile(const std::string& path) {
+Result<Scene> loadVoxelFile(const std::string& path) {
   auto bytes = readFileBytes(path);
   if (!bytes) return Error{bytes.error()};
   auto r = decodeVoxelFile(bytes->data(), bytes->size());

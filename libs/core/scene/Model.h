@@ -10,7 +10,7 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
-#include "core/io/Png.h"
+#include "core/image/Image.h"
 
 namespace oe {
 

@@ -1,8 +1,8 @@
 #pragma once
 // What scene edits work on: the terrain, the placed models, their catalog and the undo history.
-#include "core/edit/UndoStack.h"
 #include "core/scene/Catalog.h"
 #include "core/scene/InstanceSet.h"
+#include "core/scene/UndoStack.h"
 #include "core/voxel/World.h"
 
 namespace oe {

@@ -10,7 +10,7 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
-#include "core/io/Png.h"
+#include "core/image/Image.h"
 
 namespace oe::kit {
 

@@ -1,7 +1,7 @@
 #pragma once
 // The kit's texture synthesisers (see KitTextures.h for what each looks like). Each returns a new
 // kKitTextureSize square RGBA image; cutout ones are not yet dilated.
-#include "core/io/Png.h"
+#include "core/image/Image.h"
 
 namespace oe::kit {
 

@@ -1,6 +1,6 @@
 // A user's model file (glTF, GLB, OBJ, FBX, ...), read through assimp.
-#include "core/io/ModelImport.h"
 #include "core/scene/ScenePaths.h"
+#include "core/scene/sources/ModelImport.h"
 #include "core/scene/sources/Sources.h"
 
 namespace oe {

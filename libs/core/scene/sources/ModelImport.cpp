@@ -1,9 +1,7 @@
-#include "core/io/ModelImport.h"
+#include "core/scene/sources/ModelImport.h"
 
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
-#include <stb_image.h>
-#include <stb_image_resize.h>
 #include <assimp/Importer.hpp>
 
 #include <cmath>
@@ -12,51 +10,19 @@
 
 #include <glm/geometric.hpp>
 
+#include "core/image/ImageConvert.h"
 #include "core/scene/ScenePaths.h"
 
 namespace oe {
 
 namespace fs = std::filesystem;
 
-Image8 toModelTexture(const Image8& in) {
-  Image8 rgba;
-  rgba.width = in.width, rgba.height = in.height, rgba.channels = 4;
-  rgba.pixels.resize(size_t(in.width) * size_t(in.height) * 4);
-  for (size_t i = 0; i < size_t(in.width) * size_t(in.height); ++i) {
-    const uint8_t* p = &in.pixels[i * size_t(in.channels)];
-    uint8_t* q = &rgba.pixels[i * 4];
-    if (in.channels >= 3)
-      q[0] = p[0], q[1] = p[1], q[2] = p[2];
-    else
-      q[0] = q[1] = q[2] = p[0];
-    q[3] = in.channels == 4 ? p[3] : in.channels == 2 ? p[1] : 255;
-  }
-  if (in.width == kModelTextureSize && in.height == kModelTextureSize) return rgba;
-  Image8 out;
-  out.width = out.height = kModelTextureSize;
-  out.channels = 4;
-  out.pixels.resize(size_t(kModelTextureSize) * kModelTextureSize * 4);
-  stbir_resize_uint8_srgb(rgba.pixels.data(), rgba.width, rgba.height, 0, out.pixels.data(),
-                          kModelTextureSize, kModelTextureSize, 0, 4, 3, 0);
-  return out;
+Image8 toModelTexture(const Image8& image) {
+  return resizeRgbaSrgb(toRgba(image), kModelTextureSize, kModelTextureSize);
 }
 
 namespace {
 
-Result<Image8> decode(const uint8_t* data, size_t size) {
-  if (size > (size_t(1) << 30)) return Error{"an embedded texture is larger than 1 GiB"};
-  int w = 0, h = 0, n = 0;
-  if (!stbi_info_from_memory(data, int(size), &w, &h, &n))
-    return Error{std::string("unreadable texture: ") + stbi_failure_reason()};
-  if (w <= 0 || h <= 0 || w > 8192 || h > 8192) return Error{"a texture is larger than 8192x8192"};
-  uint8_t* px = stbi_load_from_memory(data, int(size), &w, &h, &n, 4);
-  if (!px) return Error{std::string("unreadable texture: ") + stbi_failure_reason()};
-  Image8 im;
-  im.width = w, im.height = h, im.channels = 4;
-  im.pixels.assign(px, px + size_t(w) * size_t(h) * 4);
-  stbi_image_free(px);
-  return im;
-}
 
 Image8 solid(aiColor4D c) {
   Image8 im;
@@ -83,7 +49,7 @@ Result<Image8> materialTexture(const aiScene* scene, const aiMaterial* mat, cons
   if (mat->Get(AI_MATKEY_BASE_COLOR, colour) != AI_SUCCESS) mat->Get(AI_MATKEY_COLOR_DIFFUSE, colour);
   if (!has) return solid(colour);
   if (const aiTexture* t = scene->GetEmbeddedTexture(path.C_Str())) {
-    if (t->mHeight == 0) return decode(reinterpret_cast<const uint8_t*>(t->pcData), t->mWidth);
+    if (t->mHeight == 0) return decodeImage(reinterpret_cast<const uint8_t*>(t->pcData), t->mWidth);
     if (t->mWidth > 8192 || t->mHeight > 8192) return Error{"an embedded texture is larger than 8192x8192"};
     Image8 im;
     im.width = int(t->mWidth), im.height = int(t->mHeight), im.channels = 4;
@@ -110,7 +76,7 @@ Result<Image8> materialTexture(const aiScene* scene, const aiMaterial* mat, cons
   size_t got = std::fread(bytes.data(), 1, bytes.size(), f);
   std::fclose(f);
   if (got != bytes.size()) return Error{"cannot read texture " + rel};
-  auto im = decode(bytes.data(), bytes.size());
+  auto im = decodeImage(bytes.data(), bytes.size());
   if (!im) return Error{"texture " + rel + ": " + im.error()};
   return im;
 }

@@ -1,4 +1,4 @@
-#include "core/io/Png.h"
+#include "core/image/Png.h"
 
 #include <stb_image.h>
 #include <stb_image_write.h>

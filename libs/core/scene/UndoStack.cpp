@@ -1,4 +1,4 @@
-#include "core/edit/UndoStack.h"
+#include "core/scene/UndoStack.h"
 
 #include <zstd.h>
 

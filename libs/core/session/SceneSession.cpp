@@ -1,21 +1,30 @@
-#include "editor/EditorDocument.h"
+#include "core/session/SceneSession.h"
+
+#include <chrono>
 
 #include <filesystem>
 
+#include "core/io/SceneFile.h"
 #include "core/voxel/generators/Generator.h"
 
-namespace oe::editor {
+namespace oe {
 
-EditorDocument::EditorDocument(VoxelFileContents contents, std::string path)
-    : contents_(std::move(contents)), path_(std::move(path)) {
-  mesh_ = std::make_unique<TerrainMesh>(*contents_.world);  // meshed by the first remesh()
-  contents_.world->markAllDirty();
-  library_ = std::make_unique<ModelLibrary>(contents_.catalog,
+SceneSession::SceneSession(Scene scene, std::string path)
+    : scene_(std::move(scene)), path_(std::move(path)) {
+  mesh_ = std::make_unique<TerrainMesh>(*scene_.world);  // meshed by the first remesh()
+  scene_.world->markAllDirty();
+  library_ = std::make_unique<ModelLibrary>(scene_.catalog,
                                             ModelLoadContext{std::filesystem::path(path_).parent_path()});
 }
 
-Result<std::unique_ptr<EditorDocument>> EditorDocument::create(const std::string& preset, IVec3 size,
-                                                               uint32_t seed, Progress* progress) {
+Result<std::unique_ptr<SceneSession>> SceneSession::meshed(std::unique_ptr<SceneSession> s, Progress* progress) {
+  s->meshedNotTaken_ = s->mesh_->update(s->world(), s->mesher_, progress);
+  if (progressCancelled(progress)) return Error{kCancelled};
+  return s;
+}
+
+Result<std::unique_ptr<SceneSession>> SceneSession::create(const std::string& preset, IVec3 size, uint32_t seed,
+                                                           Progress* progress) {
   Box b = presetBounds(preset, size);
   if (const char* why = validateWorldBounds(b); *why) return Error{why};
   std::string err;
@@ -25,43 +34,46 @@ Result<std::unique_ptr<EditorDocument>> EditorDocument::create(const std::string
   generateWorld(*world, *gen, progress);
   if (progressCancelled(progress)) return Error{kCancelled};
   world->markAllUnsaved();
-  std::unique_ptr<EditorDocument> d(
-      new EditorDocument(VoxelFileContents(std::move(world), {preset, seed}), ""));
-  d->meshedNotTaken_ = d->mesh_->update(d->world(), d->mesher_, progress);
-  if (progressCancelled(progress)) return Error{kCancelled};
-  return d;
+  return meshed(std::unique_ptr<SceneSession>(new SceneSession(Scene(std::move(world), {preset, seed}), "")),
+                progress);
 }
 
-Result<std::unique_ptr<EditorDocument>> EditorDocument::open(const std::string& path, Progress* progress) {
+Result<std::unique_ptr<SceneSession>> SceneSession::open(const std::string& path, Progress* progress) {
   auto r = loadAnyScene(path, progress);
   if (!r) return Error{r.error()};
-  std::unique_ptr<EditorDocument> d(new EditorDocument(std::move(r.value()), path));
-  d->meshedNotTaken_ = d->mesh_->update(d->world(), d->mesher_, progress);
-  if (progressCancelled(progress)) return Error{kCancelled};
-  return d;
+  return meshed(std::unique_ptr<SceneSession>(new SceneSession(std::move(r.value()), path)), progress);
 }
 
-std::string EditorDocument::autosaveOf(const std::string& scenePath) {
+Result<std::unique_ptr<SceneSession>> SceneSession::adopt(Scene scene, std::string path, Progress* progress) {
+  if (!scene.world) return Error{"the scene has no terrain"};
+  scene.world->markAllUnsaved();
+  scene.instances.markAllUnsaved();
+  auto s = std::unique_ptr<SceneSession>(new SceneSession(std::move(scene), std::move(path)));
+  s->fullSave_ = true;
+  s->modified_ = true;
+  return meshed(std::move(s), progress);
+}
+
+std::string SceneSession::autosaveOf(const std::string& scenePath) {
   std::filesystem::path p(scenePath);
   return (p.parent_path() / (p.stem().string() + ".autosave.oescene")).string();
 }
 
-bool EditorDocument::hasNewerAutosave(const std::string& scenePath) {
+bool SceneSession::hasNewerAutosave(const std::string& scenePath) {
   namespace fs = std::filesystem;
   std::error_code ec, ec2;
   auto autosave = fs::last_write_time(autosaveOf(scenePath), ec), scene = fs::last_write_time(scenePath, ec2);
   return !ec && !ec2 && autosave > scene;
 }
 
-Result<std::unique_ptr<EditorDocument>> EditorDocument::recover(const std::string& autosave,
+Result<std::unique_ptr<SceneSession>> SceneSession::recover(const std::string& autosave,
                                                                 const std::string& scenePath,
                                                                 Progress* progress) {
   auto d = open(autosave, progress);
   if (!d) return d;
-  EditorDocument& doc = *d.value();
+  SceneSession& doc = *d.value();
+  doc.followFolder(scenePath);
   doc.path_ = scenePath;
-  doc.library_ = std::make_unique<ModelLibrary>(
-      doc.contents_.catalog, ModelLoadContext{std::filesystem::path(scenePath).parent_path()});
   doc.world().markAllUnsaved();
   doc.instances().markAllUnsaved();
   doc.fullSave_ = true;
@@ -69,16 +81,14 @@ Result<std::unique_ptr<EditorDocument>> EditorDocument::recover(const std::strin
   return d;
 }
 
-Status EditorDocument::save(Progress* progress) {
+Status SceneSession::save(Progress* progress) {
   if (path_.empty()) return Error{"the scene has no file yet: use Save As"};
-  SceneObjects objects{contents_.catalog, contents_.instances};
-  Status s = saveAnyScene(path_, world(), contents_.meta,
-                          fullSave_ ? SaveMode::Full : SaveMode::ChangedChunks, &objects, progress);
+  Status s = saveAnyScene(path_, scene_, fullSave_ ? SaveMode::Full : SaveMode::ChangedChunks, progress);
   if (s) modified_ = false, fullSave_ = false;
   return s;
 }
 
-Status EditorDocument::saveAs(const std::string& path, Progress* progress) {
+Status SceneSession::saveAs(const std::string& path, Progress* progress) {
   Status s = writeAs(path, progress);
   if (s) adoptPath(path);
   return s;
@@ -93,36 +103,39 @@ bool usesFiles(const ModelSourceSpec& s) {
 }
 }  // namespace
 
-Status EditorDocument::writeAs(const std::string& path, Progress* progress) {
+Status SceneSession::writeAs(const std::string& path, Progress* progress) {
   namespace fs = std::filesystem;
   // The scene's own model files are found relative to its folder: another folder would lose them.
   std::error_code ec;
   if (!path_.empty() && fs::absolute(fs::path(path).parent_path(), ec).lexically_normal() !=
                             fs::absolute(fs::path(path_).parent_path(), ec).lexically_normal()) {
     std::string names;
-    for (const ModelType& t : contents_.catalog.types())
+    for (const ModelType& t : scene_.catalog.types())
       if (usesFiles(t.source)) names += (names.empty() ? "" : ", ") + t.name;
     if (!names.empty())
       return Error{"the scene's own models (" + names + ") are files in " +
                    fs::path(path_).parent_path().string() +
                    ": save the scene in that folder, or copy the models beside the new file first"};
   }
-  SceneObjects objects{contents_.catalog, contents_.instances};
-  return saveAnyScene(path, world(), contents_.meta, SaveMode::Full, &objects, progress);
+  return saveAnyScene(path, scene_, SaveMode::Full, progress);
 }
 
-void EditorDocument::adoptPath(const std::string& path) {
+void SceneSession::followFolder(const std::string& path) {
   namespace fs = std::filesystem;
-  // User models are found relative to the scene's folder: follow it.
+  // User models are found relative to the scene's folder.
   if (fs::path(path).parent_path() != fs::path(path_).parent_path())
     library_ =
-        std::make_unique<ModelLibrary>(contents_.catalog, ModelLoadContext{fs::path(path).parent_path()});
+        std::make_unique<ModelLibrary>(scene_.catalog, ModelLoadContext{fs::path(path).parent_path()});
+}
+
+void SceneSession::adoptPath(const std::string& path) {
+  followFolder(path);
   path_ = path;
   modified_ = false;
   fullSave_ = false;
 }
 
-Result<uint32_t> EditorDocument::importModel(const std::string& file) {
+Result<uint32_t> SceneSession::importModel(const std::string& file, const std::string& typeName) {
   namespace fs = std::filesystem;
   if (path_.empty())
     return Error{"save the scene first: it refers to model files by their path relative to its folder"};
@@ -132,26 +145,27 @@ Result<uint32_t> EditorDocument::importModel(const std::string& file) {
   if (rel.empty() || *rel.begin() == "..")
     return Error{"'" + file + "' is outside the scene's folder (" + folder.string() +
                  "): copy the model and its textures there first"};
-  std::string stem = fs::path(file).stem().string(), name = stem;
-  for (int k = 2; contents_.catalog.find(name); ++k) name = stem + "_" + std::to_string(k);
-  auto r = addUserModel(contents_.catalog, {folder}, rel.generic_string(), name);
+  // A name the caller chose is kept (addUserModel refuses one in use); one made from the file's
+  // name gets a number if it is taken.
+  std::string stem = fs::path(file).stem().string(), name = typeName.empty() ? stem : typeName;
+  for (int k = 2; typeName.empty() && scene_.catalog.find(name); ++k) name = stem + "_" + std::to_string(k);
+  auto r = addUserModel(scene_.catalog, {folder}, rel.generic_string(), name);
   if (r) modified_ = true;
   return r;
 }
 
-Status EditorDocument::saveCopy(const std::string& path) {
-  SceneObjects objects{contents_.catalog, contents_.instances};
-  return saveScene(path, world(), contents_.meta, SaveMode::Copy, nullptr, &objects);
+Status SceneSession::saveCopy(const std::string& path) {
+  return saveScene(path, scene_, SaveMode::Copy);
 }
 
-std::string EditorDocument::autosavePath(const std::string& configFolder) const {
+std::string SceneSession::autosavePath(const std::string& configFolder) const {
   namespace fs = std::filesystem;
   if (path_.empty()) return (fs::path(configFolder) / "untitled.autosave.oescene").string();
   return autosaveOf(path_);
 }
 
 template <class F>
-auto EditorDocument::timed(F&& f) {
+auto SceneSession::timed(F&& f) {
   auto t0 = std::chrono::steady_clock::now();
   auto r = f();
   lastEditMs_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -159,38 +173,39 @@ auto EditorDocument::timed(F&& f) {
   return r;
 }
 
-Result<SceneSculptResult> EditorDocument::sculpt(const BrushStroke& s) {
-  return timed([&] { return sculptScene(refs(), s, strokeLabel(s.operation)); });
+Result<SceneSculptResult> SceneSession::sculpt(const BrushStroke& s, std::string label) {
+  if (label.empty()) label = strokeLabel(s.operation);
+  return timed([&] { return sculptScene(refs(), s, std::move(label)); });
 }
-Result<uint32_t> EditorDocument::place(const PlaceParams& p) {
+Result<uint32_t> SceneSession::place(const PlaceParams& p) {
   return timed([&] { return placeModel(refs(), p); });
 }
-Result<size_t> EditorDocument::scatterModels(const ScatterParams& p) {
+Result<size_t> SceneSession::scatterModels(const ScatterParams& p) {
   return timed([&] { return scatter(refs(), p); });
 }
-Result<size_t> EditorDocument::erase(const EraseParams& p) {
+Result<size_t> SceneSession::erase(const EraseParams& p) {
   return timed([&] { return eraseInstances(refs(), p); });
 }
 
-bool EditorDocument::undo() {
+bool SceneSession::undo() {
   if (!undo_.canUndo()) return false;
   undoScene(refs());
   modified_ = true;
   return true;
 }
 
-bool EditorDocument::redo() {
+bool SceneSession::redo() {
   if (!undo_.canRedo()) return false;
   redoScene(refs());
   modified_ = true;
   return true;
 }
 
-void EditorDocument::beginStroke() {
+void SceneSession::beginStroke() {
   strokeMark_ = undo_.mark();
 }
 
-void EditorDocument::endStroke() {
+void SceneSession::endStroke() {
   if (!strokeMark_) return;
   uint64_t stamps = undo_.mark() > *strokeMark_ ? undo_.mark() - *strokeMark_ : 0;
   if (stamps >= 2 && undo_.undoCount() > 0)
@@ -199,7 +214,20 @@ void EditorDocument::endStroke() {
   strokeMark_.reset();
 }
 
-std::vector<ChunkCoord> EditorDocument::remesh(Progress* progress) {
+std::optional<TerrainHit> SceneSession::pick(const Ray& ray) {
+  std::vector<ChunkCoord> changed = mesh_->update(world(), mesher_);
+  meshedNotTaken_.insert(meshedNotTaken_.end(), changed.begin(), changed.end());
+  return pickTerrain(world(), *mesh_, ray);
+}
+
+void SceneSession::publishChanges(SceneChangeSink& sink, Progress* progress) {
+  std::vector<ChunkCoord> chunks = remesh(progress);
+  if (!chunks.empty()) sink.chunksChanged(world(), *mesh_, chunks);
+  std::set<uint32_t> types = instances().takeChangedTypes();
+  if (!types.empty()) sink.instancesChanged(instances(), *library_, types);
+}
+
+std::vector<ChunkCoord> SceneSession::remesh(Progress* progress) {
   std::vector<ChunkCoord> out = mesh_->update(world(), mesher_, progress);
   if (!meshedNotTaken_.empty()) {
     out.insert(out.end(), meshedNotTaken_.begin(), meshedNotTaken_.end());
@@ -208,4 +236,4 @@ std::vector<ChunkCoord> EditorDocument::remesh(Progress* progress) {
   return out;
 }
 
-}  // namespace oe::editor
+}  // namespace oe

@@ -1,0 +1,32 @@
+# Fails when a folder of the core includes a folder above it. Run as a script:
+#   cmake -DCORE_DIR=<libs/core> -P CheckCoreLayers.cmake
+# The layers, lowest first (docs/architecture.md): a folder includes only itself and folders to its
+# left. A subfolder counts as its top folder (scene/kit is scene).
+set(OE_CORE_LAYERS util image voxel mesh pick edit scene io session)
+
+if(NOT CORE_DIR)
+  message(FATAL_ERROR "CheckCoreLayers: set CORE_DIR")
+endif()
+file(GLOB_RECURSE files RELATIVE "${CORE_DIR}" "${CORE_DIR}/*.h" "${CORE_DIR}/*.cpp")
+set(violations "")
+foreach(rel IN LISTS files)
+  string(REGEX MATCH "^[^/]+" folder "${rel}")
+  list(FIND OE_CORE_LAYERS "${folder}" own)
+  if(own EQUAL -1)
+    string(APPEND violations "\n  ${rel}: folder '${folder}' has no layer (add it to OE_CORE_LAYERS)")
+    continue()
+  endif()
+  file(STRINGS "${CORE_DIR}/${rel}" includes REGEX "^[ \t]*#[ \t]*include[ \t]*\"core/")
+  foreach(line IN LISTS includes)
+    string(REGEX REPLACE "^.*\"core/([^/\"]+)/.*$" "\\1" target "${line}")
+    list(FIND OE_CORE_LAYERS "${target}" theirs)
+    if(theirs EQUAL -1 OR theirs GREATER own)
+      string(STRIP "${line}" line)
+      string(APPEND violations "\n  ${rel} (${folder}): ${line}")
+    endif()
+  endforeach()
+endforeach()
+if(violations)
+  list(JOIN OE_CORE_LAYERS " <- " order)
+  message(FATAL_ERROR "oe_core folders include upwards (the order is ${order}):${violations}")
+endif()

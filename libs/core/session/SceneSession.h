@@ -1,0 +1,124 @@
+#pragma once
+// The one way a scene is edited: the editor's tools, the command line's `apply` and the tests all
+// drive a SceneSession. It owns a Scene, its terrain mesh, its model library and its undo history,
+// knows the file it came from, and reports what changed to a SceneChangeSink. No window, no GPU.
+#include <atomic>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/edit/BrushStroke.h"
+#include "core/mesh/MarchingCubes.h"
+#include "core/mesh/TerrainMesh.h"
+#include "core/pick/TerrainPick.h"
+#include "core/scene/ModelLibrary.h"
+#include "core/scene/Placement.h"
+#include "core/scene/Resnap.h"
+#include "core/scene/Scene.h"
+#include "core/scene/UndoStack.h"
+#include "core/session/SceneChanges.h"
+#include "core/util/Progress.h"
+
+namespace oe {
+
+class SceneSession {
+ public:
+  // A new scene from a generator preset (default, flat, hills, planet), meshed.
+  static Result<std::unique_ptr<SceneSession>> create(const std::string& preset, IVec3 size, uint32_t seed,
+                                                      Progress* progress = nullptr);
+  // A scene file (.oescene or .oevox), meshed; on failure nothing is changed and the error says why.
+  static Result<std::unique_ptr<SceneSession>> open(const std::string& path, Progress* progress = nullptr);
+  // A scene made elsewhere (imported heightmap or JSON), meshed, to be saved at `path` (may be empty).
+  static Result<std::unique_ptr<SceneSession>> adopt(Scene scene, std::string path,
+                                                     Progress* progress = nullptr);
+
+  // After a crash: the autosave beside a scene file (NAME.autosave.oescene), whether one newer
+  // than the file is there, and that autosave opened as the session of `scenePath` (empty: a new
+  // scene), modified, so that the next save writes all of it to the scene file.
+  static std::string autosaveOf(const std::string& scenePath);
+  static bool hasNewerAutosave(const std::string& scenePath);
+  static Result<std::unique_ptr<SceneSession>> recover(const std::string& autosave,
+                                                       const std::string& scenePath,
+                                                       Progress* progress = nullptr);
+
+  // Saves to the file it came from (only what changed) / to a new file (all of it).
+  Status save(Progress* progress = nullptr);
+  Status saveAs(const std::string& path, Progress* progress = nullptr);
+  // saveAs in two halves: writing (safe on a worker while the window reads the session) and
+  // then, on the window's thread, taking the new path.
+  Status writeAs(const std::string& path, Progress* progress = nullptr);
+  void adoptPath(const std::string& path);
+  // Writes a full copy to `path` (an autosave): the scene's own file and unsaved state stay.
+  Status saveCopy(const std::string& path);
+  // Where autosaves go: beside the scene file, or in the config folder for a new scene.
+  std::string autosavePath(const std::string& configFolder) const;
+
+  const Scene& scene() const { return scene_; }
+  World& world() { return *scene_.world; }
+  const World& world() const { return *scene_.world; }
+  TerrainMesh& mesh() { return *mesh_; }
+  const Catalog& catalog() const { return scene_.catalog; }
+  InstanceSet& instances() { return scene_.instances; }
+  const InstanceSet& instances() const { return scene_.instances; }
+  const UndoStack& undoStack() const { return undo_; }
+  ModelLibrary& library() { return *library_; }
+  const std::string& path() const { return path_; }
+  bool modified() const { return modified_; }
+  const SceneSettings& settings() const { return scene_.settings; }
+  // Scene settings (sun, camera bookmarks): changing them marks the scene modified.
+  SceneSettings& editSettings() {
+    modified_ = true;
+    return scene_.settings;
+  }
+
+  // Adds a user's model file (glTF, GLB, OBJ, FBX, ...) as a new model type, named `name` or,
+  // if empty, after the file. The file must lie in the scene's folder, which the scene refers to it
+  // from, so a new scene must be saved first. A missing, damaged or unsupported file changes
+  // nothing. Not an undo step.
+  Result<uint32_t> importModel(const std::string& file, const std::string& name = "");
+
+  // Edits: each is one undo step (bad parameters change nothing and say why). A stroke's label
+  // defaults to its operation's name (strokeLabel).
+  Result<SceneSculptResult> sculpt(const BrushStroke& stroke, std::string label = "");
+  Result<uint32_t> place(const PlaceParams& p);
+  Result<size_t> scatterModels(const ScatterParams& p);
+  Result<size_t> erase(const EraseParams& p);
+  bool undo();
+  bool redo();
+  // A brush drag: every edit between these two is one undo step.
+  void beginStroke();
+  void endStroke();
+
+  // The terrain under a ray, on the surface as it is now (dirty chunks are remeshed first; they
+  // are still reported by the next publishChanges).
+  std::optional<TerrainHit> pick(const Ray& ray);
+  // Remeshes the chunks edits made dirty and tells `sink` which chunks and model types changed
+  // since the last call (the first call reports every chunk meshed when the session was made).
+  void publishChanges(SceneChangeSink& sink, Progress* progress = nullptr);
+  // The remeshing half of publishChanges: returns the chunks changed since last asked.
+  std::vector<ChunkCoord> remesh(Progress* progress = nullptr);
+  double lastEditMilliseconds() const { return lastEditMs_; }
+
+ private:
+  SceneSession(Scene scene, std::string path);
+  static Result<std::unique_ptr<SceneSession>> meshed(std::unique_ptr<SceneSession> s, Progress* progress);
+  void followFolder(const std::string& path);
+  template <class F>
+  auto timed(F&& f);
+  SceneRefs refs() { return {world(), instances(), scene_.catalog, undo_}; }
+
+  Scene scene_;
+  std::unique_ptr<TerrainMesh> mesh_;
+  std::unique_ptr<ModelLibrary> library_;
+  UndoStack undo_;
+  MarchingCubes mesher_;
+  std::string path_;
+  std::vector<ChunkCoord> meshedNotTaken_;
+  std::optional<uint64_t> strokeMark_;
+  std::atomic<bool> modified_{false};  // read by the window while a save runs on a worker
+  bool fullSave_ = false;              // the file does not hold the rest (a recovered autosave)
+  double lastEditMs_ = 0.0;
+};
+
+}  // namespace oe
