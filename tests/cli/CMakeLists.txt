@@ -1,5 +1,6 @@
 find_package(GTest REQUIRED)
-add_executable(oe_cli_tests CliTest.cpp)
+add_executable(oe_cli_tests CliTest.cpp ApplyMatchesSessionTest.cpp)
+target_include_directories(oe_cli_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/support)
 target_link_libraries(oe_cli_tests PRIVATE oe_core oe_warnings GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(oe_cli_tests PRIVATE OE_EDITOR_EXE="$<TARGET_FILE:outdoor-editor>" OE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(oe_cli_tests outdoor-editor)
