@@ -25,6 +25,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands/Command.h"
+#include "core/edit/BrushPresets.h"
 #include "core/scene/GroundProbe.h"
 #include "core/session/SceneSession.h"
 #include "core/voxel/Materials.h"
@@ -48,6 +49,19 @@ struct Step {
   int width = 0, height = 0;
   int undo = 0, redo = 0;
 };
+
+template <class Names>
+std::string joined(const Names& names) {
+  std::string out;
+  for (const char* n : names) out += (out.empty() ? "" : ", ") + std::string(n);
+  return out;
+}
+
+std::string brushNames() {
+  std::string names;
+  for (const BrushPreset& p : brushPresets()) names += (names.empty() ? "" : ", ") + std::string(p.name);
+  return names;
+}
 
 glm::vec3 vec3Of(const json& j, const char* what) {
   if (!j.is_array() || j.size() != 3) throw UserError(std::string(what) + " must be an array of 3 numbers");
@@ -160,8 +174,7 @@ Step parseStep(const json& e) {
   if (!e.contains("brush") || !e["brush"].is_string()) throw UserError("needs a \"brush\" name");
   auto preset = brushPreset(e["brush"].get<std::string>());
   if (!preset)
-    throw UserError("unknown brush '" + e["brush"].get<std::string>() +
-                    "' (sphere-full, sphere-smooth, drill, cube, smooth, flatten, noise)");
+    throw UserError("unknown brush '" + e["brush"].get<std::string>() + "' (" + brushNames() + ")");
   s.stroke = *preset;
   if (e.contains("operation")) {
     if (!e["operation"].is_string()) throw UserError("operation must be a name");
@@ -178,24 +191,14 @@ Step parseStep(const json& e) {
     s.stroke.material = *m;
   }
   if (e.contains("falloff")) {
-    std::string f = e["falloff"].is_string() ? e["falloff"].get<std::string>() : "";
-    if (f == "constant")
-      s.stroke.falloff = Falloff::Constant;
-    else if (f == "cosine")
-      s.stroke.falloff = Falloff::Cosine;
-    else if (f == "linear")
-      s.stroke.falloff = Falloff::Linear;
-    else
-      throw UserError("falloff must be constant, cosine or linear");
+    auto f = e["falloff"].is_string() ? falloffByName(e["falloff"].get<std::string>()) : std::nullopt;
+    if (!f) throw UserError("falloff must be one of " + joined(kFalloffNames));
+    s.stroke.falloff = *f;
   }
   if (e.contains("shape")) {
-    std::string f = e["shape"].is_string() ? e["shape"].get<std::string>() : "";
-    if (f == "sphere")
-      s.stroke.shape = BrushShape::Sphere;
-    else if (f == "cube")
-      s.stroke.shape = BrushShape::Cube;
-    else
-      throw UserError("shape must be sphere or cube");
+    auto f = e["shape"].is_string() ? brushShapeByName(e["shape"].get<std::string>()) : std::nullopt;
+    if (!f) throw UserError("shape must be one of " + joined(kBrushShapeNames));
+    s.stroke.shape = *f;
   }
   if (e.contains("seed")) {
     if (!e["seed"].is_number_unsigned() || e["seed"].get<uint64_t>() > 0xFFFFFFFFull)

@@ -2,6 +2,11 @@
 // Strategy interfaces for brushes: a shape says how far a voxel is from the brush surface and
 // centre; a falloff turns the normalized distance into a weight. Adding one is adding a file in
 // shapes/ or falloffs/ and a line in the registry (BrushShapes.cpp).
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string_view>
+
 #include <glm/vec3.hpp>
 
 namespace oe {
@@ -28,6 +33,12 @@ class FalloffFn {
   // t in [0, 1): the weight there, in [0, 1]. Callers give 0 weight for t >= 1.
   virtual float weight(float t) const = 0;
 };
+
+// Names for scripts and the editor, in enum order (lower case).
+inline constexpr std::array<const char*, 2> kBrushShapeNames{"sphere", "cube"};
+inline constexpr std::array<const char*, 3> kFalloffNames{"constant", "cosine", "linear"};
+std::optional<BrushShape> brushShapeByName(std::string_view name);
+std::optional<Falloff> falloffByName(std::string_view name);
 
 const BrushShapeFn& brushShape(BrushShape s);
 const FalloffFn& falloff(Falloff f);

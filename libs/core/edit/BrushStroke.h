@@ -33,8 +33,7 @@ struct BrushStroke {
   uint32_t seed = 1;                        // Noise
 };
 
-// The stroke of a named brush (the table in BrushPresets.cpp): "sphere-full", "sphere-smooth",
-// "cube", "drill", "smooth", "flatten", "noise". Unknown names: nullopt.
+// The stroke of a named brush (a row of the table in BrushPresets.cpp). Unknown names: nullopt.
 std::optional<BrushStroke> brushPreset(std::string_view name);
 std::optional<Operation> operationByName(std::string_view name);
 // How an undo history names a stroke of the operation: "sculpt" (add, subtract), "paint", "smooth", ...
