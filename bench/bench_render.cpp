@@ -23,9 +23,9 @@
 #include "core/scene/Placement.h"
 #include "core/util/Random.h"
 #include "core/voxel/generators/Generator.h"
-#include "render/OffscreenTarget.h"
 #include "render/Renderer.h"
-#include "render/VulkanContext.h"
+#include "render/vk/OffscreenTarget.h"
+#include "render/vk/VulkanContext.h"
 
 namespace {
 

@@ -20,7 +20,7 @@ mutation "skip the erase" libs/core/scene/Placement.cpp \
 mutation "skip undo's restore" libs/core/edit/UndoStack.cpp \
   'written = unite(written, restore(world, s.pieces[i].box, s.pieces[i].before));' \
   'written = unite(written, s.pieces[i].box);' oe_core_tests 'Undo.*:Brush.*'
-mutation "leak a buffer" libs/render/GpuResources.cpp \
+mutation "leak a buffer" libs/render/vk/GpuResources.cpp \
   'if (b.buffer) vkDestroyBuffer(ctx.device(), b.buffer, nullptr);' '(void)0;' oe_render_tests 'RenderLifetime.*'
 mutation "drop a sync in save" libs/core/io/SceneFile.cpp \
   'if (!exec(db.get(), "BEGIN IMMEDIATE", &err))' 'if (!exec(db.get(), "PRAGMA synchronous = OFF; BEGIN IMMEDIATE", &err))' \

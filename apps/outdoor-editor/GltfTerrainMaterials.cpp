@@ -1,7 +1,7 @@
 #include "GltfTerrainMaterials.h"
 
 #include "core/voxel/Materials.h"
-#include "render/TerrainTextures.h"
+#include "render/scene/TerrainTextures.h"
 
 namespace oe {
 

@@ -29,7 +29,7 @@ foreach(src IN LISTS OE_SHADER_SOURCES)
 endforeach()
 add_custom_target(oe_shaders DEPENDS ${OE_SHADER_OUTPUTS})
 
-file(GLOB OE_RENDER_SOURCES CONFIGURE_DEPENDS *.cpp)
+file(GLOB OE_RENDER_SOURCES CONFIGURE_DEPENDS *.cpp vk/*.cpp scene/*.cpp passes/*.cpp)
 add_library(oe_render STATIC ${OE_RENDER_SOURCES})
 add_dependencies(oe_render oe_shaders)
 target_include_directories(oe_render PUBLIC ${CMAKE_SOURCE_DIR}/libs PRIVATE ${OE_SHADER_OUT})

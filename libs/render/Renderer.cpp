@@ -12,10 +12,10 @@
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 
-#include "render/FrameUniforms.h"
-#include "render/Pipelines.h"
-#include "render/TerrainTextures.h"
-#include "render/VkCheck.h"
+#include "render/passes/FrameUniforms.h"
+#include "render/scene/TerrainTextures.h"
+#include "render/vk/Pipelines.h"
+#include "render/vk/VkCheck.h"
 
 namespace oe::render {
 namespace {

@@ -16,11 +16,11 @@
 #include "core/pick/Frustum.h"
 #include "core/scene/InstanceSet.h"
 #include "core/scene/ModelLibrary.h"
-#include "render/ComputeRaster.h"
-#include "render/GpuModels.h"
-#include "render/GpuResources.h"
-#include "render/GpuTerrain.h"
-#include "render/RenderTarget.h"
+#include "render/passes/ComputeRaster.h"
+#include "render/scene/GpuModels.h"
+#include "render/scene/GpuTerrain.h"
+#include "render/vk/GpuResources.h"
+#include "render/vk/RenderTarget.h"
 
 namespace oe::render {
 

@@ -8,9 +8,9 @@
 
 #include "DefaultScene.h"
 #include "ImageChecks.h"
-#include "render/OffscreenTarget.h"
 #include "render/Renderer.h"
-#include "render/VulkanContext.h"
+#include "render/vk/OffscreenTarget.h"
+#include "render/vk/VulkanContext.h"
 
 namespace oe {
 namespace {

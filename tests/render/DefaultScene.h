@@ -6,7 +6,7 @@
 
 #include "core/mesh/TerrainMesh.h"
 #include "core/pick/Camera.h"
-#include "render/VulkanContext.h"
+#include "render/vk/VulkanContext.h"
 
 namespace oe::test {
 

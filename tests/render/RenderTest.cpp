@@ -12,10 +12,10 @@
 #include "ImageChecks.h"
 #include "core/mesh/MarchingCubes.h"
 #include "core/voxel/generators/Generator.h"
-#include "render/GpuResources.h"
-#include "render/OffscreenTarget.h"
 #include "render/Renderer.h"
-#include "render/VulkanContext.h"
+#include "render/vk/GpuResources.h"
+#include "render/vk/OffscreenTarget.h"
+#include "render/vk/VulkanContext.h"
 
 namespace oe {
 namespace {

@@ -11,8 +11,8 @@
 #include "core/mesh/MarchingCubes.h"
 #include "core/voxel/generators/Generator.h"
 #include "render/Renderer.h"
-#include "render/SwapchainTarget.h"
-#include "render/VulkanContext.h"
+#include "render/vk/SwapchainTarget.h"
+#include "render/vk/VulkanContext.h"
 
 namespace oe {
 namespace {

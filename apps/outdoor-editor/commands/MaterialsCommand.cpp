@@ -4,7 +4,7 @@
 
 #include "commands/Command.h"
 #include "core/io/Png.h"
-#include "render/TerrainTextures.h"
+#include "render/scene/TerrainTextures.h"
 
 namespace oe::cli {
 

@@ -13,9 +13,9 @@
 #include "core/io/Png.h"
 #include "core/mesh/MarchingCubes.h"
 #include "core/voxel/generators/Generator.h"
-#include "render/OffscreenTarget.h"
 #include "render/Renderer.h"
-#include "render/VulkanContext.h"
+#include "render/vk/OffscreenTarget.h"
+#include "render/vk/VulkanContext.h"
 
 namespace oe::cli {
 

@@ -27,11 +27,11 @@
 #include "editor/ImGuiLayer.h"
 #include "editor/InputScript.h"
 #include "editor/Settings.h"
-#include "render/GpuResources.h"
 #include "render/Renderer.h"
-#include "render/SwapchainTarget.h"
-#include "render/TerrainTextures.h"
-#include "render/VulkanContext.h"
+#include "render/scene/TerrainTextures.h"
+#include "render/vk/GpuResources.h"
+#include "render/vk/SwapchainTarget.h"
+#include "render/vk/VulkanContext.h"
 
 namespace oe::editor {
 namespace {

@@ -10,7 +10,7 @@
 #include <vulkan/vulkan.h>
 
 #include "core/io/Png.h"
-#include "render/VulkanContext.h"
+#include "render/vk/VulkanContext.h"
 
 struct GLFWwindow;
 

@@ -1,10 +1,10 @@
-#include "render/ComputeRaster.h"
+#include "render/passes/ComputeRaster.h"
 
 #include <algorithm>
 #include <cstring>
 
-#include "render/Pipelines.h"
-#include "render/VkCheck.h"
+#include "render/vk/Pipelines.h"
+#include "render/vk/VkCheck.h"
 
 namespace oe::render {
 namespace {

@@ -1,8 +1,8 @@
 #pragma once
 // A headless render target: sRGB colour images (one per frame slot) that can be read back to pixels.
 #include "core/io/Png.h"
-#include "render/GpuResources.h"
-#include "render/RenderTarget.h"
+#include "render/vk/GpuResources.h"
+#include "render/vk/RenderTarget.h"
 
 namespace oe::render {
 

@@ -1,8 +1,8 @@
-#include "render/SwapchainTarget.h"
+#include "render/vk/SwapchainTarget.h"
 
 #include <algorithm>
 
-#include "render/VkCheck.h"
+#include "render/vk/VkCheck.h"
 
 namespace oe::render {
 

@@ -13,8 +13,8 @@
 
 #include <glm/vec4.hpp>
 
-#include "render/GpuModels.h"
-#include "render/GpuResources.h"
+#include "render/scene/GpuModels.h"
+#include "render/vk/GpuResources.h"
 
 namespace oe::render {
 

@@ -2,7 +2,7 @@
 // the impostor views and the palette thumbnails.
 #include <cstring>
 
-#include "render/GpuModels.h"
+#include "render/scene/GpuModels.h"
 
 namespace oe::render {
 

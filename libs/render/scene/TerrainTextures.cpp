@@ -1,4 +1,4 @@
-#include "render/TerrainTextures.h"
+#include "render/scene/TerrainTextures.h"
 
 #include <algorithm>
 #include <array>

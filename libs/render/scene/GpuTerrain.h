@@ -9,7 +9,7 @@
 
 #include "core/mesh/MeshLod.h"
 #include "core/mesh/TerrainMesh.h"
-#include "render/GpuResources.h"
+#include "render/vk/GpuResources.h"
 
 namespace oe::render {
 

@@ -13,7 +13,7 @@
 #include "core/scene/Catalog.h"
 #include "core/scene/InstanceSet.h"
 #include "core/scene/ModelLibrary.h"
-#include "render/GpuResources.h"
+#include "render/vk/GpuResources.h"
 
 namespace oe::render {
 

@@ -1,4 +1,4 @@
-#include "render/VkCheck.h"
+#include "render/vk/VkCheck.h"
 
 namespace oe::vk {
 

@@ -2,7 +2,7 @@
 // Buffers and images with their memory, and the few barriers the renderer needs.
 #include <vulkan/vulkan.h>
 
-#include "render/VulkanContext.h"
+#include "render/vk/VulkanContext.h"
 
 namespace oe::vk {
 

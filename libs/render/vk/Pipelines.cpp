@@ -1,8 +1,8 @@
-#include "render/Pipelines.h"
+#include "render/vk/Pipelines.h"
 
 #include <vector>
 
-#include "render/VkCheck.h"
+#include "render/vk/VkCheck.h"
 
 namespace oe::vk {
 

@@ -1,9 +1,9 @@
-#include "render/VulkanContext.h"
+#include "render/vk/VulkanContext.h"
 
 #include <cstdlib>
 #include <cstring>
 
-#include "render/VkCheck.h"
+#include "render/vk/VkCheck.h"
 
 namespace oe::vk {
 namespace {

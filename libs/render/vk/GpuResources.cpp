@@ -1,8 +1,8 @@
-#include "render/GpuResources.h"
+#include "render/vk/GpuResources.h"
 
 #include <optional>
 
-#include "render/VkCheck.h"
+#include "render/vk/VkCheck.h"
 
 namespace oe::vk {
 

@@ -1,4 +1,4 @@
-#include "render/OffscreenTarget.h"
+#include "render/vk/OffscreenTarget.h"
 
 #include <cstring>
 #include <stdexcept>

@@ -8,7 +8,7 @@
 #include <glm/ext/matrix_transform.hpp>
 #include <glm/geometric.hpp>
 
-#include "render/GpuModels.h"
+#include "render/scene/GpuModels.h"
 
 namespace oe::render {
 namespace {

@@ -3,8 +3,8 @@
 // app), so this library needs no window system headers. Recreate it when acquire() returns false.
 #include <vector>
 
-#include "render/RenderTarget.h"
-#include "render/VulkanContext.h"
+#include "render/vk/RenderTarget.h"
+#include "render/vk/VulkanContext.h"
 
 namespace oe::render {
 

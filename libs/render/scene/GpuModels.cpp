@@ -1,4 +1,4 @@
-#include "render/GpuModels.h"
+#include "render/scene/GpuModels.h"
 
 #include <algorithm>
 #include <cmath>
@@ -12,8 +12,8 @@
 #include "core/io/ModelImport.h"
 #include "core/scene/ModelLod.h"
 #include "core/scene/kit/KitTextures.h"
-#include "render/Pipelines.h"
-#include "render/VkCheck.h"
+#include "render/vk/Pipelines.h"
+#include "render/vk/VkCheck.h"
 
 namespace oe::render {
 namespace {

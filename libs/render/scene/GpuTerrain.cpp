@@ -1,4 +1,4 @@
-#include "render/GpuTerrain.h"
+#include "render/scene/GpuTerrain.h"
 
 #include <algorithm>
 #include <cmath>
