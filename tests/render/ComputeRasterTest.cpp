@@ -2,7 +2,6 @@
 // validation on): the same picture from far, from the ground (triangles cut by the near plane and
 // large ones drawn as tiles) and with the brush ring; differences only along edges.
 #include <cstdio>
-#include <cstdlib>
 
 #include <gtest/gtest.h>
 
@@ -149,18 +148,13 @@ TEST_F(ComputeRaster, GpuSettingsDrawTheSamePicture) {
 TEST_F(ComputeRaster, BothDepthPathsDrawTheSamePicture) {
   // Depth and id in one 64-bit atomicMin, or a depth pass and then an id pass: of the fragments at
   // a pixel's nearest depth (two triangles meeting on a pixel centre), both keep the least id.
-  // Each path on a context of its own, whatever this run's environment asks for (the ctest entry
-  // without 64-bit atomics sets OE_NO_ATOMIC64 for the whole program).
+  // Each path on a context of its own, whatever this run's contexts use (the ctest entry without
+  // 64-bit atomics turns them off for the whole program).
   render::FrameParams p;
   p.camera = nearTheGround();
   std::unique_ptr<vk::VulkanContext> own = std::move(ctx_);
-  bool wasSet = std::getenv("OE_NO_ATOMIC64") != nullptr;
   auto renderOn = [&](bool atomics) {
-    if (atomics)
-      unsetenv("OE_NO_ATOMIC64");
-    else
-      setenv("OE_NO_ATOMIC64", "1", 1);
-    ctx_ = test::makeValidatedContext();
+    ctx_ = test::makeValidatedContext(atomics);
     EXPECT_TRUE(ctx_);
     if (!ctx_) return Image8{};
     EXPECT_EQ(ctx_->bufferInt64Atomics(), atomics) << "the device must offer 64-bit buffer atomics";
@@ -169,10 +163,6 @@ TEST_F(ComputeRaster, BothDepthPathsDrawTheSamePicture) {
     return im;
   };
   Image8 oneWord = renderOn(true), twoPasses = renderOn(false);
-  if (wasSet)
-    setenv("OE_NO_ATOMIC64", "1", 1);
-  else
-    unsetenv("OE_NO_ATOMIC64");
   ctx_ = std::move(own);
   ASSERT_FALSE(oneWord.pixels.empty());
   EXPECT_EQ(test::fractionDiffering(oneWord, twoPasses, 0), 0.0);

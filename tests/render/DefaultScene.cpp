@@ -33,9 +33,16 @@ Camera DefaultScene::overview(float aspect) const {
                         {c.x + 0.05f * size.x, lo.y + 0.22f * size.y, c.z - 0.05f * size.z}, 60.0f, aspect);
 }
 
+bool gInt64Atomics = true;
+
 std::unique_ptr<vk::VulkanContext> makeValidatedContext() {
+  return makeValidatedContext(gInt64Atomics);
+}
+
+std::unique_ptr<vk::VulkanContext> makeValidatedContext(bool int64Atomics) {
   vk::ContextOptions o;
   o.validation = true;
+  o.int64Atomics = int64Atomics;
   auto c = vk::VulkanContext::create(o);
   if (!c) ADD_FAILURE() << c.error();
   return c ? std::move(c.value()) : nullptr;

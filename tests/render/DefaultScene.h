@@ -21,8 +21,13 @@ struct DefaultScene {
 };
 const DefaultScene& defaultScene();
 
-// A context with the validation layer on (a test failure when there is none).
+// Whether the test program's contexts use 64-bit buffer atomics (--no-int64-atomics turns them
+// off: the compute rasteriser's other depth path).
+extern bool gInt64Atomics;
+// A context with the validation layer on (a test failure when there is none); 64-bit atomics as
+// gInt64Atomics says.
 std::unique_ptr<vk::VulkanContext> makeValidatedContext();
+std::unique_ptr<vk::VulkanContext> makeValidatedContext(bool int64Atomics);
 // Destroys the context; any validation message, leaked objects included, fails the test.
 void releaseExpectingNoValidationMessages(std::unique_ptr<vk::VulkanContext>& ctx);
 

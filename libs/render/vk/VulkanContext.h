@@ -34,6 +34,9 @@ struct ContextOptions {
   bool validation = false;                      // enable VK_LAYER_KHRONOS_validation
   std::vector<const char*> instanceExtensions;  // e.g. from glfwGetRequiredInstanceExtensions
   bool swapchain = false;                       // enable VK_KHR_swapchain on the device
+  // Use 64-bit buffer atomics where the device has them; off, the compute rasteriser takes its
+  // other path (a depth pass and an id pass), as on devices without them.
+  bool int64Atomics = true;
 };
 
 class VulkanContext {
@@ -60,7 +63,7 @@ class VulkanContext {
   // compute shaders (its tile pass steps a subgroup through rows together).
   bool computeRasterSupported() const { return bufferDeviceAddress_ && subgroupArithmetic_; }
   // 64-bit integer atomics on storage buffers are on (the compute rasteriser keeps depth and
-  // fragment id in one word). OE_NO_ATOMIC64 in the environment turns them off.
+  // fragment id in one word). ContextOptions::int64Atomics turns them off.
   bool bufferInt64Atomics() const { return atomic64_; }
 
   // A memory type index with all of `flags` among `typeBits`; throws if there is none.
@@ -75,6 +78,10 @@ class VulkanContext {
 
  private:
   VulkanContext() = default;
+  // The steps of create(); each returns an error message, empty on success.
+  std::string createInstance(const ContextOptions& options);
+  std::string pickPhysicalDevice();
+  std::string createDevice(const ContextOptions& options);
   static VKAPI_ATTR VkBool32 VKAPI_CALL onMessage(VkDebugUtilsMessageSeverityFlagBitsEXT,
                                                   VkDebugUtilsMessageTypeFlagsEXT,
                                                   const VkDebugUtilsMessengerCallbackDataEXT*, void*);
