@@ -1,5 +1,6 @@
 # oe_render: Vulkan rendering of what oe_core holds. It reads meshes; it never edits the scene.
 find_package(Vulkan REQUIRED COMPONENTS glslc)
+find_package(meshoptimizer REQUIRED)
 
 set(OE_SHADER_DIR ${CMAKE_CURRENT_SOURCE_DIR}/shaders)
 set(OE_SHADER_OUT ${CMAKE_CURRENT_BINARY_DIR}/shaders)
@@ -33,6 +34,6 @@ file(GLOB OE_RENDER_SOURCES CONFIGURE_DEPENDS *.cpp vk/*.cpp scene/*.cpp passes/
 add_library(oe_render STATIC ${OE_RENDER_SOURCES})
 add_dependencies(oe_render oe_shaders)
 target_include_directories(oe_render PUBLIC ${CMAKE_SOURCE_DIR}/libs PRIVATE ${OE_SHADER_OUT})
-target_link_libraries(oe_render PUBLIC oe_core Vulkan::Vulkan PRIVATE oe_warnings TBB::tbb)
+target_link_libraries(oe_render PUBLIC oe_core Vulkan::Vulkan PRIVATE oe_warnings TBB::tbb meshoptimizer::meshoptimizer)
 # Vulkan structs are initialised as {VK_STRUCTURE_TYPE_...}: the remaining members are zero on purpose.
 target_compile_options(oe_render PRIVATE -Wno-missing-field-initializers)

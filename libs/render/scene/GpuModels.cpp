@@ -12,6 +12,7 @@
 #include "core/io/ModelImport.h"
 #include "core/scene/ModelLod.h"
 #include "core/scene/kit/KitTextures.h"
+#include "render/scene/ClusterBounds.h"
 #include "render/vk/Pipelines.h"
 #include "render/vk/VkCheck.h"
 
@@ -189,6 +190,14 @@ uint32_t GpuModels::uploadTexture(const Image8& image) {
   return layer;
 }
 
+static_assert(kClusterTriangles <= 512, "meshopt_computeClusterBounds takes at most 512 triangles");
+
+bool GpuModels::needsUpload(const Catalog& catalog, const std::set<uint32_t>& wanted) const {
+  for (uint32_t t : wanted)
+    if (t < catalog.size() && (t >= types_.size() || (!types_[t].uploaded && !types_[t].failed))) return true;
+  return false;
+}
+
 bool GpuModels::uploadTypes(ModelLibrary& lib, const std::set<uint32_t>& wanted) {
   const Catalog& catalog = lib.catalog();
   if (types_.size() < catalog.size()) types_.resize(catalog.size());
@@ -274,17 +283,12 @@ std::vector<glm::vec4> GpuModels::clusterSpheres() {
   std::vector<glm::vec4> spheres;
   auto add = [&](GpuPart& p) {
     p.firstCluster = uint32_t(spheres.size());
+    const float* positions = &cpuVertices_[size_t(p.vertexOffset)].position.x;
+    size_t vertexCount = cpuVertices_.size() - size_t(p.vertexOffset);
     for (uint32_t first = 0; first < p.indexCount; first += 3 * kClusterTriangles) {
-      uint32_t end = std::min(p.indexCount, first + 3 * kClusterTriangles);
-      auto at = [&](uint32_t i) {
-        return cpuVertices_[size_t(p.vertexOffset) + cpuIndices_[p.firstIndex + i]].position;
-      };
-      glm::vec3 lo = at(first), hi = lo;
-      for (uint32_t i = first; i < end; ++i) lo = glm::min(lo, at(i)), hi = glm::max(hi, at(i));
-      glm::vec3 centre = 0.5f * (lo + hi);
-      float radius = 0.0f;
-      for (uint32_t i = first; i < end; ++i) radius = std::max(radius, glm::distance(centre, at(i)));
-      spheres.emplace_back(centre, radius * 1.001f + 1e-4f);  // against rounding in the shader
+      uint32_t count = std::min(p.indexCount - first, 3 * kClusterTriangles);
+      spheres.push_back(boundingSphere(cpuIndices_.data() + p.firstIndex + first, count, positions,
+                                       vertexCount, sizeof(ModelGpuVertex)));
     }
   };
   for (GpuModelType& g : types_) {

@@ -97,6 +97,9 @@ class GpuModels {
   // Uploads the models of the types in `types` that are not on the GPU yet (capturing impostors
   // for trees). Types whose model fails to load stay empty. Returns true if anything was added.
   bool uploadTypes(ModelLibrary& library, const std::set<uint32_t>& types);
+  // Whether uploadTypes would add any of `types` (it then replaces buffers and writes images that
+  // frames in flight read).
+  bool needsUpload(const Catalog& catalog, const std::set<uint32_t>& types) const;
   // Rebuilds the instance cells of the given types from the set.
   void updateInstances(const InstanceSet& set, const Catalog& catalog, const std::set<uint32_t>& types);
   void clearInstances();

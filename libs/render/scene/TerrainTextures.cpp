@@ -67,10 +67,60 @@ Rgb scale(Rgb a, float s) {
   return {a.r * s, a.g * s, a.b * s};
 }
 
-// Linear albedo and blend height of material m at tile coordinates (u, v).
-void shade(MaterialId m, float u, float v, Rgb* c, float* h) {
-  uint32_t s = 1000u + m * 97u;
-  float n1 = fbm(u, v, 4, 5, s), n2 = fbm(u, v, 16, 3, s + 1), n3 = fbm(u, v, 64, 2, s + 2);
+// The material's noise at (u, v): seed, then coarse, medium and fine octaves.
+struct MaterialNoise {
+  uint32_t s;
+  float n1, n2, n3;
+};
+
+// Linear albedo and blend height of the stony materials; false for the others.
+bool shadeStone(MaterialId m, float u, float v, const MaterialNoise& n, Rgb* c, float* h) {
+  const uint32_t s = n.s;
+  const float n1 = n.n1, n2 = n.n2, n3 = n.n3;
+  switch (Material(m)) {
+    case Material::Rock: {
+      float cracks = std::pow(1.0f - std::fabs(fbm(u, v, 8, 4, s + 4)), 8.0f);
+      *c = scale(mix({0.22f, 0.21f, 0.20f}, {0.38f, 0.36f, 0.33f}, 0.5f + 0.5f * n1),
+                 (0.85f + 0.2f * n2) * (1.0f - 0.3f * cracks));
+      *h = 0.7f + 0.3f * n1 - 0.4f * cracks;
+      break;
+    }
+    case Material::Gravel:
+    case Material::Pebbles: {
+      int freq = m == id(Material::Gravel) ? 48 : 20;
+      float d = cells(u, v, freq, s + 5);
+      float stone = std::clamp(1.6f - 2.2f * d, 0.0f, 1.0f);
+      Rgb base = m == id(Material::Gravel) ? Rgb{0.28f, 0.26f, 0.24f} : Rgb{0.40f, 0.38f, 0.35f};
+      *c = scale(mix({0.10f, 0.09f, 0.08f}, base, stone), 0.85f + 0.3f * n3);
+      *h = 0.3f + 0.6f * stone;
+      break;
+    }
+    case Material::Sandstone: {
+      float bands = std::sin((v + 0.08f * n1) * 6.2831853f * 10.0f);
+      *c = scale({0.55f, 0.38f, 0.22f}, 0.88f + 0.08f * bands + 0.08f * n3);
+      *h = 0.6f + 0.2f * bands;
+      break;
+    }
+    case Material::Granite: {
+      float speck = n3 > 0.35f ? 0.5f : n3 < -0.4f ? 1.4f : 1.0f;
+      *c = scale(mix({0.36f, 0.33f, 0.32f}, {0.46f, 0.38f, 0.36f}, 0.5f + 0.5f * n2), speck);
+      *h = 0.7f + 0.2f * n1;
+      break;
+    }
+    case Material::Basalt:
+      *c = scale({0.07f, 0.07f, 0.075f}, 0.85f + 0.25f * n2);
+      *h = 0.7f + 0.2f * n1;
+      break;
+    default:
+      return false;
+  }
+  return true;
+}
+
+// Linear albedo and blend height of the soft materials (and of unknown ones: magenta).
+void shadeGround(MaterialId m, float u, float v, const MaterialNoise& n, Rgb* c, float* h) {
+  const uint32_t s = n.s;
+  const float n1 = n.n1, n2 = n.n2, n3 = n.n3;
   switch (Material(m)) {
     case Material::Grass: {
       float blades = fbm(u * 0.25f, v, 64, 2, s + 3);
@@ -87,13 +137,6 @@ void shade(MaterialId m, float u, float v, Rgb* c, float* h) {
       *c = scale(mix({0.17f, 0.11f, 0.06f}, {0.26f, 0.18f, 0.10f}, 0.5f + 0.5f * n1), 0.85f + 0.25f * n3);
       *h = 0.35f + 0.2f * n2;
       break;
-    case Material::Rock: {
-      float cracks = std::pow(1.0f - std::fabs(fbm(u, v, 8, 4, s + 4)), 8.0f);
-      *c = scale(mix({0.22f, 0.21f, 0.20f}, {0.38f, 0.36f, 0.33f}, 0.5f + 0.5f * n1),
-                 (0.85f + 0.2f * n2) * (1.0f - 0.3f * cracks));
-      *h = 0.7f + 0.3f * n1 - 0.4f * cracks;
-      break;
-    }
     case Material::Sand: {
       float ripples = std::sin((v + 0.05f * n1) * 6.2831853f * 24.0f);
       *c = scale({0.62f, 0.52f, 0.33f}, 0.92f + 0.05f * ripples + 0.06f * n3);
@@ -108,16 +151,6 @@ void shade(MaterialId m, float u, float v, Rgb* c, float* h) {
       *c = scale({0.09f, 0.16f, 0.04f}, 0.8f + 0.3f * n2 + 0.1f * n3);
       *h = 0.55f + 0.2f * n2;
       break;
-    case Material::Gravel:
-    case Material::Pebbles: {
-      int freq = m == id(Material::Gravel) ? 48 : 20;
-      float d = cells(u, v, freq, s + 5);
-      float stone = std::clamp(1.6f - 2.2f * d, 0.0f, 1.0f);
-      Rgb base = m == id(Material::Gravel) ? Rgb{0.28f, 0.26f, 0.24f} : Rgb{0.40f, 0.38f, 0.35f};
-      *c = scale(mix({0.10f, 0.09f, 0.08f}, base, stone), 0.85f + 0.3f * n3);
-      *h = 0.3f + 0.6f * stone;
-      break;
-    }
     case Material::Mud:
       *c = scale({0.13f, 0.09f, 0.06f}, 0.85f + 0.2f * n1 + 0.1f * n3);
       *h = 0.2f + 0.1f * n1;
@@ -126,18 +159,6 @@ void shade(MaterialId m, float u, float v, Rgb* c, float* h) {
       *c = scale({0.45f, 0.23f, 0.14f}, 0.9f + 0.15f * n1 + 0.05f * n3);
       *h = 0.4f + 0.1f * n2;
       break;
-    case Material::Sandstone: {
-      float bands = std::sin((v + 0.08f * n1) * 6.2831853f * 10.0f);
-      *c = scale({0.55f, 0.38f, 0.22f}, 0.88f + 0.08f * bands + 0.08f * n3);
-      *h = 0.6f + 0.2f * bands;
-      break;
-    }
-    case Material::Granite: {
-      float speck = n3 > 0.35f ? 0.5f : n3 < -0.4f ? 1.4f : 1.0f;
-      *c = scale(mix({0.36f, 0.33f, 0.32f}, {0.46f, 0.38f, 0.36f}, 0.5f + 0.5f * n2), speck);
-      *h = 0.7f + 0.2f * n1;
-      break;
-    }
     case Material::ForestFloor: {
       float leaf = cells(u, v, 24, s + 6);
       *c = scale(mix({0.14f, 0.09f, 0.04f}, {0.24f, 0.20f, 0.08f}, std::clamp(leaf * 1.5f, 0.0f, 1.0f)),
@@ -149,14 +170,17 @@ void shade(MaterialId m, float u, float v, Rgb* c, float* h) {
       *c = scale({0.52f, 0.68f, 0.82f}, 0.9f + 0.1f * n1 + 0.05f * n3);
       *h = 0.5f;
       break;
-    case Material::Basalt:
-      *c = scale({0.07f, 0.07f, 0.075f}, 0.85f + 0.25f * n2);
-      *h = 0.7f + 0.2f * n1;
-      break;
     default:
       *c = {0.5f, 0.0f, 0.5f};
       *h = 0.5f;
   }
+}
+
+// Linear albedo and blend height of material m at tile coordinates (u, v).
+void shade(MaterialId m, float u, float v, Rgb* c, float* h) {
+  uint32_t s = 1000u + m * 97u;
+  MaterialNoise n{s, fbm(u, v, 4, 5, s), fbm(u, v, 16, 3, s + 1), fbm(u, v, 64, 2, s + 2)};
+  if (!shadeStone(m, u, v, n, c, h)) shadeGround(m, u, v, n, c, h);
 }
 
 uint8_t toSrgb8(float linear) {
