@@ -72,10 +72,11 @@ Scene& scene() {
     if (gLod[0] > 0) o.detailDistance = gLod[0];
     if (gLod[1] > 0) o.impostorDistance = gLod[1];
     if (gLod[2] > 0) o.grassDistance = gLod[2];
-    if (gRaster >= 0) o.computeRaster = gRaster == 1 && sc.ctx->computeRasterSupported();
-    if (!o.computeRaster && !gMsaa && sc.ctx->properties().deviceType != VK_PHYSICAL_DEVICE_TYPE_CPU)
+    bool compute = gRaster == 1 && sc.ctx->computeRasterSupported();
+    o.raster = compute ? oe::render::RasterPath::Compute : oe::render::RasterPath::Pipeline;
+    if (!compute && !gMsaa && sc.ctx->properties().deviceType != VK_PHYSICAL_DEVICE_TYPE_CPU)
       o.msaa = oe::render::RendererOptions{}.msaa;  // the pipeline's GPU default
-    if (o.computeRaster) o.msaa = VK_SAMPLE_COUNT_1_BIT;
+    if (compute) o.msaa = VK_SAMPLE_COUNT_1_BIT;
     if (gScale > 0) o.computeScale = uint32_t(gScale);
     if (gShade >= 0) o.computeShadeInResolve = gShade == 1;
     if (gSmooth >= 0) o.computeSmoothEdges = gSmooth != 0;
@@ -92,16 +93,16 @@ Scene& scene() {
     }
     std::printf("levels: full mesh to %.0f m, simplified to %.0f m, grass to %.0f m\n", o.detailDistance,
                 o.impostorDistance, o.grassDistance);
-    std::printf("options: %s, %s sampling\n",
-                o.computeRaster ? ("compute rasteriser, " + std::to_string(o.computeScale) + "x" +
-                                   std::to_string(o.computeScale) + " samples a pixel, shading " +
-                                   (o.computeShadeInResolve ? "in the resolve, " : "in its own pass, ") +
-                                   (o.computeScale == 1 && o.computeSmoothEdges ? "edges smoothed, " : "") +
-                                   (sc.ctx->bufferInt64Atomics() ? "one depth pass (64-bit atomics)"
-                                                                 : "depth and id passes"))
-                                      .c_str()
-                                : ("graphics pipeline, " + std::to_string(int(o.msaa)) + "x MSAA").c_str(),
-                o.cheapSampling ? "cheap" : "full tri-planar");
+    std::printf(
+        "options: %s, %s sampling\n",
+        compute ? ("compute rasteriser, " + std::to_string(o.computeScale) + "x" +
+                   std::to_string(o.computeScale) + " samples a pixel, shading " +
+                   (o.computeShadeInResolve ? "in the resolve, " : "in its own pass, ") +
+                   (o.computeScale == 1 && o.computeSmoothEdges ? "edges smoothed, " : "") +
+                   (sc.ctx->bufferInt64Atomics() ? "one depth pass (64-bit atomics)" : "depth and id passes"))
+                      .c_str()
+                : ("graphics pipeline, " + std::to_string(int(o.msaa)) + "x MSAA").c_str(),
+        o.cheapSampling ? "cheap" : "full tri-planar");
     sc.renderer = std::make_unique<oe::render::Renderer>(*sc.ctx, o);
     if (oe::render::ComputeRaster* r = sc.renderer->computeRaster())
       r->tune(uint32_t(std::max(gSmall, 0)), uint32_t(std::max(gBigGroups, 0)), uint32_t(std::max(gRows, 0)));

@@ -211,6 +211,16 @@ TEST_F(Cli, RenderThroughTheComputeRasteriserGivesTheSamePicture) {
   expectOneLineError(run("render --out " + path("k3.png") + " --raster software"), "--raster");
 }
 
+TEST_F(Cli, RenderWithRasterAutoTimesBothPathsAndSaysWhichItChose) {
+  ASSERT_EQ(run("new " + path("a.oevox") + " --preset hills --size 64,64,64").code, 0);
+  Result r = run("render " + path("a.oevox") + " --out " + path("a.png") +
+                 " --size 64x36 --validation --raster auto");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("raster: auto chose "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(" ms, compute "), std::string::npos) << r.out;
+  EXPECT_TRUE(oe::readPng(path("a.png")));
+}
+
 TEST_F(Cli, RenderRejectsBadParameters) {
   std::string out = " --out " + path("bad.png");
   expectOneLineError(run("render" + out + " --size 0x10"), "--size");

@@ -30,7 +30,7 @@ class ComputeRaster : public ::testing::Test {
   Image8 render(const render::FrameParams& p, bool compute, uint32_t scale = 2, bool shadeInResolve = false,
                 bool smoothEdges = true, bool gpuSettings = false) {
     render::RendererOptions o = render::RendererOptions::forDevice(*ctx_);
-    o.computeRaster = compute;
+    o.raster = compute ? render::RasterPath::Compute : render::RasterPath::Pipeline;
     o.computeScale = scale;
     o.computeShadeInResolve = shadeInResolve;
     o.computeSmoothEdges = smoothEdges;

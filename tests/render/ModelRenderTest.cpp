@@ -84,8 +84,8 @@ class ModelRender : public ::testing::TestWithParam<bool> {
   Image8 render(const Camera& cam, bool withInstances, render::FrameStats* stats = nullptr,
                 render::ComputeRaster::WorkCounts* work = nullptr) {
     render::RendererOptions o = render::RendererOptions::forDevice(*ctx_);
-    o.computeRaster = GetParam();
-    if (o.computeRaster) o.msaa = VK_SAMPLE_COUNT_1_BIT;
+    o.raster = GetParam() ? render::RasterPath::Compute : render::RasterPath::Pipeline;
+    if (GetParam()) o.msaa = VK_SAMPLE_COUNT_1_BIT;
     render::Renderer r(*ctx_, o);
     r.updateChunks(*scene_.world, *mesh_, changed_);
     ModelLibrary lib(scene_.catalog, {});

@@ -45,9 +45,9 @@ TEST_P(Swapchain, PresentsFramesAndSurvivesAResize) {
   {
     render::RendererOptions ro;
     ro.targetFormat = render::SwapchainTarget::chooseFormat(*ctx.value(), surface);
-    ro.computeRaster = GetParam();
-    if (ro.computeRaster) ro.msaa = VK_SAMPLE_COUNT_1_BIT;
-    ASSERT_TRUE(!ro.computeRaster || ctx.value()->computeRasterSupported());
+    ro.raster = GetParam() ? render::RasterPath::Compute : render::RasterPath::Pipeline;
+    if (GetParam()) ro.msaa = VK_SAMPLE_COUNT_1_BIT;
+    ASSERT_TRUE(!GetParam() || ctx.value()->computeRasterSupported());
     render::Renderer renderer(*ctx.value(), ro);
     renderer.updateChunks(w, mesh, changed);
     render::SwapchainTarget target(*ctx.value(), surface, {320, 240}, true);

@@ -1,5 +1,6 @@
 // outdoor-editor render [SCENE] --out shot.png [--size WxH] [--camera EX,EY,EZ:TX,TY,TZ] [--fov DEG]
-//                       [--sun AZ,EL] [--brush X,Y,Z,R] [--no-shadows] [--validation]
+//                       [--sun AZ,EL] [--brush X,Y,Z,R] [--no-shadows] [--raster pipeline|compute|auto]
+//                       [--samples N] [--fast] [--validation]
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -13,6 +14,7 @@
 #include "core/io/Png.h"
 #include "core/mesh/MarchingCubes.h"
 #include "core/voxel/generators/Generator.h"
+#include "render/RasterChoice.h"
 #include "render/Renderer.h"
 #include "render/vk/OffscreenTarget.h"
 #include "render/vk/VulkanContext.h"
@@ -27,6 +29,15 @@ Camera defaultCamera(const World& w, float fov, float aspect) {
   return Camera::lookAt(eye, target, fov, aspect);
 }
 
+namespace {
+
+void printRasterChoice(const render::RasterTiming& t) {
+  std::printf("raster: auto chose %s (pipeline %.2f ms, compute %.2f ms)\n", render::rasterPathName(t.faster),
+              t.pipelineMs, t.computeMs);
+}
+
+}  // namespace
+
 Runner addRenderCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "render", "Render a scene (the default scene when none is given) to a PNG, without a display");
@@ -35,7 +46,7 @@ Runner addRenderCommand(CLI::App& app) {
     float fov = 60.0f;
     int samples = 2;
     bool noShadows = false, validation = false, fast = false;
-    std::string raster;
+    std::string raster = "pipeline";
   };
   auto o = std::make_shared<Opts>();
   cmd->add_option("SCENE", o->scene, "Scene file (.oevox); omitted: the built-in default scene");
@@ -49,11 +60,11 @@ Runner addRenderCommand(CLI::App& app) {
   cmd->add_option("--bookmark", o->bookmark, "Render from the scene's camera bookmark with this name");
   cmd->add_option("--brush", o->brush, "Draw the brush ring at X,Y,Z with radius R");
   cmd->add_flag("--no-shadows", o->noShadows, "Turn sun shadows off");
-  cmd->add_option(
-         "--raster", o->raster,
-         "Draw through the graphics 'pipeline' (4x MSAA) or the 'compute' rasteriser (2x2 supersampled); "
-         "default: pipeline, or as OE_RASTER says")
-      ->check(CLI::IsMember({"pipeline", "compute"}));
+  cmd->add_option("--raster", o->raster,
+                  "Draw through the graphics 'pipeline' (4x MSAA) or the 'compute' rasteriser (2x2 "
+                  "supersampled), or time both on this view and use the faster ('auto')")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"pipeline", "compute", "auto"}));
   cmd->add_option(
          "--samples", o->samples,
          "With --raster compute: samples a pixel along each axis, 1 to 4 (1: edges smoothed instead)")
@@ -128,17 +139,14 @@ Runner addRenderCommand(CLI::App& app) {
       render::RendererOptions ro =
           o->fast ? render::RendererOptions::forDevice(*ctx.value()) : render::RendererOptions{};
       if (!o->fast) ro.detailDistance = 60.0f, ro.impostorDistance = 160.0f, ro.grassDistance = 120.0f;
-      const char* env = std::getenv("OE_RASTER");
-      std::string raster = !o->raster.empty() ? o->raster : env ? env : "";
-      if (raster == "compute" || raster == "pipeline") {
-        if (raster == "compute" && !ctx.value()->computeRasterSupported())
-          throw UserError(
-              "this Vulkan device cannot run the compute rasteriser (it needs buffer device addresses and "
-              "subgroup arithmetic)");
-        ro.computeRaster = raster == "compute";
-        if (ro.computeRaster) ro.msaa = VK_SAMPLE_COUNT_1_BIT;
-      }
+      if (o->raster == "compute" && !ctx.value()->computeRasterSupported())
+        throw UserError(
+            "this Vulkan device cannot run the compute rasteriser (it needs buffer device addresses and "
+            "subgroup arithmetic)");
+      ro.raster = o->raster == "compute" ? render::RasterPath::Compute : render::RasterPath::Pipeline;
       ro.computeScale = uint32_t(o->samples);
+      // Speed only, not the picture: the device's measured compute tuning.
+      ro.computeSmallLimit = render::RendererOptions::forDevice(*ctx.value()).computeSmallLimit;
       render::Renderer renderer(*ctx.value(), ro);
       render::OffscreenTarget target(*ctx.value(), {uint32_t(size[0]), uint32_t(size[1])});
       renderer.updateChunks(*world, mesh, changed);
@@ -149,6 +157,7 @@ Runner addRenderCommand(CLI::App& app) {
         if (!library.model(t))
           std::fprintf(stderr, "outdoor-editor: warning: %s (its models are not drawn)\n",
                        library.error(t).c_str());
+      if (o->raster == "auto") printRasterChoice(render::chooseRasterPath(renderer, fp, target));
       auto t0 = std::chrono::steady_clock::now();
       renderer.render(fp, target);
       Image8 im = target.readPixels();

@@ -52,12 +52,7 @@ constexpr uint32_t kBindings = kBuffers + 1;  // and the output image (resolve.c
 // The tile list's header (BigTiles in shaders/raster.glsl): count, capacity, start, padding and
 // the work counts; the tiles follow.
 constexpr uint32_t kTileHeader = 48;
-constexpr uint32_t kKindTerrain = 0, kKindMesh = 1, kKindBillboard = 2;
 constexpr VkShaderStageFlags kStages = VK_SHADER_STAGE_COMPUTE_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
-
-glm::uvec2 split(VkDeviceAddress a) {
-  return {uint32_t(a & 0xFFFFFFFFu), uint32_t(a >> 32)};
-}
 
 void computeBarrier(VkCommandBuffer cmd, VkPipelineStageFlags from, VkAccessFlags fromAccess,
                     VkPipelineStageFlags to, VkAccessFlags toAccess) {
@@ -69,51 +64,13 @@ void computeBarrier(VkCommandBuffer cmd, VkPipelineStageFlags from, VkAccessFlag
 
 }  // namespace
 
-void RasterLists::addTerrain(VkDeviceAddress vertexAddress, VkDeviceAddress indexAddress,
-                             uint32_t triangleCount) {
-  if (triangleCount == 0) return;
-  uint32_t d = uint32_t(draws.size());
-  glm::uvec2 v = split(vertexAddress), i = split(indexAddress);
-  draws.push_back({{kKindTerrain, 0, 0, 0}, {v.x, v.y, i.x, i.y}, glm::vec4(0.0f), glm::vec4(0.0f)});
-  for (uint32_t t = 0; t < triangleCount; t += ComputeRaster::kBatchTriangles)
-    batches.push_back({d, 0, t, std::min(ComputeRaster::kBatchTriangles, triangleCount - t)});
-  triangles += triangleCount;
-}
-
-void RasterLists::addModels(const ModelPush& push, bool indexed, uint32_t indexCount, uint32_t firstIndex,
-                            int32_t vertexOffset, uint32_t instances, uint32_t firstInstance,
-                            uint32_t firstCluster, const std::function<bool(uint32_t instance)>& keep) {
-  if (instances == 0) return;
-  uint32_t d = uint32_t(draws.size());
-  bool clusters = indexed && firstCluster != kNoClusters;
-  draws.push_back(
-      {{indexed ? kKindMesh : kKindBillboard, uint32_t(push.shape.x), firstIndex, uint32_t(vertexOffset)},
-       glm::uvec4(clusters ? firstCluster : 0u, clusters ? 1u : 0u, 0u, 0u),
-       push.draw,
-       push.shape});
-  if (indexed) {
-    uint32_t tris = indexCount / 3;
-    for (uint32_t n = 0; n < instances; ++n) {
-      if (keep && !keep(firstInstance + n)) continue;
-      for (uint32_t t = 0; t < tris; t += ComputeRaster::kBatchTriangles)
-        batches.push_back({d, firstInstance + n, t, std::min(ComputeRaster::kBatchTriangles, tris - t)});
-      triangles += tris;
-    }
-  } else {
-    // Two triangles a quad: triangle t of a batch belongs to its instance + t / 2.
-    constexpr uint32_t perBatch = ComputeRaster::kBatchTriangles / 2;
-    for (uint32_t n = 0; n < instances; n += perBatch)
-      batches.push_back({d, firstInstance + n, 0, 2 * std::min(perBatch, instances - n)});
-    triangles += size_t(2) * instances;
-  }
-}
-
 ComputeRaster::ComputeRaster(const vk::VulkanContext& ctx, VkDescriptorSetLayout frameLayout,
                              VkDescriptorSetLayout modelLayout, VkFormat targetFormat, const Options& options)
     : ctx_(ctx),
       scale_(std::clamp(options.scale, 1u, 4u)),
       shadeInResolve_(options.shadeInResolve),
-      smoothEdges_(options.smoothEdges && !options.shadeInResolve) {
+      smoothEdges_(options.smoothEdges && !options.shadeInResolve),
+      smallLimit_(options.smallLimit) {
   VkDevice dev = ctx.device();
   VkDescriptorSetLayoutBinding b[kBindings];
   for (uint32_t i = 0; i < kBindings; ++i)
@@ -279,12 +236,7 @@ void ComputeRaster::upload(Slot& s, const RasterLists& lists) {
       lists.batches.size() * sizeof(glm::uvec4));
 }
 
-void ComputeRaster::record(VkCommandBuffer cmd, uint32_t slot, VkExtent2D extent, const RasterLists& lists,
-                           VkDescriptorSet frameSet, VkDescriptorSet modelSet, VkBuffer instances,
-                           VkBuffer modelVertices, VkBuffer modelIndices, VkBuffer modelClusters,
-                           float pixelFootprint) {
-  VkExtent2D internal{extent.width * scale_, extent.height * scale_};
-  resize(extent);
+void ComputeRaster::readBack(VkCommandBuffer cmd, uint32_t slot) {
   Slot& s = slots_[slot];
   // Tiles that did not fit in this slot's previous frame were dropped (holes in that frame): grow
   // the list so that they fit from now on.
@@ -299,7 +251,6 @@ void ComputeRaster::record(VkCommandBuffer cmd, uint32_t slot, VkExtent2D extent
   }
   counted_[slot] = countWork_;
   std::memset(s.tileCount.mapped, 0, kTileHeader);
-  upload(s, lists);
   // The slot's previous frame is done (the caller waited for it): its timestamps are ready.
   if (queries_ && timed_ && queried_[slot]) {
     uint64_t t[kTimedSteps + 1];
@@ -314,6 +265,10 @@ void ComputeRaster::record(VkCommandBuffer cmd, uint32_t slot, VkExtent2D extent
     vkCmdResetQueryPool(cmd, queries_, slot * (kTimedSteps + 1), kTimedSteps + 1);
     queried_[slot] = true;
   }
+}
+
+void ComputeRaster::writeSet(const Slot& s, VkBuffer instances, VkBuffer modelVertices, VkBuffer modelIndices,
+                             VkBuffer modelClusters) {
   VkBuffer buffers[kBindings] = {s.batches.buffer,
                                  s.draws.buffer,
                                  instances ? instances : dummy_.buffer,
@@ -342,7 +297,9 @@ void ComputeRaster::record(VkCommandBuffer cmd, uint32_t slot, VkExtent2D extent
     }
   }
   vkUpdateDescriptorSets(ctx_.device(), kBindings, w, 0, nullptr);
+}
 
+void ComputeRaster::clearShared(VkCommandBuffer cmd) {
   // The previous frame may still read the shared buffers and the output image.
   computeBarrier(cmd, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT,
                  VK_ACCESS_SHADER_WRITE_BIT | VK_ACCESS_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT,
@@ -355,78 +312,99 @@ void ComputeRaster::record(VkCommandBuffer cmd, uint32_t slot, VkExtent2D extent
   computeBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT,
                  VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
                  VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT);
+}
+
+void ComputeRaster::pushRange(VkCommandBuffer cmd, uint32_t pass, glm::uvec4 range) const {
+  RasterPush p{{internal_.width, internal_.height, pass, batchCount_},
+               {footprint_ / float(scale_), uniformRows_ ? 1.0f : 0.0f, float(smallLimit_), float(scale_)},
+               range};
+  vkCmdPushConstants(cmd, layout_, kStages, 0, sizeof p, &p);
+}
+
+void ComputeRaster::drawBatches(VkCommandBuffer cmd, uint32_t slot, uint32_t pass, uint32_t first,
+                                uint32_t last, bool test, bool fromStart, uint32_t stamp) {
+  bool any = last > first;
+  if (any) {
+    uint32_t count = last - first, gx = std::min(count, 32768u), gy = (count + gx - 1) / gx;
+    pushRange(cmd, pass, {first, last, test ? 1u : 0u, fromStart ? 1u : 0u});
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, small_);
+    vkCmdDispatch(cmd, gx, gy, 1);
+    shaderBarrier(cmd);
+  }
+  if (stamp) timestamp(cmd, slot, stamp, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
+  if (any) {
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, big_);
+    vkCmdDispatch(cmd, bigWorkgroups_, 1, 1);
+    shaderBarrier(cmd);
+  }
+}
+
+void ComputeRaster::buildPyramid(VkCommandBuffer cmd) {
+  for (uint32_t level = 0; level < 2; ++level) {
+    pushRange(cmd, 0, {0, 0, 0, level});
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, hzb_);
+    uint32_t block = level == 0 ? 64 : 256;  // pixels across a workgroup's blocks
+    vkCmdDispatch(cmd, (internal_.width + block - 1) / block, (internal_.height + block - 1) / block, 1);
+    shaderBarrier(cmd);
+  }
+  // The next phase's tiles start after this one's.
+  computeBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT,
+                 VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_READ_BIT);
+  VkBufferCopy start{0, 8, 4};  // bigCount to bigStart
+  vkCmdCopyBuffer(cmd, tiles_.buffer, tiles_.buffer, 1, &start);
+  computeBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT,
+                 VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
+                 VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT);
+}
+
+void ComputeRaster::shaderBarrier(VkCommandBuffer cmd) {
+  computeBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT,
+                 VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
+                 VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT);
+}
+
+void ComputeRaster::record(VkCommandBuffer cmd, uint32_t slot, VkExtent2D extent, const RasterLists& lists,
+                           VkDescriptorSet frameSet, VkDescriptorSet modelSet, VkBuffer instances,
+                           VkBuffer modelVertices, VkBuffer modelIndices, VkBuffer modelClusters,
+                           float pixelFootprint) {
+  resize(extent);
+  Slot& s = slots_[slot];
+  readBack(cmd, slot);
+  upload(s, lists);
+  writeSet(s, instances, modelVertices, modelIndices, modelClusters);
+  clearShared(cmd);
   s.frameSet = frameSet;
   s.modelSet = modelSet;
   VkDescriptorSet sets[3] = {frameSet, modelSet, s.set};
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_, 0, 3, sets, 0, nullptr);
   timestamp(cmd, slot, 0, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
   uint32_t n = uint32_t(lists.batches.size());
-  auto push = [&](uint32_t pass, glm::uvec4 range) {
-    RasterPush p{
-        {internal.width, internal.height, pass, n},
-        {pixelFootprint / float(scale_), uniformRows_ ? 1.0f : 0.0f, float(smallLimit_), float(scale_)},
-        range};
-    vkCmdPushConstants(cmd, layout_, kStages, 0, sizeof p, &p);
-  };
-  auto shaderBarrier = [&] {
-    computeBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT,
-                   VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
-                   VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT);
-  };
-  // Batches [first, last) of one pass, small triangles then tiles (the tiles from bigStart with
-  // fromStart: in the depth pass, only those that these batches listed), timed apart with `stamp`.
-  auto draw = [&](uint32_t pass, uint32_t first, uint32_t last, bool test, bool fromStart, uint32_t stamp) {
-    bool any = last > first;
-    if (any) {
-      uint32_t count = last - first, gx = std::min(count, 32768u), gy = (count + gx - 1) / gx;
-      push(pass, {first, last, test ? 1u : 0u, fromStart ? 1u : 0u});
-      vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, small_);
-      vkCmdDispatch(cmd, gx, gy, 1);
-      shaderBarrier();
-    }
-    if (stamp) timestamp(cmd, slot, stamp, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
-    if (any) {
-      vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, big_);
-      vkCmdDispatch(cmd, bigWorkgroups_, 1, 1);
-      shaderBarrier();
-    }
-  };
+  batchCount_ = n;
+  footprint_ = pixelFootprint;
   // Every phase but the last, each followed by the depth pyramid of what is drawn so far and the
-  // start of the next phase's tiles; then the last phase.
+  // start of the next phase's tiles; then the last phase. Small triangles then tiles in each (the
+  // tiles from bigStart after the first phase: in the depth pass, only those these batches listed).
   uint32_t first = 0;
   for (size_t phase : lists.phaseEnds) {
     uint32_t last = uint32_t(std::clamp<size_t>(phase, first, n));
     if (last == first) continue;  // nothing drawn: the pyramid and bigStart still hold
-    draw(0, first, last, first > 0, first > 0, 0);
+    drawBatches(cmd, slot, 0, first, last, first > 0, first > 0, 0);
     first = last;
-    for (uint32_t level = 0; level < 2; ++level) {
-      push(0, {0, 0, 0, level});
-      vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, hzb_);
-      uint32_t block = level == 0 ? 64 : 256;  // pixels across a workgroup's blocks
-      vkCmdDispatch(cmd, (internal.width + block - 1) / block, (internal.height + block - 1) / block, 1);
-      shaderBarrier();
-    }
-    computeBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT,
-                   VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_READ_BIT);
-    VkBufferCopy start{0, 8, 4};  // bigCount to bigStart
-    vkCmdCopyBuffer(cmd, tiles_.buffer, tiles_.buffer, 1, &start);
-    computeBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT,
-                   VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
-                   VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT);
+    buildPyramid(cmd);
   }
   timestamp(cmd, slot, 1, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
-  draw(0, first, n, first > 0, first > 0, 2);
+  drawBatches(cmd, slot, 0, first, n, first > 0, first > 0, 2);
   timestamp(cmd, slot, 3, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
   // Without 64-bit atomics, the id pass over everything (the pyramid still holds: nothing it hides
   // can have won a pixel).
-  if (!atomic64_) draw(1, 0, n, !lists.phaseEnds.empty(), false, 0);
+  if (!atomic64_) drawBatches(cmd, slot, 1, 0, n, !lists.phaseEnds.empty(), false, 0);
   timestamp(cmd, slot, 4, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
   if (n > 0 && !shadeInResolve_) {
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, shade_);
-    vkCmdDispatch(cmd, (internal.width + 7) / 8, (internal.height + 7) / 8, 1);
+    vkCmdDispatch(cmd, (internal_.width + 7) / 8, (internal_.height + 7) / 8, 1);
   }
   timestamp(cmd, slot, 5, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
-  resolvePush_ = {{internal.width, internal.height, bgra_ ? 1u : 0u, n},
+  resolvePush_ = {{internal_.width, internal_.height, bgra_ ? 1u : 0u, n},
                   {pixelFootprint / float(scale_), 0.0f, 0.0f, float(scale_)},
                   {smoothEdges_ && scale_ == 1 ? 1u : 0u, 0u, 0u, 0u}};
   computeBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT,

@@ -66,6 +66,10 @@ class ComputeRaster {
     // instead of once per sample in a pass of its own (shade.comp).
     bool shadeInResolve = false;
     bool smoothEdges = true;  // at one sample a pixel: smooth edges in the resolve (resolve.comp)
+    // Pixels across: larger triangles go to the tile pass. Measured on an H200 (forest view,
+    // 1080p), when the tiles were 32x32 and set up by every thread: with 16, the leaf cards of
+    // trees 20 to 60 m away went to tiles and the tile passes took 96 ms.
+    uint32_t smallLimit = 64;
   };
   // frameLayout, modelLayout: the renderer's descriptor sets 0 and 1 (frame constants and maps;
   // model textures), which must be visible to compute shaders.
@@ -124,6 +128,18 @@ class ComputeRaster {
   void resize(VkExtent2D extent);
   void growTiles(uint32_t capacity);
   void upload(Slot& s, const RasterLists& lists);
+  // The steps of record(): the slot's last results (tile count, work, timestamps), its set 2,
+  // the shared buffers cleared, push constants, one pass over batches, the depth pyramid.
+  void readBack(VkCommandBuffer cmd, uint32_t slot);
+  void writeSet(const Slot& s, VkBuffer instances, VkBuffer modelVertices, VkBuffer modelIndices,
+                VkBuffer modelClusters);
+  void clearShared(VkCommandBuffer cmd);
+  void pushRange(VkCommandBuffer cmd, uint32_t pass, glm::uvec4 range) const;
+  // Batches [first, last) of one pass, small triangles then tiles, timestamp `stamp` between them.
+  void drawBatches(VkCommandBuffer cmd, uint32_t slot, uint32_t pass, uint32_t first, uint32_t last,
+                   bool test, bool fromStart, uint32_t stamp);
+  void buildPyramid(VkCommandBuffer cmd);
+  static void shaderBarrier(VkCommandBuffer cmd);
 
   const vk::VulkanContext& ctx_;
   uint32_t scale_;
@@ -142,10 +158,9 @@ class ComputeRaster {
   VkExtent2D internal_{0, 0};
   uint32_t tileCapacity_ = 0;
   uint32_t bigWorkgroups_;
-  // Pixels across: larger triangles go to the tile pass. Measured on an H200 (forest view, 1080p),
-  // when the tiles were 32x32 and set up by every thread: with 16, the leaf cards of trees 20 to
-  // 60 m away went to tiles and the tile passes took 96 ms.
-  uint32_t smallLimit_ = 64;
+  uint32_t smallLimit_;          // Options::smallLimit
+  uint32_t batchCount_ = 0;      // of the frame being recorded
+  float footprint_ = 0.0f;       // its pixel footprint
   bool uniformRows_ = true;      // tile rows stepped together by a subgroup
   uint32_t smallThreads_ = 256;  // threads a workgroup of the small-triangle pass
   std::array<Slot, 2> slots_;

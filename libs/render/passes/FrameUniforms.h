@@ -1,7 +1,12 @@
 #pragma once
 // The per-frame uniform block; mirrors `Frame` in shaders/frame.glsl (std140).
+#include <array>
+#include <cstddef>
+
 #include <glm/mat4x4.hpp>
 #include <glm/vec4.hpp>
+
+#include "core/pick/Camera.h"
 
 namespace oe::render {
 
@@ -27,5 +32,15 @@ struct FrameUniforms {
 };
 static_assert(sizeof(FrameUniforms) == 4 * 64 + 10 * 16 + 2 * kMaterialLayers * 16, "std140 layout");
 static_assert(offsetof(FrameUniforms, cameraPos) == 256 && offsetof(FrameUniforms, materialScale) == 416);
+
+struct FrameParams;
+
+// The uniforms of a frame seen through `camera` (its aspect already the target's): the sun and
+// sky colours for the sun's elevation, fog, the brush ring, the shadow parameters and the
+// materials' tiling and mean colours. The light and sky matrices come from DepthMaps.
+FrameUniforms makeFrameUniforms(const FrameParams& params, const Camera& camera, glm::vec3 sunDirection,
+                                const glm::mat4& lightViewProj, const glm::mat4& skyViewProj,
+                                uint32_t shadowMapSize,
+                                const std::array<glm::vec4, kMaterialLayers>& materialAverages);
 
 }  // namespace oe::render

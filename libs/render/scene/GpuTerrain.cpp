@@ -11,6 +11,13 @@
 
 namespace oe::render {
 
+struct GpuTerrain::Pending {
+  const ChunkMesh* mesh;
+  GpuChunk* gpu;
+  VkDeviceSize stagingOffset, vertexBytes, indexBytes, lodBytes;
+  size_t lod;  // index into lodScratch_
+};
+
 GpuTerrain::~GpuTerrain() {
   clear();
   vk::destroyBuffer(ctx_, staging_);
@@ -21,19 +28,9 @@ void GpuTerrain::clear() {
   chunks_.clear();
 }
 
-void GpuTerrain::update(const World& world, const TerrainMesh& mesh, std::span<const ChunkCoord> coords,
-                        const glm::vec3* eye, float lodDistance) {
-  struct Pending {
-    const ChunkMesh* mesh;
-    GpuChunk* gpu;
-    VkDeviceSize stagingOffset, vertexBytes, indexBytes, lodBytes;
-    size_t lod;  // index into lodScratch_
-  };
-  std::vector<Pending> pending;
-  VkDeviceSize total = 0;
-  // Simplified index buffers for distant views, in parallel (half the triangles, 0.5 voxel error).
-  std::vector<const ChunkMesh*> meshes;
-  for (ChunkCoord c : coords) meshes.push_back(world.containsChunk(c) ? &mesh.mesh(world, c) : nullptr);
+void GpuTerrain::buildLods(std::span<const ChunkMesh* const> meshes, std::span<const ChunkCoord> coords,
+                           const glm::vec3* eye, float lodDistance) {
+  // Half the triangles, 0.5 voxel error; in parallel.
   if (lodScratch_.size() < meshes.size()) lodScratch_.resize(meshes.size());
   tbb::parallel_for(size_t(0), meshes.size(), [&](size_t i) {
     lodScratch_[i].clear();
@@ -44,59 +41,53 @@ void GpuTerrain::update(const World& world, const TerrainMesh& mesh, std::span<c
     }
     simplifyChunkMesh(*meshes[i], 0.4f, 0.5f, lodScratch_[i]);
   });
-  size_t k = 0;
-  for (ChunkCoord c : coords) {
-    size_t lod = k++;
-    auto it = chunks_.find(c);
+}
+
+GpuChunk GpuTerrain::createChunk(const ChunkMesh& m, size_t lodIndices) const {
+  GpuChunk g;
+  VkDeviceSize vb = m.vertices.size() * sizeof(MeshVertex), ib = m.indices.size() * sizeof(uint32_t);
+  VkDeviceSize lb = lodIndices * sizeof(uint32_t);
+  g.buffer =
+      vk::createBuffer(ctx_, vb + ib + lb,
+                       VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_INDEX_BUFFER_BIT |
+                           VK_BUFFER_USAGE_TRANSFER_DST_BIT |
+                           (ctx_.bufferDeviceAddress() ? VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT : 0),
+                       false);
+  g.indexOffset = vb;
+  g.indexCount = uint32_t(m.indices.size());
+  g.lodIndexOffset = vb + ib;
+  g.lodIndexCount = uint32_t(lodIndices);
+  g.lo = g.hi = m.vertices[0].position;
+  for (const MeshVertex& v : m.vertices) g.lo = glm::min(g.lo, v.position), g.hi = glm::max(g.hi, v.position);
+  g.cones = chunkCones(m);
+  return g;
+}
+
+void GpuTerrain::update(const World& world, const TerrainMesh& mesh, std::span<const ChunkCoord> coords,
+                        vk::DeletionQueue& retired, const glm::vec3* eye, float lodDistance) {
+  std::vector<const ChunkMesh*> meshes;
+  for (ChunkCoord c : coords) meshes.push_back(world.containsChunk(c) ? &mesh.mesh(world, c) : nullptr);
+  buildLods(meshes, coords, eye, lodDistance);
+  std::vector<Pending> pending;
+  VkDeviceSize total = 0;
+  for (size_t k = 0; k < coords.size(); ++k) {
+    auto it = chunks_.find(coords[k]);
     if (it != chunks_.end()) {
-      vk::destroyBuffer(ctx_, it->second.buffer);
+      vk::destroyLater(retired, ctx_, it->second.buffer);  // frames in flight may still draw it
       chunks_.erase(it);
     }
-    if (!world.containsChunk(c)) continue;
-    const ChunkMesh& m = mesh.mesh(world, c);
-    if (m.empty()) continue;
-    GpuChunk& g = chunks_[c];
-    VkDeviceSize vb = m.vertices.size() * sizeof(MeshVertex), ib = m.indices.size() * sizeof(uint32_t);
-    VkDeviceSize lb = lodScratch_[lod].size() * sizeof(uint32_t);
-    g.buffer =
-        vk::createBuffer(ctx_, vb + ib + lb,
-                         VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_INDEX_BUFFER_BIT |
-                             VK_BUFFER_USAGE_TRANSFER_DST_BIT |
-                             (ctx_.bufferDeviceAddress() ? VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT : 0),
-                         false);
-    g.indexOffset = vb;
-    g.indexCount = uint32_t(m.indices.size());
-    g.lodIndexOffset = vb + ib;
-    g.lodIndexCount = uint32_t(lodScratch_[lod].size());
-    g.lo = g.hi = m.vertices[0].position;
-    for (const MeshVertex& v : m.vertices)
-      g.lo = glm::min(g.lo, v.position), g.hi = glm::max(g.hi, v.position);
-    // Normal cone from the face normals.
-    glm::vec3 sum(0.0f);
-    for (size_t t = 0; t < m.indices.size(); t += 3) {
-      glm::vec3 a = m.vertices[m.indices[t]].position, b = m.vertices[m.indices[t + 1]].position,
-                c3 = m.vertices[m.indices[t + 2]].position;
-      sum += glm::cross(b - a, c3 - a);
-    }
-    g.coneCos = -1.0f;
-    if (glm::length(sum) > 1e-6f) {
-      g.coneAxis = glm::normalize(sum);
-      float minCos = 1.0f;
-      for (size_t t = 0; t < m.indices.size(); t += 3) {
-        glm::vec3 a = m.vertices[m.indices[t]].position, b = m.vertices[m.indices[t + 1]].position,
-                  c3 = m.vertices[m.indices[t + 2]].position;
-        glm::vec3 n = glm::cross(b - a, c3 - a);
-        float len = glm::length(n);
-        if (len > 1e-12f) minCos = std::min(minCos, glm::dot(n / len, g.coneAxis));
-      }
-      g.coneCos = minCos;
-    }
-    pending.push_back({&m, &g, total, vb, ib, lb, lod});
+    if (!meshes[k] || meshes[k]->empty()) continue;
+    GpuChunk& g = chunks_[coords[k]] = createChunk(*meshes[k], lodScratch_[k].size());
+    VkDeviceSize vb = g.indexOffset, ib = g.lodIndexOffset - vb, lb = g.lodIndexCount * sizeof(uint32_t);
+    pending.push_back({meshes[k], &g, total, vb, ib, lb, k});
     total += vb + ib + lb;
   }
-  if (pending.empty()) return;
+  if (!pending.empty()) copyThroughStaging(pending, total);
+}
+
+void GpuTerrain::copyThroughStaging(const std::vector<Pending>& pending, VkDeviceSize total) {
   if (staging_.size < total) {
-    vk::destroyBuffer(ctx_, staging_);
+    vk::destroyBuffer(ctx_, staging_);  // only this object's finished uploads used it
     staging_ = vk::createBuffer(ctx_, std::max<VkDeviceSize>(total, VkDeviceSize(1) << 20),
                                 VK_BUFFER_USAGE_TRANSFER_SRC_BIT, true);
   }
@@ -116,19 +107,10 @@ void GpuTerrain::update(const World& world, const TerrainMesh& mesh, std::span<c
 }
 
 bool facesAwayFrom(const GpuChunk& c, glm::vec3 eye) {
-  if (c.coneCos <= 0.0f) return false;
-  // All normals within angle t of the axis face away from every view vector v = p - eye that is
-  // within 90 - t degrees of the axis: dot(axis, v) / |v| > sin t. The numerator is linear in p,
-  // so its minimum over the box is at a corner; bound |v| by its largest corner value.
-  float minDot = 1e30f, maxLen = 0.0f;
-  for (int i = 0; i < 8; ++i) {
-    glm::vec3 p((i & 1) ? c.hi.x : c.lo.x, (i & 2) ? c.hi.y : c.lo.y, (i & 4) ? c.hi.z : c.lo.z);
-    glm::vec3 v = p - eye;
-    minDot = std::min(minDot, glm::dot(c.coneAxis, v));
-    maxLen = std::max(maxLen, glm::length(v));
-  }
-  float sinT = std::sqrt(std::max(0.0f, 1.0f - c.coneCos * c.coneCos));
-  return minDot > 0.0f && minDot > sinT * maxLen;
+  if (c.cones.empty()) return false;
+  for (const BackfaceCone& cone : c.cones)
+    if (!facesAway(cone, eye)) return false;
+  return true;
 }
 
 void GpuTerrain::bounds(glm::vec3* lo, glm::vec3* hi) const {

@@ -4,11 +4,14 @@
 // chunk shows its new mesh in the same frame.
 #include <span>
 #include <unordered_map>
+#include <vector>
 
 #include <glm/vec3.hpp>
 
 #include "core/mesh/MeshLod.h"
 #include "core/mesh/TerrainMesh.h"
+#include "render/scene/ClusterBounds.h"
+#include "render/vk/DeletionQueue.h"
 #include "render/vk/GpuResources.h"
 
 namespace oe::render {
@@ -19,11 +22,8 @@ struct GpuChunk {
   uint32_t indexCount = 0;
   VkDeviceSize lodIndexOffset = 0;  // simplified indices for distant views (same vertices)
   uint32_t lodIndexCount = 0;
-  glm::vec3 lo{0.0f}, hi{0.0f};  // bounds of the mesh's vertices
-  // Normal cone of the chunk's triangles: every face normal is within acos(coneCos) of coneAxis.
-  // coneCos <= 0 means the cone is too wide to ever cull.
-  glm::vec3 coneAxis{0.0f, 1.0f, 0.0f};
-  float coneCos = -1.0f;
+  glm::vec3 lo{0.0f}, hi{0.0f};     // bounds of the mesh's vertices
+  std::vector<BackfaceCone> cones;  // of its triangles in runs (ClusterBounds.h)
 };
 
 // True when every triangle of the chunk faces away from eye, so back-face culling would drop
@@ -35,12 +35,12 @@ class GpuTerrain {
   explicit GpuTerrain(const vk::VulkanContext& ctx) : ctx_(ctx) {}
   ~GpuTerrain();
 
-  // Uploads the current meshes of `chunks` (replacing or freeing their buffers). The caller makes
-  // sure the GPU no longer uses the old buffers (the renderer waits for its frames first).
+  // Uploads the current meshes of `chunks` in one submission and waits for it. The buffers they
+  // replace go to `retired`, which the caller flushes once no frame in flight can read them.
   // Simplified index buffers are built only for chunks at least lodDistance from eye (all when
   // eye is null): edits happen near the camera, and there simplification would only cost time.
   void update(const World& world, const TerrainMesh& mesh, std::span<const ChunkCoord> chunks,
-              const glm::vec3* eye = nullptr, float lodDistance = 0.0f);
+              vk::DeletionQueue& retired, const glm::vec3* eye = nullptr, float lodDistance = 0.0f);
   void clear();
 
   const std::unordered_map<ChunkCoord, GpuChunk, ChunkCoordHash>& chunks() const { return chunks_; }
@@ -48,6 +48,14 @@ class GpuTerrain {
   void bounds(glm::vec3* lo, glm::vec3* hi) const;
 
  private:
+  struct Pending;  // a chunk's mesh on its way through the staging buffer
+  // Fills lodScratch_[i] with the simplified indices of meshes[i] where it is far enough from eye.
+  void buildLods(std::span<const ChunkMesh* const> meshes, std::span<const ChunkCoord> coords,
+                 const glm::vec3* eye, float lodDistance);
+  // A device buffer for the mesh and its simplified indices, with its bounds.
+  GpuChunk createChunk(const ChunkMesh& mesh, size_t lodIndices) const;
+  void copyThroughStaging(const std::vector<Pending>& pending, VkDeviceSize total);
+
   const vk::VulkanContext& ctx_;
   std::unordered_map<ChunkCoord, GpuChunk, ChunkCoordHash> chunks_;
   vk::Buffer staging_;

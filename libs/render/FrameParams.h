@@ -1,0 +1,29 @@
+#pragma once
+// What one frame shows (the caller's view of it) and what drawing it did.
+#include <cstddef>
+#include <optional>
+
+#include <glm/vec4.hpp>
+
+#include "core/pick/Camera.h"
+
+namespace oe::render {
+
+struct FrameParams {
+  Camera camera;
+  float sunAzimuthDegrees = 135.0f;  // compass direction the sun shines from: 0 = -z (north), 90 = +x
+  float sunElevationDegrees = 40.0f;
+  std::optional<glm::vec4> brush;  // xyz centre, w radius (voxels)
+  bool shadows = true;
+};
+
+struct FrameStats {
+  size_t chunksDrawn = 0, chunksCulled = 0, trianglesDrawn = 0, chunksSimplified = 0;
+  bool shadowMapRendered = false;
+  size_t instancesDrawn = 0, impostorsDrawn = 0, billboardsDrawn = 0, modelDrawCalls = 0, modelTriangles = 0;
+  // Host time to cull, list, record and submit the frame after its fence (on lavapipe, whose
+  // submission runs the work, it includes the drawing).
+  double cpuMs = 0;
+};
+
+}  // namespace oe::render

@@ -1,0 +1,32 @@
+#pragma once
+// Which uploaded terrain chunks a pass draws, and drawing them (one indexed draw a chunk).
+#include <span>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "core/pick/Frustum.h"
+#include "render/FrameParams.h"
+#include "render/scene/GpuTerrain.h"
+
+namespace oe::render {
+
+struct ChunkDraw {
+  float distance;
+  const GpuChunk* chunk;
+  bool simplified;  // its simplified indices
+  VkDeviceSize indexOffset() const { return simplified ? chunk->lodIndexOffset : chunk->indexOffset; }
+  uint32_t indexCount() const { return simplified ? chunk->lodIndexCount : chunk->indexCount; }
+};
+
+// Every uploaded chunk in full detail (for the shadow and sky maps).
+void allChunks(const GpuTerrain& terrain, std::vector<ChunkDraw>& out);
+// The chunks seen from eye through the frustum that do not wholly face away, nearest first (so
+// the depth test rejects hidden fragments before shading them), simplified beyond lodDistance;
+// counted into stats.
+void visibleChunks(const GpuTerrain& terrain, const Frustum& frustum, glm::vec3 eye, float lodDistance,
+                   std::vector<ChunkDraw>& out, FrameStats& stats);
+// Binds each chunk's buffer and draws it (the pipeline and its constants are bound).
+void drawChunks(VkCommandBuffer cmd, std::span<const ChunkDraw> draws);
+
+}  // namespace oe::render

@@ -1,0 +1,42 @@
+#include "render/passes/FrameUniforms.h"
+
+#include <algorithm>
+
+#include <glm/common.hpp>
+#include <glm/matrix.hpp>
+
+#include "render/FrameParams.h"
+#include "render/passes/DepthMaps.h"
+#include "render/scene/TerrainTextures.h"
+
+namespace oe::render {
+
+FrameUniforms makeFrameUniforms(const FrameParams& p, const Camera& cam, glm::vec3 sun,
+                                const glm::mat4& lightViewProj, const glm::mat4& skyViewProj,
+                                uint32_t shadowMapSize,
+                                const std::array<glm::vec4, kMaterialLayers>& averages) {
+  FrameUniforms u{};
+  u.viewProj = cam.viewProjection();
+  u.invViewProj = glm::inverse(u.viewProj);
+  u.lightViewProj = lightViewProj;
+  u.skyViewProj = skyViewProj;
+  u.cameraPos = glm::vec4(cam.position, 1.0f);
+  u.sunDir = glm::vec4(sun, p.shadows ? 1.0f : 0.0f);
+  float warm = std::clamp(p.sunElevationDegrees / 30.0f, 0.0f, 1.0f);
+  u.sunColor = glm::vec4(glm::mix(glm::vec3(1.9f, 1.1f, 0.6f), glm::vec3(2.2f, 2.05f, 1.85f), warm), 1.0f);
+  u.skyZenith = glm::vec4(0.16f, 0.32f, 0.75f, 1.0f);
+  u.skyHorizon = glm::vec4(0.62f, 0.74f, 0.90f, 1.0f);
+  u.groundColor = glm::vec4(0.28f, 0.25f, 0.20f, 1.0f);
+  u.fog = glm::vec4(0.0016f, 0.0f, 1.0f, 0.0f);
+  u.brush = p.brush.value_or(glm::vec4(0.0f));
+  u.brushColor = glm::vec4(0.9f, 0.05f, 0.03f, 0.35f);  // linear display colour after tone mapping
+  // Normal offset covers the simplified meshes of distant chunks (up to 0.5 voxel off the surface).
+  u.shadowParams = glm::vec4(1.0f / float(shadowMapSize), 0.9f, 0.0f, 1.0f / float(kSkyMapSize));
+  for (int i = 0; i < kMaterialLayers; ++i) {
+    u.materialScale[i] = glm::vec4(materialTiling(MaterialId(i)), 0, 0, 0);
+    u.materialAverage[i] = averages[size_t(i)];
+  }
+  return u;
+}
+
+}  // namespace oe::render
