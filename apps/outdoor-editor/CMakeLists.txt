@@ -4,14 +4,48 @@ find_package(Vulkan REQUIRED)
 find_package(Threads REQUIRED)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 
-# The editor's logic without a window or a GPU (document, camera, key bindings, settings, input
-# scripts, background tasks): tested headless by tests/editor.
-set(OE_EDITOR_LOGIC_SOURCES editor/BackgroundTask.cpp editor/EditorDocument.cpp editor/FlyCamera.cpp
-                            editor/InputScript.cpp editor/KeyBindings.cpp editor/Settings.cpp)
+# The editor's logic without a window or a GPU (document, tools, brush drags, history, file tasks,
+# autosave, bookmarks, the command table, input in the project's own key names, key bindings,
+# settings, input scripts): tested headless by tests/editor. It includes no GLFW, Vulkan or ImGui.
+set(OE_EDITOR_LOGIC_SOURCES
+    editor/ApplyTool.cpp
+    editor/AutosaveTimer.cpp
+    editor/BackgroundTask.cpp
+    editor/BrushDrag.cpp
+    editor/CameraBookmarks.cpp
+    editor/Commands.cpp
+    editor/CursorPick.cpp
+    editor/Editor.cpp
+    editor/EditorDocument.cpp
+    editor/EditorInput.cpp
+    editor/EditorTools.cpp
+    editor/FileTasks.cpp
+    editor/FlyCamera.cpp
+    editor/History.cpp
+    editor/Input.cpp
+    editor/InputScript.cpp
+    editor/KeyBindings.cpp
+    editor/LogLine.cpp
+    editor/Settings.cpp
+    editor/TaskRunner.cpp
+    editor/ToolStroke.cpp)
 add_library(oe_editor_logic STATIC ${OE_EDITOR_LOGIC_SOURCES})
 target_include_directories(oe_editor_logic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-# GLFW only for its key codes (header): nothing here opens a window.
-target_include_directories(oe_editor_logic PRIVATE $<TARGET_PROPERTY:glfw,INTERFACE_INCLUDE_DIRECTORIES>)
+# Kept window-free and GPU-free by a check at configure time, as libs/core is: the logic's sources,
+# their headers and its header-only parts.
+set(OE_EDITOR_LOGIC_HEADERS editor/Document.h editor/EditorTools.h editor/EditorUi.h editor/SceneView.h)
+foreach(src ${OE_EDITOR_LOGIC_SOURCES})
+  string(REGEX REPLACE "\\.cpp$" ".h" header ${src})
+  list(APPEND OE_EDITOR_LOGIC_HEADERS ${header})
+endforeach()
+foreach(f ${OE_EDITOR_LOGIC_SOURCES} ${OE_EDITOR_LOGIC_HEADERS})
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${f})
+    file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/${f} bad REGEX "#include *[<\"](vulkan/|GLFW/|imgui|render/)")
+    if(bad)
+      message(FATAL_ERROR "oe_editor_logic must not include window, GPU or GUI headers: ${f}: ${bad}")
+    endif()
+  endif()
+endforeach()
 target_link_libraries(oe_editor_logic PUBLIC oe_core nlohmann_json::nlohmann_json Threads::Threads
                                       PRIVATE oe_warnings)
 

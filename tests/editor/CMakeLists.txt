@@ -1,10 +1,8 @@
 find_package(GTest REQUIRED)
-find_package(glfw3 REQUIRED)
 file(GLOB OE_EDITOR_TEST_SOURCES CONFIGURE_DEPENDS *.cpp)
 add_executable(oe_editor_tests ${OE_EDITOR_TEST_SOURCES} ${CMAKE_SOURCE_DIR}/tests/support/FaultyVfs.cpp)
 target_include_directories(oe_editor_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/support)
 pkg_check_modules(SQLITE_E REQUIRED IMPORTED_TARGET sqlite3)
-target_include_directories(oe_editor_tests PRIVATE $<TARGET_PROPERTY:glfw,INTERFACE_INCLUDE_DIRECTORIES>)
 target_link_libraries(oe_editor_tests PRIVATE oe_editor_logic oe_core oe_warnings GTest::gtest GTest::gtest_main
                                               PkgConfig::SQLITE_E)
 target_compile_options(oe_editor_tests PRIVATE -Wno-restrict)  # GCC 12 false positive in std::string (bug 105329)

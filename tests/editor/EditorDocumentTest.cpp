@@ -188,8 +188,8 @@ TEST(InputScript, WaitTaskHoldsTheScriptWhileAnOperationRuns) {
   bool busy = false, quit = false;
   int menus = 0;
   ScriptHandlers h;
-  h.menu = [&](const ScriptMenu& m) {
-    EXPECT_EQ(m.item, "save");
+  h.command = [&](const Command& c, const CommandArgs&) {
+    EXPECT_STREQ(c.id, "save");
     ++menus, busy = true;
   };
   h.busy = [&] { return busy; };

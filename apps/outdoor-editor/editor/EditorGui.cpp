@@ -27,52 +27,50 @@ void selectedFrame() {
                                       IM_COL32(255, 255, 255, 255), 0.0f, 0, 3.0f);
 }
 
-void menuBar(GuiState& st, GuiFrame& f, const GuiActions& a) {
-  if (!ImGui::BeginMainMenuBar()) return;
-  bool idle = f.task == nullptr;
-  if (ImGui::BeginMenu("File", idle)) {
-    if (ImGui::MenuItem("New...")) st.openNewScene = true;
-    if (ImGui::MenuItem("Open...")) st.fileDialog = GuiState::FileDialog::Open;
-    if (ImGui::BeginMenu("Open Recent", !f.settings.recentFiles.empty())) {
-      for (const std::string& r : f.settings.recentFiles)
-        if (ImGui::MenuItem(r.c_str())) st.pendingOpen = r;
-      ImGui::EndMenu();
-    }
-    if (ImGui::MenuItem("Save", f.settings.keys.label(Action::Save).c_str())) a.save();
-    if (ImGui::MenuItem("Save As...")) st.fileDialog = GuiState::FileDialog::SaveAs;
-    recoverMenu(st, f);
-    ImGui::Separator();
-    if (ImGui::MenuItem("Export glTF...")) st.fileDialog = GuiState::FileDialog::ExportGltf;
-    if (ImGui::MenuItem("Import heightmap...")) st.fileDialog = GuiState::FileDialog::ImportHeightmap;
-    if (ImGui::MenuItem("Import model...")) st.fileDialog = GuiState::FileDialog::ImportModel;
-    ImGui::Separator();
-    if (ImGui::MenuItem("Quit", f.settings.keys.label(Action::Quit).c_str())) a.quit();
-    ImGui::EndMenu();
+// The File menu's Open Recent submenu.
+void recentMenu(GuiState& st, GuiFrame& f) {
+  if (!ImGui::BeginMenu("Open Recent", !f.settings.recentFiles.empty())) return;
+  for (const std::string& r : f.settings.recentFiles)
+    if (ImGui::MenuItem(r.c_str())) st.pendingOpen = r;
+  ImGui::EndMenu();
+}
+
+void commandItem(const Command& c, GuiState& st, GuiFrame& f) {
+  if (c.separatorBefore) ImGui::Separator();
+  switch (c.submenu) {
+    case Submenu::RecentFiles:
+      return recentMenu(st, f);
+    case Submenu::Recover:
+      return recoverMenu(st, f);
+    case Submenu::None:
+      break;
   }
-  if (ImGui::BeginMenu("Edit", idle)) {
-    if (ImGui::MenuItem("Undo", f.settings.keys.label(Action::Undo).c_str(), false,
-                        f.doc.undoStack().canUndo()))
-      a.undo();
-    if (ImGui::MenuItem("Redo", f.settings.keys.label(Action::Redo).c_str(), false,
-                        f.doc.undoStack().canRedo()))
-      a.redo();
+  std::string keys = f.settings.keys.label(c);
+  if (ImGui::MenuItem(c.label, keys.c_str(), false, commandEnabled(c, f.commands))) runCommand(c, f.commands);
+}
+
+// The menus, drawn from the command table; greyed while a long operation runs.
+void menuBar(GuiState& st, GuiFrame& f) {
+  if (!ImGui::BeginMainMenuBar()) return;
+  for (Menu m : {Menu::File, Menu::Edit}) {
+    if (!ImGui::BeginMenu(menuName(m), f.task == nullptr)) continue;
+    for (const Command& c : commands())
+      if (c.menu == m) commandItem(c, st, f);
     ImGui::EndMenu();
   }
   ImGui::EndMainMenuBar();
 }
 
-void toolPanel(GuiState& st, GuiFrame& f) {
-  ToolSettings& t = st.tool;
-  ImGui::SetNextWindowPos(ImVec2(8, 28), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(300, std::min(560.0f, ImGui::GetIO().DisplaySize.y - 70.0f)),
-                           ImGuiCond_FirstUseEver);
-  ImGui::Begin("Tools");
+void modeButtons(ToolSettings& t, const KeyBindings& k) {
+  const char* ids[] = {"mode_sculpt", "mode_paint", "mode_place", "mode_erase"};
   for (int m = 0; m < 4; ++m) {
     if (m % 2) ImGui::SameLine(140);
-    std::string label = f.settings.keys.label(Action(int(Action::ModeSculpt) + m)) + " " + modeName(Mode(m));
+    std::string label = k.label(ids[m]) + " " + modeName(Mode(m));
     if (ImGui::RadioButton(label.c_str(), int(t.mode) == m)) t.mode = Mode(m);
   }
-  ImGui::Separator();
+}
+
+void brushControls(ToolSettings& t) {
   if (t.mode == Mode::Sculpt) {
     auto name = [](void*, int i, const char** out) {
       *out = brushPresets()[size_t(i)].name;
@@ -94,89 +92,113 @@ void toolPanel(GuiState& st, GuiFrame& f) {
   }
   ImGui::SliderFloat("Radius", &t.radius, kMinBrushRadius, kMaxBrushRadius, "%.1f m",
                      ImGuiSliderFlags_Logarithmic);
-  if (t.mode == Mode::Paint) {
-    ImGui::TextUnformatted("Material");
-    for (int m = 0; m < kMaterialCount && m < int(st.swatches.size()); ++m) {
-      if (m % 4) ImGui::SameLine();
-      ImGui::PushID(m);
-      bool clicked;
-      if (size_t(m) < st.materialImages.size()) {
-        const AtlasImage& im = st.materialImages[size_t(m)];
-        clicked = ImGui::ImageButton(ImGui::GetIO().Fonts->TexID, ImVec2(52, 52), im.uv0, im.uv1, 2);
-      } else {
-        clicked = ImGui::ColorButton("##swatch", display(st.swatches[size_t(m)]), ImGuiColorEditFlags_NoAlpha,
-                                     ImVec2(56, 56));
-      }
-      if (clicked) t.material = MaterialId(m);
-      if (t.material == m) selectedFrame();
-      if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", std::string(materialName(MaterialId(m))).c_str());
-      ImGui::PopID();
+}
+
+void materialPalette(GuiState& st, ToolSettings& t) {
+  ImGui::TextUnformatted("Material");
+  for (int m = 0; m < kMaterialCount && m < int(st.swatches.size()); ++m) {
+    if (m % 4) ImGui::SameLine();
+    ImGui::PushID(m);
+    bool clicked;
+    if (size_t(m) < st.materialImages.size()) {
+      const AtlasImage& im = st.materialImages[size_t(m)];
+      clicked = ImGui::ImageButton(ImGui::GetIO().Fonts->TexID, ImVec2(52, 52), im.uv0, im.uv1, 2);
+    } else {
+      clicked = ImGui::ColorButton("##swatch", display(st.swatches[size_t(m)]), ImGuiColorEditFlags_NoAlpha,
+                                   ImVec2(56, 56));
     }
-    ImGui::Text("Painting: %s", std::string(materialName(t.material)).c_str());
+    if (clicked) t.material = MaterialId(m);
+    if (t.material == m) selectedFrame();
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", std::string(materialName(MaterialId(m))).c_str());
+    ImGui::PopID();
   }
-  if (t.mode == Mode::Place) {
-    ImGui::Checkbox(("Scatter brush (" + f.settings.keys.label(Action::ToggleScatter) + ")").c_str(),
-                    &t.scatter);
-    if (t.scatter)
-      ImGui::SliderFloat("Density", &t.scatterDensity, -1.0f, 3.0f,
-                         t.scatterDensity < 0 ? "type default" : "%.2f /m2");
-    const Catalog& c = f.doc.catalog();
-    ImGui::Text("Model (%s / %s): %s", f.settings.keys.label(Action::Next).c_str(),
-                f.settings.keys.label(Action::Previous).c_str(),
-                t.modelType < c.size() ? c[t.modelType].name.c_str() : "-");
-    bool pictures = st.modelImagesOf == &f.doc && st.modelImages.size() == c.size();
-    if (!pictures) st.wantModelImages = true;
-    ImGui::BeginChild("models", ImVec2(0, 300), true);
-    std::vector<std::string> categories;  // in the order they first appear
-    for (uint32_t i = 0; i < c.size(); ++i)
-      if (std::find(categories.begin(), categories.end(), c[i].category) == categories.end())
-        categories.push_back(c[i].category);
-    for (const std::string& category : categories) {
-      ImGui::TextDisabled("%s", category.c_str());
-      int column = 0;
-      for (uint32_t i = 0; i < c.size(); ++i) {
-        if (c[i].category != category) continue;
-        ImGui::PushID(int(i));
-        if (pictures) {
-          if (column % 4) ImGui::SameLine();
-          ++column;
-          const AtlasImage& im = st.modelImages[i];
-          if (ImGui::ImageButton(ImGui::GetIO().Fonts->TexID, ImVec2(50, 50), im.uv0, im.uv1, 2,
-                                 ImVec4(0.02f, 0.02f, 0.02f, 1.0f)))
-            t.modelType = i;
-          if (t.modelType == i) selectedFrame();
-          if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", c[i].name.c_str());
-        } else if (ImGui::Selectable(("  " + c[i].name).c_str(), t.modelType == i)) {
-          t.modelType = i;
-        }
-        ImGui::PopID();
-      }
-    }
-    ImGui::EndChild();
-    ImGui::TextUnformatted("Shift+click erases this model");
+  ImGui::Text("Painting: %s", std::string(materialName(t.material)).c_str());
+}
+
+// One model type of the palette: its thumbnail in a row of four, or its name.
+void modelChoice(GuiState& st, ToolSettings& t, const Catalog& c, uint32_t i, bool pictures, int& column) {
+  ImGui::PushID(int(i));
+  if (pictures) {
+    if (column % 4) ImGui::SameLine();
+    ++column;
+    const AtlasImage& im = st.modelImages[i];
+    if (ImGui::ImageButton(ImGui::GetIO().Fonts->TexID, ImVec2(50, 50), im.uv0, im.uv1, 2,
+                           ImVec4(0.02f, 0.02f, 0.02f, 1.0f)))
+      t.modelType = i;
+    if (t.modelType == i) selectedFrame();
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", c[i].name.c_str());
+  } else if (ImGui::Selectable(("  " + c[i].name).c_str(), t.modelType == i)) {
+    t.modelType = i;
   }
-  if (t.mode == Mode::Erase) ImGui::TextUnformatted("Click to erase models in the brush");
-  if (ImGui::CollapsingHeader("Scene")) {
-    ImGui::BeginDisabled(f.task != nullptr);  // a save may be reading the settings
-    float az = f.doc.meta().sunAzimuthDegrees, el = f.doc.meta().sunElevationDegrees;
-    if (ImGui::SliderFloat("Sun azimuth", &az, 0.0f, 360.0f, "%.0f deg"))
-      f.doc.editMeta().sunAzimuthDegrees = az;
-    if (ImGui::SliderFloat("Sun elevation", &el, 2.0f, 90.0f, "%.0f deg"))
-      f.doc.editMeta().sunElevationDegrees = el;
-    ImGui::EndDisabled();
-    ImGui::TextDisabled("F5-F8: camera bookmarks (Ctrl+F5-F8 store)");
-  }
-  ImGui::Separator();
+  ImGui::PopID();
+}
+
+void modelPalette(GuiState& st, GuiFrame& f) {
+  ToolSettings& t = f.tool;
   const KeyBindings& k = f.settings.keys;
+  ImGui::Checkbox(("Scatter brush (" + k.label("toggle_scatter") + ")").c_str(), &t.scatter);
+  if (t.scatter)
+    ImGui::SliderFloat("Density", &t.scatterDensity, -1.0f, 3.0f,
+                       t.scatterDensity < 0 ? "type default" : "%.2f /m2");
+  const Catalog& c = f.doc.catalog();
+  ImGui::Text("Model (%s / %s): %s", k.label("next").c_str(), k.label("previous").c_str(),
+              t.modelType < c.size() ? c[t.modelType].name.c_str() : "-");
+  bool pictures = st.modelImagesOf == &f.doc && st.modelImages.size() == c.size();
+  if (!pictures) st.wantModelImages = true;
+  ImGui::BeginChild("models", ImVec2(0, 300), true);
+  std::vector<std::string> categories;  // in the order they first appear
+  for (uint32_t i = 0; i < c.size(); ++i)
+    if (std::find(categories.begin(), categories.end(), c[i].category) == categories.end())
+      categories.push_back(c[i].category);
+  for (const std::string& category : categories) {
+    ImGui::TextDisabled("%s", category.c_str());
+    int column = 0;
+    for (uint32_t i = 0; i < c.size(); ++i)
+      if (c[i].category == category) modelChoice(st, t, c, i, pictures, column);
+  }
+  ImGui::EndChild();
+  ImGui::TextUnformatted("Shift+click erases this model");
+}
+
+void sceneSettings(GuiFrame& f) {
+  if (!ImGui::CollapsingHeader("Scene")) return;
+  ImGui::BeginDisabled(f.task != nullptr);  // a save may be reading the settings
+  float az = f.doc.meta().sunAzimuthDegrees, el = f.doc.meta().sunElevationDegrees;
+  if (ImGui::SliderFloat("Sun azimuth", &az, 0.0f, 360.0f, "%.0f deg"))
+    f.doc.editMeta().sunAzimuthDegrees = az;
+  if (ImGui::SliderFloat("Sun elevation", &el, 2.0f, 90.0f, "%.0f deg"))
+    f.doc.editMeta().sunElevationDegrees = el;
+  ImGui::EndDisabled();
+  ImGui::TextDisabled("F5-F8: camera bookmarks (Ctrl+F5-F8 store)");
+}
+
+void flyHelp(const KeyBindings& k) {
   std::string fly;
-  for (Action a : {Action::Forward, Action::Left, Action::Back, Action::Right, Action::Down, Action::Up})
-    fly += k.label(a) + " ";
+  for (Move m : {Move::Forward, Move::Left, Move::Back, Move::Right, Move::Down, Move::Up})
+    fly += k.label(m) + " ";
   ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
   ImGui::TextWrapped(
       "%sfly, %s faster, right drag look; middle or Alt+left drag orbits the point; scroll: "
       "radius, Ctrl+scroll: strength, %s: frame",
-      fly.c_str(), k.label(Action::Faster).c_str(), k.label(Action::Frame).c_str());
+      fly.c_str(), k.label(Move::Faster).c_str(), k.label("frame").c_str());
   ImGui::PopStyleColor();
+}
+
+void toolPanel(GuiState& st, GuiFrame& f) {
+  ToolSettings& t = f.tool;
+  ImGui::SetNextWindowPos(ImVec2(8, 28), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(300, std::min(560.0f, ImGui::GetIO().DisplaySize.y - 70.0f)),
+                           ImGuiCond_FirstUseEver);
+  ImGui::Begin("Tools");
+  modeButtons(t, f.settings.keys);
+  ImGui::Separator();
+  brushControls(t);
+  if (t.mode == Mode::Paint) materialPalette(st, t);
+  if (t.mode == Mode::Place) modelPalette(st, f);
+  if (t.mode == Mode::Erase) ImGui::TextUnformatted("Click to erase models in the brush");
+  sceneSettings(f);
+  ImGui::Separator();
+  flyHelp(f.settings.keys);
   ImGui::End();
 }
 
@@ -195,7 +217,7 @@ void historyPanel(GuiFrame& f) {
   ImGui::End();
 }
 
-void statusBar(GuiState& st, GuiFrame& f) {
+void statusBar(GuiFrame& f) {
   ImVec2 size = ImGui::GetIO().DisplaySize;
   float h = ImGui::GetFrameHeight() + 8;
   ImGui::SetNextWindowPos(ImVec2(0, size.y - h));
@@ -208,14 +230,14 @@ void statusBar(GuiState& st, GuiFrame& f) {
                               : "-";
   std::string file = f.doc.path().empty() ? "untitled" : fs::path(f.doc.path()).filename().string();
   ImGui::Text("%s%s | %s | %.1f ms | %zu tris, %zu chunks | %zu models | edit %.1f ms | cursor %s | %s",
-              file.c_str(), f.doc.modified() ? "*" : "", modeName(st.tool.mode), f.frameMs,
+              file.c_str(), f.doc.modified() ? "*" : "", modeName(f.tool.mode), f.frameMs,
               f.stats.trianglesDrawn + f.stats.modelTriangles, f.stats.chunksDrawn, f.doc.instances().size(),
-              f.doc.lastEditMilliseconds(), where.c_str(), st.status.c_str());
+              f.doc.lastEditMilliseconds(), where.c_str(), f.status.c_str());
   ImGui::End();
 }
 
 // A small ImGui file browser: folders to walk, files to pick, a name to type.
-void fileDialog(GuiState& st, GuiFrame&, const GuiActions& a) {
+void fileDialog(GuiState& st, GuiFrame& f) {
   using D = GuiState::FileDialog;
   if (st.fileDialog == D::None) return;
   const char* titles[] = {"",
@@ -268,15 +290,15 @@ void fileDialog(GuiState& st, GuiFrame&, const GuiActions& a) {
           st.confirmReplace = path;
           st.replaceIsExport = st.fileDialog == D::ExportGltf;
         } else {
-          (st.fileDialog == D::SaveAs ? a.saveAs : a.exportGltf)(path);
+          saveOrExport(f, path, st.fileDialog == D::ExportGltf);
         }
         break;
       }
       case D::ImportHeightmap:
-        a.importHeightmap(path);
+        f.editor.files().importHeightmap(path);
         break;
       case D::ImportModel:
-        a.importModel(path);
+        f.editor.files().importModel(path);
         break;
       case D::None:
         break;
@@ -289,15 +311,20 @@ void fileDialog(GuiState& st, GuiFrame&, const GuiActions& a) {
   ImGui::EndPopup();
 }
 
+// The scene the user chose to open, or the new one set up in its dialog.
+void openPending(GuiState& st, GuiFrame& f) {
+  if (!st.pendingOpen.empty())
+    f.editor.files().open(st.pendingOpen);
+  else
+    f.editor.files().newScene(kPresets[st.newPreset], {st.newSize[0], st.newSize[1], st.newSize[2]},
+                              uint32_t(std::max(st.newSeed, 0)));
+}
+
 // Opening or creating a scene over unsaved changes asks first.
-void confirmDiscard(GuiState& st, GuiFrame& f, const GuiActions& a) {
+void confirmDiscard(GuiState& st, GuiFrame& f) {
   if (st.pendingOpen.empty() && !st.pendingNew) return;
   if (!f.doc.modified()) {
-    if (!st.pendingOpen.empty())
-      a.open(st.pendingOpen);
-    else
-      a.newScene(kPresets[st.newPreset], {st.newSize[0], st.newSize[1], st.newSize[2]},
-                 uint32_t(std::max(st.newSeed, 0)));
+    openPending(st, f);
     st.pendingOpen.clear(), st.pendingNew = false;
     return;
   }
@@ -307,13 +334,7 @@ void confirmDiscard(GuiState& st, GuiFrame& f, const GuiActions& a) {
   bool discard = ImGui::Button("Discard");
   ImGui::SameLine();
   bool cancel = ImGui::Button("Cancel");
-  if (discard) {
-    if (!st.pendingOpen.empty())
-      a.open(st.pendingOpen);
-    else
-      a.newScene(kPresets[st.newPreset], {st.newSize[0], st.newSize[1], st.newSize[2]},
-                 uint32_t(std::max(st.newSeed, 0)));
-  }
+  if (discard) openPending(st, f);
   if (discard || cancel) {
     st.pendingOpen.clear(), st.pendingNew = false;
     ImGui::CloseCurrentPopup();
@@ -362,7 +383,7 @@ void confirmQuit(GuiState& st, GuiFrame& f, const GuiActions& a) {
 }
 
 // A long operation: its stage and progress, over a window that keeps drawing.
-void progressDialog(GuiFrame& f, const GuiActions& a) {
+void progressDialog(GuiFrame& f) {
   if (!f.task) {
     if (ImGui::IsPopupOpen("Working")) {
       if (ImGui::BeginPopupModal("Working", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
@@ -390,7 +411,7 @@ void progressDialog(GuiFrame& f, const GuiActions& a) {
     ImGui::SameLine(ImGui::GetWindowWidth() - 80);
     bool asked = f.task->progress().cancelled();
     ImGui::BeginDisabled(asked);
-    if (ImGui::Button(asked ? "Stopping" : "Cancel")) a.cancelTask();
+    if (ImGui::Button(asked ? "Stopping" : "Cancel")) f.editor.tasks().cancel();
     ImGui::EndDisabled();
   }
   ImGui::EndPopup();
@@ -398,22 +419,29 @@ void progressDialog(GuiFrame& f, const GuiActions& a) {
 
 }  // namespace
 
+void saveOrExport(GuiFrame& f, const std::string& path, bool isExport) {
+  if (isExport)
+    f.editor.files().exportGltf(path);
+  else
+    f.editor.files().saveAs(path);
+}
+
 void drawGui(GuiState& st, GuiFrame& f, const GuiActions& a) {
   if (st.openSaveAs) {
     st.fileDialog = GuiState::FileDialog::SaveAs;
     st.openSaveAs = false;
   }
-  menuBar(st, f, a);
+  menuBar(st, f);
   toolPanel(st, f);
   historyPanel(f);
-  statusBar(st, f);
-  fileDialog(st, f, a);
+  statusBar(f);
+  fileDialog(st, f);
   newSceneDialog(st);
-  confirmDiscard(st, f, a);
+  confirmDiscard(st, f);
   confirmQuit(st, f, a);
-  confirmReplace(st, a);
-  offerRecovery(st, a);
-  progressDialog(f, a);
+  confirmReplace(st, f);
+  offerRecovery(st, f);
+  progressDialog(f);
 }
 
 }  // namespace oe::editor

@@ -10,18 +10,15 @@
 #include <glm/vec3.hpp>
 
 #include "core/pick/TerrainPick.h"
-#include "editor/BackgroundTask.h"
-#include "editor/EditorDocument.h"
-#include "editor/EditorTools.h"
+#include "editor/Commands.h"
+#include "editor/Editor.h"
 #include "editor/ImGuiLayer.h"
-#include "editor/Settings.h"
 #include "render/Renderer.h"
 
 namespace oe::editor {
 
+// What the panels and dialogs keep between frames (the tool and the status line are the editor's).
 struct GuiState {
-  ToolSettings tool;
-  std::string status;
   std::vector<glm::vec3> swatches;         // mean colour of each terrain material (linear)
   std::vector<AtlasImage> materialImages;  // each terrain material's texture, in the GUI atlas
   std::vector<AtlasImage> modelImages;     // each model type's thumbnail (once rendered)
@@ -47,23 +44,27 @@ struct GuiState {
   int newPreset = 0, newSize[3] = {256, 128, 256}, newSeed = 1;
 };
 
+// What one frame's GUI reads and changes: the editor, and the commands that the menus run.
 struct GuiFrame {
-  EditorDocument& doc;
-  const Camera& camera;
-  const std::optional<TerrainHit>& hover;
+  Editor& editor;
+  CommandContext& commands;
   double frameMs;
   const render::FrameStats& stats;
-  Settings& settings;
-  const BackgroundTask* task;  // the long operation running, or null
+  Document& doc = editor.doc();
+  ToolSettings& tool = editor.tool;
+  std::string& status = editor.status;
+  const std::optional<TerrainHit>& hover = editor.hover;
+  Settings& settings = editor.settings();
+  const BackgroundTask* task = editor.tasks().current();  // the long operation running, or null
 };
 
+// What only the window can do, asked for by the quit prompt.
 struct GuiActions {
-  std::function<void()> undo, redo, save, saveAndQuit, discardAndQuit, quit, cancelTask;
-  std::function<void(const std::string&)> saveAs, open, exportGltf, importHeightmap, importModel;
-  std::function<void(const std::string& preset, IVec3 size, uint32_t seed)> newScene;
-  std::function<void(const std::string& autosave, const std::string& scenePath)> recover;
+  std::function<void()> saveAndQuit, discardAndQuit;
 };
 
 void drawGui(GuiState& state, GuiFrame& frame, const GuiActions& actions);
+// A file dialog's answer: Save As or Export glTF to `path`.
+void saveOrExport(GuiFrame& f, const std::string& path, bool isExport);
 
 }  // namespace oe::editor

@@ -45,4 +45,8 @@ inline float toolRadius(const ToolSettings& t) {
   return t.mode == Mode::Sculpt && b.fixedRadius > 0.0f ? b.fixedRadius : t.radius;
 }
 
+// The next (step 1) or previous (-1) choice of the mode in hand, wrapping around: the model type
+// (Place, of `modelTypes`), the material (Paint) or the brush (Sculpt, Erase).
+void cycleChoice(ToolSettings& t, int step, uint32_t modelTypes);
+
 }  // namespace oe::editor

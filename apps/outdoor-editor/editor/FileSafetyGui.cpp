@@ -72,21 +72,21 @@ void recoverMenu(GuiState& st, GuiFrame& f) {
   ImGui::EndMenu();
 }
 
-void offerRecovery(GuiState& st, const GuiActions& a) {
+void offerRecovery(GuiState& st, GuiFrame& f) {
   if (st.recoverOffer.empty()) return;
   std::string text =
       fs::path(st.recoverOffer).filename().string() +
       " holds edits that were never saved\n(the editor closed before saving them). Recover them?";
   int answer = ask("Recover autosave?", text, "Recover", "Ignore");
-  if (answer == 1) a.recover(st.recoverOffer, st.recoverScene);
+  if (answer == 1) f.editor.files().recover(st.recoverOffer, st.recoverScene);
   if (answer != 0) st.recoverOffer.clear();
 }
 
-void confirmReplace(GuiState& st, const GuiActions& a) {
+void confirmReplace(GuiState& st, GuiFrame& f) {
   if (st.confirmReplace.empty()) return;
   int answer = ask("Replace file?", fs::path(st.confirmReplace).filename().string() + " exists. Replace it?",
                    "Replace", "Cancel");
-  if (answer == 1) (st.replaceIsExport ? a.exportGltf : a.saveAs)(st.confirmReplace);
+  if (answer == 1) saveOrExport(f, st.confirmReplace, st.replaceIsExport);
   if (answer != 0) st.confirmReplace.clear();
 }
 

@@ -9,8 +9,8 @@ namespace oe::editor {
 // (greyed while the open scene has unsaved edits, which recovering would replace).
 void recoverMenu(GuiState& st, GuiFrame& f);
 // "A newer autosave exists": Recover (Enter) or Ignore (Escape).
-void offerRecovery(GuiState& st, const GuiActions& a);
+void offerRecovery(GuiState& st, GuiFrame& f);
 // Save As or Export onto a file that exists: Replace (Enter) or Cancel (Escape).
-void confirmReplace(GuiState& st, const GuiActions& a);
+void confirmReplace(GuiState& st, GuiFrame& f);
 
 }  // namespace oe::editor

@@ -7,33 +7,32 @@
 //     {"scroll": 1}, {"wait": 5}, {"screenshot": "shot.png"},
 //     {"menu": "new", "preset": "hills", "size": [256, 128, 256], "seed": 3},
 //     {"menu": "saveAs", "path": "a.oescene"}, {"waitTask": true}, {"quit": true}]}
-// Keys are letters, digits, "shift", "tab", "f1".."f12"; every event may carry "ctrl", "shift"
-// and "alt". Menu items (the File menu's actions): new, open, save, saveAs, export,
-// importHeightmap, importModel, and cancelTask (the progress dialog's Cancel); "waitTask" waits until the
-// long operation they start has finished.
+// Keys are letters, digits, "shift", "tab", "escape", "f1".."f12"; every event may carry "ctrl",
+// "shift" and "alt". "menu" runs a command of the command table (Commands.h) by its id, given what
+// it would otherwise ask for: new (preset, size, seed), open, saveAs, export, importHeightmap and
+// importModel (a path), save, cancelTask (the progress dialog's Cancel), undo, ... "waitTask"
+// waits until the long operation they start has finished.
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include <nlohmann/json_fwd.hpp>
+
 #include "core/util/Result.h"
-#include "core/voxel/Coords.h"
+#include "editor/Commands.h"
+#include "editor/Input.h"
 
 namespace oe::editor {
 
-struct ScriptMenu {
-  std::string item, path, preset = "default";
-  IVec3 size{256, 128, 256};
-  uint32_t seed = 1;
-};
-
 struct ScriptHandlers {
-  std::function<void(int key, int action, int mods)> key;
-  std::function<void(int button, int action, int mods)> button;
+  std::function<void(Key key, KeyAction action, int mods)> key;
+  std::function<void(MouseButton button, KeyAction action, int mods)> button;
   std::function<void(double x, double y, int mods)> cursor;
   std::function<void(double dy, int mods)> scroll;
   std::function<void(const std::string& path)> screenshot;
   std::function<void()> quit;
-  std::function<void(const ScriptMenu&)> menu;
+  std::function<void(const Command&, const CommandArgs&)> command;
   std::function<bool()> busy;  // a long operation is running
 };
 
@@ -61,14 +60,20 @@ class InputScript {
       WaitTask
     } kind;
     double x = 0, y = 0;
-    int code = 0, mods = 0, frames = 0;
+    Key key = Key::Unknown;
+    MouseButton button = MouseButton::Left;
+    int mods = 0, frames = 0;
     std::string text;
-    ScriptMenu menu;
+    const Command* command = nullptr;
+    CommandArgs args;
   };
+  static Result<Event> parseEvent(const nlohmann::json& e);
+  bool run(const Event& e, const ScriptHandlers& h);
   std::vector<Event> events_;
   size_t next_ = 0;
   int wait_ = 0;
-  int holdKey_ = 0, holdMods_ = 0;
+  std::optional<Key> holdKey_;
+  int holdMods_ = 0;
 };
 
 }  // namespace oe::editor

@@ -1,0 +1,95 @@
+#include "editor/Editor.h"
+
+#include <filesystem>
+
+namespace oe::editor {
+namespace {
+
+Camera overviewCamera(const World& w) {
+  glm::vec3 lo(w.bounds().min), hi(w.bounds().max), size = hi - lo, c = 0.5f * (lo + hi);
+  return Camera::lookAt({c.x - 0.42f * size.x, lo.y + 0.95f * size.y, c.z + 0.62f * size.z},
+                        {c.x + 0.05f * size.x, lo.y + 0.22f * size.y, c.z - 0.05f * size.z}, 60.0f,
+                        16.0f / 9.0f);
+}
+
+}  // namespace
+
+Editor::Editor(Settings& settings, SceneView& view, std::unique_ptr<Document> doc, EditorHooks hooks)
+    : settings_(settings),
+      view_(view),
+      log_(std::move(hooks.log)),
+      tasks_(status, log_),
+      files_(*this, std::move(hooks.gltfMaterials)),
+      drag_(*this),
+      history_(*this),
+      autosave_(AutosaveTimer::Clock::now()) {
+  adopt(std::move(doc));
+}
+
+void Editor::adopt(std::unique_ptr<Document> d) {
+  view_.sceneReplaced();
+  doc_ = std::move(d);
+  hover.reset();
+  camera_ = std::make_unique<FlyCamera>(overviewCamera(doc_->world()));
+  camera_->speed = settings_.cameraSpeed;
+  const std::string& path = doc_->path();
+  status = path.empty() ? "new scene" : "opened " + path;
+  if (!path.empty()) settings_.addRecent(path);
+  // A crash left edits in the autosave: offer them (a recovered document is modified already).
+  if (!path.empty() && !doc_->modified() && Document::hasNewerAutosave(path)) {
+    recovery_ = RecoveryOffer{Document::autosaveOf(path), path};
+    log_("offering to recover " + recovery_->autosave);
+  }
+  syncScene(true);
+}
+
+void Editor::syncScene(bool allInstances) {
+  auto changed = doc_->remesh();
+  if (!changed.empty()) view_.chunksChanged(doc_->world(), doc_->mesh(), changed);
+  std::set<uint32_t> types = doc_->instances().takeChangedTypes();
+  if (allInstances)
+    for (const Instance& i : doc_->instances().all()) types.insert(i.type);
+  if (types.empty()) return;
+  view_.instancesChanged(doc_->instances(), doc_->library(), types);
+  for (uint32_t t : types)
+    if (!doc_->library().model(t)) status = "model not drawn: " + doc_->library().error(t);
+}
+
+bool Editor::startTask(std::string title, BackgroundTask::Work work, bool cancellable) {
+  if (tasks_.refuse()) return false;
+  drag_.cut();
+  return tasks_.start(std::move(title), std::move(work), cancellable);
+}
+
+void Editor::autosave(AutosaveTimer::Clock::time_point now) {
+  if (tasks_.busy() || !autosave_.due(now, settings_.autosaveSeconds, doc_->modified())) return;
+  namespace fs = std::filesystem;
+  std::string path = doc_->autosavePath(fs::path(Settings::path()).parent_path().string());
+  std::error_code ec;
+  fs::create_directories(fs::path(path).parent_path(), ec);
+  Status s = doc_->saveCopy(path);
+  status = s ? "autosaved " + path : "autosave failed: " + s.error();
+  if (s) autosave_.saved();
+}
+
+bool Editor::pollTask() {
+  if (!tasks_.poll() || !quitAfterTask_) return false;
+  quitAfterTask_ = false;
+  return !doc_->modified();
+}
+
+bool Editor::saveThenQuit() {
+  if (doc_->path().empty()) {
+    status = "choose where to save the scene, then quit";
+    return false;
+  }
+  files_.save();
+  quitAfterTask_ = tasks_.busy();  // only if the save started
+  return true;
+}
+
+std::optional<RecoveryOffer> Editor::takeRecoveryOffer() {
+  return std::exchange(recovery_, std::nullopt);
+}
+
+}  // namespace oe::editor
