@@ -20,9 +20,14 @@ RendererOptions RendererOptions::forDevice(const vk::VulkanContext& ctx, VkForma
     o.grassDistance = 55.0f;
     o.modelDistance = 300.0f;
   }
-  // A thread walks a small triangle alone: at 32 px the overview's small-triangle pass took a
-  // quarter of its time at 64 px (H100, 1920x1080).
-  if (type == VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU) o.computeSmallLimit = 32;
+  // The compute rasteriser's best measured settings on a discrete GPU (H100, 1920x1080, forest
+  // of 20,000 trees: bench/RESULTS.md): one sample a pixel with smoothed edges (2x2 samples ran
+  // at 108-135 fps against 284-326), and a 32 px small-triangle limit, since a thread walks a
+  // small triangle alone (the overview's small-triangle pass took a quarter of its 64 px time).
+  if (type == VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU) {
+    o.computeSmallLimit = 32;
+    o.computeScale = 1;
+  }
   return o;
 }
 

@@ -9,7 +9,7 @@
 #include "FaultyVfs.h"
 #include "SceneFingerprint.h"
 #include "core/io/SceneFile.h"
-#include "editor/EditorDocument.h"
+#include "core/session/SceneSession.h"
 
 namespace oe::editor {
 namespace {
@@ -28,7 +28,7 @@ TEST(EditorSaveFaults, AutosaveAndSaveAsLeaveTheOldFileAndKeepTheEdits) {
   fs::path dir = fs::temp_directory_path() / ("oe-editor-faults-" + std::to_string(getpid()));
   fs::create_directories(dir);
   std::string scene = (dir / "s.oescene").string(), other = (dir / "other.oescene").string();
-  auto made = EditorDocument::create("flat", {64, 64, 64}, 2);
+  auto made = SceneSession::create("flat", {64, 64, 64}, 2);
   ASSERT_TRUE(made) << made.error();
   ASSERT_TRUE(made.value()->saveAs(scene));
   ASSERT_TRUE(made.value()->saveAs(other));  // a file Save As will be asked to replace
@@ -36,9 +36,9 @@ TEST(EditorSaveFaults, AutosaveAndSaveAsLeaveTheOldFileAndKeepTheEdits) {
   fs::copy_file(scene, autosave);  // an older autosave there
   const std::string old = onDisk(scene);
 
-  auto d = EditorDocument::open(scene);
+  auto d = SceneSession::open(scene);
   ASSERT_TRUE(d) << d.error();
-  EditorDocument& doc = *d.value();
+  SceneSession& doc = *d.value();
   BrushStroke s = *brushPreset("sphere-full");
   s.centre = {0, 16, 0};
   s.radius = 7;

@@ -17,7 +17,7 @@ set_tests_properties(window.SwapchainPresentsAndSurvivesResize PROPERTIES LABELS
 function(add_editor_window_test name source)
   set(exe oe_${name}_tests)
   add_executable(${exe} ${source})
-  target_link_libraries(${exe} PRIVATE oe_core oe_warnings GTest::gtest GTest::gtest_main)
+  target_link_libraries(${exe} PRIVATE oe_core oe_warnings GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
   target_compile_definitions(${exe} PRIVATE OE_EDITOR_EXE="$<TARGET_FILE:outdoor-editor>")
   add_dependencies(${exe} outdoor-editor)
   target_compile_options(${exe} PRIVATE -Wno-restrict)  # GCC 12 false positive in std::string (bug 105329)

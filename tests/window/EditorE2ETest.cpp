@@ -15,10 +15,12 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <regex>
 #include <sstream>
 #include <thread>
 
 #include <glm/geometric.hpp>
+#include <nlohmann/json.hpp>
 
 #include "core/image/Png.h"
 #include "core/io/SceneFile.h"
@@ -72,11 +74,14 @@ class EditorE2E : public ::testing::Test {
   }
   std::string editor(const std::string& script) {
     std::ofstream(path("input.json")) << script;
-    return "edit " + path("meadow.oescene") + " --validation --size " + std::to_string(kW) + "x" +
-           std::to_string(kH) + " --camera 0,45,50:0,16,0 --script " + path("input.json");
+    return "edit " + path("meadow.oescene") + " --validation --raster " + raster_ + " --size " +
+           std::to_string(kW) + "x" + std::to_string(kH) + " --camera 0,45,50:0,16,0 --script " +
+           path("input.json");
   }
   fs::path dir_;
   Camera camera_;
+  // The pictures these tests compare are of the graphics pipeline; one test times the two paths.
+  std::string raster_ = "pipeline";
 };
 
 std::string click(const std::string& at, bool shift = false) {
@@ -360,6 +365,32 @@ TEST_F(EditorE2E, RemappedKeysAndADragUndoneInOneStep) {
     EXPECT_GT(probeGround(d, x, 5, g, 0.0f, 63.0f)->point.y, g + 1.0f) << x;
     EXPECT_NEAR(probeGround(u, x, 5, g, 0.0f, 63.0f)->point.y, g, 0.3f) << x;
   }
+}
+
+TEST_F(EditorE2E, AutoRasterTimesBothPathsOnceAndKeepsTheChoice) {
+  raster_ = "auto";
+  const std::string quit = R"({"events": [{"wait": 2}, {"quit": true}]})";
+  Exec first = run(editor(quit));
+  ASSERT_EQ(first.code, 0) << first.out;
+  std::smatch m;
+  ASSERT_TRUE(
+      std::regex_search(first.out, m,
+                        std::regex(R"(raster: auto chose (pipeline|compute) \(pipeline ([0-9.]+) ms, )"
+                                   R"(compute ([0-9.]+) ms a frame on (.+)\))")))
+      << first.out;
+  std::string chosen = m[1], device = m[4];
+  EXPECT_GT(std::stod(m[2]), 0.0);
+  EXPECT_GT(std::stod(m[3]), 0.0);
+  EXPECT_EQ(chosen, std::stod(m[2]) <= std::stod(m[3]) ? "pipeline" : "compute");
+  auto settings = nlohmann::json::parse(std::ifstream(dir_ / "config" / "outdoor-editor" / "settings.json"));
+  ASSERT_TRUE(settings["rasterByDevice"].contains(device)) << settings.dump();
+  EXPECT_EQ(settings["rasterByDevice"][device], chosen);
+  // The second start on the same device takes the stored choice without timing.
+  Exec second = run(editor(quit));
+  ASSERT_EQ(second.code, 0) << second.out;
+  EXPECT_NE(second.out.find("raster: " + chosen + " (measured before on " + device + ")"), std::string::npos)
+      << second.out;
+  EXPECT_EQ(second.out.find("auto chose"), std::string::npos);
 }
 
 TEST(EditorNoDisplay, ExplainsAndPointsToTheHeadlessCommands) {

@@ -84,8 +84,9 @@ class RealInput : public ::testing::Test {
       int fd = open((dir_ / "editor.log").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
       dup2(fd, 1);
       dup2(fd, 2);
-      execl(OE_EDITOR_EXE, "outdoor-editor", "edit", scene().c_str(), "--validation", "--size",
-            (std::to_string(kW) + "x" + std::to_string(kH)).c_str(), "--camera", "0,45,50:0,16,0",
+      // The graphics pipeline, as the pictures compared here were made with it.
+      execl(OE_EDITOR_EXE, "outdoor-editor", "edit", scene().c_str(), "--validation", "--raster", "pipeline",
+            "--size", (std::to_string(kW) + "x" + std::to_string(kH)).c_str(), "--camera", "0,45,50:0,16,0",
             static_cast<char*>(nullptr));
       _exit(127);
     }

@@ -1,5 +1,5 @@
 // outdoor-editor [edit [SCENE]] [--script INPUT.json] [--camera EX,EY,EZ:TX,TY,TZ] [--size WxH]
-// [--validation]: the editor window (the default scene when none is given).
+// [--validation] [--raster pipeline|compute|auto]: the editor window (the default scene when none is given).
 #include "commands/Command.h"
 #include "commands/Parse.h"
 #include "editor/EditorApp.h"
@@ -15,6 +15,10 @@ Runner addEditCommand(CLI::App& app) {
   cmd->add_option("--camera", o->camera, "Start camera EX,EY,EZ:TX,TY,TZ");
   cmd->add_option("--size", *size, "Window size WxH (default: as last time)");
   cmd->add_flag("--validation", o->validation, "Enable the Vulkan validation layer; exit 3 on any message");
+  cmd->add_option("--raster", o->raster,
+                  "Draw through the graphics 'pipeline', the 'compute' rasteriser, or 'auto': the faster "
+                  "of the two, timed on the scene the first time a device is used and kept in the settings")
+      ->check(CLI::IsMember({"pipeline", "compute", "auto"}));
   return [o, size]() {
     if (!size->empty()) {
       auto v = parseFloats(*size, 2, "--size", "x");

@@ -14,7 +14,8 @@ struct EditorOptions {
   std::string script;  // recorded input (JSON), run from the first frame
   std::string camera;  // EX,EY,EZ:TX,TY,TZ start camera
   bool validation = false;
-  int width = 0, height = 0;  // 0: from the settings
+  int width = 0, height = 0;    // 0: from the settings
+  std::string raster = "auto";  // "pipeline", "compute" or "auto" (the faster, timed once per device)
 };
 
 // Runs until the window closes (or the script quits). Returns the process exit code; prints a

@@ -45,13 +45,23 @@ Settings Settings::load() {
     for (auto& r : j["recentFiles"])
       if (r.is_string() && s.recentFiles.size() < 8) s.recentFiles.push_back(r.get<std::string>());
   if (j.contains("keys")) s.keys.apply(j["keys"], &s.problems);
+  if (j.contains("rasterByDevice") && j["rasterByDevice"].is_object())
+    for (auto& [device, path] : j["rasterByDevice"].items()) {
+      if (path == "pipeline" || path == "compute") {
+        if (s.rasterByDevice.size() < kMaxRasterDevices) s.rasterByDevice[device] = path.get<std::string>();
+      } else {
+        s.problems.push_back("rasterByDevice: '" + device +
+                             "' is not \"pipeline\" or \"compute\"; it is timed again");
+      }
+    }
   return s;
 }
 
 bool Settings::save() const {
-  nlohmann::json j = {{"windowWidth", windowWidth}, {"windowHeight", windowHeight},
-                      {"cameraSpeed", cameraSpeed}, {"autosaveSeconds", autosaveSeconds},
-                      {"recentFiles", recentFiles}, {"keys", keys.toJson()}};
+  nlohmann::json j = {{"windowWidth", windowWidth},      {"windowHeight", windowHeight},
+                      {"cameraSpeed", cameraSpeed},      {"autosaveSeconds", autosaveSeconds},
+                      {"recentFiles", recentFiles},      {"keys", keys.toJson()},
+                      {"rasterByDevice", rasterByDevice}};
   std::error_code ec;
   std::filesystem::create_directories(std::filesystem::path(path()).parent_path(), ec);
   std::string text = j.dump(2) + "\n";

@@ -12,6 +12,12 @@
 
 namespace oe {
 
+// What one publishChanges reported.
+struct PublishedChanges {
+  size_t chunks = 0;
+  std::set<uint32_t> types;
+};
+
 class SceneChangeSink {
  public:
   virtual ~SceneChangeSink() = default;

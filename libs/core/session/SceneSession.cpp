@@ -9,22 +9,22 @@
 
 namespace oe {
 
-SceneSession::SceneSession(Scene scene, std::string path)
-    : scene_(std::move(scene)), path_(std::move(path)) {
+SceneSession::SceneSession(Scene scene, std::string path) : scene_(std::move(scene)), path_(std::move(path)) {
   mesh_ = std::make_unique<TerrainMesh>(*scene_.world);  // meshed by the first remesh()
   scene_.world->markAllDirty();
   library_ = std::make_unique<ModelLibrary>(scene_.catalog,
                                             ModelLoadContext{std::filesystem::path(path_).parent_path()});
 }
 
-Result<std::unique_ptr<SceneSession>> SceneSession::meshed(std::unique_ptr<SceneSession> s, Progress* progress) {
+Result<std::unique_ptr<SceneSession>> SceneSession::meshed(std::unique_ptr<SceneSession> s,
+                                                           Progress* progress) {
   s->meshedNotTaken_ = s->mesh_->update(s->world(), s->mesher_, progress);
   if (progressCancelled(progress)) return Error{kCancelled};
   return s;
 }
 
-Result<std::unique_ptr<SceneSession>> SceneSession::create(const std::string& preset, IVec3 size, uint32_t seed,
-                                                           Progress* progress) {
+Result<std::unique_ptr<SceneSession>> SceneSession::create(const std::string& preset, IVec3 size,
+                                                           uint32_t seed, Progress* progress) {
   Box b = presetBounds(preset, size);
   if (const char* why = validateWorldBounds(b); *why) return Error{why};
   std::string err;
@@ -67,8 +67,8 @@ bool SceneSession::hasNewerAutosave(const std::string& scenePath) {
 }
 
 Result<std::unique_ptr<SceneSession>> SceneSession::recover(const std::string& autosave,
-                                                                const std::string& scenePath,
-                                                                Progress* progress) {
+                                                            const std::string& scenePath,
+                                                            Progress* progress) {
   auto d = open(autosave, progress);
   if (!d) return d;
   SceneSession& doc = *d.value();
@@ -124,8 +124,7 @@ void SceneSession::followFolder(const std::string& path) {
   namespace fs = std::filesystem;
   // User models are found relative to the scene's folder.
   if (fs::path(path).parent_path() != fs::path(path_).parent_path())
-    library_ =
-        std::make_unique<ModelLibrary>(scene_.catalog, ModelLoadContext{fs::path(path).parent_path()});
+    library_ = std::make_unique<ModelLibrary>(scene_.catalog, ModelLoadContext{fs::path(path).parent_path()});
 }
 
 void SceneSession::adoptPath(const std::string& path) {
@@ -220,11 +219,17 @@ std::optional<TerrainHit> SceneSession::pick(const Ray& ray) {
   return pickTerrain(world(), *mesh_, ray);
 }
 
-void SceneSession::publishChanges(SceneChangeSink& sink, Progress* progress) {
+PublishedChanges SceneSession::publishChanges(SceneChangeSink& sink, Progress* progress) {
+  PublishedChanges out;
   std::vector<ChunkCoord> chunks = remesh(progress);
+  out.chunks = chunks.size();
   if (!chunks.empty()) sink.chunksChanged(world(), *mesh_, chunks);
-  std::set<uint32_t> types = instances().takeChangedTypes();
-  if (!types.empty()) sink.instancesChanged(instances(), *library_, types);
+  out.types = instances().takeChangedTypes();
+  if (!published_)
+    for (const Instance& i : instances().all()) out.types.insert(i.type);
+  published_ = true;
+  if (!out.types.empty()) sink.instancesChanged(instances(), *library_, out.types);
+  return out;
 }
 
 std::vector<ChunkCoord> SceneSession::remesh(Progress* progress) {

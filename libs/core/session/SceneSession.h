@@ -94,16 +94,17 @@ class SceneSession {
   // are still reported by the next publishChanges).
   std::optional<TerrainHit> pick(const Ray& ray);
   // Remeshes the chunks edits made dirty and tells `sink` which chunks and model types changed
-  // since the last call (the first call reports every chunk meshed when the session was made).
-  void publishChanges(SceneChangeSink& sink, Progress* progress = nullptr);
-  // The remeshing half of publishChanges: returns the chunks changed since last asked.
-  std::vector<ChunkCoord> remesh(Progress* progress = nullptr);
+  // since the last call. The first call reports everything: every chunk meshed when the session
+  // was made and every type with instances.
+  PublishedChanges publishChanges(SceneChangeSink& sink, Progress* progress = nullptr);
   double lastEditMilliseconds() const { return lastEditMs_; }
 
  private:
   SceneSession(Scene scene, std::string path);
   static Result<std::unique_ptr<SceneSession>> meshed(std::unique_ptr<SceneSession> s, Progress* progress);
   void followFolder(const std::string& path);
+  // The remeshing half of publishChanges: the chunks changed since last asked.
+  std::vector<ChunkCoord> remesh(Progress* progress);
   template <class F>
   auto timed(F&& f);
   SceneRefs refs() { return {world(), instances(), scene_.catalog, undo_}; }
@@ -119,6 +120,7 @@ class SceneSession {
   std::atomic<bool> modified_{false};  // read by the window while a save runs on a worker
   bool fullSave_ = false;              // the file does not hold the rest (a recovered autosave)
   double lastEditMs_ = 0.0;
+  bool published_ = false;  // publishChanges has run once
 };
 
 }  // namespace oe

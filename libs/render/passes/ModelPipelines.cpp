@@ -31,8 +31,17 @@ std::vector<VkVertexInputAttributeDescription> instanceAttributes() {
           {6, 1, VK_FORMAT_R32G32B32A32_UINT, offsetof(GpuInstance, extra)}};
 }
 
-// A mesh part's pipeline: model vertices (binding 0) and instances (binding 1).
-vk::PipelineDesc meshDesc(VkPipelineLayout layout) {
+// The same with a billboard's quad made in the vertex shader from the instance alone.
+vk::PipelineDesc billboardDesc(vk::PipelineDesc d) {
+  d.vertexSpirv = kBillboardVert;
+  d.bindings = {{1, sizeof(GpuInstance), VK_VERTEX_INPUT_RATE_INSTANCE}};
+  d.attributes = instanceAttributes();
+  return d;
+}
+
+}  // namespace
+
+vk::PipelineDesc modelMeshPipelineDesc(VkPipelineLayout layout) {
   vk::PipelineDesc m;
   m.vertexSpirv = kModelVert;
   m.fragmentSpirv = kModelFrag;
@@ -49,20 +58,10 @@ vk::PipelineDesc meshDesc(VkPipelineLayout layout) {
   return m;
 }
 
-// The same with a billboard's quad made in the vertex shader from the instance alone.
-vk::PipelineDesc billboardDesc(vk::PipelineDesc d) {
-  d.vertexSpirv = kBillboardVert;
-  d.bindings = {{1, sizeof(GpuInstance), VK_VERTEX_INPUT_RATE_INSTANCE}};
-  d.attributes = instanceAttributes();
-  return d;
-}
-
-}  // namespace
-
 ModelPipelines createViewModelPipelines(VkDevice dev, VkPipelineLayout layout, VkFormat format,
                                         VkSampleCountFlagBits msaa, bool cheapSampling,
                                         vk::DeletionQueue& deletion) {
-  vk::PipelineDesc m = meshDesc(layout);
+  vk::PipelineDesc m = modelMeshPipelineDesc(layout);
   m.colorFormat = format;
   m.samples = msaa;
   bool a2c = msaa != VK_SAMPLE_COUNT_1_BIT;
@@ -81,7 +80,7 @@ ModelPipelines createViewModelPipelines(VkDevice dev, VkPipelineLayout layout, V
 
 ModelPipelines createShadowModelPipelines(VkDevice dev, VkPipelineLayout layout,
                                           vk::DeletionQueue& deletion) {
-  vk::PipelineDesc sm = meshDesc(layout);
+  vk::PipelineDesc sm = modelMeshPipelineDesc(layout);
   sm.fragmentSpirv = {};
   sm.cull = VK_CULL_MODE_NONE;
   sm.depthBias = true;

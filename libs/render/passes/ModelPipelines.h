@@ -4,8 +4,13 @@
 
 #include "render/passes/ModelDraws.h"
 #include "render/vk/DeletionQueue.h"
+#include "render/vk/Pipelines.h"
 
 namespace oe::render {
+
+// A mesh part's pipeline: model vertices (binding 0) and instances (binding 1), the model shaders,
+// depth-tested; the view, shadow and impostor-capture pipelines start from it.
+vk::PipelineDesc modelMeshPipelineDesc(VkPipelineLayout layout);
 
 // For the view: shaded, into a colour target of `format` with `msaa` samples (cutouts by alpha to
 // coverage when multisampled).

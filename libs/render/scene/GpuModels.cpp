@@ -9,22 +9,16 @@
 #include <glm/ext/matrix_transform.hpp>
 #include <glm/geometric.hpp>
 
-#include "core/scene/sources/ModelImport.h"
 #include "core/scene/ModelLod.h"
 #include "core/scene/kit/KitTextures.h"
+#include "core/scene/sources/ModelImport.h"
+#include "render/passes/ModelPipelines.h"
 #include "render/scene/ClusterBounds.h"
 #include "render/vk/Pipelines.h"
 #include "render/vk/VkCheck.h"
 
 namespace oe::render {
 namespace {
-
-const uint32_t kModelVert[] = {
-#include "model.vert.inc"
-};
-const uint32_t kModelFrag[] = {
-#include "model.frag.inc"
-};
 
 constexpr uint32_t kTextureSize = 256;
 // Vertices and indices are also read as storage buffers by the compute rasteriser.
@@ -135,19 +129,7 @@ GpuModels::~GpuModels() {
 }
 
 void GpuModels::createCapturePipeline() {
-  vk::PipelineDesc d;
-  d.vertexSpirv = kModelVert;
-  d.fragmentSpirv = kModelFrag;
-  d.bindings = {{0, sizeof(ModelGpuVertex), VK_VERTEX_INPUT_RATE_VERTEX},
-                {1, sizeof(GpuInstance), VK_VERTEX_INPUT_RATE_INSTANCE}};
-  d.attributes = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(ModelGpuVertex, position)},
-                  {1, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(ModelGpuVertex, normal)},
-                  {2, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(ModelGpuVertex, uv)},
-                  {3, 0, VK_FORMAT_R32_UINT, offsetof(ModelGpuVertex, card)},
-                  {4, 1, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(GpuInstance, posScale)},
-                  {5, 1, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(GpuInstance, rotation)},
-                  {6, 1, VK_FORMAT_R32G32B32A32_UINT, offsetof(GpuInstance, extra)}};
-  d.layout = layout_;
+  vk::PipelineDesc d = modelMeshPipelineDesc(layout_);
   d.colorFormat = VK_FORMAT_R8G8B8A8_SRGB;
   d.depthFormat = VK_FORMAT_D32_SFLOAT;
   d.cull = VK_CULL_MODE_NONE;  // the capture projection mirrors y; both faces of a closed mesh are fine

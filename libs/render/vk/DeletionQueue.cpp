@@ -11,36 +11,6 @@ void DeletionQueue::flush() {
   }
 }
 
-VkSampler keep(DeletionQueue& q, VkDevice dev, VkSampler s) {
-  q.push([dev, s] { vkDestroySampler(dev, s, nullptr); });
-  return s;
-}
-
-VkDescriptorSetLayout keep(DeletionQueue& q, VkDevice dev, VkDescriptorSetLayout l) {
-  q.push([dev, l] { vkDestroyDescriptorSetLayout(dev, l, nullptr); });
-  return l;
-}
-
-VkDescriptorPool keep(DeletionQueue& q, VkDevice dev, VkDescriptorPool p) {
-  q.push([dev, p] { vkDestroyDescriptorPool(dev, p, nullptr); });
-  return p;
-}
-
-VkPipelineLayout keep(DeletionQueue& q, VkDevice dev, VkPipelineLayout l) {
-  q.push([dev, l] { vkDestroyPipelineLayout(dev, l, nullptr); });
-  return l;
-}
-
-VkPipeline keep(DeletionQueue& q, VkDevice dev, VkPipeline p) {
-  q.push([dev, p] { vkDestroyPipeline(dev, p, nullptr); });
-  return p;
-}
-
-VkFence keep(DeletionQueue& q, VkDevice dev, VkFence f) {
-  q.push([dev, f] { vkDestroyFence(dev, f, nullptr); });
-  return f;
-}
-
 void keep(DeletionQueue& q, const VulkanContext& ctx, Buffer& b) {
   q.push([&ctx, &b] { destroyBuffer(ctx, b); });
 }

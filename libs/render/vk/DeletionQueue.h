@@ -27,13 +27,30 @@ class DeletionQueue {
   std::vector<std::function<void()>> pending_;
 };
 
-// Each registers the handle's destruction with `queue` and returns the handle.
-VkSampler keep(DeletionQueue& queue, VkDevice device, VkSampler sampler);
-VkDescriptorSetLayout keep(DeletionQueue& queue, VkDevice device, VkDescriptorSetLayout layout);
-VkDescriptorPool keep(DeletionQueue& queue, VkDevice device, VkDescriptorPool pool);
-VkPipelineLayout keep(DeletionQueue& queue, VkDevice device, VkPipelineLayout layout);
-VkPipeline keep(DeletionQueue& queue, VkDevice device, VkPipeline pipeline);
-VkFence keep(DeletionQueue& queue, VkDevice device, VkFence fence);
+// Registers the handle's destruction by `destroy` with `queue` and returns the handle.
+template <class Handle, void (*destroy)(VkDevice, Handle, const VkAllocationCallbacks*)>
+Handle keepHandle(DeletionQueue& queue, VkDevice device, Handle handle) {
+  queue.push([device, handle] { destroy(device, handle, nullptr); });
+  return handle;
+}
+inline VkSampler keep(DeletionQueue& q, VkDevice d, VkSampler h) {
+  return keepHandle<VkSampler, vkDestroySampler>(q, d, h);
+}
+inline VkDescriptorSetLayout keep(DeletionQueue& q, VkDevice d, VkDescriptorSetLayout h) {
+  return keepHandle<VkDescriptorSetLayout, vkDestroyDescriptorSetLayout>(q, d, h);
+}
+inline VkDescriptorPool keep(DeletionQueue& q, VkDevice d, VkDescriptorPool h) {
+  return keepHandle<VkDescriptorPool, vkDestroyDescriptorPool>(q, d, h);
+}
+inline VkPipelineLayout keep(DeletionQueue& q, VkDevice d, VkPipelineLayout h) {
+  return keepHandle<VkPipelineLayout, vkDestroyPipelineLayout>(q, d, h);
+}
+inline VkPipeline keep(DeletionQueue& q, VkDevice d, VkPipeline h) {
+  return keepHandle<VkPipeline, vkDestroyPipeline>(q, d, h);
+}
+inline VkFence keep(DeletionQueue& q, VkDevice d, VkFence h) {
+  return keepHandle<VkFence, vkDestroyFence>(q, d, h);
+}
 // A buffer or image variable that may be replaced later: whatever it holds when the queue is
 // flushed is destroyed (the variable must outlive the queue's flush).
 void keep(DeletionQueue& queue, const VulkanContext& ctx, Buffer& buffer);

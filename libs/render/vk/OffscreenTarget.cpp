@@ -5,10 +5,11 @@
 
 namespace oe::render {
 
-OffscreenTarget::OffscreenTarget(const vk::VulkanContext& ctx, VkExtent2D extent) : ctx_(ctx) {
+OffscreenTarget::OffscreenTarget(const vk::VulkanContext& ctx, VkExtent2D extent, VkFormat format)
+    : ctx_(ctx) {
   vk::ImageDesc d;
   d.extent = extent;
-  d.format = VK_FORMAT_R8G8B8A8_SRGB;
+  d.format = format;
   // Transfer destination: the compute rasteriser copies its frame in.
   d.usage =
       VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;

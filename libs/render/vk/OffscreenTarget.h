@@ -8,7 +8,9 @@ namespace oe::render {
 
 class OffscreenTarget final : public RenderTarget {
  public:
-  OffscreenTarget(const vk::VulkanContext& ctx, VkExtent2D extent);
+  // Another colour format than RGBA8 sRGB makes a target for drawing only (timing a renderer built
+  // for a window's format): readPixels copies the bytes as they are.
+  OffscreenTarget(const vk::VulkanContext& ctx, VkExtent2D extent, VkFormat format = VK_FORMAT_R8G8B8A8_SRGB);
   ~OffscreenTarget() override;
 
   VkExtent2D extent() const override { return images_[0].desc.extent; }

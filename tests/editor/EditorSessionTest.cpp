@@ -1,12 +1,12 @@
-// The editor's document headless: strokes as one undo step, progress while generating and
-// saving, and a failed open that changes nothing.
+// The scene session as the editor uses it, headless: strokes as one undo step, progress while
+// generating and saving, a failed open that changes nothing, model import, input scripts.
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 
 #include "core/io/GltfExport.h"
-#include "editor/EditorDocument.h"
+#include "core/session/SceneSession.h"
 #include "editor/InputScript.h"
 
 namespace oe::editor {
@@ -21,10 +21,10 @@ BrushStroke hillAt(float x, float z) {
   return s;
 }
 
-TEST(EditorDocument, ADragOfManyStampsIsOneUndoStep) {
-  auto d = EditorDocument::create("flat", {96, 64, 96}, 1);
+TEST(EditorSession, ADragOfManyStampsIsOneUndoStep) {
+  auto d = SceneSession::create("flat", {96, 64, 96}, 1);
   ASSERT_TRUE(d) << d.error();
-  EditorDocument& doc = *d.value();
+  SceneSession& doc = *d.value();
   uint64_t flat = doc.world().contentHash();
   ASSERT_TRUE(doc.sculpt(hillAt(-30, -30)));  // a click before: its own step
   uint64_t beforeDrag = doc.world().contentHash();
@@ -49,10 +49,10 @@ TEST(EditorDocument, ADragOfManyStampsIsOneUndoStep) {
 }
 
 // The History panel names a drag by what it did: a paint drag is "paint", not "sculpt".
-TEST(EditorDocument, StepsAreNamedByTheirOperation) {
-  auto d = EditorDocument::create("flat", {64, 64, 64}, 1);
+TEST(EditorSession, StepsAreNamedByTheirOperation) {
+  auto d = SceneSession::create("flat", {64, 64, 64}, 1);
   ASSERT_TRUE(d) << d.error();
-  EditorDocument& doc = *d.value();
+  SceneSession& doc = *d.value();
   doc.beginStroke();
   for (int i = 0; i < 9; ++i) {
     BrushStroke s = hillAt(float(i), 0);
@@ -69,16 +69,24 @@ TEST(EditorDocument, StepsAreNamedByTheirOperation) {
   EXPECT_EQ(doc.undoStack().label(1), "noise");
 }
 
-TEST(EditorDocument, GeneratingAndSavingReportProgressAndMeshEverything) {
+TEST(EditorSession, GeneratingAndSavingReportProgressAndMeshEverything) {
   Progress p;
-  auto d = EditorDocument::create("hills", {128, 64, 128}, 3, &p);
+  auto d = SceneSession::create("hills", {128, 64, 128}, 3, &p);
   ASSERT_TRUE(d) << d.error();
   EXPECT_EQ(p.stage(), "Meshing");
   EXPECT_FLOAT_EQ(p.fraction(), 1.0f);
-  EditorDocument& doc = *d.value();
-  // Meshed while it was made: the first remesh hands every chunk to the renderer, once.
-  EXPECT_EQ(doc.remesh().size(), doc.world().chunkCount());
-  EXPECT_TRUE(doc.remesh().empty());
+  SceneSession& doc = *d.value();
+  // Meshed while it was made: the first publish hands every chunk to the renderer, once.
+  struct Counter final : SceneChangeSink {
+    size_t chunks = 0;
+    void chunksChanged(const World&, const TerrainMesh&, std::span<const ChunkCoord> c) override {
+      chunks += c.size();
+    }
+    void instancesChanged(const InstanceSet&, ModelLibrary&, const std::set<uint32_t>&) override {}
+  } counter;
+  EXPECT_EQ(doc.publishChanges(counter).chunks, doc.world().chunkCount());
+  EXPECT_EQ(doc.publishChanges(counter).chunks, 0u);
+  EXPECT_EQ(counter.chunks, doc.world().chunkCount());
   EXPECT_GT(doc.mesh().triangleCount(), 1000u);
   fs::path file = fs::temp_directory_path() / ("oe-doc-" + std::to_string(::getpid()) + ".oescene");
   Progress s;
@@ -86,28 +94,28 @@ TEST(EditorDocument, GeneratingAndSavingReportProgressAndMeshEverything) {
   EXPECT_EQ(s.stage(), "Saving chunks");
   EXPECT_FLOAT_EQ(s.fraction(), 1.0f);
   Progress o;
-  auto back = EditorDocument::open(file.string(), &o);
+  auto back = SceneSession::open(file.string(), &o);
   ASSERT_TRUE(back) << back.error();
   EXPECT_EQ(back.value()->world().contentHash(), doc.world().contentHash());
   fs::remove(file);
 }
 
-TEST(EditorDocument, CancelledGeneratingOpeningAndExportingMakeNothing) {
+TEST(EditorSession, CancelledGeneratingOpeningAndExportingMakeNothing) {
   Progress stop;
   stop.cancel();
-  auto made = EditorDocument::create("hills", {256, 64, 256}, 3, &stop);
+  auto made = SceneSession::create("hills", {256, 64, 256}, 3, &stop);
   ASSERT_FALSE(made);
   EXPECT_EQ(made.error(), kCancelled);
-  auto d = EditorDocument::create("hills", {128, 64, 128}, 3);
+  auto d = SceneSession::create("hills", {128, 64, 128}, 3);
   ASSERT_TRUE(d);
   fs::path file = fs::temp_directory_path() / ("oe-doc-cancel-" + std::to_string(::getpid()) + ".oescene");
   Progress saving;
   saving.cancel();  // saving ignores it: a save is never left half done
   ASSERT_TRUE(d.value()->saveAs(file.string(), &saving));
-  auto opened = EditorDocument::open(file.string(), &stop);
+  auto opened = SceneSession::open(file.string(), &stop);
   ASSERT_FALSE(opened);
   EXPECT_EQ(opened.error(), kCancelled);
-  EXPECT_TRUE(EditorDocument::open(file.string()));
+  EXPECT_TRUE(SceneSession::open(file.string()));
   GltfOptions o;
   o.progress = &stop;
   fs::path glb = file;
@@ -119,25 +127,25 @@ TEST(EditorDocument, CancelledGeneratingOpeningAndExportingMakeNothing) {
   fs::remove(file);
 }
 
-TEST(EditorDocument, OpeningADamagedFileFailsWithAMessage) {
+TEST(EditorSession, OpeningADamagedFileFailsWithAMessage) {
   fs::path file = fs::temp_directory_path() / ("oe-doc-bad-" + std::to_string(::getpid()) + ".oescene");
   std::ofstream(file) << "SQLite format 3 and then nothing a database would hold";
-  auto d = EditorDocument::open(file.string());
+  auto d = SceneSession::open(file.string());
   EXPECT_FALSE(d);
   EXPECT_NE(d.error().find(file.string()), std::string::npos) << d.error();
   fs::remove(file);
 }
 
-TEST(EditorDocument, ImportsAUsersModelFromTheScenesFolderOnly) {
+TEST(EditorSession, ImportsAUsersModelFromTheScenesFolderOnly) {
   fs::path dir = fs::temp_directory_path() / ("oe-doc-import-" + std::to_string(::getpid()));
   fs::create_directories(dir / "models");
   const char* obj = "v -1 0 -1\nv 1 0 -1\nv 1 0 1\nv -1 0 1\nv 0 2 0\nf 1 2 5\nf 2 3 5\nf 3 4 5\nf 4 1 5\n";
   std::ofstream(dir / "models" / "pyr.obj") << obj;
   std::ofstream(dir.parent_path() / "outside-pyr.obj") << obj;
   std::ofstream(dir / "models" / "broken.glb") << "glTF but not";
-  auto d = EditorDocument::create("flat", {64, 64, 64}, 1);
+  auto d = SceneSession::create("flat", {64, 64, 64}, 1);
   ASSERT_TRUE(d);
-  EditorDocument& doc = *d.value();
+  SceneSession& doc = *d.value();
   size_t types = doc.catalog().size();
   auto untitled = doc.importModel((dir / "models" / "pyr.obj").string());
   ASSERT_FALSE(untitled);
@@ -188,8 +196,8 @@ TEST(InputScript, WaitTaskHoldsTheScriptWhileAnOperationRuns) {
   bool busy = false, quit = false;
   int menus = 0;
   ScriptHandlers h;
-  h.menu = [&](const ScriptMenu& m) {
-    EXPECT_EQ(m.item, "save");
+  h.command = [&](const Command& c, const CommandArgs&) {
+    EXPECT_STREQ(c.id, "save");
     ++menus, busy = true;
   };
   h.busy = [&] { return busy; };
