@@ -52,6 +52,8 @@ if [[ -f extra.tar.xz ]] && ((SECONDS < ${BENCH_BUDGET_S:-470} - 60)); then
   shot extra/forest.oescene --out "$dir/forest-compute.png" --camera "$ground" --raster compute --samples 1
   shot extra/forest.oescene --out "$dir/forest-pipeline.png" --camera "$ground" --raster pipeline
   shot extra/forest.oescene --out "$dir/overview-compute.png" --raster compute --samples 1
+  # What --raster auto chooses on this card, with the editor's interactive settings.
+  shot extra/forest.oescene --out "$dir/forest-auto.png" --camera "$ground" --raster auto --fast --samples 1
   unset VK_LAYER_PATH
 fi
 if [[ ${1:-quick} == best ]]; then
