@@ -36,19 +36,139 @@ void printRasterChoice(const render::RasterTiming& t) {
               t.pipelineMs, t.computeMs);
 }
 
+struct RenderOpts {
+  std::string scene, out, size = "1280x720", camera, sun, brush, bookmark;
+  float fov = 60.0f;
+  int samples = 2;
+  bool noShadows = false, validation = false, fast = false;
+  std::string raster = "pipeline";
+};
+// The scene named (or the built-in default scene) with its models' library.
+Scene sceneFor(const RenderOpts& o) {
+  if (!o.scene.empty()) return loadSceneOrThrow(o.scene);
+  Scene scene;
+  Box b = presetBounds("default", {256, 128, 256});
+  scene.world = std::make_unique<World>(b);
+  std::string err;
+  generateWorld(*scene.world, *makeGenerator("default", 1, b, &err));
+  return scene;
+}
+
+// The camera: --camera, else the scene's bookmark named, else an overview.
+Camera cameraFor(const RenderOpts& o, const Scene& scene, float aspect) {
+  Camera cam = defaultCamera(*scene.world, o.fov, aspect);
+  if (!o.camera.empty()) {
+    auto v = parseFloats(o.camera, 6, "--camera", ",:");
+    glm::vec3 eye(v[0], v[1], v[2]), target(v[3], v[4], v[5]);
+    if (glm::length(target - eye) < 1e-3f) throw UserError("--camera eye and target must differ");
+    cam = Camera::lookAt(eye, target, o.fov, aspect);
+  }
+  if (!o.bookmark.empty()) {
+    auto it = std::find_if(scene.settings.cameras.begin(), scene.settings.cameras.end(),
+                           [&](const CameraBookmark& b) { return b.name == o.bookmark; });
+    if (it == scene.settings.cameras.end())
+      throw UserError("the scene has no camera bookmark named '" + o.bookmark + "'");
+    cam.position = it->position, cam.yaw = it->yaw, cam.pitch = it->pitch, cam.fovYDegrees = it->fovYDegrees;
+  }
+  return cam;
+}
+
+render::FrameParams frameParamsFor(const RenderOpts& o, const Scene& scene, float aspect) {
+  std::vector<float> sun;
+  if (!o.sun.empty()) {
+    sun = parseFloats(o.sun, 2, "--sun");
+    if (sun[1] < -90 || sun[1] > 90) throw UserError("--sun elevation must be between -90 and 90 degrees");
+  }
+  render::FrameParams fp;
+  fp.camera = cameraFor(o, scene, aspect);
+  fp.sunAzimuthDegrees = sun.empty() ? scene.settings.sunAzimuthDegrees : sun[0];
+  fp.sunElevationDegrees = sun.empty() ? scene.settings.sunElevationDegrees : sun[1];
+  fp.shadows = !o.noShadows;
+  if (!o.brush.empty()) {
+    auto b = parseFloats(o.brush, 4, "--brush");
+    if (b[3] <= 0) throw UserError("--brush radius must be positive");
+    fp.brush = glm::vec4(b[0], b[1], b[2], b[3]);
+  }
+  return fp;
+}
+
+// A still image is not frame-rate bound: full quality unless --fast asks for the device's
+// interactive settings (which on CPU devices drop MSAA and most texture samples).
+render::RendererOptions rendererOptionsFor(const RenderOpts& o, const vk::VulkanContext& ctx) {
+  render::RendererOptions ro = o.fast ? render::RendererOptions::forDevice(ctx) : render::RendererOptions{};
+  if (!o.fast) ro.detailDistance = 60.0f, ro.impostorDistance = 160.0f, ro.grassDistance = 120.0f;
+  if (o.raster == "compute" && !ctx.computeRasterSupported())
+    throw UserError(
+        "this Vulkan device cannot run the compute rasteriser (it needs buffer device addresses and "
+        "subgroup arithmetic)");
+  ro.raster = o.raster == "compute" ? render::RasterPath::Compute : render::RasterPath::Pipeline;
+  ro.computeScale = uint32_t(o.samples);
+  // Speed only, not the picture: the device's measured compute tuning.
+  ro.computeSmallLimit = render::RendererOptions::forDevice(ctx).computeSmallLimit;
+  return ro;
+}
+
+// Draws the frame into a PNG and says what it drew.
+void renderPng(const RenderOpts& o, const vk::VulkanContext& ctx, Scene& scene, const render::FrameParams& fp,
+               VkExtent2D extent) {
+  World& world = *scene.world;
+  ModelLibrary library(scene.catalog, {std::filesystem::path(o.scene).parent_path()});
+  TerrainMesh mesh(world);
+  auto changed = mesh.update(world, MarchingCubes());
+  render::Renderer renderer(ctx, rendererOptionsFor(o, ctx));
+  render::OffscreenTarget target(ctx, extent);
+  renderer.updateChunks(world, mesh, changed);
+  std::set<uint32_t> types;
+  for (const Instance& i : scene.instances.all()) types.insert(i.type);
+  renderer.updateInstances(scene.instances, library, types);
+  for (uint32_t t : types)
+    if (!library.model(t))
+      std::fprintf(stderr, "outdoor-editor: warning: %s (its models are not drawn)\n",
+                   library.error(t).c_str());
+  if (o.raster == "auto") printRasterChoice(render::chooseRasterPath(renderer, fp, target));
+  auto t0 = std::chrono::steady_clock::now();
+  renderer.render(fp, target);
+  Image8 im = target.readPixels();
+  double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  Status s = writePng(o.out, im);
+  if (!s) throw UserError(s.error());
+  const render::FrameStats& st = renderer.lastFrame();
+  std::printf(
+      "wrote %s: %dx%d on %s, %zu chunks drawn (%zu culled), %zu triangles, %zu models + %zu impostors + "
+      "%zu billboards in %zu draws, %.0f ms\n",
+      o.out.c_str(), im.width, im.height, ctx.deviceName().c_str(), st.chunksDrawn, st.chunksCulled,
+      st.trianglesDrawn, st.instancesDrawn, st.impostorsDrawn, st.billboardsDrawn, st.modelDrawCalls, ms);
+}
+
+int runRender(const RenderOpts& o) {
+  auto size = parseFloats(o.size, 2, "--size", "x");
+  if (size[0] < 1 || size[1] < 1 || size[0] > 8192 || size[1] > 8192 || size[0] != std::floor(size[0]) ||
+      size[1] != std::floor(size[1]))
+    throw UserError("--size must be WxH with whole numbers from 1 to 8192 (got '" + o.size + "')");
+  if (!(o.fov > 1.0f && o.fov < 179.0f)) throw UserError("--fov must be between 1 and 179 degrees");
+  Scene scene = sceneFor(o);
+  render::FrameParams fp = frameParamsFor(o, scene, size[0] / size[1]);
+  bool validation = o.validation || std::getenv("OE_VK_VALIDATION") != nullptr;
+  vk::ContextOptions co;
+  co.validation = validation;
+  auto ctx = vk::VulkanContext::create(co);
+  if (!ctx) throw UserError(ctx.error());
+  renderPng(o, *ctx.value(), scene, fp, {uint32_t(size[0]), uint32_t(size[1])});
+  size_t messages = vk::destroyContext(ctx.value())->count();  // leaked objects are reported now
+  if (validation && messages > 0) {
+    std::fprintf(stderr, "outdoor-editor: error: %zu Vulkan validation messages\n", messages);
+    return 3;
+  }
+  return 0;
+}
+
 }  // namespace
 
 Runner addRenderCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "render", "Render a scene (the default scene when none is given) to a PNG, without a display");
-  struct Opts {
-    std::string scene, out, size = "1280x720", camera, sun, brush, bookmark;
-    float fov = 60.0f;
-    int samples = 2;
-    bool noShadows = false, validation = false, fast = false;
-    std::string raster = "pipeline";
-  };
-  auto o = std::make_shared<Opts>();
+
+  auto o = std::make_shared<RenderOpts>();
   cmd->add_option("SCENE", o->scene, "Scene file (.oevox); omitted: the built-in default scene");
   cmd->add_option("--out", o->out, "PNG file to write")->required();
   cmd->add_option("--size", o->size, "Image size WxH")->capture_default_str();
@@ -75,110 +195,7 @@ Runner addRenderCommand(CLI::App& app) {
       "Use the interactive settings of this device instead of full quality (4x MSAA, full tri-planar)");
   cmd->add_flag("--validation", o->validation,
                 "Enable the Vulkan validation layer; any message fails the command (exit 3)");
-  return [o]() {
-    auto size = parseFloats(o->size, 2, "--size", "x");
-    if (size[0] < 1 || size[1] < 1 || size[0] > 8192 || size[1] > 8192 || size[0] != std::floor(size[0]) ||
-        size[1] != std::floor(size[1]))
-      throw UserError("--size must be WxH with whole numbers from 1 to 8192 (got '" + o->size + "')");
-    if (!(o->fov > 1.0f && o->fov < 179.0f)) throw UserError("--fov must be between 1 and 179 degrees");
-    std::vector<float> sun;
-    if (!o->sun.empty()) {
-      sun = parseFloats(o->sun, 2, "--sun");
-      if (sun[1] < -90 || sun[1] > 90) throw UserError("--sun elevation must be between -90 and 90 degrees");
-    }
-
-    Scene scene;
-    if (o->scene.empty()) {
-      Box b = presetBounds("default", {256, 128, 256});
-      scene.world = std::make_unique<World>(b);
-      std::string err;
-      generateWorld(*scene.world, *makeGenerator("default", 1, b, &err));
-    } else {
-      scene = loadSceneOrThrow(o->scene);
-    }
-    std::unique_ptr<World>& world = scene.world;
-    ModelLibrary library(scene.catalog, {std::filesystem::path(o->scene).parent_path()});
-    float aspect = size[0] / size[1];
-    Camera cam = defaultCamera(*world, o->fov, aspect);
-    if (!o->camera.empty()) {
-      auto v = parseFloats(o->camera, 6, "--camera", ",:");
-      glm::vec3 eye(v[0], v[1], v[2]), target(v[3], v[4], v[5]);
-      if (glm::length(target - eye) < 1e-3f) throw UserError("--camera eye and target must differ");
-      cam = Camera::lookAt(eye, target, o->fov, aspect);
-    }
-    if (!o->bookmark.empty()) {
-      auto it = std::find_if(scene.settings.cameras.begin(), scene.settings.cameras.end(),
-                             [&](const CameraBookmark& b) { return b.name == o->bookmark; });
-      if (it == scene.settings.cameras.end())
-        throw UserError("the scene has no camera bookmark named '" + o->bookmark + "'");
-      cam.position = it->position, cam.yaw = it->yaw, cam.pitch = it->pitch,
-      cam.fovYDegrees = it->fovYDegrees;
-    }
-    render::FrameParams fp;
-    fp.camera = cam;
-    fp.sunAzimuthDegrees = sun.empty() ? scene.settings.sunAzimuthDegrees : sun[0];
-    fp.sunElevationDegrees = sun.empty() ? scene.settings.sunElevationDegrees : sun[1];
-    fp.shadows = !o->noShadows;
-    if (!o->brush.empty()) {
-      auto b = parseFloats(o->brush, 4, "--brush");
-      if (b[3] <= 0) throw UserError("--brush radius must be positive");
-      fp.brush = glm::vec4(b[0], b[1], b[2], b[3]);
-    }
-
-    bool validation = o->validation || std::getenv("OE_VK_VALIDATION") != nullptr;
-    vk::ContextOptions co;
-    co.validation = validation;
-    auto ctx = vk::VulkanContext::create(co);
-    if (!ctx) throw UserError(ctx.error());
-    size_t messages = 0;
-    {
-      TerrainMesh mesh(*world);
-      auto changed = mesh.update(*world, MarchingCubes());
-      // A still image is not frame-rate bound: full quality unless --fast asks for the device's
-      // interactive settings (which on CPU devices drop MSAA and most texture samples).
-      render::RendererOptions ro =
-          o->fast ? render::RendererOptions::forDevice(*ctx.value()) : render::RendererOptions{};
-      if (!o->fast) ro.detailDistance = 60.0f, ro.impostorDistance = 160.0f, ro.grassDistance = 120.0f;
-      if (o->raster == "compute" && !ctx.value()->computeRasterSupported())
-        throw UserError(
-            "this Vulkan device cannot run the compute rasteriser (it needs buffer device addresses and "
-            "subgroup arithmetic)");
-      ro.raster = o->raster == "compute" ? render::RasterPath::Compute : render::RasterPath::Pipeline;
-      ro.computeScale = uint32_t(o->samples);
-      // Speed only, not the picture: the device's measured compute tuning.
-      ro.computeSmallLimit = render::RendererOptions::forDevice(*ctx.value()).computeSmallLimit;
-      render::Renderer renderer(*ctx.value(), ro);
-      render::OffscreenTarget target(*ctx.value(), {uint32_t(size[0]), uint32_t(size[1])});
-      renderer.updateChunks(*world, mesh, changed);
-      std::set<uint32_t> types;
-      for (const Instance& i : scene.instances.all()) types.insert(i.type);
-      renderer.updateInstances(scene.instances, library, types);
-      for (uint32_t t : types)
-        if (!library.model(t))
-          std::fprintf(stderr, "outdoor-editor: warning: %s (its models are not drawn)\n",
-                       library.error(t).c_str());
-      if (o->raster == "auto") printRasterChoice(render::chooseRasterPath(renderer, fp, target));
-      auto t0 = std::chrono::steady_clock::now();
-      renderer.render(fp, target);
-      Image8 im = target.readPixels();
-      double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-      Status s = writePng(o->out, im);
-      if (!s) throw UserError(s.error());
-      const render::FrameStats& st = renderer.lastFrame();
-      std::printf(
-          "wrote %s: %dx%d on %s, %zu chunks drawn (%zu culled), %zu triangles, %zu models + %zu impostors + "
-          "%zu billboards in %zu draws, %.0f ms\n",
-          o->out.c_str(), im.width, im.height, ctx.value()->deviceName().c_str(), st.chunksDrawn,
-          st.chunksCulled, st.trianglesDrawn, st.instancesDrawn, st.impostorsDrawn, st.billboardsDrawn,
-          st.modelDrawCalls, ms);
-    }
-    messages = vk::destroyContext(ctx.value())->count();  // leaked objects are reported now
-    if (validation && messages > 0) {
-      std::fprintf(stderr, "outdoor-editor: error: %zu Vulkan validation messages\n", messages);
-      return 3;
-    }
-    return 0;
-  };
+  return [o]() { return runRender(*o); };
 }
 
 }  // namespace oe::cli
