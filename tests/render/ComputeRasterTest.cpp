@@ -16,15 +16,8 @@ namespace {
 
 constexpr VkExtent2D kSize{320, 180};
 
-class ComputeRaster : public ::testing::Test {
+class ComputeRaster : public test::RasterPathsTest {
  protected:
-  static const test::DefaultScene& scene() { return test::defaultScene(); }
-  void SetUp() override {
-    ctx_ = test::makeValidatedContext();
-    ASSERT_TRUE(ctx_);
-    ASSERT_TRUE(ctx_->computeRasterSupported());
-  }
-  void TearDown() override { test::releaseExpectingNoValidationMessages(ctx_); }
   // gpuSettings: the compute rasteriser as it runs on a GPU (ComputeRaster::tune), else as this
   // device's defaults.
   Image8 render(const render::FrameParams& p, bool compute, uint32_t scale = 2, bool shadeInResolve = false,
@@ -73,7 +66,6 @@ class ComputeRaster : public ::testing::Test {
     return c;
   }
 
-  std::unique_ptr<vk::VulkanContext> ctx_;
   render::FrameStats stats_;
 };
 

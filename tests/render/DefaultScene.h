@@ -4,6 +4,8 @@
 #include <memory>
 #include <vector>
 
+#include <gtest/gtest.h>
+
 #include "core/mesh/TerrainMesh.h"
 #include "core/pick/Camera.h"
 #include "render/vk/VulkanContext.h"
@@ -30,5 +32,19 @@ std::unique_ptr<vk::VulkanContext> makeValidatedContext();
 std::unique_ptr<vk::VulkanContext> makeValidatedContext(bool int64Atomics);
 // Destroys the context; any validation message, leaked objects included, fails the test.
 void releaseExpectingNoValidationMessages(std::unique_ptr<vk::VulkanContext>& ctx);
+
+// A test of both raster paths on the default scene: a validated context that can run the compute
+// rasteriser, released at the end with no validation message.
+class RasterPathsTest : public ::testing::Test {
+ protected:
+  static const DefaultScene& scene() { return defaultScene(); }
+  void SetUp() override {
+    ctx_ = makeValidatedContext();
+    ASSERT_TRUE(ctx_);
+    ASSERT_TRUE(ctx_->computeRasterSupported());
+  }
+  void TearDown() override { releaseExpectingNoValidationMessages(ctx_); }
+  std::unique_ptr<vk::VulkanContext> ctx_;
+};
 
 }  // namespace oe::test

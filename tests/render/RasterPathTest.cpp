@@ -15,16 +15,12 @@ namespace {
 
 constexpr VkExtent2D kSize{160, 90};
 
-class RasterPaths : public ::testing::Test {
+class RasterPaths : public test::RasterPathsTest {
  protected:
-  static const test::DefaultScene& scene() { return test::defaultScene(); }
   void SetUp() override {
-    ctx_ = test::makeValidatedContext();
-    ASSERT_TRUE(ctx_);
-    ASSERT_TRUE(ctx_->computeRasterSupported());
+    RasterPathsTest::SetUp();
     params_.camera = scene().overview(float(kSize.width) / float(kSize.height));
   }
-  void TearDown() override { test::releaseExpectingNoValidationMessages(ctx_); }
   std::unique_ptr<render::Renderer> makeRenderer(render::RasterPath path) {
     render::RendererOptions o = render::RendererOptions::forDevice(*ctx_);
     o.raster = path;
@@ -36,7 +32,6 @@ class RasterPaths : public ::testing::Test {
     EXPECT_TRUE(r.render(params_, target));
     return target.readPixels();
   }
-  std::unique_ptr<vk::VulkanContext> ctx_;
   render::FrameParams params_;
 };
 

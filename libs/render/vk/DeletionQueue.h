@@ -27,29 +27,28 @@ class DeletionQueue {
   std::vector<std::function<void()>> pending_;
 };
 
-// Registers the handle's destruction by `destroy` with `queue` and returns the handle.
-template <class Handle, void (*destroy)(VkDevice, Handle, const VkAllocationCallbacks*)>
-Handle keepHandle(DeletionQueue& queue, VkDevice device, Handle handle) {
-  queue.push([device, handle] { destroy(device, handle, nullptr); });
+// The vkDestroy* function of each handle type keep() takes.
+template <class Handle>
+inline constexpr void (*kDestroy)(VkDevice, Handle, const VkAllocationCallbacks*) = nullptr;
+template <>
+inline constexpr auto kDestroy<VkSampler> = vkDestroySampler;
+template <>
+inline constexpr auto kDestroy<VkDescriptorSetLayout> = vkDestroyDescriptorSetLayout;
+template <>
+inline constexpr auto kDestroy<VkDescriptorPool> = vkDestroyDescriptorPool;
+template <>
+inline constexpr auto kDestroy<VkPipelineLayout> = vkDestroyPipelineLayout;
+template <>
+inline constexpr auto kDestroy<VkPipeline> = vkDestroyPipeline;
+template <>
+inline constexpr auto kDestroy<VkFence> = vkDestroyFence;
+
+// Registers the handle's destruction with `queue` and returns the handle.
+template <class Handle>
+Handle keep(DeletionQueue& queue, VkDevice device, Handle handle) {
+  static_assert(kDestroy<Handle> != nullptr, "add the handle type's vkDestroy function to kDestroy");
+  queue.push([device, handle] { kDestroy<Handle>(device, handle, nullptr); });
   return handle;
-}
-inline VkSampler keep(DeletionQueue& q, VkDevice d, VkSampler h) {
-  return keepHandle<VkSampler, vkDestroySampler>(q, d, h);
-}
-inline VkDescriptorSetLayout keep(DeletionQueue& q, VkDevice d, VkDescriptorSetLayout h) {
-  return keepHandle<VkDescriptorSetLayout, vkDestroyDescriptorSetLayout>(q, d, h);
-}
-inline VkDescriptorPool keep(DeletionQueue& q, VkDevice d, VkDescriptorPool h) {
-  return keepHandle<VkDescriptorPool, vkDestroyDescriptorPool>(q, d, h);
-}
-inline VkPipelineLayout keep(DeletionQueue& q, VkDevice d, VkPipelineLayout h) {
-  return keepHandle<VkPipelineLayout, vkDestroyPipelineLayout>(q, d, h);
-}
-inline VkPipeline keep(DeletionQueue& q, VkDevice d, VkPipeline h) {
-  return keepHandle<VkPipeline, vkDestroyPipeline>(q, d, h);
-}
-inline VkFence keep(DeletionQueue& q, VkDevice d, VkFence h) {
-  return keepHandle<VkFence, vkDestroyFence>(q, d, h);
 }
 // A buffer or image variable that may be replaced later: whatever it holds when the queue is
 // flushed is destroyed (the variable must outlive the queue's flush).
