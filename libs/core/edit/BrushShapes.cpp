@@ -29,9 +29,12 @@ const FalloffFn& falloff(Falloff f) {
   static const CosineFalloff cosine;
   static const LinearFalloff linear;
   switch (f) {
-    case Falloff::Constant: return constant;
-    case Falloff::Linear: return linear;
-    case Falloff::Cosine: break;
+    case Falloff::Constant:
+      return constant;
+    case Falloff::Linear:
+      return linear;
+    case Falloff::Cosine:
+      break;
   }
   return cosine;
 }
