@@ -43,8 +43,10 @@ void selectRasterPath(render::Renderer& renderer, const vk::VulkanContext& ctx, 
     return;
   }
   // Offscreen, so that the timed frames wait for no presentation (vsync would make both paths equal).
+  // Two frames each: where the paths differ enough to matter they differ by several times (4 to 9
+  // on an H100, 10 on lavapipe), and on a CPU device each compute frame takes a second.
   render::OffscreenTarget probe(ctx, extent, format);
-  render::RasterTiming t = render::chooseRasterPath(renderer, params, probe, 4);
+  render::RasterTiming t = render::chooseRasterPath(renderer, params, probe, 2);
   if (settings.rasterByDevice.size() < kMaxRasterDevices)
     settings.rasterByDevice[key] = render::rasterPathName(t.faster);
   std::printf("raster: auto chose %s (pipeline %.2f ms, compute %.2f ms a frame on %s)\n",
