@@ -34,9 +34,17 @@ Renderer::Renderer(const vk::VulkanContext& ctx, const RendererOptions& opt)
   setRasterPath(opt.raster);
 }
 
-// The members release what they own, deletion_ last; the GPU must be done with all of it.
 Renderer::~Renderer() {
   vkDeviceWaitIdle(ctx_.device());
+  // deletion_ holds references to buffers and images of members declared after it: flush it here,
+  // while they exist, once the objects that use what it destroys are gone.
+  backend_ = nullptr;
+  computeBackend_.reset();
+  pipelineBackend_.reset();
+  models_.reset();
+  terrain_.clear();
+  for (Frame& f : frames_) f.retired.flush();
+  deletion_.flush();
 }
 
 void Renderer::createFrames() {

@@ -26,9 +26,11 @@ struct Result {
   std::string out, err;
 };
 
-Result run(const std::string& args) {
+// Runs the editor with `args`, in `folder` if one is given.
+Result run(const std::string& args, const fs::path& folder = {}) {
   fs::path errFile = fs::temp_directory_path() / ("oe-cli-err-" + std::to_string(getpid()));
-  std::string cmd = std::string(OE_EDITOR_EXE) + " " + args + " 2>" + errFile.string();
+  std::string cd = folder.empty() ? "" : "cd '" + folder.string() + "' && ";
+  std::string cmd = cd + std::string(OE_EDITOR_EXE) + " " + args + " 2>" + errFile.string();
   Result r;
   FILE* p = popen(cmd.c_str(), "r");
   std::array<char, 4096> buf;
@@ -372,7 +374,28 @@ TEST_F(Cli, ApplyImportsAUsersModelAndPlacesIt) {
   expectOneLineError(run("apply " + path("m.oescene") + " " + path("bad.json")), "entry 1");
   writeText(path("bad.json"), R"({"operations": [{"import_model": "models/pyr.obj", "name": "pyramid"}]})");
   expectOneLineError(run("apply " + path("m.oescene") + " " + path("bad.json")), "already exists");
+  writeText(path("bad.json"), R"({"operations": [{"import_model": "models/pyr.obj", "name": ""}]})");
+  expectOneLineError(run("apply " + path("m.oescene") + " " + path("bad.json")), "name must not be empty");
+  // --out elsewhere would lose the scene's own model files: refused before anything runs.
+  fs::create_directories(dir_ / "elsewhere");
+  writeText(path("more.json"), R"({"operations": [{"place": "pyramid", "at": [-12, 17, 0]}]})");
+  expectOneLineError(
+      run("apply " + path("m.oescene") + " " + path("more.json") + " --out " + path("elsewhere/m.oescene")),
+      "save the scene in that folder");
+  EXPECT_FALSE(fs::exists(path("elsewhere/m.oescene")));
   EXPECT_EQ(hashOf(path("m.oescene")), h);
+}
+
+// A scene named without a folder (run from its own folder) imports models beside it too.
+TEST_F(Cli, ApplyImportsFromTheWorkingFolderWhenTheSceneHasNoFolderInItsName) {
+  ASSERT_EQ(run("new " + path("m.oescene") + " --preset flat --size 64,64,64").code, 0);
+  writeText(path("pyr.obj"), "v -1 0 -1\nv 1 0 -1\nv 0 0 1\nv 0 2 0\nf 1 2 4\nf 2 3 4\nf 3 1 4\nf 1 3 2\n");
+  writeText(path("imp.json"), R"({"operations": [{"import_model": "pyr.obj", "name": "pyramid"},
+    {"place": "pyramid", "at": [0, 17, 0]}]})");
+  Result r = run("apply m.oescene imp.json", dir_);
+  ASSERT_EQ(r.code, 0) << r.err;
+  auto j = nlohmann::json::parse(run("info --json " + path("m.oescene")).out);
+  EXPECT_EQ(j["instances_by_type"]["pyramid"], 1);
 }
 
 TEST_F(Cli, ScenesKeepTheirSunAndCameraBookmarks) {

@@ -86,10 +86,20 @@ TEST(SceneSession, PickingSeesTheSurfaceAsEditedBeforeItIsPublished) {
   auto after = s->pick(down);
   ASSERT_TRUE(after);
   EXPECT_GT(after->position.y, before->position.y + 4.0f);
-  // The chunks remeshed for the pick still reach the sink.
+  // The same chunks edited again after the pick: the sink hears of each once (the pick's remesh
+  // and the later one are merged).
+  ASSERT_TRUE(s->sculpt(addAt({30, after->position.y, 30}, 8.0f)));
   RecordingSink sink;
   s->publishChanges(sink);
   ASSERT_EQ(sink.chunkReports.size(), 1u);
+  std::vector<ChunkCoord> reported = sink.chunkReports[0];
+  EXPECT_GE(reported.size(), 1u);
+  std::sort(reported.begin(), reported.end());
+  EXPECT_EQ(std::adjacent_find(reported.begin(), reported.end()), reported.end()) << "a chunk reported twice";
+  // pickAsDrawn sees the published surface and changes nothing.
+  auto drawn = s->pickAsDrawn(down);
+  ASSERT_TRUE(drawn);
+  EXPECT_GT(drawn->position.y, after->position.y);
 }
 
 TEST(SceneSession, UndoAndRedoRestoreTerrainAndModelsTogether) {

@@ -78,7 +78,10 @@ TEST_F(RasterPaths, ChunksReuploadedWhileFramesAreInFlightShowTogetherInTheNextF
     EXPECT_TRUE(r->render(params_, target));
     EXPECT_TRUE(r->render(params_, target));
     size_t chunks = r->terrain().chunks().size();
-    r->updateChunks(*scene().world, *scene().mesh, scene().chunks);
+    // Each chunk named twice, as a caller that merges two change lists might: uploaded once.
+    std::vector<ChunkCoord> twice(scene().chunks);
+    twice.insert(twice.end(), scene().chunks.begin(), scene().chunks.end());
+    r->updateChunks(*scene().world, *scene().mesh, twice);
     EXPECT_EQ(r->terrain().chunks().size(), chunks);
     Image8 after = draw(*r, target);
     // The same meshes: the same picture (but where equally near chunks now come in another order).

@@ -160,6 +160,7 @@ Step parseStep(const json& e) {
     s.kind = Step::Kind::Import;
     s.file = e["import_model"].get<std::string>();
     s.model = e["name"].get<std::string>();
+    if (s.model.empty()) throw UserError("name must not be empty");
     return s;
   }
   if (e.contains("undo") || e.contains("redo")) {
@@ -387,10 +388,12 @@ Runner addApplyCommand(CLI::App& app) {
     };
     std::vector<std::optional<uint32_t>> types;
     inEntry(0, [&] { types = importAndResolveTypes(session, o->scene, steps, tally); });
+    // A save that would be refused is refused before the first edit.
+    std::string out = o->out.empty() ? o->scene : o->out;
+    if (std::string why = session.whyNotSaveAs(out); !why.empty()) throw UserError(why);
     for (size_t i = 0; i < steps.size(); ++i)
       inEntry(i + 1, [&] { runStep(session, steps[i], types[i], i + 1, tally); });
     // In place, only the changed chunks are written (in one transaction); elsewhere, the whole scene.
-    std::string out = o->out.empty() ? o->scene : o->out;
     Status st = out == o->scene ? session.save() : session.saveAs(out);
     if (!st) throw UserError(st.error());
     std::printf(

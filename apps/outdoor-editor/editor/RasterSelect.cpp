@@ -36,6 +36,11 @@ void selectRasterPath(render::Renderer& renderer, const vk::VulkanContext& ctx, 
                 asked == "auto" ? "the only path this device runs" : "asked for");
     return;
   }
+  if (extent.width == 0 || extent.height == 0) {  // a window that opened minimised: time it next start
+    renderer.setRasterPath(render::RasterPath::Pipeline);
+    std::printf("raster: pipeline (the window has no size to time the two paths in)\n");
+    return;
+  }
   std::string key = rasterDeviceKey(ctx.properties());
   if (auto it = settings.rasterByDevice.find(key); it != settings.rasterByDevice.end()) {
     renderer.setRasterPath(pathNamed(it->second));

@@ -1,5 +1,6 @@
 #include "core/session/SceneSession.h"
 
+#include <algorithm>
 #include <chrono>
 
 #include <filesystem>
@@ -95,6 +96,12 @@ Status SceneSession::saveAs(const std::string& path, Progress* progress) {
 }
 
 namespace {
+// The folder a file lies in, absolute (a bare file name lies in the working directory).
+std::filesystem::path folderOf(const std::string& file) {
+  std::error_code ec;
+  return std::filesystem::absolute(file, ec).lexically_normal().parent_path();
+}
+
 bool usesFiles(const ModelSourceSpec& s) {
   if (s.kind == ModelSourceSpec::Kind::File) return true;
   for (const auto& p : s.parts)
@@ -103,20 +110,19 @@ bool usesFiles(const ModelSourceSpec& s) {
 }
 }  // namespace
 
-Status SceneSession::writeAs(const std::string& path, Progress* progress) {
-  namespace fs = std::filesystem;
+std::string SceneSession::whyNotSaveAs(const std::string& path) const {
   // The scene's own model files are found relative to its folder: another folder would lose them.
-  std::error_code ec;
-  if (!path_.empty() && fs::absolute(fs::path(path).parent_path(), ec).lexically_normal() !=
-                            fs::absolute(fs::path(path_).parent_path(), ec).lexically_normal()) {
-    std::string names;
-    for (const ModelType& t : scene_.catalog.types())
-      if (usesFiles(t.source)) names += (names.empty() ? "" : ", ") + t.name;
-    if (!names.empty())
-      return Error{"the scene's own models (" + names + ") are files in " +
-                   fs::path(path_).parent_path().string() +
-                   ": save the scene in that folder, or copy the models beside the new file first"};
-  }
+  if (path_.empty() || folderOf(path) == folderOf(path_)) return "";
+  std::string names;
+  for (const ModelType& t : scene_.catalog.types())
+    if (usesFiles(t.source)) names += (names.empty() ? "" : ", ") + t.name;
+  if (names.empty()) return "";
+  return "the scene's own models (" + names + ") are files in " + folderOf(path_).string() +
+         ": save the scene in that folder, or copy the models beside the new file first";
+}
+
+Status SceneSession::writeAs(const std::string& path, Progress* progress) {
+  if (std::string why = whyNotSaveAs(path); !why.empty()) return Error{why};
   return saveAnyScene(path, scene_, SaveMode::Full, progress);
 }
 
@@ -139,7 +145,7 @@ Result<uint32_t> SceneSession::importModel(const std::string& file, const std::s
   if (path_.empty())
     return Error{"save the scene first: it refers to model files by their path relative to its folder"};
   std::error_code ec;
-  fs::path folder = fs::absolute(fs::path(path_).parent_path(), ec).lexically_normal();
+  fs::path folder = folderOf(path_);
   fs::path rel = fs::absolute(file, ec).lexically_normal().lexically_relative(folder);
   if (rel.empty() || *rel.begin() == "..")
     return Error{"'" + file + "' is outside the scene's folder (" + folder.string() +
@@ -213,6 +219,10 @@ void SceneSession::endStroke() {
   strokeMark_.reset();
 }
 
+std::optional<TerrainHit> SceneSession::pickAsDrawn(const Ray& ray) const {
+  return pickTerrain(world(), *mesh_, ray);
+}
+
 std::optional<TerrainHit> SceneSession::pick(const Ray& ray) {
   std::vector<ChunkCoord> changed = mesh_->update(world(), mesher_);
   meshedNotTaken_.insert(meshedNotTaken_.end(), changed.begin(), changed.end());
@@ -235,8 +245,11 @@ PublishedChanges SceneSession::publishChanges(SceneChangeSink& sink, Progress* p
 std::vector<ChunkCoord> SceneSession::remesh(Progress* progress) {
   std::vector<ChunkCoord> out = mesh_->update(world(), mesher_, progress);
   if (!meshedNotTaken_.empty()) {
+    // A chunk remeshed for a pick and again since is reported once.
     out.insert(out.end(), meshedNotTaken_.begin(), meshedNotTaken_.end());
     meshedNotTaken_.clear();
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
   }
   return out;
 }

@@ -48,6 +48,9 @@ class SceneSession {
   // saveAs in two halves: writing (safe on a worker while the window reads the session) and
   // then, on the window's thread, taking the new path.
   Status writeAs(const std::string& path, Progress* progress = nullptr);
+  // Why the scene cannot be saved as `path` (empty: it can): its own model files lie in its
+  // folder and are referred to relative to it, so another folder would lose them.
+  std::string whyNotSaveAs(const std::string& path) const;
   void adoptPath(const std::string& path);
   // Writes a full copy to `path` (an autosave): the scene's own file and unsaved state stay.
   Status saveCopy(const std::string& path);
@@ -93,6 +96,9 @@ class SceneSession {
   // The terrain under a ray, on the surface as it is now (dirty chunks are remeshed first; they
   // are still reported by the next publishChanges).
   std::optional<TerrainHit> pick(const Ray& ray);
+  // The terrain under a ray on the mesh as last published (what is drawn), changing nothing: safe
+  // while a worker reads the session (a save or an export).
+  std::optional<TerrainHit> pickAsDrawn(const Ray& ray) const;
   // Remeshes the chunks edits made dirty and tells `sink` which chunks and model types changed
   // since the last call. The first call reports everything: every chunk meshed when the session
   // was made and every type with instances.

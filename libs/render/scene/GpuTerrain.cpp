@@ -63,8 +63,12 @@ GpuChunk GpuTerrain::createChunk(const ChunkMesh& m, size_t lodIndices) const {
   return g;
 }
 
-void GpuTerrain::update(const World& world, const TerrainMesh& mesh, std::span<const ChunkCoord> coords,
+void GpuTerrain::update(const World& world, const TerrainMesh& mesh, std::span<const ChunkCoord> named,
                         vk::DeletionQueue& retired, const glm::vec3* eye, float lodDistance) {
+  // Each chunk once: a second upload of one would erase the entry the first still copies into.
+  std::vector<ChunkCoord> coords(named.begin(), named.end());
+  std::sort(coords.begin(), coords.end());
+  coords.erase(std::unique(coords.begin(), coords.end()), coords.end());
   std::vector<const ChunkMesh*> meshes;
   for (ChunkCoord c : coords) meshes.push_back(world.containsChunk(c) ? &mesh.mesh(world, c) : nullptr);
   buildLods(meshes, coords, eye, lodDistance);
