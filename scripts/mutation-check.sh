@@ -40,7 +40,7 @@ mutation "skip the overwrite check" apps/outdoor-editor/commands/Command.h \
   'if (!force && std::filesystem::exists(path, ec)' 'if (false && std::filesystem::exists(path, ec)' \
   oe_cli_tests '*RefuseToReplace*'
 mutation "name every stroke sculpt" libs/core/edit/BrushStroke.cpp \
-  '      return "paint";' '      return "sculpt";' oe_editor_tests 'EditorDocument.*'
+  '      return "paint";' '      return "sculpt";' oe_editor_tests 'EditorSession.*'
 
 echo "mutation-check: copying the working tree to $src"
 mkdir -p "$src"
