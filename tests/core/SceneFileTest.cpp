@@ -53,7 +53,7 @@ TEST_F(SceneFileTest, RoundTripIsBitExactAndClearsUnsaved) {
   auto any = loadAnyScene(path("a.oescene"));
   ASSERT_TRUE(any.ok());
   ASSERT_TRUE(saveVoxelFile(path("b.oevox"), scene_).ok());
-  auto legacy = loadAnyScene(path("b.oevox"));  // the provisional format is still read
+  auto legacy = loadAnyScene(path("b.oevox"));  // the terrain-only format is read too
   ASSERT_TRUE(legacy.ok()) << legacy.error();
   EXPECT_EQ(legacy->world->contentHash(), world_->contentHash());
 }

@@ -42,7 +42,7 @@ Runner addNewCommand(CLI::App& app) {
     bool force = false;
   };
   auto o = std::make_shared<Opts>();
-  cmd->add_option("OUT", o->out, "Scene file to write (.oescene; .oevox for the provisional format)")
+  cmd->add_option("OUT", o->out, "Scene file to write (.oescene; .oevox for the terrain-only format)")
       ->required();
   cmd->add_option("--preset", o->preset, "default | flat | hills | planet")->capture_default_str();
   cmd->add_option("--size", o->size,

@@ -30,7 +30,7 @@ Result<Scene> loadScene(const std::string& path, Progress* progress = nullptr);
 
 // Either format, told apart by the file's first bytes (SQLite or .oevox).
 Result<Scene> loadAnyScene(const std::string& path, Progress* progress = nullptr);
-// .oevox paths get the provisional format; everything else the native one.
+// .oevox paths get the terrain-only format; everything else the native one.
 // Refuses to save placed models or user model types to .oevox (it holds terrain only).
 Status saveAnyScene(const std::string& path, Scene& scene, SaveMode mode, Progress* progress = nullptr);
 
