@@ -108,10 +108,7 @@ Scene& scene() {
       r->tune(uint32_t(std::max(gSmall, 0)), uint32_t(std::max(gBigGroups, 0)), uint32_t(std::max(gRows, 0)));
     sc.target = std::make_unique<oe::render::OffscreenTarget>(*sc.ctx, gSize);
     sc.renderer->updateChunks(*sc.world, *sc.mesh, sc.chunks);
-    glm::vec3 lo(b.min), hi(b.max), size = hi - lo, c = 0.5f * (lo + hi);
-    sc.params.camera = oe::Camera::lookAt({c.x - 0.42f * size.x, lo.y + 0.95f * size.y, c.z + 0.62f * size.z},
-                                          {c.x + 0.05f * size.x, lo.y + 0.22f * size.y, c.z - 0.05f * size.z},
-                                          60.0f, float(gSize.width) / float(gSize.height));
+    sc.params.camera = oe::Camera::overview(b, 60.0f, float(gSize.width) / float(gSize.height));
     return sc;
   }();
   return s;

@@ -28,9 +28,7 @@ float DefaultScene::surfaceY(int x, int z) const {
 }
 
 Camera DefaultScene::overview(float aspect) const {
-  glm::vec3 lo(world->bounds().min), hi(world->bounds().max), size = hi - lo, c = 0.5f * (lo + hi);
-  return Camera::lookAt({c.x - 0.42f * size.x, lo.y + 0.95f * size.y, c.z + 0.62f * size.z},
-                        {c.x + 0.05f * size.x, lo.y + 0.22f * size.y, c.z - 0.05f * size.z}, 60.0f, aspect);
+  return Camera::overview(world->bounds(), 60.0f, aspect);
 }
 
 bool gInt64Atomics = true;

@@ -21,14 +21,6 @@
 
 namespace oe::cli {
 
-// The default viewpoint: an overview of the whole world from the south-west, above the terrain.
-Camera defaultCamera(const World& w, float fov, float aspect) {
-  glm::vec3 lo(w.bounds().min), hi(w.bounds().max), size = hi - lo, c = 0.5f * (lo + hi);
-  glm::vec3 eye(c.x - 0.42f * size.x, lo.y + 0.95f * size.y, c.z + 0.62f * size.z);
-  glm::vec3 target(c.x + 0.05f * size.x, lo.y + 0.22f * size.y, c.z - 0.05f * size.z);
-  return Camera::lookAt(eye, target, fov, aspect);
-}
-
 namespace {
 
 void printRasterChoice(const render::RasterTiming& t) {
@@ -56,7 +48,7 @@ Scene sceneFor(const RenderOpts& o) {
 
 // The camera: --camera, else the scene's bookmark named, else an overview.
 Camera cameraFor(const RenderOpts& o, const Scene& scene, float aspect) {
-  Camera cam = defaultCamera(*scene.world, o.fov, aspect);
+  Camera cam = Camera::overview(scene.world->bounds(), o.fov, aspect);
   if (!o.camera.empty()) {
     auto v = parseFloats(o.camera, 6, "--camera", ",:");
     glm::vec3 eye(v[0], v[1], v[2]), target(v[3], v[4], v[5]);

@@ -3,17 +3,6 @@
 #include <filesystem>
 
 namespace oe::editor {
-namespace {
-
-Camera overviewCamera(const World& w) {
-  glm::vec3 lo(w.bounds().min), hi(w.bounds().max), size = hi - lo, c = 0.5f * (lo + hi);
-  return Camera::lookAt({c.x - 0.42f * size.x, lo.y + 0.95f * size.y, c.z + 0.62f * size.z},
-                        {c.x + 0.05f * size.x, lo.y + 0.22f * size.y, c.z - 0.05f * size.z}, 60.0f,
-                        16.0f / 9.0f);
-}
-
-}  // namespace
-
 Editor::Editor(Settings& settings, SceneView& view, std::unique_ptr<Document> doc, EditorHooks hooks)
     : settings_(settings),
       view_(view),
@@ -30,7 +19,7 @@ void Editor::adopt(std::unique_ptr<Document> d) {
   view_.sceneReplaced();
   doc_ = std::move(d);
   hover.reset();
-  camera_ = std::make_unique<FlyCamera>(overviewCamera(doc_->world()));
+  camera_ = std::make_unique<FlyCamera>(Camera::overview(doc_->world().bounds(), 60.0f, 16.0f / 9.0f));
   camera_->speed = settings_.cameraSpeed;
   const std::string& path = doc_->path();
   status = path.empty() ? "new scene" : "opened " + path;

@@ -1,8 +1,7 @@
 #pragma once
 // Runs a brush's per-voxel loop with its shape and falloff known at compile time: one switch per
 // stroke picks the concrete strategy types, so the loop makes no virtual call and the compiler
-// inlines sample() and weight(). A new shape or falloff adds a case here as well as in the
-// registry (BrushShapes.cpp).
+// inlines sample() and weight(). A new shape or falloff adds a case here.
 #include "core/edit/BrushShapes.h"
 #include "core/edit/falloffs/Falloffs.h"
 #include "core/edit/shapes/CubeShape.h"

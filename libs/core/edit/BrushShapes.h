@@ -1,7 +1,8 @@
 #pragma once
 // Strategy interfaces for brushes: a shape says how far a voxel is from the brush surface and
 // centre; a falloff turns the normalized distance into a weight. Adding one is adding a file in
-// shapes/ or falloffs/ and a line in the registry (BrushShapes.cpp).
+// shapes/ or falloffs/, an enum value with its name, and a case in withBrushStrategies
+// (BrushKernel.h), which is where a stroke's enum values become strategy objects.
 #include <array>
 #include <cstdint>
 #include <optional>
@@ -39,8 +40,5 @@ inline constexpr std::array<const char*, 2> kBrushShapeNames{"sphere", "cube"};
 inline constexpr std::array<const char*, 3> kFalloffNames{"constant", "cosine", "linear"};
 std::optional<BrushShape> brushShapeByName(std::string_view name);
 std::optional<Falloff> falloffByName(std::string_view name);
-
-const BrushShapeFn& brushShape(BrushShape s);
-const FalloffFn& falloff(Falloff f);
 
 }  // namespace oe

@@ -22,13 +22,25 @@ Camera Camera::lookAt(glm::vec3 eye, glm::vec3 target, float fov, float aspect) 
   return c;
 }
 
+Camera Camera::overview(const Box& world, float fov, float aspect) {
+  glm::vec3 lo(world.min), hi(world.max), size = hi - lo, c = 0.5f * (lo + hi);
+  return lookAt({c.x - 0.42f * size.x, lo.y + 0.95f * size.y, c.z + 0.62f * size.z},
+                {c.x + 0.05f * size.x, lo.y + 0.22f * size.y, c.z - 0.05f * size.z}, fov, aspect);
+}
+
 glm::vec3 Camera::forward() const {
   return {-std::sin(yaw) * std::cos(pitch), std::sin(pitch), -std::cos(yaw) * std::cos(pitch)};
 }
-glm::vec3 Camera::right() const { return {std::cos(yaw), 0.0f, -std::sin(yaw)}; }
-glm::vec3 Camera::up() const { return glm::cross(right(), forward()); }
+glm::vec3 Camera::right() const {
+  return {std::cos(yaw), 0.0f, -std::sin(yaw)};
+}
+glm::vec3 Camera::up() const {
+  return glm::cross(right(), forward());
+}
 
-glm::mat4 Camera::view() const { return glm::lookAtRH(position, position + forward(), up()); }
+glm::mat4 Camera::view() const {
+  return glm::lookAtRH(position, position + forward(), up());
+}
 
 glm::mat4 Camera::projection() const {
   glm::mat4 p = glm::perspectiveRH_ZO(glm::radians(fovYDegrees), aspect, nearPlane, farPlane);

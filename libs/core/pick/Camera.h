@@ -6,6 +6,8 @@
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
+#include "core/voxel/Coords.h"
+
 namespace oe {
 
 struct Ray {
@@ -24,6 +26,9 @@ struct Camera {
 
   // A camera at eye looking at target (which must differ from eye).
   static Camera lookAt(glm::vec3 eye, glm::vec3 target, float fovYDegrees, float aspect);
+  // The overview of a world's box from the south-west, above it: the view a scene opens with and
+  // the render command's default.
+  static Camera overview(const Box& world, float fovYDegrees, float aspect);
 
   glm::vec3 forward() const;
   glm::vec3 right() const;

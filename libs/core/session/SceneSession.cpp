@@ -70,16 +70,9 @@ bool SceneSession::hasNewerAutosave(const std::string& scenePath) {
 Result<std::unique_ptr<SceneSession>> SceneSession::recover(const std::string& autosave,
                                                             const std::string& scenePath,
                                                             Progress* progress) {
-  auto d = open(autosave, progress);
-  if (!d) return d;
-  SceneSession& doc = *d.value();
-  doc.followFolder(scenePath);
-  doc.path_ = scenePath;
-  doc.world().markAllUnsaved();
-  doc.instances().markAllUnsaved();
-  doc.fullSave_ = true;
-  doc.modified_ = true;
-  return d;
+  auto r = loadAnyScene(autosave, progress);
+  if (!r) return Error{r.error()};
+  return adopt(std::move(r.value()), scenePath, progress);
 }
 
 Status SceneSession::save(Progress* progress) {

@@ -29,7 +29,8 @@ class SceneSession {
                                                       Progress* progress = nullptr);
   // A scene file (.oescene or .oevox), meshed; on failure nothing is changed and the error says why.
   static Result<std::unique_ptr<SceneSession>> open(const std::string& path, Progress* progress = nullptr);
-  // A scene made elsewhere (imported heightmap or JSON), meshed, to be saved at `path` (may be empty).
+  // A scene made elsewhere (an imported heightmap, a recovered autosave), meshed and modified: the
+  // next save writes all of it to `path` (may be empty).
   static Result<std::unique_ptr<SceneSession>> adopt(Scene scene, std::string path,
                                                      Progress* progress = nullptr);
 
