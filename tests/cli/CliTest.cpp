@@ -261,6 +261,27 @@ void writeText(const std::string& path, const std::string& text) {
   std::ofstream(path) << text;
 }
 
+TEST_F(Cli, ANewSceneIsStoredAsItsPresetAndEditsAsChunks) {
+  ASSERT_EQ(run("new " + path("g.oescene") + " --preset hills --size 96,64,96 --seed 4").code, 0);
+  ASSERT_EQ(run("new " + path("g.oevox") + " --preset hills --size 96,64,96 --seed 4").code, 0);
+  EXPECT_LT(fs::file_size(path("g.oescene")), 32u * 1024u);
+  auto info = [&](const char* f) { return nlohmann::json::parse(run("info --json " + path(f)).out); };
+  auto fresh = info("g.oescene");
+  EXPECT_EQ(fresh["voxel_hash"], info("g.oevox")["voxel_hash"]);  // generated when opened
+  EXPECT_EQ(fresh["stored_chunks"], 0);
+  EXPECT_EQ(fresh["generated_chunks"], 18);
+  writeText(path("dig.json"), R"({"operations": [
+    {"brush": "sphere-full", "operation": "add", "centre": [40, 40, 40], "radius": 4, "strength": 1}]})");
+  ASSERT_EQ(run("apply " + path("g.oescene") + " " + path("dig.json")).code, 0);
+  auto dug = info("g.oescene");
+  EXPECT_NE(dug["voxel_hash"], fresh["voxel_hash"]);
+  EXPECT_GE(dug["stored_chunks"].get<int>(), 1);
+  EXPECT_LE(dug["stored_chunks"].get<int>(), 4);
+  EXPECT_EQ(dug["stored_chunks"].get<int>() + dug["generated_chunks"].get<int>(), 18);
+  Result text = run("info " + path("g.oescene"));
+  EXPECT_NE(text.out.find("generated from the preset"), std::string::npos) << text.out;
+}
+
 TEST_F(Cli, ApplyRunsStrokesPickedStrokesUndoAndRedo) {
   ASSERT_EQ(run("new " + path("s.oevox") + " --preset flat --size 64,64,64").code, 0);
   std::string original = hashOf(path("s.oevox"));
@@ -590,6 +611,48 @@ TEST_F(Cli, GltfExportsPassTheKhronosValidator) {
   EXPECT_EQ(nlohmann::json::parse(std::ifstream(path("t.gltf")))["meshes"].size(), 1u);
   expectOneLineError(run("export " + path("g.oescene") + " --out " + path("g.fbx")), ".glb or .gltf");
   expectOneLineError(run("export " + path("g.oescene") + " --out /nonexistent-dir/g.glb"), "cannot write");
+}
+
+TEST_F(Cli, ExportOfABoxHoldsOnlyThatRegionAndPassesTheValidator) {
+  ASSERT_EQ(run("new " + path("r.oescene") + " --preset default --size 128,64,128").code, 0);
+  writeText(path("grass.json"), R"({"operations": [
+    {"scatter": "grass", "centre": [0, 40, 0], "radius": 60, "density": 0.05, "seed": 2}]})");
+  ASSERT_EQ(run("apply " + path("r.oescene") + " " + path("grass.json")).code, 0);
+  ASSERT_EQ(run("export " + path("r.oescene") + " --out " + path("all.gltf") + " --no-instancing").code, 0);
+  Result e = run("export " + path("r.oescene") + " --out " + path("box.gltf") +
+                 " --no-instancing --box -20,0,-10:25,64,30");
+  ASSERT_EQ(e.code, 0) << e.err;
+  auto all = nlohmann::json::parse(std::ifstream(path("all.gltf")));
+  auto box = nlohmann::json::parse(std::ifstream(path("box.gltf")));
+  EXPECT_LT(box["nodes"].size(), all["nodes"].size());
+  EXPECT_GT(box["nodes"].size(), 2u);
+  // Every terrain vertex within a voxel of the box, every model inside it.
+  for (auto& prim : box["meshes"][0]["primitives"]) {
+    auto& acc = box["accessors"][prim["attributes"]["POSITION"].get<int>()];
+    EXPECT_GE(acc["min"][0].get<double>(), -21.0);
+    EXPECT_GE(acc["min"][2].get<double>(), -11.0);
+    EXPECT_LE(acc["max"][0].get<double>(), 26.0);
+    EXPECT_LE(acc["max"][2].get<double>(), 31.0);
+  }
+  for (auto& n : box["nodes"])
+    if (n.contains("translation") && n["mesh"] != 0) {
+      EXPECT_GE(n["translation"][0].get<double>(), -21.0);  // the ground offset along a tilted up
+      EXPECT_LE(n["translation"][0].get<double>(), 26.0);
+      EXPECT_GE(n["translation"][2].get<double>(), -11.0);
+      EXPECT_LE(n["translation"][2].get<double>(), 31.0);
+    }
+  std::string cmd =
+      std::string("node ") + OE_SOURCE_DIR + "/tests/tools/validate-gltf.js " + path("box.gltf") + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  char buf[512];
+  while (fgets(buf, sizeof buf, p)) out += buf;
+  ASSERT_EQ(WEXITSTATUS(pclose(p)), 0) << out;
+  EXPECT_EQ(nlohmann::json::parse(out)["errors"], 0) << out;
+  for (const char* bad : {"1,2,3", "1,2,3:0,5,6", "1,2,3:4,5", "5000,0,0:6000,10,10", "nan,0,0:1,1,1"})
+    expectOneLineError(run("export " + path("r.oescene") + " --out " + path("x.glb") + " --box " + bad),
+                       "--box");
+  EXPECT_FALSE(fs::exists(path("x.glb")));
 }
 
 TEST_F(Cli, UsageErrorsAreOneLineAndHelpWorksEverywhere) {

@@ -7,6 +7,7 @@ target_link_libraries(oe_core_tests PRIVATE oe_core oe_warnings GTest::gtest GTe
 include(GoogleTest)
 gtest_discover_tests(oe_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
 target_include_directories(oe_core_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/support)
+target_compile_definitions(oe_core_tests PRIVATE OE_TEST_DATA="${CMAKE_SOURCE_DIR}/tests/data")
 
 # The layering check of oe_core, on the real folders and on a fixture with one upward include
 # (tests/layering/upward: voxel/Upward.h includes io): the first passes, the second must fail and

@@ -74,7 +74,8 @@ TEST_F(SceneFileTest, SavingAfterAnEditWritesOnlyTheChangedChunks) {
   EXPECT_LE(unsaved, 8u);
   ASSERT_TRUE(saveScene(path("a.oescene"), r.value(), SaveMode::ChangedChunks, nullptr, &changed).ok());
   EXPECT_EQ(changed, unsaved);
-  EXPECT_LT(changed, all / 4);
+  EXPECT_EQ(all, 0u);  // a world as its preset made it is stored as the preset
+  EXPECT_LT(changed, w.chunkCount() / 4);
   auto again = loadScene(path("a.oescene"));
   ASSERT_TRUE(again.ok());
   EXPECT_EQ(again->world->contentHash(), w.contentHash());

@@ -28,6 +28,7 @@ Runner addInfoCommand(CLI::App& app) {
     TerrainMesh mesh(w);
     mesh.update(w, MarchingCubes());
     World::Stats st = w.stats();
+    StoredChunks kept = storedChunks(sc);
     size_t surfaceChunks = 0;
     for (const ChunkMesh& m : mesh.meshes()) surfaceChunks += m.empty() ? 0 : 1;
     IVec3 size = w.bounds().size();
@@ -46,6 +47,8 @@ Runner addInfoCommand(CLI::App& app) {
           {"bounds_min", {w.bounds().min.x, w.bounds().min.y, w.bounds().min.z}},
           {"bounds_max", {w.bounds().max.x, w.bounds().max.y, w.bounds().max.z}},
           {"chunks", st.chunks},
+          {"stored_chunks", kept.stored},
+          {"generated_chunks", kept.generated},
           {"uniform_chunks", st.uniformChunks},
           {"dense_chunks", st.denseChunks},
           {"surface_chunks", surfaceChunks},
@@ -64,8 +67,10 @@ Runner addInfoCommand(CLI::App& app) {
       std::printf("generator      %s (seed %u)\n", sc.settings.generator.c_str(), sc.settings.seed);
       std::printf("size           %d x %d x %d voxels, from (%d, %d, %d)\n", size.x, size.y, size.z,
                   w.bounds().min.x, w.bounds().min.y, w.bounds().min.z);
-      std::printf("chunks         %zu stored, %zu uniform, %zu dense, %zu with surface\n", st.chunks,
+      std::printf("chunks         %zu: %zu uniform, %zu dense, %zu with surface\n", st.chunks,
                   st.uniformChunks, st.denseChunks, surfaceChunks);
+      std::printf("in the file    %zu chunks stored (edited), %zu generated from the preset\n", kept.stored,
+                  kept.generated);
       std::printf("voxel memory   %zu bytes (%.3f bytes/voxel)\n", st.memoryBytes, bytesPerVoxel);
       std::printf("mesh           %zu triangles, %zu vertices\n", mesh.triangleCount(), mesh.vertexCount());
       std::printf("voxel hash     %s\n", hash);

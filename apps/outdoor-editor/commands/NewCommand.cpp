@@ -64,12 +64,19 @@ Runner addNewCommand(CLI::App& app) {
     refuseToReplace(o->out, o->force);
 
     auto t0 = std::chrono::steady_clock::now();
-    Scene scene(std::make_unique<World>(bounds), {o->preset, uint32_t(seed)});
-    std::string err;
-    auto gen = makeGenerator(o->preset, uint32_t(seed), bounds, &err);
-    if (!gen) throw UserError(err);
-    generateWorld(*scene.world, *gen);
-    Status s = saveAnyScene(o->out, scene, SaveMode::Full);
+    SceneSettings settings{o->preset, uint32_t(seed)};
+    Status s;
+    if (o->out.size() >= 6 && o->out.compare(o->out.size() - 6, 6, ".oevox") == 0) {
+      // The terrain-only format holds every voxel: generate them.
+      Scene scene(std::make_unique<World>(bounds), settings);
+      std::string err;
+      auto gen = makeGenerator(o->preset, uint32_t(seed), bounds, &err);
+      if (!gen) throw UserError(err);
+      generateWorld(*scene.world, *gen);
+      s = saveAnyScene(o->out, scene, SaveMode::Full);
+    } else {
+      s = writeNewScene(o->out, settings, bounds);  // the preset and seed: generated when opened
+    }
     if (!s) throw UserError(s.error());
     double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     std::printf("wrote %s: preset %s, seed %llu, %d x %d x %d voxels (%.0f ms)\n", o->out.c_str(),

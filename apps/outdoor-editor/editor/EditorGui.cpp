@@ -245,6 +245,14 @@ void statusBar(GuiFrame& f) {
   ImGui::End();
 }
 
+// The two forms of placed models in a glTF export, named by the programs that read each.
+void exportFormChoice(FileTasks& files) {
+  if (ImGui::RadioButton("instanced: three.js, Blender 4, Unity glTFast", files.exportInstanced))
+    files.exportInstanced = true;
+  if (ImGui::RadioButton("one node per model: Godot, Blender 3", !files.exportInstanced))
+    files.exportInstanced = false;
+}
+
 // A small ImGui file browser: folders to walk, files to pick, a name to type.
 void fileDialog(GuiState& st, GuiFrame& f) {
   using D = GuiState::FileDialog;
@@ -258,7 +266,7 @@ void fileDialog(GuiState& st, GuiFrame& f) {
   const char* title = titles[int(st.fileDialog)];
   if (st.dialogFolder.empty()) st.dialogFolder = fs::current_path().string();
   if (!ImGui::IsPopupOpen(title)) ImGui::OpenPopup(title);
-  ImGui::SetNextWindowSize(ImVec2(520, 380), ImGuiCond_Appearing);
+  ImGui::SetNextWindowSize(ImVec2(520, 430), ImGuiCond_Appearing);
   if (!ImGui::BeginPopupModal(title, nullptr)) return;
   ImGui::TextWrapped("%s", st.dialogFolder.c_str());
   ImGui::BeginChild("files", ImVec2(0, 250), true);
@@ -283,6 +291,7 @@ void fileDialog(GuiState& st, GuiFrame& f) {
   char buf[512];
   std::snprintf(buf, sizeof buf, "%s", st.dialogName.c_str());
   if (ImGui::InputText("File", buf, sizeof buf)) st.dialogName = buf;
+  if (st.fileDialog == D::ExportGltf) exportFormChoice(f.editor.files());
   // Enter (also while typing the name) is OK, Escape cancels.
   bool go = ImGui::Button("OK") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter), false);
   ImGui::SameLine();

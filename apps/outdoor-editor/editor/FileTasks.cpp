@@ -109,6 +109,7 @@ void FileTasks::exportGltf(const std::string& path) {
     if (materials_) materials_(o);
     o.instances = &editor_.doc().instances();
     o.library = &editor_.doc().library();
+    o.instancing = exportInstanced;
     o.progress = &p;
     auto skipped = std::make_shared<std::vector<std::string>>();
     o.skippedTypes = skipped.get();

@@ -28,6 +28,10 @@ class FileTasks {
   void recover(const std::string& autosave, const std::string& scenePath);
   void newScene(const std::string& preset, IVec3 size, uint32_t seed);
   void exportGltf(const std::string& path);
+  // How exportGltf writes the placed models: EXT_mesh_gpu_instancing (one mesh per type, read by
+  // three.js, Blender 4 and Unity glTFast) or one node per model (for Godot 4 and Blender 3,
+  // which ignore the extension and would show one model per type).
+  bool exportInstanced = true;
   // A heightmap PNG becomes a new scene saved beside it (NAME.oescene, or NAME-2.oescene and so
   // on where that exists: an import never replaces a scene), then opened.
   void importHeightmap(const std::string& path);

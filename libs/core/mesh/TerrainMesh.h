@@ -17,6 +17,8 @@ class TerrainMesh {
   std::vector<ChunkCoord> update(World& world, const Mesher& mesher, Progress* progress = nullptr);
 
   const ChunkMesh& mesh(const World& world, ChunkCoord c) const { return meshes_[world.chunkIndex(c)]; }
+  // For changes after meshing (a cut to a region); the next update of the chunk replaces it.
+  ChunkMesh& mesh(const World& world, ChunkCoord c) { return meshes_[world.chunkIndex(c)]; }
   const std::vector<ChunkMesh>& meshes() const { return meshes_; }
   size_t triangleCount() const;
   size_t vertexCount() const;

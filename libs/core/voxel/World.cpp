@@ -17,7 +17,8 @@ const char* validateWorldBounds(const Box& b) {
   }
   // In floating point: the product of three sizes of up to 2^25 overflows 64-bit integers.
   IVec3 s = b.size();
-  if (double(s.x) * double(s.y) * double(s.z) > double(kMaxWorldVoxels)) return "world has more than 2^30 voxels";
+  if (double(s.x) * double(s.y) * double(s.z) > double(kMaxWorldVoxels))
+    return "world has more than 2^30 voxels";
   return "";
 }
 
@@ -28,6 +29,7 @@ World::World(const Box& bounds) : bounds_(bounds) {
   chunks_.resize(size_t(chunkBox_.volume()));
   dirty_.assign(chunks_.size(), 1);
   unsaved_.assign(chunks_.size(), 1);
+  edited_.assign(chunks_.size(), 1);
 }
 
 ChunkCoord World::chunkAt(size_t index) const {
@@ -49,6 +51,7 @@ bool World::set(IVec3 p, Voxel v) {
   IVec3 l = localOf(p);
   chunks_[slot(chunkOf(p))].set(l.x, l.y, l.z, v);
   unsaved_[slot(chunkOf(p))] = 1;
+  edited_[slot(chunkOf(p))] = 1;
   markDirty({p, p + IVec3(1)});
   return true;
 }
@@ -75,7 +78,8 @@ namespace {
 void readPlane(const World& world, const Box& box, int plane, uint8_t outside, uint8_t* out) {
   IVec3 n = box.size();
   const Box& b = world.bounds();
-  if (!b.contains(box.min) || !b.contains(box.max - IVec3(1))) std::memset(out, outside, size_t(box.volume()));
+  if (!b.contains(box.min) || !b.contains(box.max - IVec3(1)))
+    std::memset(out, outside, size_t(box.volume()));
   forEachChunkPart(world, box, [&](const Chunk& ch, ChunkCoord c, const Box& part) {
     IVec3 o = c.origin();
     int w = part.max.x - part.min.x;
@@ -84,7 +88,8 @@ void readPlane(const World& world, const Box& box, int plane, uint8_t outside, u
     const uint8_t* src = plane == 0 ? reinterpret_cast<const uint8_t*>(ch.densities()) : ch.materials();
     for (int z = part.min.z; z < part.max.z; ++z)
       for (int y = part.min.y; y < part.max.y; ++y) {
-        uint8_t* dst = out + (part.min.x - box.min.x) + size_t(n.x) * ((y - box.min.y) + size_t(n.y) * (z - box.min.z));
+        uint8_t* dst =
+            out + (part.min.x - box.min.x) + size_t(n.x) * ((y - box.min.y) + size_t(n.y) * (z - box.min.z));
         if (!src)
           std::memset(dst, fill, size_t(w));
         else
@@ -110,7 +115,8 @@ void World::readVoxels(const Box& box, Voxel* out) const {
     IVec3 o = c.origin();
     for (int z = part.min.z; z < part.max.z; ++z)
       for (int y = part.min.y; y < part.max.y; ++y) {
-        Voxel* dst = out + (part.min.x - box.min.x) + size_t(n.x) * ((y - box.min.y) + size_t(n.y) * (z - box.min.z));
+        Voxel* dst =
+            out + (part.min.x - box.min.x) + size_t(n.x) * ((y - box.min.y) + size_t(n.y) * (z - box.min.z));
         for (int x = part.min.x; x < part.max.x; ++x) *dst++ = ch.get(x - o.x, y - o.y, z - o.z);
       }
   });
@@ -122,11 +128,13 @@ void World::writeVoxels(const Box& box, const Voxel* in) {
     IVec3 o = c.origin();
     for (int z = part.min.z; z < part.max.z; ++z)
       for (int y = part.min.y; y < part.max.y; ++y) {
-        const Voxel* src = in + (part.min.x - box.min.x) + size_t(n.x) * ((y - box.min.y) + size_t(n.y) * (z - box.min.z));
+        const Voxel* src =
+            in + (part.min.x - box.min.x) + size_t(n.x) * ((y - box.min.y) + size_t(n.y) * (z - box.min.z));
         for (int x = part.min.x; x < part.max.x; ++x) ch.set(x - o.x, y - o.y, z - o.z, *src++);
       }
     ch.compact();
     unsaved_[slot(c)] = 1;
+    edited_[slot(c)] = 1;
   });
   markDirty(box);
 }
@@ -141,7 +149,9 @@ void World::markDirty(const Box& voxelBox) {
       for (int cx = c0.x; cx <= c1.x; ++cx) dirty_[slot({cx, cy, cz})] = 1;
 }
 
-void World::markAllDirty() { std::fill(dirty_.begin(), dirty_.end(), 1); }
+void World::markAllDirty() {
+  std::fill(dirty_.begin(), dirty_.end(), 1);
+}
 
 void World::clearDirty(ChunkCoord c) {
   if (containsChunk(c)) dirty_[slot(c)] = 0;
@@ -192,7 +202,7 @@ uint64_t World::contentHash() const {
 World::Stats World::stats() const {
   Stats s;
   s.chunks = chunks_.size();
-  s.memoryBytes = sizeof(World) + dirty_.capacity();
+  s.memoryBytes = sizeof(World) + dirty_.capacity() + unsaved_.capacity() + edited_.capacity();
   for (const Chunk& c : chunks_) {
     (c.isUniform() ? s.uniformChunks : s.denseChunks)++;
     s.memoryBytes += c.memoryBytes();

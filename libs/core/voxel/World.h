@@ -3,6 +3,7 @@
 // Voxels outside the box read as air and writes outside it are clipped (ignored).
 #include <algorithm>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "core/voxel/Chunk.h"
@@ -61,6 +62,26 @@ class World {
   void markAllUnsaved() { std::fill(unsaved_.begin(), unsaved_.end(), 1); }
   void clearUnsaved() { std::fill(unsaved_.begin(), unsaved_.end(), 0); }
 
+  // Edited chunks may differ from what the world's generator makes for them; the scene file stores
+  // only those when the world came from a known generator (generatedBy). Every write marks its
+  // chunks edited, and so does construction: a chunk is unedited only once a generator made it.
+  bool isEdited(ChunkCoord c) const { return containsChunk(c) && edited_[slot(c)]; }
+  void markEdited(ChunkCoord c) {
+    if (containsChunk(c)) edited_[slot(c)] = 1;
+  }
+  void markGenerated(ChunkCoord c) {
+    if (containsChunk(c)) edited_[slot(c)] = 0;
+  }
+  size_t editedChunkCount() const { return size_t(std::count(edited_.begin(), edited_.end(), uint8_t(1))); }
+  // The generator that made the unedited chunks ("preset" and seed), empty if none did.
+  struct Origin {
+    std::string preset;
+    uint32_t seed = 0;
+    friend bool operator==(const Origin&, const Origin&) = default;
+  };
+  const Origin& generatedBy() const { return origin_; }
+  void setGeneratedBy(Origin o) { origin_ = std::move(o); }
+
   // Compacts every dense chunk that is uniform. Returns how many were compacted.
   size_t compactAll();
 
@@ -77,7 +98,8 @@ class World {
   size_t slot(ChunkCoord c) const {
     return size_t(c.x - chunkBox_.min.x) +
            size_t(chunkBox_.max.x - chunkBox_.min.x) *
-               (size_t(c.y - chunkBox_.min.y) + size_t(chunkBox_.max.y - chunkBox_.min.y) * size_t(c.z - chunkBox_.min.z));
+               (size_t(c.y - chunkBox_.min.y) +
+                size_t(chunkBox_.max.y - chunkBox_.min.y) * size_t(c.z - chunkBox_.min.z));
   }
 
   Box bounds_;
@@ -85,6 +107,8 @@ class World {
   std::vector<Chunk> chunks_;
   std::vector<uint8_t> dirty_;
   std::vector<uint8_t> unsaved_;
+  std::vector<uint8_t> edited_;
+  Origin origin_;
 };
 
 // Checks user-supplied world bounds; returns an empty string if valid, else the reason.

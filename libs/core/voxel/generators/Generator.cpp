@@ -24,40 +24,51 @@ Box presetBounds(std::string_view preset, IVec3 size) {
 
 std::unique_ptr<Generator> makeGenerator(std::string_view preset, uint32_t seed, const Box& bounds,
                                          std::string* error) {
-  if (preset == "default") return makeDefaultGenerator(seed, bounds);
-  if (preset == "flat") return makeFlatGenerator(seed, bounds);
-  if (preset == "hills") return makeHillsGenerator(seed, bounds);
-  if (preset == "planet") return makePlanetGenerator(seed, bounds);
-  if (error) *error = "unknown preset '" + std::string(preset) + "' (choose default, flat, hills or planet)";
-  return nullptr;
+  std::unique_ptr<Generator> g;
+  if (preset == "default") g = makeDefaultGenerator(seed, bounds);
+  if (preset == "flat") g = makeFlatGenerator(seed, bounds);
+  if (preset == "hills") g = makeHillsGenerator(seed, bounds);
+  if (preset == "planet") g = makePlanetGenerator(seed, bounds);
+  if (!g) {
+    if (error)
+      *error = "unknown preset '" + std::string(preset) + "' (choose default, flat, hills or planet)";
+    return nullptr;
+  }
+  g->setOrigin({std::string(preset), seed});
+  return g;
+}
+
+void generateWorldChunk(const World& world, const Generator& generator, ChunkCoord c, Chunk& ch) {
+  const Box& b = world.bounds();
+  generator.generateChunk(c, ch);
+  // The outermost voxel layer on the minimum side of each axis stays air, so the surface closes
+  // there as it does beyond the maximum side.
+  IVec3 o = c.origin();
+  if (o.x != b.min.x && o.y != b.min.y && o.z != b.min.z) return;
+  bool touched = false;
+  for (int z = 0; z < kChunkEdge; ++z)
+    for (int y = 0; y < kChunkEdge; ++y)
+      for (int x = 0; x < kChunkEdge; ++x) {
+        if (o.x + x != b.min.x && o.y + y != b.min.y && o.z + z != b.min.z) continue;
+        Voxel v = ch.get(x, y, z);
+        if (v.density != kDensityAir) {
+          ch.set(x, y, z, {kDensityAir, v.material});
+          touched = true;
+        }
+      }
+  if (touched) ch.compact();
 }
 
 void generateWorld(World& world, const Generator& generator, Progress* progress) {
-  const Box& b = world.bounds();
   progressBegin(progress, "Generating terrain", world.chunkCount());
   tbb::parallel_for(size_t(0), world.chunkCount(), [&](size_t i) {
     if (progressCancelled(progress)) return;  // the caller drops the half-made world
     ChunkCoord c = world.chunkAt(i);
-    Chunk& ch = *world.chunk(c);
-    generator.generateChunk(c, ch);
+    generateWorldChunk(world, generator, c, *world.chunk(c));
+    world.markGenerated(c);  // distinct bytes per chunk: safe in parallel
     progressAdvance(progress);
-    // The outermost voxel layer on the minimum side of each axis stays air, so the surface closes
-    // there as it does beyond the maximum side.
-    IVec3 o = c.origin();
-    if (o.x != b.min.x && o.y != b.min.y && o.z != b.min.z) return;
-    bool touched = false;
-    for (int z = 0; z < kChunkEdge; ++z)
-      for (int y = 0; y < kChunkEdge; ++y)
-        for (int x = 0; x < kChunkEdge; ++x) {
-          if (o.x + x != b.min.x && o.y + y != b.min.y && o.z + z != b.min.z) continue;
-          Voxel v = ch.get(x, y, z);
-          if (v.density != kDensityAir) {
-            ch.set(x, y, z, {kDensityAir, v.material});
-            touched = true;
-          }
-        }
-    if (touched) ch.compact();
   });
+  world.setGeneratedBy(generator.origin());
   world.markAllDirty();
 }
 

@@ -1,0 +1,225 @@
+#include "core/io/scenefile/ChunkRows.h"
+
+#include <zstd.h>
+
+#include <cstring>
+#include <vector>
+
+#include "core/io/scenefile/RowChecksum.h"
+#include "core/io/scenefile/SceneDb.h"
+#include "core/voxel/generators/Generator.h"
+
+namespace oe::scenefile {
+namespace {
+
+constexpr size_t kPayload = 2 * size_t(kChunkVoxels);
+
+struct ChunkRow {
+  ChunkCoord c;
+  int64_t kind = 0, density = 0, material = 0;
+  std::string_view payload;  // dense rows only
+};
+
+int64_t rowChecksum(const ChunkRow& r) {
+  RowChecksum h;
+  h.addInt(r.c.x).addInt(r.c.y).addInt(r.c.z).addInt(r.kind);
+  if (r.kind == 0)
+    h.addInt(r.density).addInt(r.material);
+  else
+    h.addText(r.payload);
+  return h.value();
+}
+
+// Whether a chunk is stored as a row: under Unlisted::Air every chunk but uniform air, under
+// Unlisted::Generated every edited chunk (air too: it differs from what the generator makes).
+bool stored(const World& w, ChunkCoord c, Unlisted unlisted) {
+  if (unlisted == Unlisted::Generated) return w.isEdited(c);
+  Voxel v;
+  return !(w.chunk(c)->allEqual(&v) && v == kAirVoxel);
+}
+
+class RowWriter {
+ public:
+  explicit RowWriter(sqlite3* db) : db_(db) {
+    put_ = prepare(db,
+                   "INSERT OR REPLACE INTO chunks(cx, cy, cz, kind, density, material, payload, crc) "
+                   "VALUES(?,?,?,?,?,?,?,?)");
+    del_ = prepare(db, "DELETE FROM chunks WHERE cx = ? AND cy = ? AND cz = ?");
+    ZSTD_CCtx_setParameter(cctx_, ZSTD_c_compressionLevel, 3);
+    ZSTD_CCtx_setParameter(cctx_, ZSTD_c_checksumFlag, 1);
+  }
+  ~RowWriter() { ZSTD_freeCCtx(cctx_); }
+  RowWriter(const RowWriter&) = delete;
+  RowWriter& operator=(const RowWriter&) = delete;
+  bool ready() const { return put_ && del_ && cctx_; }
+
+  Status put(ChunkCoord c, const Chunk& ch) {
+    ChunkRow r{c};
+    Voxel v;
+    if (ch.allEqual(&v)) {
+      r.density = v.density;
+      r.material = v.material;
+    } else {
+      size_t n = ZSTD_compress2(cctx_, packed_.data(), packed_.size(), ch.rawBytes(), kPayload);
+      if (ZSTD_isError(n)) return Error{"cannot compress a chunk"};
+      r.kind = 1;
+      r.payload = {reinterpret_cast<const char*>(packed_.data()), n};
+    }
+    sqlite3_stmt* s = put_.get();
+    sqlite3_reset(s);
+    bindCoord(s, c);
+    sqlite3_bind_int64(s, 4, r.kind);
+    if (r.kind == 0) {
+      sqlite3_bind_int64(s, 5, r.density);
+      sqlite3_bind_int64(s, 6, r.material);
+      sqlite3_bind_null(s, 7);
+    } else {
+      sqlite3_bind_null(s, 5);
+      sqlite3_bind_null(s, 6);
+      sqlite3_bind_blob(s, 7, r.payload.data(), int(r.payload.size()), SQLITE_STATIC);
+    }
+    sqlite3_bind_int64(s, 8, rowChecksum(r));
+    return step(s);
+  }
+  Status remove(ChunkCoord c) {
+    sqlite3_reset(del_.get());
+    bindCoord(del_.get(), c);
+    return step(del_.get());
+  }
+
+ private:
+  static void bindCoord(sqlite3_stmt* s, ChunkCoord c) {
+    sqlite3_bind_int(s, 1, c.x);
+    sqlite3_bind_int(s, 2, c.y);
+    sqlite3_bind_int(s, 3, c.z);
+  }
+  Status step(sqlite3_stmt* s) {
+    if (sqlite3_step(s) != SQLITE_DONE) return Error{dbError(db_, "cannot write a chunk")};
+    return {};
+  }
+  sqlite3* db_;
+  Stmt put_, del_;
+  ZSTD_CCtx* cctx_ = ZSTD_createCCtx();
+  std::vector<uint8_t> packed_ = std::vector<uint8_t>(ZSTD_compressBound(kPayload));
+};
+
+}  // namespace
+
+Status writeChunkRows(sqlite3* db, const World& world, ChunkWrite how, size_t* written, Progress* progress) {
+  RowWriter rows(db);
+  if (!rows.ready()) return Error{dbError(db, "cannot prepare the chunk statements")};
+  progressBegin(progress, "Saving chunks", world.chunkCount());
+  for (size_t i = 0; i < world.chunkCount(); ++i) {
+    ChunkCoord c = world.chunkAt(i);
+    progressAdvance(progress);
+    if (how.onlyUnsaved ? !world.isUnsaved(c) : !stored(world, c, how.unlisted)) continue;
+    Status s = stored(world, c, how.unlisted) ? rows.put(c, *world.chunk(c)) : rows.remove(c);
+    if (!s) return s;
+    if (written) ++*written;
+  }
+  return {};
+}
+
+namespace {
+
+class RowReader {
+ public:
+  RowReader(World& w, ChunkRead how) : world_(w), how_(how), listed_(w.chunkCount(), 0) {
+    if (how_.generator) world_.setGeneratedBy(how_.generator->origin());
+  }
+  ~RowReader() { ZSTD_freeDCtx(dctx_); }
+  RowReader(const RowReader&) = delete;
+  RowReader& operator=(const RowReader&) = delete;
+
+  // Checks and stores one row; returns why it is bad, or "".
+  std::string read(sqlite3_stmt* q) {
+    int64_t x = sqlite3_column_int64(q, 0), y = sqlite3_column_int64(q, 1), z = sqlite3_column_int64(q, 2);
+    if (x < INT32_MIN || x > INT32_MAX || y < INT32_MIN || y > INT32_MAX || z < INT32_MIN || z > INT32_MAX ||
+        !world_.containsChunk({int(x), int(y), int(z)}))
+      return "a chunk lies outside the world bounds";
+    ChunkRow r{{int(x), int(y), int(z)}, sqlite3_column_int64(q, 3)};
+    if (r.kind == 0) {
+      r.density = sqlite3_column_int64(q, 4);
+      r.material = sqlite3_column_int64(q, 5);
+    } else {
+      r.payload = {static_cast<const char*>(sqlite3_column_blob(q, 6)), size_t(sqlite3_column_bytes(q, 6))};
+    }
+    if (how_.checksums &&
+        (sqlite3_column_type(q, 7) != SQLITE_INTEGER || sqlite3_column_int64(q, 7) != rowChecksum(r)))
+      return "a chunk row is damaged (its checksum does not match)";
+    uint8_t& seen = listed_[world_.chunkIndex(r.c)];
+    if (seen) return "a chunk is stored twice";
+    seen = 1;
+    Chunk ch;
+    if (std::string why = decode(r, ch); !why.empty()) return why;
+    place(r.c, std::move(ch));
+    return "";
+  }
+
+ private:
+  std::string decode(const ChunkRow& r, Chunk& ch) {
+    if (r.kind == 0) {
+      if (r.density < kDensityAir || r.density > kDensitySolid || r.material < 0 || r.material > 255)
+        return "a uniform chunk has an invalid value";
+      ch.fill({int8_t(r.density), MaterialId(r.material)});
+      return "";
+    }
+    if (r.kind != 1) return "unknown chunk kind " + std::to_string(r.kind);
+    const void* p = r.payload.data();
+    if (!p || r.payload.empty() || ZSTD_getFrameContentSize(p, r.payload.size()) != kPayload)
+      return "a chunk payload has the wrong size";
+    size_t got = ZSTD_decompressDCtx(dctx_, ch.mutableRawBytes(), kPayload, p, r.payload.size());
+    if (ZSTD_isError(got) || got != kPayload) return "a chunk payload is damaged";
+    ch.compact();
+    return "";
+  }
+  // A chunk that equals what the generator makes stays unedited (so the next save can drop it).
+  void place(ChunkCoord c, Chunk ch) {
+    Chunk& dst = *world_.chunk(c);
+    if (how_.pregenerated) {
+      if (sameVoxels(dst, ch)) return;
+    } else if (how_.generator) {
+      generateWorldChunk(world_, *how_.generator, c, dst);
+      bool same = sameVoxels(dst, ch);
+      dst = std::move(ch);
+      same ? world_.markGenerated(c) : world_.markEdited(c);
+      return;
+    }
+    dst = std::move(ch);
+    world_.markEdited(c);
+  }
+  static bool sameVoxels(const Chunk& a, const Chunk& b) {
+    Voxel va, vb;
+    bool ua = a.allEqual(&va), ub = b.allEqual(&vb);
+    if (ua || ub) return ua && ub && va == vb;
+    return std::memcmp(a.rawBytes(), b.rawBytes(), kPayload) == 0;
+  }
+
+  World& world_;
+  ChunkRead how_;
+  std::vector<uint8_t> listed_;
+  ZSTD_DCtx* dctx_ = ZSTD_createDCtx();
+};
+
+}  // namespace
+
+Result<size_t> readChunkRows(sqlite3* db, World& world, ChunkRead how, Progress* progress) {
+  Stmt q =
+      prepare(db, how.checksums ? "SELECT cx, cy, cz, kind, density, material, payload, crc FROM chunks"
+                                : "SELECT cx, cy, cz, kind, density, material, payload, NULL FROM chunks");
+  if (!q) return Error{sqlite3_errmsg(db)};
+  RowReader reader(world, how);
+  progressBegin(progress, "Loading chunks", world.chunkCount());  // at most one row per chunk
+  size_t rows = 0;
+  int rc;
+  while ((rc = sqlite3_step(q.get())) == SQLITE_ROW) {
+    progressAdvance(progress);
+    if (progressCancelled(progress)) return Error{kCancelled};
+    if (std::string why = reader.read(q.get()); !why.empty()) return Error{why};
+    ++rows;
+  }
+  if (rc != SQLITE_DONE) return Error{sqlite3_errmsg(db)};
+  return rows;
+}
+
+}  // namespace oe::scenefile
