@@ -1,5 +1,7 @@
-// The native scene file on a 512 x 128 x 512 default world: full save, load, file size against the
-// raw voxel bytes, and an in-place save after one radius-8 edit (bars: 1 s, 1 s, 10%, 50 ms).
+// The native scene file on a 512 x 128 x 512 default world: full save, load and file size against
+// the raw voxel bytes, for the world as its preset made it (stored as the preset, generated again
+// on load) and with every chunk edited (every chunk stored); an in-place save after one radius-8
+// edit (bars: 1 s, 1 s, 10%, 50 ms); and `new` of a 2048 x 256 x 2048 world (bar: well under 1 s).
 #include <unistd.h>
 
 #include <cstdio>
@@ -34,8 +36,15 @@ BenchScene& scene() {
   return s;
 }
 
+// Arg 0: the world as generated (no chunk stored); 1: every chunk edited (every chunk stored).
+void markEdited(oe::World& w, bool all) {
+  for (size_t i = 0; i < w.chunkCount(); ++i)
+    all ? w.markEdited(w.chunkAt(i)) : w.markGenerated(w.chunkAt(i));
+}
+
 void BM_SaveFull(benchmark::State& state) {
   BenchScene& s = scene();
+  markEdited(*s.world, state.range(0) == 1);
   for (auto _ : state) {
     s.world->markAllUnsaved();
     if (!oe::saveScene(s.path, s.scene, oe::SaveMode::Full).ok()) state.SkipWithError("save failed");
@@ -44,20 +53,49 @@ void BM_SaveFull(benchmark::State& state) {
   state.counters["file_MB"] = size / 1e6;
   state.counters["of_raw_%"] = 100.0 * size / raw;
 }
-BENCHMARK(BM_SaveFull)->Iterations(3)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_SaveFull)
+    ->ArgName("all_edited")
+    ->Arg(0)
+    ->Arg(1)
+    ->Iterations(3)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
+// Loads what BM_SaveFull with the same argument wrote (a generated world is generated again).
 void BM_Load(benchmark::State& state) {
   BenchScene& s = scene();
+  markEdited(*s.world, state.range(0) == 1);
+  s.world->markAllUnsaved();
+  if (!oe::saveScene(s.path, s.scene, oe::SaveMode::Full).ok()) state.SkipWithError("save failed");
   for (auto _ : state) {
     auto r = oe::loadScene(s.path);
     if (!r.ok()) state.SkipWithError("load failed");
     benchmark::DoNotOptimize(r);
   }
 }
-BENCHMARK(BM_Load)->Iterations(3)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Load)
+    ->ArgName("all_edited")
+    ->Arg(0)
+    ->Arg(1)
+    ->Iterations(3)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+void BM_NewScene2km(benchmark::State& state) {
+  std::string path = scene().path + "-new.oescene";
+  oe::Box b = oe::presetBounds("hills", {2048, 256, 2048});
+  for (auto _ : state)
+    if (!oe::writeNewScene(path, {"hills", 1}, b).ok()) state.SkipWithError("new failed");
+  state.counters["file_kB"] = double(std::filesystem::file_size(path)) / 1e3;
+  std::filesystem::remove(path);
+}
+BENCHMARK(BM_NewScene2km)->Iterations(5)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_SaveAfterOneEdit(benchmark::State& state) {
   BenchScene& s = scene();
+  markEdited(*s.world, false);
+  s.world->markAllUnsaved();
+  if (!oe::saveScene(s.path, s.scene, oe::SaveMode::Full).ok()) state.SkipWithError("save failed");
   oe::UndoStack undo;
   int i = 0;
   for (auto _ : state) {

@@ -144,6 +144,29 @@ TEST_F(SceneFileFormat, OnlyEditedChunksAreStoredAndTheRestIsGeneratedAgain) {
   ASSERT_FALSE(other);
 }
 
+TEST_F(SceneFileFormat, EditsKilometresApartSaveOnlyTheirChunks) {
+  Scene s = generated("flat", {1024, 64, 1024}, 1);
+  ASSERT_TRUE(saveScene(path("km.oescene"), s, SaveMode::Full));
+  auto r = loadScene(path("km.oescene"));
+  ASSERT_TRUE(r) << r.error();
+  UndoStack undo;
+  for (glm::vec3 at : {glm::vec3(-450, 17, -450), glm::vec3(450, 17, -400), glm::vec3(0, 17, 450)}) {
+    BrushStroke stroke = *brushPreset("sphere-full");
+    stroke.centre = at;
+    stroke.radius = 8;
+    ASSERT_TRUE(test::sculpt(*r->world, undo, stroke));
+  }
+  size_t unsaved = r->world->unsavedChunks().size(), written = 0;
+  ASSERT_GE(unsaved, 3u);
+  ASSERT_LE(unsaved, 3u * 8u);
+  ASSERT_TRUE(saveScene(path("km.oescene"), r.value(), SaveMode::ChangedChunks, nullptr, &written));
+  EXPECT_EQ(written, unsaved);
+  EXPECT_EQ(query(path("km.oescene"), "SELECT count(*) FROM chunks"), int64_t(r->world->editedChunkCount()));
+  auto back = loadScene(path("km.oescene"));
+  ASSERT_TRUE(back) << back.error();
+  EXPECT_EQ(back->world->contentHash(), r->world->contentHash());
+}
+
 TEST_F(SceneFileFormat, DamageInAnyTableIsRefused) {
   Scene s = generated("hills", {96, 64, 96}, 2);
   Instance i;

@@ -266,7 +266,9 @@ void fileDialog(GuiState& st, GuiFrame& f) {
   const char* title = titles[int(st.fileDialog)];
   if (st.dialogFolder.empty()) st.dialogFolder = fs::current_path().string();
   if (!ImGui::IsPopupOpen(title)) ImGui::OpenPopup(title);
-  ImGui::SetNextWindowSize(ImVec2(520, 430), ImGuiCond_Appearing);
+  // The export dialog is taller by its choice of model form.
+  ImGui::SetNextWindowSize(ImVec2(520, st.fileDialog == D::ExportGltf ? 430.0f : 380.0f),
+                           ImGuiCond_Appearing);
   if (!ImGui::BeginPopupModal(title, nullptr)) return;
   ImGui::TextWrapped("%s", st.dialogFolder.c_str());
   ImGui::BeginChild("files", ImVec2(0, 250), true);

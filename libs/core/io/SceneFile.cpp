@@ -199,14 +199,15 @@ Result<Scene> readScene(sqlite3* db, int64_t version, Progress* progress) {
   if (std::string why = readMeta(db, version, meta); !why.empty()) return Error{why};
   auto gen = generatorOf(meta);
   if (!gen) return Error{gen.error()};
+  // The rows first, then (Unlisted::Generated) the chunks they did not fill: the work of a load
+  // is in proportion to what the file holds and what the world is, never to both at once.
   auto world = std::make_unique<World>(meta.bounds);
-  bool pregenerate = meta.unlisted == Unlisted::Generated;
-  if (pregenerate) generateWorld(*world, *gen.value(), progress);
-  if (progressCancelled(progress)) return Error{kCancelled};
-  ChunkRead how{version >= 2, version >= 2 && !pregenerate ? nullptr : gen.value().get(), pregenerate};
-  auto rows = readChunkRows(db, *world, how, progress);
+  bool generated = meta.unlisted == Unlisted::Generated;
+  auto rows = readChunkRows(db, *world, {version >= 2, version >= 2 ? nullptr : gen.value().get()}, progress);
   if (!rows) return Error{rows.error()};
-  if (meta.chunkRows >= 0 && int64_t(rows.value()) != meta.chunkRows) return Error{"chunk rows are missing"};
+  if (meta.chunkRows >= 0 && int64_t(rows->rows) != meta.chunkRows) return Error{"chunk rows are missing"};
+  if (generated) generateWorld(*world, *gen.value(), progress, &rows->listed);
+  if (progressCancelled(progress)) return Error{kCancelled};
   world->markAllDirty();
   world->clearUnsaved();
   Scene out{std::move(world), std::move(meta.settings)};

@@ -125,8 +125,9 @@ namespace {
 class RowReader {
  public:
   RowReader(World& w, ChunkRead how) : world_(w), how_(how), listed_(w.chunkCount(), 0) {
-    if (how_.generator) world_.setGeneratedBy(how_.generator->origin());
+    if (how_.compareWith) world_.setGeneratedBy(how_.compareWith->origin());
   }
+  std::vector<uint8_t> takeListed() { return std::move(listed_); }
   ~RowReader() { ZSTD_freeDCtx(dctx_); }
   RowReader(const RowReader&) = delete;
   RowReader& operator=(const RowReader&) = delete;
@@ -176,17 +177,13 @@ class RowReader {
   // A chunk that equals what the generator makes stays unedited (so the next save can drop it).
   void place(ChunkCoord c, Chunk ch) {
     Chunk& dst = *world_.chunk(c);
-    if (how_.pregenerated) {
-      if (sameVoxels(dst, ch)) return;
-    } else if (how_.generator) {
-      generateWorldChunk(world_, *how_.generator, c, dst);
-      bool same = sameVoxels(dst, ch);
-      dst = std::move(ch);
-      same ? world_.markGenerated(c) : world_.markEdited(c);
-      return;
+    bool same = false;
+    if (how_.compareWith) {
+      generateWorldChunk(world_, *how_.compareWith, c, dst);
+      same = sameVoxels(dst, ch);
     }
     dst = std::move(ch);
-    world_.markEdited(c);
+    same ? world_.markGenerated(c) : world_.markEdited(c);
   }
   static bool sameVoxels(const Chunk& a, const Chunk& b) {
     Voxel va, vb;
@@ -203,7 +200,7 @@ class RowReader {
 
 }  // namespace
 
-Result<size_t> readChunkRows(sqlite3* db, World& world, ChunkRead how, Progress* progress) {
+Result<ChunkRows> readChunkRows(sqlite3* db, World& world, ChunkRead how, Progress* progress) {
   Stmt q =
       prepare(db, how.checksums ? "SELECT cx, cy, cz, kind, density, material, payload, crc FROM chunks"
                                 : "SELECT cx, cy, cz, kind, density, material, payload, NULL FROM chunks");
@@ -219,7 +216,7 @@ Result<size_t> readChunkRows(sqlite3* db, World& world, ChunkRead how, Progress*
     ++rows;
   }
   if (rc != SQLITE_DONE) return Error{sqlite3_errmsg(db)};
-  return rows;
+  return ChunkRows{rows, reader.takeListed()};
 }
 
 }  // namespace oe::scenefile

@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <string>
+#include <vector>
 
 #include "core/util/Progress.h"
 #include "core/util/Result.h"
@@ -29,14 +30,18 @@ Status writeChunkRows(sqlite3* db, const World& world, ChunkWrite how, size_t* w
 
 struct ChunkRead {
   bool checksums = true;  // format 2 rows carry them; format 1 rows do not
-  // With a generator, a row equal to what it makes for that chunk stays unedited. pregenerated:
-  // the world holds its output already (Unlisted::Generated); else each row's chunk is generated
-  // to compare (format 1, where the cost stays in proportion to the rows the file holds).
-  const Generator* generator = nullptr;
-  bool pregenerated = false;
+  // Format 1 with a preset: each row's chunk is also generated, and a row equal to it stays
+  // unedited (so the next save drops it). The cost is in proportion to the rows the file holds.
+  const Generator* compareWith = nullptr;
 };
 
-// Reads every row into world (nothing trusted). Returns the rows read, or why the table is bad.
-Result<size_t> readChunkRows(sqlite3* db, World& world, ChunkRead how, Progress* progress);
+struct ChunkRows {
+  size_t rows = 0;
+  std::vector<uint8_t> listed;  // per chunk index: 1 where a row filled the chunk
+};
+
+// Reads every row into world, which must be all air (nothing trusted). Returns the rows read and
+// the chunks they filled, or why the table is bad.
+Result<ChunkRows> readChunkRows(sqlite3* db, World& world, ChunkRead how, Progress* progress);
 
 }  // namespace oe::scenefile

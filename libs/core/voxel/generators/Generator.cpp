@@ -59,10 +59,12 @@ void generateWorldChunk(const World& world, const Generator& generator, ChunkCoo
   if (touched) ch.compact();
 }
 
-void generateWorld(World& world, const Generator& generator, Progress* progress) {
+void generateWorld(World& world, const Generator& generator, Progress* progress,
+                   const std::vector<uint8_t>* keep) {
   progressBegin(progress, "Generating terrain", world.chunkCount());
   tbb::parallel_for(size_t(0), world.chunkCount(), [&](size_t i) {
     if (progressCancelled(progress)) return;  // the caller drops the half-made world
+    if (keep && (*keep)[i]) return progressAdvance(progress);
     ChunkCoord c = world.chunkAt(i);
     generateWorldChunk(world, generator, c, *world.chunk(c));
     world.markGenerated(c);  // distinct bytes per chunk: safe in parallel
