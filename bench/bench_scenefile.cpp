@@ -116,14 +116,13 @@ int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   oe::bench::RecordingReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
-  double save = reporter.find("BM_SaveFull"), load = reporter.find("BM_Load"),
-         edit = reporter.find("BM_SaveAfterOneEdit");
-  double size = double(std::filesystem::file_size(scene().path)),
-         raw = 2.0 * double(scene().world->bounds().volume());
+  double saveGen = reporter.find("BM_SaveFull/all_edited:0"), saveAll = reporter.find("BM_SaveFull/all_edited:1"),
+         loadGen = reporter.find("BM_Load/all_edited:0"), loadAll = reporter.find("BM_Load/all_edited:1"),
+         edit = reporter.find("BM_SaveAfterOneEdit"), made = reporter.find("BM_NewScene2km");
   std::printf(
-      "512x128x512: save %.0f ms (bar 1000), load %.0f ms (bar 1000), file %.1f%% of raw (bar 10%%), "
-      "save after one radius-8 edit %.1f ms (bar 50)\n",
-      save * 1e3, load * 1e3, 100.0 * size / raw, edit * 1e3);
+      "512x128x512 as generated: save %.0f ms, load (generating) %.0f ms; every chunk edited: save %.0f ms, "
+      "load %.0f ms (bars 1000); save after one radius-8 edit %.1f ms (bar 50); new 2048x256x2048 %.1f ms\n",
+      saveGen * 1e3, loadGen * 1e3, saveAll * 1e3, loadAll * 1e3, edit * 1e3, made * 1e3);
   std::filesystem::remove(scene().path);
   benchmark::Shutdown();
   return 0;
