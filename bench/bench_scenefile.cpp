@@ -42,6 +42,11 @@ void markEdited(oe::World& w, bool all) {
     all ? w.markEdited(w.chunkAt(i)) : w.markGenerated(w.chunkAt(i));
 }
 
+// Both worlds of markEdited, three timed runs each.
+void bothWorlds(benchmark::internal::Benchmark* b) {
+  b->ArgName("all_edited")->Arg(0)->Arg(1)->Iterations(3)->Unit(benchmark::kMillisecond)->UseRealTime();
+}
+
 void BM_SaveFull(benchmark::State& state) {
   BenchScene& s = scene();
   markEdited(*s.world, state.range(0) == 1);
@@ -53,13 +58,7 @@ void BM_SaveFull(benchmark::State& state) {
   state.counters["file_MB"] = size / 1e6;
   state.counters["of_raw_%"] = 100.0 * size / raw;
 }
-BENCHMARK(BM_SaveFull)
-    ->ArgName("all_edited")
-    ->Arg(0)
-    ->Arg(1)
-    ->Iterations(3)
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime();
+BENCHMARK(BM_SaveFull)->Apply(bothWorlds);
 
 // Loads what BM_SaveFull with the same argument wrote (a generated world is generated again).
 void BM_Load(benchmark::State& state) {
@@ -73,13 +72,7 @@ void BM_Load(benchmark::State& state) {
     benchmark::DoNotOptimize(r);
   }
 }
-BENCHMARK(BM_Load)
-    ->ArgName("all_edited")
-    ->Arg(0)
-    ->Arg(1)
-    ->Iterations(3)
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime();
+BENCHMARK(BM_Load)->Apply(bothWorlds);
 
 void BM_NewScene2km(benchmark::State& state) {
   std::string path = scene().path + "-new.oescene";
@@ -116,9 +109,10 @@ int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   oe::bench::RecordingReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
-  double saveGen = reporter.find("BM_SaveFull/all_edited:0"), saveAll = reporter.find("BM_SaveFull/all_edited:1"),
-         loadGen = reporter.find("BM_Load/all_edited:0"), loadAll = reporter.find("BM_Load/all_edited:1"),
-         edit = reporter.find("BM_SaveAfterOneEdit"), made = reporter.find("BM_NewScene2km");
+  double saveGen = reporter.find("BM_SaveFull/all_edited:0"),
+         saveAll = reporter.find("BM_SaveFull/all_edited:1"), loadGen = reporter.find("BM_Load/all_edited:0"),
+         loadAll = reporter.find("BM_Load/all_edited:1"), edit = reporter.find("BM_SaveAfterOneEdit"),
+         made = reporter.find("BM_NewScene2km");
   std::printf(
       "512x128x512 as generated: save %.0f ms, load (generating) %.0f ms; every chunk edited: save %.0f ms, "
       "load %.0f ms (bars 1000); save after one radius-8 edit %.1f ms (bar 50); new 2048x256x2048 %.1f ms\n",

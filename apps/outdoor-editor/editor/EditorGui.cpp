@@ -247,6 +247,7 @@ void statusBar(GuiFrame& f) {
 
 // The two forms of placed models in a glTF export, named by the programs that read each.
 void exportFormChoice(FileTasks& files) {
+  ImGui::TextUnformatted("Placed models, for the program that will read the file:");
   if (ImGui::RadioButton("instanced: three.js, Blender 4, Unity glTFast", files.exportInstanced))
     files.exportInstanced = true;
   if (ImGui::RadioButton("one node per model: Godot, Blender 3", !files.exportInstanced))
