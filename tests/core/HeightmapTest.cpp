@@ -4,9 +4,13 @@
 #include <cmath>
 #include <filesystem>
 
+#include <sqlite3.h>
+
 #include "MeshTestUtil.h"
+#include "TerrainSculpt.h"
 #include "core/image/Png.h"
 #include "core/io/Heightmap.h"
+#include "core/io/SceneFile.h"
 #include "core/util/Files.h"
 
 namespace oe {
@@ -50,6 +54,46 @@ TEST_F(HeightmapTest, Sixteen_BitPngBecomesTerrainAtTheRightHeights) {
   for (auto [i, j] : {std::pair{32, 32}, std::pair{40, 32}, std::pair{32, 50}, std::pair{5, 5}}) {
     int x = b.min.x + 1 + i, z = b.min.z + 1 + j;
     EXPECT_NEAR(surfaceY(*w->world, x, z), float(b.min.y + 2) + 40.0f * cone(i, j), 0.6f) << i << "," << j;
+  }
+}
+
+// The scene file holds the heightmap and the edited chunks, not the voxels it makes.
+TEST_F(HeightmapTest, AnImportedSceneIsStoredAsItsHeightmapPlusEdits) {
+  HeightField f{97, 81, std::vector<float>(97 * 81)};
+  for (int j = 0; j < 81; ++j)
+    for (int i = 0; i < 97; ++i)
+      f.values[size_t(j * 97 + i)] = float(std::lround(cone(i % 65, j % 65) * 65535)) / 65535.0f;
+  auto w = worldFromHeightmap(f, 40.0f, 2.0f);
+  ASSERT_TRUE(w) << w.error();
+  Scene& s = w.value();
+  ASSERT_TRUE(saveScene(path("h.oescene"), s, SaveMode::Full));
+  auto back = loadScene(path("h.oescene"));
+  ASSERT_TRUE(back) << back.error();
+  EXPECT_EQ(back->world->contentHash(), s.world->contentHash());
+  EXPECT_EQ(back->world->editedChunkCount(), 0u);
+  ASSERT_TRUE(back->settings.heightmap);
+  EXPECT_EQ(back->settings.heightmap->field.values, f.values);
+  EXPECT_LT(fs::file_size(path("h.oescene")), 64u * 1024u);  // the voxels are 2 MB and more
+  // An edit is stored as its chunks; the heightmap stays.
+  UndoStack undo;
+  BrushStroke stroke = *brushPreset("sphere-full");
+  stroke.centre = glm::vec3(s.world->bounds().min + s.world->bounds().max) * 0.5f;
+  ASSERT_TRUE(test::sculpt(*back->world, undo, stroke));
+  ASSERT_TRUE(saveScene(path("h.oescene"), back.value(), SaveMode::ChangedChunks));
+  auto edited = loadScene(path("h.oescene"));
+  ASSERT_TRUE(edited) << edited.error();
+  EXPECT_EQ(edited->world->contentHash(), back->world->contentHash());
+  EXPECT_NE(edited->world->contentHash(), s.world->contentHash());
+  // A damaged or missing heightmap is refused.
+  for (const char* sql : {"UPDATE heightmap SET cell = 3", "DELETE FROM heightmap",
+                          "UPDATE heightmap SET samples = zeroblob(length(samples))"}) {
+    fs::copy_file(path("h.oescene"), path("bad.oescene"), fs::copy_options::overwrite_existing);
+    sqlite3* db = nullptr;
+    ASSERT_EQ(sqlite3_open(path("bad.oescene").c_str(), &db), SQLITE_OK);
+    ASSERT_EQ(sqlite3_exec(db, sql, nullptr, nullptr, nullptr), SQLITE_OK) << sql;
+    sqlite3_close(db);
+    auto r = loadScene(path("bad.oescene"));
+    EXPECT_FALSE(r) << sql;
   }
 }
 

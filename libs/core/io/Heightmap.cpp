@@ -42,9 +42,12 @@ Result<Scene> worldFromHeightmap(const HeightField& f, float height, float cell)
   Box b = heightmapBounds(f, cell, height);
   if (b.empty())
     return Error{"the heightmap makes a world larger than 2^30 voxels; use a smaller --cell or --height"};
+  auto source = std::make_shared<const HeightSource>(HeightSource{f, cell, height});
   auto world = std::make_unique<World>(b);
-  generateWorld(*world, *makeHeightmapGenerator(f, cell, height, b));
-  return Scene{std::move(world), {"heightmap", 0}};
+  generateWorld(*world, *makeHeightmapGenerator(*source, b));
+  SceneSettings settings{"heightmap", 0};
+  settings.heightmap = std::move(source);
+  return Scene{std::move(world), std::move(settings)};
 }
 
 Status exportHeightmap(const World& w, const std::string& path, const std::string& splatPath) {

@@ -6,7 +6,9 @@
 #include <cstdio>
 #include <cstring>
 
+#include "core/io/SceneGenerator.h"
 #include "core/io/scenefile/ChunkRows.h"
+#include "core/io/scenefile/HeightmapRows.h"
 #include "core/io/scenefile/MetaRows.h"
 #include "core/io/scenefile/ObjectRows.h"
 #include "core/io/scenefile/SceneDb.h"
@@ -33,14 +35,21 @@ CREATE TABLE IF NOT EXISTS instances(
   qx REAL, qy REAL, qz REAL, qw REAL,
   crc INTEGER NOT NULL);     -- checksum over the row's values
 CREATE TABLE IF NOT EXISTS model_refs(name TEXT PRIMARY KEY, path TEXT NOT NULL) WITHOUT ROWID;
+CREATE TABLE IF NOT EXISTS heightmap(
+  id INTEGER PRIMARY KEY, width INTEGER NOT NULL, height INTEGER NOT NULL,
+  cell REAL NOT NULL, vertical REAL NOT NULL,
+  samples BLOB NOT NULL,     -- zstd frame of width x height little-endian 16-bit samples
+  crc INTEGER NOT NULL);
 )";
 
-// Generated when the world came from the scene's own preset and seed and some chunks are still
-// as made: the file then stores only the edited chunks.
+// Generated when the world came from the scene's own preset and seed (or its heightmap) and some
+// chunks are still as made: the file then stores only the edited chunks.
 Unlisted unlistedFor(const Scene& scene) {
   const World& w = *scene.world;
+  const SceneSettings& s = scene.settings;
   bool reproducible = !w.generatedBy().preset.empty() &&
-                      w.generatedBy() == World::Origin{scene.settings.generator, scene.settings.seed};
+                      w.generatedBy() == World::Origin{s.generator, s.seed} &&
+                      (s.generator != "heightmap" || s.heightmap);
   return reproducible && w.editedChunkCount() < w.chunkCount() ? Unlisted::Generated : Unlisted::Air;
 }
 
@@ -50,6 +59,9 @@ Status writeTables(sqlite3* db, Scene& scene, Unlisted unlisted, bool inPlace, s
   Status st = writeMeta(db, *scene.world, scene.settings, unlisted);
   if (st.ok()) st = writeChunkRows(db, *scene.world, {unlisted, inPlace}, written, progress);
   if (st.ok()) st = writeObjects(db, scene, inPlace);
+  // The heightmap never changes once imported: an in-place save keeps the file's.
+  bool heightmap = unlisted == Unlisted::Generated && scene.settings.generator == "heightmap";
+  if (st.ok() && !inPlace) st = writeHeightmap(db, heightmap ? scene.settings.heightmap.get() : nullptr);
   if (st.ok()) st = sealMeta(db);
   return st;
 }
@@ -156,7 +168,7 @@ StoredChunks storedChunks(const Scene& scene) {
 
 Status writeNewScene(const std::string& path, const SceneSettings& settings, const Box& bounds) {
   std::string err;
-  auto gen = makeGenerator(settings.generator, settings.seed, bounds, &err);
+  auto gen = sceneGenerator(settings, bounds, &err);
   if (!gen) return Error{err};
   Scene scene(std::make_unique<World>(bounds), settings);
   World& w = *scene.world;
@@ -180,16 +192,23 @@ Result<Db> openForReading(const std::string& path) {
   return Error{e};
 }
 
-// The preset that made the unedited chunks, if the file names one: required for Unlisted::Generated
-// (and for exactly this generator version), optional for format 1 (whose chunks are then told
-// edited or not).
-Result<std::unique_ptr<Generator>> generatorOf(const FileMeta& meta) {
+// The preset (or heightmap) that made the unedited chunks, if the file names one: required for
+// Unlisted::Generated (and for exactly this generator version), optional for format 1 (whose
+// chunks are then told edited or not).
+Result<std::unique_ptr<Generator>> generatorOf(sqlite3* db, int64_t version, FileMeta& meta) {
   bool needed = meta.unlisted == Unlisted::Generated;
   if (needed && meta.generatorVersion != kGeneratorVersion)
     return Error{"its terrain generator version " + std::to_string(meta.generatorVersion) +
                  " is not this program's (" + std::to_string(kGeneratorVersion) + ")"};
+  if (version >= 2 && queryInt(db, "SELECT count(*) FROM heightmap", -1) != meta.heightmapRows)
+    return Error{"heightmap rows are missing"};
+  if (needed && meta.settings.generator == "heightmap") {
+    auto source = readHeightmap(db, meta.bounds);
+    if (!source) return Error{source.error()};
+    meta.settings.heightmap = std::move(source.value());
+  }
   std::string err;
-  auto gen = makeGenerator(meta.settings.generator, meta.settings.seed, meta.bounds, &err);
+  auto gen = sceneGenerator(meta.settings, meta.bounds, &err);
   if (!gen && needed) return Error{err};
   return std::move(gen);
 }
@@ -197,7 +216,7 @@ Result<std::unique_ptr<Generator>> generatorOf(const FileMeta& meta) {
 Result<Scene> readScene(sqlite3* db, int64_t version, Progress* progress) {
   FileMeta meta;
   if (std::string why = readMeta(db, version, meta); !why.empty()) return Error{why};
-  auto gen = generatorOf(meta);
+  auto gen = generatorOf(db, version, meta);
   if (!gen) return Error{gen.error()};
   // The rows first, then (Unlisted::Generated) the chunks they did not fill: the work of a load
   // is in proportion to what the file holds and what the world is, never to both at once.

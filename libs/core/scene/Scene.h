@@ -10,6 +10,7 @@
 #include "core/scene/Catalog.h"
 #include "core/scene/InstanceSet.h"
 #include "core/voxel/World.h"
+#include "core/voxel/generators/HeightmapGenerator.h"
 
 namespace oe {
 
@@ -31,6 +32,8 @@ struct SceneSettings {
   uint32_t seed = 0;
   float sunAzimuthDegrees = 135.0f, sunElevationDegrees = 40.0f;
   std::vector<CameraBookmark> cameras;  // at most kMaxCameraBookmarks
+  // The heightmap of a world whose generator is "heightmap" (shared: it never changes).
+  std::shared_ptr<const HeightSource> heightmap;
 };
 
 struct Scene {

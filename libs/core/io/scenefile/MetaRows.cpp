@@ -95,7 +95,9 @@ Status sealMeta(sqlite3* db) {
   if (!m.ready()) return Error{dbError(db, "cannot prepare the settings statement")};
   int64_t chunks = queryInt(db, "SELECT count(*) FROM chunks", -1);
   int64_t instances = queryInt(db, "SELECT count(*) FROM instances", -1);
-  if (chunks < 0 || instances < 0 || !m.putInt("chunk_rows", chunks) || !m.putInt("instance_rows", instances))
+  int64_t heightmaps = queryInt(db, "SELECT count(*) FROM heightmap", -1);
+  if (chunks < 0 || instances < 0 || heightmaps < 0 || !m.putInt("chunk_rows", chunks) ||
+      !m.putInt("instance_rows", instances) || !m.putInt("heightmap_rows", heightmaps))
     return Error{dbError(db, "cannot count the rows")};
   auto digest = metaDigest(db);
   if (!digest || !m.putInt("checksum", digest.value())) return Error{dbError(db, "cannot seal the settings")};
@@ -123,6 +125,7 @@ std::string readMetaRow(sqlite3_stmt* m, FileMeta& out, int64_t bounds[6], int& 
   if (key == "generator_version") out.generatorVersion = i;
   if (key == "chunk_rows") out.chunkRows = i;
   if (key == "instance_rows") out.instanceRows = i;
+  if (key == "heightmap_rows") out.heightmapRows = i;
   if (key == "unlisted_chunks") {
     std::string_view v = columnText(m, 1);
     if (v != "air" && v != "generated") return "unlisted_chunks is neither 'air' nor 'generated'";
@@ -173,7 +176,8 @@ std::string readMeta(sqlite3* db, int64_t formatVersion, FileMeta& out) {
   while ((rc = sqlite3_step(m.get())) == SQLITE_ROW)
     if (std::string why = readMetaRow(m.get(), out, bounds, have, edge); !why.empty()) return why;
   if (rc != SQLITE_DONE) return sqlite3_errmsg(db);
-  if (formatVersion >= 2 && (out.chunkRows < 0 || out.instanceRows < 0)) return "the row counts are missing";
+  if (formatVersion >= 2 && (out.chunkRows < 0 || out.instanceRows < 0 || out.heightmapRows < 0))
+    return "the row counts are missing";
   return checkBounds(bounds, have, edge, out.bounds);
 }
 

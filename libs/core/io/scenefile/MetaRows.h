@@ -21,8 +21,8 @@ struct FileMeta {
   SceneSettings settings;
   Box bounds;
   Unlisted unlisted = Unlisted::Air;
-  int64_t generatorVersion = 0;               // 0: none stored
-  int64_t chunkRows = -1, instanceRows = -1;  // -1: not stored (format 1)
+  int64_t generatorVersion = 0;                                   // 0: none stored
+  int64_t chunkRows = -1, instanceRows = -1, heightmapRows = -1;  // -1: not stored (format 1)
 };
 
 // Reads and checks meta (format 2: against its checksum first). Returns why it is bad, or "".

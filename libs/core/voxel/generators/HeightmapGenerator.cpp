@@ -18,10 +18,15 @@ class HeightmapGenerator final : public ColumnGenerator {
     float u = (x - float(bounds_.min.x + 1)) / cell_, v = (z - float(bounds_.min.z + 1)) / cell_;
     u = std::clamp(u, 0.0f, float(f_.width - 1));
     v = std::clamp(v, 0.0f, float(f_.height - 1));
-    int i = std::min(int(u), f_.width - 2 < 0 ? 0 : f_.width - 2), j = std::min(int(v), f_.height - 2 < 0 ? 0 : f_.height - 2);
+    int i = std::min(int(u), f_.width - 2 < 0 ? 0 : f_.width - 2),
+        j = std::min(int(v), f_.height - 2 < 0 ? 0 : f_.height - 2);
     float fu = f_.width > 1 ? u - float(i) : 0.0f, fv = f_.height > 1 ? v - float(j) : 0.0f;
-    auto at = [&](int a, int b) { return f_.values[size_t(std::min(b, f_.height - 1)) * size_t(f_.width) + size_t(std::min(a, f_.width - 1))]; };
-    float h = (at(i, j) * (1 - fu) + at(i + 1, j) * fu) * (1 - fv) + (at(i, j + 1) * (1 - fu) + at(i + 1, j + 1) * fu) * fv;
+    auto at = [&](int a, int b) {
+      return f_
+          .values[size_t(std::min(b, f_.height - 1)) * size_t(f_.width) + size_t(std::min(a, f_.width - 1))];
+    };
+    float h = (at(i, j) * (1 - fu) + at(i + 1, j) * fu) * (1 - fv) +
+              (at(i, j + 1) * (1 - fu) + at(i + 1, j + 1) * fu) * fv;
     return float(bounds_.min.y + 2) + h * height_;  // the floor face stays air; keep one solid layer
   }
 
@@ -39,7 +44,9 @@ class HeightmapGenerator final : public ColumnGenerator {
   float cell_, height_;
 };
 
-int roundUp(double v) { return int(std::ceil(v / kChunkEdge)) * kChunkEdge; }
+int roundUp(double v) {
+  return int(std::ceil(v / kChunkEdge)) * kChunkEdge;
+}
 
 }  // namespace
 
@@ -52,8 +59,15 @@ Box heightmapBounds(const HeightField& f, float cell, float height) {
   return b;
 }
 
-std::unique_ptr<Generator> makeHeightmapGenerator(const HeightField& f, float cell, float height, const Box& b) {
+std::unique_ptr<Generator> makeHeightmapGenerator(const HeightField& f, float cell, float height,
+                                                  const Box& b) {
   return std::make_unique<HeightmapGenerator>(f, cell, height, b);
+}
+
+std::unique_ptr<Generator> makeHeightmapGenerator(const HeightSource& s, const Box& b) {
+  auto g = makeHeightmapGenerator(s.field, s.cellVoxels, s.heightVoxels, b);
+  g->setOrigin({"heightmap", 0});
+  return g;
 }
 
 }  // namespace oe
