@@ -279,7 +279,7 @@ TEST_F(Cli, ANewSceneIsStoredAsItsPresetAndEditsAsChunks) {
   EXPECT_LE(dug["stored_chunks"].get<int>(), 4);
   EXPECT_EQ(dug["stored_chunks"].get<int>() + dug["generated_chunks"].get<int>(), 18);
   Result text = run("info " + path("g.oescene"));
-  EXPECT_NE(text.out.find("generated from the preset"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("left to the preset to generate"), std::string::npos) << text.out;
 }
 
 TEST_F(Cli, ApplyRunsStrokesPickedStrokesUndoAndRedo) {

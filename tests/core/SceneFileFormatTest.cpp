@@ -10,6 +10,7 @@
 #include "TerrainSculpt.h"
 #include "core/io/SceneFile.h"
 #include "core/io/SceneJson.h"
+#include "core/io/scenefile/MetaRows.h"
 #include "core/util/Files.h"
 #include "core/voxel/generators/Generator.h"
 
@@ -45,12 +46,24 @@ class SceneFileFormat : public ::testing::Test {
     sqlite3_close(db);
     return v;
   }
-  static bool run(const std::string& file, const char* sql) {
+  // Runs sql on the file; reseal: then seals meta again as a save would (so that only the rule
+  // under test, not the checksum, can refuse the file).
+  static bool run(const std::string& file, const char* sql, bool reseal = false) {
     sqlite3* db = nullptr;
     EXPECT_EQ(sqlite3_open(file.c_str(), &db), SQLITE_OK);
     bool ok = sqlite3_exec(db, sql, nullptr, nullptr, nullptr) == SQLITE_OK;
+    if (ok && reseal) ok = scenefile::sealMeta(db).ok();
     sqlite3_close(db);
     return ok;
+  }
+  // The error of loading file after sql (and a reseal), or "" if it loads.
+  std::string errorAfter(const char* sql, bool reseal) {
+    fs::copy_file(path("d.oescene"), path("e.oescene"), fs::copy_options::overwrite_existing);
+    EXPECT_TRUE(run(path("e.oescene"), sql, reseal)) << sql;
+    auto r = loadScene(path("e.oescene"));
+    if (r) return "";
+    EXPECT_NE(r.error().find("not a valid .oescene"), std::string::npos) << r.error();
+    return r.error();
   }
   fs::path dir_;
 };
@@ -138,10 +151,39 @@ TEST_F(SceneFileFormat, OnlyEditedChunksAreStoredAndTheRestIsGeneratedAgain) {
   ASSERT_TRUE(back) << back.error();
   EXPECT_EQ(back->world->contentHash(), s.world->contentHash());
   EXPECT_EQ(back->world->editedChunkCount(), edited);
-  // A file written by another generator version cannot be made again: refused, not guessed.
-  ASSERT_TRUE(run(path("a.oescene"), "UPDATE meta SET value = 99 WHERE key = 'generator_version'"));
-  auto other = loadScene(path("a.oescene"));
-  ASSERT_FALSE(other);
+  // A file written by another generator version, or by a build whose generator rounds otherwise
+  // (its probe differs), cannot be made again: refused, not guessed.
+  fs::copy_file(path("a.oescene"), path("d.oescene"));
+  EXPECT_NE(errorAfter("UPDATE meta SET value = 99 WHERE key = 'generator_version'", true)
+                .find("generator version"),
+            std::string::npos);
+  EXPECT_NE(errorAfter("UPDATE meta SET value = value + 1 WHERE key = 'generator_probe'", true).find("probe"),
+            std::string::npos);
+  // PRAGMA user_version is outside the checksums: a format 2 file that says it is format 1 is refused.
+  EXPECT_NE(errorAfter("PRAGMA user_version = 1", false).find("format 2 settings"), std::string::npos);
+  EXPECT_EQ(errorAfter("UPDATE meta SET value = value WHERE key = 'seed'", true), "");  // the control
+}
+
+TEST_F(SceneFileFormat, AnInPlaceSaveIntoAFileReplacedMeanwhileWritesItWhole) {
+  Scene s = generated("hills", {96, 64, 96}, 4);
+  ASSERT_TRUE(saveScene(path("a.oescene"), s, SaveMode::Full));
+  auto r = loadScene(path("a.oescene"));
+  ASSERT_TRUE(r) << r.error();
+  // Replaced by another scene of the same box, with an edit of its own far from ours.
+  Scene other = generated("flat", {96, 64, 96}, 1);
+  UndoStack undo;
+  BrushStroke bump = *brushPreset("sphere-full");
+  bump.centre = {48, 17, 48};
+  ASSERT_TRUE(test::sculpt(*other.world, undo, bump));
+  ASSERT_TRUE(saveScene(path("a.oescene"), other, SaveMode::Full));
+  BrushStroke stroke = *brushPreset("sphere-full");
+  stroke.centre = {0, 30, 0};
+  ASSERT_TRUE(test::sculpt(*r->world, undo, stroke));
+  ASSERT_TRUE(saveScene(path("a.oescene"), r.value(), SaveMode::ChangedChunks));
+  auto back = loadScene(path("a.oescene"));
+  ASSERT_TRUE(back) << back.error();
+  EXPECT_EQ(back->settings.generator, "hills");
+  EXPECT_EQ(back->world->contentHash(), r->world->contentHash());
 }
 
 TEST_F(SceneFileFormat, EditsKilometresApartSaveOnlyTheirChunks) {
@@ -184,28 +226,24 @@ TEST_F(SceneFileFormat, DamageInAnyTableIsRefused) {
   ASSERT_TRUE(test::sculpt(*s.world, undo, stroke));  // dense rows
   ASSERT_TRUE(saveScene(path("d.oescene"), s, SaveMode::Full));
   ASSERT_TRUE(loadScene(path("d.oescene")));
-  const char* damage[] = {
-      "UPDATE instances SET y = 6.8e-38",
-      "UPDATE instances SET seed = 4",
-      "DELETE FROM instances",
-      "UPDATE chunks SET material = 4 WHERE kind = 0 AND material = 3",
-      "UPDATE chunks SET cx = cx + 2 WHERE kind = 0 AND material = 3",
-      "UPDATE chunks SET payload = zeroblob(length(payload)) WHERE kind = 1",
-      "DELETE FROM chunks WHERE kind = 1",
-      "UPDATE meta SET value = 10.5 WHERE key = 'sun_azimuth'",
-      "UPDATE meta SET value = '[]' WHERE key = 'cameras'",
-      "UPDATE meta SET value = 'flat' WHERE key = 'generator'",
-      "DELETE FROM meta WHERE key = 'chunk_rows'",
-      "UPDATE model_refs SET path = 'other.glb'",
-      "UPDATE meta SET value = replace(value, 'mine.glb', 'evil.glb') WHERE key = 'catalog'",
+  const std::pair<const char*, const char*> damage[] = {
+      {"UPDATE instances SET y = 6.8e-38", "instance row is damaged"},
+      {"UPDATE instances SET seed = 4", "instance row is damaged"},
+      {"DELETE FROM instances", "instance rows are missing"},
+      {"UPDATE chunks SET material = 4 WHERE kind = 0 AND material = 3", "chunk row is damaged"},
+      {"UPDATE chunks SET cx = cx + 2 WHERE kind = 0 AND material = 3", "chunk row is damaged"},
+      {"UPDATE chunks SET payload = zeroblob(length(payload)) WHERE kind = 1", "chunk row is damaged"},
+      {"UPDATE chunks SET payload = x'00' WHERE kind = 0 AND material = 3", "malformed"},
+      {"DELETE FROM chunks WHERE kind = 1", "chunk rows are missing"},
+      {"UPDATE meta SET value = 10.5 WHERE key = 'sun_azimuth'", "settings or model references are damaged"},
+      {"UPDATE meta SET value = '[]' WHERE key = 'cameras'", "settings or model references are damaged"},
+      {"UPDATE meta SET value = 'flat' WHERE key = 'generator'", "settings or model references are damaged"},
+      {"DELETE FROM meta WHERE key = 'chunk_rows'", "settings or model references are damaged"},
+      {"UPDATE model_refs SET path = 'other.glb'", "settings or model references are damaged"},
+      {"UPDATE meta SET value = replace(value, 'mine.glb', 'evil.glb') WHERE key = 'catalog'",
+       "settings or model references are damaged"},
   };
-  for (const char* sql : damage) {
-    fs::copy_file(path("d.oescene"), path("e.oescene"), fs::copy_options::overwrite_existing);
-    ASSERT_TRUE(run(path("e.oescene"), sql)) << sql;
-    auto r = loadScene(path("e.oescene"));
-    ASSERT_FALSE(r) << sql;
-    EXPECT_NE(r.error().find("not a valid .oescene"), std::string::npos) << r.error();
-  }
+  for (auto [sql, why] : damage) EXPECT_NE(errorAfter(sql, false).find(why), std::string::npos) << sql;
 }
 
 TEST_F(SceneFileFormat, AFlippedByteAnywhereGivesAnErrorOrTheSameScene) {

@@ -16,8 +16,9 @@
 namespace oe::cli {
 namespace {
 
-// A region of the world in metres (voxels), both corners given.
+// A region of the world in metres (voxels), both corners given; the whole world by default.
 struct Region {
+  bool whole = true;
   glm::vec3 lo{-1e30f}, hi{1e30f};
   bool contains(glm::vec3 p) const {
     return p.x >= lo.x && p.y >= lo.y && p.z >= lo.z && p.x <= hi.x && p.y <= hi.y && p.z <= hi.z;
@@ -30,7 +31,7 @@ Region parseRegion(const std::string& s, const World& world) {
     throw UserError("--box expects MINX,MINY,MINZ:MAXX,MAXY,MAXZ (got '" + s + "')");
   std::vector<float> a = parseFloats(s.substr(0, colon), 3, "--box"),
                      b = parseFloats(s.substr(colon + 1), 3, "--box");
-  Region r{{a[0], a[1], a[2]}, {b[0], b[1], b[2]}};
+  Region r{false, {a[0], a[1], a[2]}, {b[0], b[1], b[2]}};
   for (int k = 0; k < 3; ++k)
     if (!(r.lo[k] < r.hi[k]))
       throw UserError("--box: each minimum must be below its maximum (got '" + s + "')");
@@ -43,6 +44,10 @@ Region parseRegion(const std::string& s, const World& world) {
 
 // Meshes only the chunks that meet the region (and their neighbours' aprons) and cuts the meshes to it.
 void meshRegion(World& world, TerrainMesh& mesh, const Region& r) {
+  if (r.whole) {
+    mesh.update(world, MarchingCubes());
+    return;
+  }
   for (ChunkCoord c : world.dirtyChunks()) {
     glm::vec3 lo(c.origin()), hi = lo + float(kChunkEdge);
     if (hi.x < r.lo.x - 1 || hi.y < r.lo.y - 1 || hi.z < r.lo.z - 1 || lo.x > r.hi.x + 1 ||

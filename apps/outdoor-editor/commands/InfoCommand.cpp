@@ -69,7 +69,7 @@ Runner addInfoCommand(CLI::App& app) {
                   w.bounds().min.x, w.bounds().min.y, w.bounds().min.z);
       std::printf("chunks         %zu: %zu uniform, %zu dense, %zu with surface\n", st.chunks,
                   st.uniformChunks, st.denseChunks, surfaceChunks);
-      std::printf("in the file    %zu chunks stored (edited), %zu generated from the preset\n", kept.stored,
+      std::printf("saving stores  %zu chunks, %zu left to the preset to generate\n", kept.stored,
                   kept.generated);
       std::printf("voxel memory   %zu bytes (%.3f bytes/voxel)\n", st.memoryBytes, bytesPerVoxel);
       std::printf("mesh           %zu triangles, %zu vertices\n", mesh.triangleCount(), mesh.vertexCount());

@@ -103,13 +103,14 @@ void FileTasks::importHeightmap(const std::string& path) {
 }
 
 void FileTasks::exportGltf(const std::string& path) {
-  auto work = [this, path](Progress& p) -> BackgroundTask::Finish {
+  // The form is taken now: the dialog may change it while the task runs.
+  auto work = [this, path, instanced = exportInstanced](Progress& p) -> BackgroundTask::Finish {
     GltfOptions o;
     o.binary = fs::path(path).extension() != ".gltf";
     if (materials_) materials_(o);
     o.instances = &editor_.doc().instances();
     o.library = &editor_.doc().library();
-    o.instancing = exportInstanced;
+    o.instancing = instanced;
     o.progress = &p;
     auto skipped = std::make_shared<std::vector<std::string>>();
     o.skippedTypes = skipped.get();

@@ -8,6 +8,7 @@
 
 #include "core/io/SceneGenerator.h"
 #include "core/io/scenefile/ChunkRows.h"
+#include "core/io/scenefile/GeneratorProbe.h"
 #include "core/io/scenefile/HeightmapRows.h"
 #include "core/io/scenefile/MetaRows.h"
 #include "core/io/scenefile/ObjectRows.h"
@@ -62,6 +63,12 @@ Status writeTables(sqlite3* db, Scene& scene, Unlisted unlisted, bool inPlace, s
   // The heightmap never changes once imported: an in-place save keeps the file's.
   bool heightmap = unlisted == Unlisted::Generated && scene.settings.generator == "heightmap";
   if (st.ok() && !inPlace) st = writeHeightmap(db, heightmap ? scene.settings.heightmap.get() : nullptr);
+  // The probe depends on the generator and the box only: an in-place save keeps the file's.
+  if (st.ok() && !inPlace && unlisted == Unlisted::Generated) {
+    std::string err;
+    auto gen = sceneGenerator(scene.settings, scene.world->bounds(), &err);
+    st = gen ? writeProbe(db, generatorProbe(*scene.world, *gen)) : Status{Error{err}};
+  }
   if (st.ok()) st = sealMeta(db);
   return st;
 }
@@ -94,21 +101,20 @@ Status writeAll(const std::string& path, Scene& scene, size_t* written, Progress
   return st;
 }
 
-// What an in-place save must agree with: the file's version and what its unlisted chunks mean.
-struct OnDisk {
-  int64_t version = 0;
-  Unlisted unlisted = Unlisted::Air;
-};
-OnDisk onDisk(sqlite3* db) {
-  OnDisk d{queryInt(db, "PRAGMA user_version", 0)};
-  Stmt s = prepare(db, "SELECT value FROM meta WHERE key = 'unlisted_chunks'");
-  if (s && sqlite3_step(s.get()) == SQLITE_ROW && columnText(s.get(), 0) == "generated")
-    d.unlisted = Unlisted::Generated;
-  return d;
+// Whether the file on disk holds what this scene was loaded from, as far as an in-place save
+// relies on it: this format, the same box and generator, and the same meaning of unlisted chunks.
+// A file replaced meanwhile (another `new`, a copy) is written whole instead of mixed.
+bool sameScene(sqlite3* db, const Scene& scene, Unlisted unlisted) {
+  int64_t version = queryInt(db, "PRAGMA user_version", 0);
+  FileMeta fm;
+  if (version != kSceneFormatVersion || !readMeta(db, version, fm).empty()) return false;
+  const SceneSettings& s = scene.settings;
+  return fm.unlisted == unlisted && fm.bounds == scene.world->bounds() &&
+         fm.settings.generator == s.generator && fm.settings.seed == s.seed &&
+         fm.generatorVersion == kGeneratorVersion;
 }
 
-// Returns false (and changes nothing) when the file must be written whole instead: a file of an
-// older format, or one whose unlisted chunks mean something else than this scene's would.
+// Returns false (and changes nothing) when the file must be written whole instead (see sameScene).
 bool saveInPlace(const std::string& path, Scene& scene, size_t* written, Progress* progress, Status& st) {
   sqlite3* raw = nullptr;
   if (sqlite3_open_v2(path.c_str(), &raw, SQLITE_OPEN_READWRITE, nullptr) != SQLITE_OK) {
@@ -124,9 +130,8 @@ bool saveInPlace(const std::string& path, Scene& scene, size_t* written, Progres
     st = Error{"cannot save '" + path + "': " + err};
     return true;
   }
-  OnDisk d = onDisk(db.get());
   Unlisted unlisted = unlistedFor(scene);
-  if (d.version != kSceneFormatVersion || d.unlisted != unlisted) {
+  if (!sameScene(db.get(), scene, unlisted)) {
     exec(db.get(), "ROLLBACK", &err);
     return false;
   }
@@ -167,6 +172,7 @@ StoredChunks storedChunks(const Scene& scene) {
 }
 
 Status writeNewScene(const std::string& path, const SceneSettings& settings, const Box& bounds) {
+  if (const char* why = validateWorldBounds(bounds); *why) return Error{why};
   std::string err;
   auto gen = sceneGenerator(settings, bounds, &err);
   if (!gen) return Error{err};
@@ -210,6 +216,12 @@ Result<std::unique_ptr<Generator>> generatorOf(sqlite3* db, int64_t version, Fil
   std::string err;
   auto gen = sceneGenerator(meta.settings, meta.bounds, &err);
   if (!gen && needed) return Error{err};
+  if (needed) {
+    World box(meta.bounds);  // no voxels: the probe generates its own chunks
+    if (!meta.probeStored || generatorProbe(box, *gen) != meta.generatorProbe)
+      return Error{"this build does not generate the terrain of preset '" + meta.settings.generator +
+                   "' as the one that saved the scene did (its generator probe differs)"};
+  }
   return std::move(gen);
 }
 

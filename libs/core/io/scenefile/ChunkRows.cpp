@@ -139,6 +139,7 @@ class RowReader {
         !world_.containsChunk({int(x), int(y), int(z)}))
       return "a chunk lies outside the world bounds";
     ChunkRow r{{int(x), int(y), int(z)}, sqlite3_column_int64(q, 3)};
+    if (std::string why = checkShape(q, r.kind); !why.empty()) return why;
     if (r.kind == 0) {
       r.density = sqlite3_column_int64(q, 4);
       r.material = sqlite3_column_int64(q, 5);
@@ -158,6 +159,16 @@ class RowReader {
   }
 
  private:
+  // A uniform row has its value and no payload; a dense row the reverse.
+  static std::string checkShape(sqlite3_stmt* q, int64_t kind) {
+    bool value = sqlite3_column_type(q, 4) == SQLITE_INTEGER && sqlite3_column_type(q, 5) == SQLITE_INTEGER;
+    bool noValue = sqlite3_column_type(q, 4) == SQLITE_NULL && sqlite3_column_type(q, 5) == SQLITE_NULL;
+    if (kind == 0 && !(value && sqlite3_column_type(q, 6) == SQLITE_NULL))
+      return "a uniform chunk row is malformed";
+    if (kind == 1 && !(noValue && sqlite3_column_type(q, 6) == SQLITE_BLOB))
+      return "a dense chunk row is malformed";
+    return "";
+  }
   std::string decode(const ChunkRow& r, Chunk& ch) {
     if (r.kind == 0) {
       if (r.density < kDensityAir || r.density > kDensitySolid || r.material < 0 || r.material > 255)

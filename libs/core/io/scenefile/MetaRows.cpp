@@ -90,6 +90,13 @@ Status writeMeta(sqlite3* db, const World& w, const SceneSettings& meta, Unliste
   return ok ? Status{} : Status{Error{dbError(db, "cannot write the scene settings")}};
 }
 
+Status writeProbe(sqlite3* db, int64_t probe) {
+  MetaWriter m(db);
+  if (!m.ready() || !m.putInt("generator_probe", probe))
+    return Error{dbError(db, "cannot write the generator probe")};
+  return {};
+}
+
 Status sealMeta(sqlite3* db) {
   MetaWriter m(db);
   if (!m.ready()) return Error{dbError(db, "cannot prepare the settings statement")};
@@ -120,16 +127,26 @@ std::string readMetaRow(sqlite3_stmt* m, FileMeta& out, int64_t bounds[6], int& 
     }
   SceneSettings& s = out.settings;
   if (key == "generator" && type == SQLITE_TEXT) s.generator = std::string(columnText(m, 1)).substr(0, 255);
-  if (key == "seed") s.seed = uint32_t(i);
+  if (key == "seed") {
+    if (type != SQLITE_INTEGER || i < 0 || i > int64_t(UINT32_MAX))
+      return "seed is not a 32-bit whole number";
+    s.seed = uint32_t(i);
+  }
   if (key == "chunk_edge") edge = i;
-  if (key == "generator_version") out.generatorVersion = i;
+  if (key == "generator_version") out.generatorVersion = type == SQLITE_INTEGER ? i : -1;
+  if (key == "format_version") out.formatVersion = type == SQLITE_INTEGER ? i : -1;
   if (key == "chunk_rows") out.chunkRows = i;
   if (key == "instance_rows") out.instanceRows = i;
   if (key == "heightmap_rows") out.heightmapRows = i;
+  if (key == "generator_probe") {
+    out.probeStored = type == SQLITE_INTEGER;
+    out.generatorProbe = i;
+  }
   if (key == "unlisted_chunks") {
-    std::string_view v = columnText(m, 1);
+    std::string_view v = type == SQLITE_TEXT ? columnText(m, 1) : std::string_view();
     if (v != "air" && v != "generated") return "unlisted_chunks is neither 'air' nor 'generated'";
     out.unlisted = v == "generated" ? Unlisted::Generated : Unlisted::Air;
+    out.unlistedStored = true;
   }
   if (key == "sun_azimuth" || key == "sun_elevation") {
     double d = sqlite3_column_double(m, 1);
@@ -178,6 +195,12 @@ std::string readMeta(sqlite3* db, int64_t formatVersion, FileMeta& out) {
   if (rc != SQLITE_DONE) return sqlite3_errmsg(db);
   if (formatVersion >= 2 && (out.chunkRows < 0 || out.instanceRows < 0 || out.heightmapRows < 0))
     return "the row counts are missing";
+  // PRAGMA user_version is outside every checksum: the sealed copy in meta must agree with it, and
+  // a file that says it is format 1 may not use what only format 2 has.
+  if (formatVersion >= 2 && out.formatVersion != formatVersion) return "its format version is damaged";
+  if (formatVersion >= 2 && !out.unlistedStored) return "unlisted_chunks is missing";
+  if (formatVersion < 2 && (out.unlisted != Unlisted::Air || out.chunkRows >= 0 || out.generatorVersion != 0))
+    return "a format 1 file with format 2 settings";
   return checkBounds(bounds, have, edge, out.bounds);
 }
 

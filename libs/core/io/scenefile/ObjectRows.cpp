@@ -120,6 +120,7 @@ std::string readCatalog(sqlite3* db, Scene& out) {
 std::string instanceOf(const InstanceRow& r, const std::vector<std::string>& names, const Box& bounds,
                        Instance& inst) {
   if (r.id < 1 || r.id >= (int64_t(1) << 31)) return "an instance id is out of range";
+  if (r.seed < 0 || r.seed > int64_t(UINT32_MAX)) return "an instance seed is out of range";
   auto it = std::find(names.begin(), names.end(), r.type);
   if (it == names.end())
     return "an instance refers to the unknown model type '" + std::string(r.type.substr(0, 64)) + "'";
