@@ -1,5 +1,6 @@
 #include "core/io/scenefile/ChunkRows.h"
 
+#include <tbb/parallel_for.h>
 #include <zstd.h>
 
 #include <cstring>
@@ -187,15 +188,25 @@ class RowReader {
   }
   // A chunk that equals what the generator makes stays unedited (so the next save can drop it).
   void place(ChunkCoord c, Chunk ch) {
-    Chunk& dst = *world_.chunk(c);
-    bool same = false;
-    if (how_.compareWith) {
-      generateWorldChunk(world_, *how_.compareWith, c, dst);
-      same = sameVoxels(dst, ch);
-    }
-    dst = std::move(ch);
-    same ? world_.markGenerated(c) : world_.markEdited(c);
+    *world_.chunk(c) = std::move(ch);
+    world_.markEdited(c);
+    if (how_.compareWith) toCompare_.push_back(c);
   }
+
+ public:
+  // With compareWith: the rows read that equal what the generator makes become unedited (in
+  // parallel: each task generates into its own chunk and marks its own byte).
+  void compareWithGenerator() {
+    if (!how_.compareWith) return;
+    tbb::parallel_for(size_t(0), toCompare_.size(), [&](size_t i) {
+      ChunkCoord c = toCompare_[i];
+      Chunk made;
+      generateWorldChunk(world_, *how_.compareWith, c, made);
+      if (sameVoxels(made, *world_.chunk(c))) world_.markGenerated(c);
+    });
+  }
+
+ private:
   static bool sameVoxels(const Chunk& a, const Chunk& b) {
     Voxel va, vb;
     bool ua = a.allEqual(&va), ub = b.allEqual(&vb);
@@ -206,6 +217,7 @@ class RowReader {
   World& world_;
   ChunkRead how_;
   std::vector<uint8_t> listed_;
+  std::vector<ChunkCoord> toCompare_;
   ZSTD_DCtx* dctx_ = ZSTD_createDCtx();
 };
 
@@ -227,6 +239,7 @@ Result<ChunkRows> readChunkRows(sqlite3* db, World& world, ChunkRead how, Progre
     ++rows;
   }
   if (rc != SQLITE_DONE) return Error{sqlite3_errmsg(db)};
+  reader.compareWithGenerator();
   return ChunkRows{rows, reader.takeListed()};
 }
 
