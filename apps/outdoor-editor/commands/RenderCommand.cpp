@@ -13,6 +13,7 @@
 #include "commands/SceneLoading.h"
 #include "core/image/Png.h"
 #include "core/mesh/MarchingCubes.h"
+#include "core/scene/DefaultScene.h"
 #include "core/voxel/generators/Generator.h"
 #include "render/RasterChoice.h"
 #include "render/Renderer.h"
@@ -38,11 +39,11 @@ struct RenderOpts {
 // The scene named (or the built-in default scene) with its models' library.
 Scene sceneFor(const RenderOpts& o) {
   if (!o.scene.empty()) return loadSceneOrThrow(o.scene);
-  Scene scene;
-  Box b = presetBounds("default", {256, 128, 256});
-  scene.world = std::make_unique<World>(b);
+  Box b = presetBounds("default", kDefaultSceneSize);
+  Scene scene(std::make_unique<World>(b), {"default", kDefaultSceneSeed});
   std::string err;
-  generateWorld(*scene.world, *makeGenerator("default", 1, b, &err));
+  generateWorld(*scene.world, *makeGenerator("default", kDefaultSceneSeed, b, &err));
+  if (Status s = furnishDefaultScene(scene, kDefaultSceneSeed); !s) throw UserError(s.error());
   return scene;
 }
 

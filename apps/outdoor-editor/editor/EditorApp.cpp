@@ -59,8 +59,7 @@ bool haveDisplay() {
 }
 
 std::unique_ptr<Document> firstDocument(const EditorOptions& options) {
-  auto doc =
-      options.scene.empty() ? Document::create("default", {256, 128, 256}, 1) : Document::open(options.scene);
+  auto doc = options.scene.empty() ? Document::builtInDefault() : Document::open(options.scene);
   if (!doc) throw std::runtime_error(doc.error());
   return std::move(doc.value());
 }

@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "core/io/SceneFile.h"
+#include "core/scene/DefaultScene.h"
 #include "core/voxel/generators/Generator.h"
 
 namespace oe {
@@ -37,6 +38,13 @@ Result<std::unique_ptr<SceneSession>> SceneSession::create(const std::string& pr
   world->markAllUnsaved();
   return meshed(std::unique_ptr<SceneSession>(new SceneSession(Scene(std::move(world), {preset, seed}), "")),
                 progress);
+}
+
+Result<std::unique_ptr<SceneSession>> SceneSession::builtInDefault(Progress* progress) {
+  auto s = create("default", kDefaultSceneSize, kDefaultSceneSeed, progress);
+  if (!s) return s;
+  if (Status f = furnishDefaultScene(s.value()->scene_, kDefaultSceneSeed); !f) return Error{f.error()};
+  return s;
 }
 
 Result<std::unique_ptr<SceneSession>> SceneSession::open(const std::string& path, Progress* progress) {

@@ -27,6 +27,8 @@ class SceneSession {
   // A new scene from a generator preset (default, flat, hills, planet), meshed.
   static Result<std::unique_ptr<SceneSession>> create(const std::string& preset, IVec3 size, uint32_t seed,
                                                       Progress* progress = nullptr);
+  // The built-in default scene (scene/DefaultScene.h): the default preset furnished with models.
+  static Result<std::unique_ptr<SceneSession>> builtInDefault(Progress* progress = nullptr);
   // A scene file (.oescene or .oevox), meshed; on failure nothing is changed and the error says why.
   static Result<std::unique_ptr<SceneSession>> open(const std::string& path, Progress* progress = nullptr);
   // A scene made elsewhere (an imported heightmap, a recovered autosave), meshed and modified: the

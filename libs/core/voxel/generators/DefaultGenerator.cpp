@@ -55,6 +55,18 @@ class DefaultGenerator final : public ColumnGenerator {
     cave_[3] = {xc + 46, floorY - 5, zc + 6};
   }
 
+  DefaultLandmarks landmarks() const {
+    glm::vec3 in = glm::normalize(cave_[1] - cave_[0]);
+    float px = x0_ + 0.33f * X_, pz = z0_ - 0.05f * Z_, vz = z0_ + 0.05f * Z_;
+    float vx = x0_ - 0.03f * X_ + 10.0f * std::sin(vz / 31.0f);
+    return {{meadow_[0], meadowLevel_, meadow_[1]},
+            0.13f * X_,
+            cave_[0] - glm::vec3(0, 5, 0),
+            in,
+            {px, height(px, pz), pz},
+            {vx, height(vx, vz), vz}};
+  }
+
  protected:
   float height(float x, float z) const override {
     float h = baseHeight(x, z);
@@ -80,8 +92,8 @@ class DefaultGenerator final : public ColumnGenerator {
 
   bool has3D(const Box& box) const override {
     auto near = [&](glm::vec3 lo, glm::vec3 hi) {
-      return float(box.max.x) > lo.x && float(box.min.x) < hi.x && float(box.max.y) > lo.y &&
-             float(box.min.y) < hi.y && float(box.max.z) > lo.z && float(box.min.z) < hi.z;
+      return float(box.max.x) > lo.x && float(box.min.x)<hi.x&& float(box.max.y)> lo.y &&
+             float(box.min.y)<hi.y&& float(box.max.z)> lo.z && float(box.min.z) < hi.z;
     };
     glm::vec3 m(12.0f);
     if (near(overhangCentre_ - overhangHalf_ - m, overhangCentre_ + overhangHalf_ + m)) return true;
@@ -129,7 +141,9 @@ class DefaultGenerator final : public ColumnGenerator {
     return h;
   }
 
-  float cliffX(float z) const { return x0_ + 0.16f * X_ + 5.0f * noise::fbm2(0.5f, z / 45.0f, seed_ + 6u, 3); }
+  float cliffX(float z) const {
+    return x0_ + 0.16f * X_ + 5.0f * noise::fbm2(0.5f, z / 45.0f, seed_ + 6u, 3);
+  }
 
   float X_, Y_, Z_, x0_, y0_, z0_;
   float ground_, plateauRise_, meadowLevel_;
@@ -142,6 +156,10 @@ class DefaultGenerator final : public ColumnGenerator {
 
 std::unique_ptr<Generator> makeDefaultGenerator(uint32_t seed, const Box& bounds) {
   return std::make_unique<DefaultGenerator>(seed, bounds);
+}
+
+DefaultLandmarks defaultLandmarks(uint32_t seed, const Box& bounds) {
+  return DefaultGenerator(seed, bounds).landmarks();
 }
 
 }  // namespace oe
