@@ -2,7 +2,10 @@
 // the history of strokes, models, undo and redo.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <filesystem>
 #include <set>
 #include <vector>
 
@@ -138,6 +141,41 @@ TEST(SceneSession, AStrokeMayBeNamedForItsHistory) {
     return bad;
   }()));
   EXPECT_EQ(s->undoStack().size(), 2u);
+}
+
+}  // namespace
+}  // namespace oe
+
+namespace oe {
+namespace {
+
+// A preset scene is stored as its preset plus the edited chunks through every way a session
+// writes it: Save As, Save in place after an edit, an undo saved again, and its autosave copy.
+TEST(SceneSessionFiles, EveryWayOfSavingKeepsTheEditsOfAGeneratedWorld) {
+  std::string dir = ::testing::TempDir() + "oe-session-files-" + std::to_string(::getpid());
+  std::filesystem::create_directories(dir);
+  auto s = SceneSession::create("hills", {96, 64, 96}, 3);
+  ASSERT_TRUE(s) << s.error();
+  SceneSession& session = *s.value();
+  ASSERT_TRUE(session.saveAs(dir + "/a.oescene"));
+  ASSERT_TRUE(session.sculpt(addAt({10, 30, 10})));
+  ASSERT_TRUE(session.save());
+  uint64_t edited = session.world().contentHash();
+  auto reopened = SceneSession::open(dir + "/a.oescene");
+  ASSERT_TRUE(reopened) << reopened.error();
+  EXPECT_EQ(reopened.value()->world().contentHash(), edited);
+  ASSERT_TRUE(session.sculpt(addAt({-20, 30, 15})));
+  uint64_t both = session.world().contentHash();
+  ASSERT_TRUE(session.saveCopy(dir + "/copy.oescene"));
+  ASSERT_TRUE(session.undo());
+  ASSERT_TRUE(session.save());
+  auto again = SceneSession::open(dir + "/a.oescene");
+  ASSERT_TRUE(again) << again.error();
+  EXPECT_EQ(again.value()->world().contentHash(), edited) << "the undone stroke is gone, the first kept";
+  auto copy = SceneSession::open(dir + "/copy.oescene");
+  ASSERT_TRUE(copy) << copy.error();
+  EXPECT_EQ(copy.value()->world().contentHash(), both) << "the copy holds both strokes";
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
