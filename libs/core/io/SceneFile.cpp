@@ -222,7 +222,7 @@ Result<std::unique_ptr<Generator>> generatorOf(sqlite3* db, int64_t version, Fil
       return Error{"this build does not generate the terrain of preset '" + meta.settings.generator +
                    "' as the one that saved the scene did (its generator probe differs)"};
   }
-  return std::move(gen);
+  return gen;
 }
 
 Result<Scene> readScene(sqlite3* db, int64_t version, Progress* progress) {

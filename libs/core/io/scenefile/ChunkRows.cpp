@@ -18,7 +18,7 @@ constexpr size_t kPayload = 2 * size_t(kChunkVoxels);
 struct ChunkRow {
   ChunkCoord c;
   int64_t kind = 0, density = 0, material = 0;
-  std::string_view payload;  // dense rows only
+  std::string_view payload = {};  // dense rows only
 };
 
 int64_t rowChecksum(const ChunkRow& r) {
