@@ -64,7 +64,9 @@ class World {
 
   // Edited chunks may differ from what the world's generator makes for them; the scene file stores
   // only those when the world came from a known generator (generatedBy). Every write marks its
-  // chunks edited, and so does construction: a chunk is unedited only once a generator made it.
+  // chunks edited, and so does construction: a chunk is unedited only once a generator made it
+  // (or, for writeNewScene, will make it). The flags mean something only with a non-empty
+  // generatedBy matching the scene's settings; the scene file checks that before relying on them.
   bool isEdited(ChunkCoord c) const { return containsChunk(c) && edited_[slot(c)]; }
   void markEdited(ChunkCoord c) {
     if (containsChunk(c)) edited_[slot(c)] = 1;
