@@ -158,12 +158,10 @@ Status saveScene(const std::string& path, Scene& scene, SaveMode mode, Progress*
 StoredChunks storedChunks(const Scene& scene) {
   const World& w = *scene.world;
   StoredChunks out;
-  bool generated = unlistedFor(scene) == Unlisted::Generated;
+  Unlisted unlisted = unlistedFor(scene);
+  bool generated = unlisted == Unlisted::Generated;
   for (size_t i = 0; i < w.chunkCount(); ++i) {
-    ChunkCoord c = w.chunkAt(i);
-    Voxel v;
-    bool row = generated ? w.isEdited(c) : !(w.chunk(c)->allEqual(&v) && v == kAirVoxel);
-    if (row)
+    if (storesChunk(w, w.chunkAt(i), unlisted))
       ++out.stored;
     else if (generated)
       ++out.generated;  // under Unlisted::Air, a chunk without a row is air: neither

@@ -61,8 +61,6 @@ Status furnishDefaultScene(Scene& scene, uint32_t seed) {
   if (!stag) return Error{"the built-in kit has no stag"};
   if (auto r = placeModel(refs, {*stag, ground->point, ground->normal, -at.caveInward, 7}); !r)
     return Error{r.error()};
-  scene.instances.clearUnsaved();
-  scene.instances.markAllUnsaved();  // a new scene: everything is still to be saved
   return {};
 }
 

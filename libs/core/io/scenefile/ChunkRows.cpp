@@ -31,13 +31,15 @@ int64_t rowChecksum(const ChunkRow& r) {
   return h.value();
 }
 
-// Whether a chunk is stored as a row: under Unlisted::Air every chunk but uniform air, under
-// Unlisted::Generated every edited chunk (air too: it differs from what the generator makes).
-bool stored(const World& w, ChunkCoord c, Unlisted unlisted) {
+}  // namespace
+
+bool storesChunk(const World& w, ChunkCoord c, Unlisted unlisted) {
   if (unlisted == Unlisted::Generated) return w.isEdited(c);
   Voxel v;
   return !(w.chunk(c)->allEqual(&v) && v == kAirVoxel);
 }
+
+namespace {
 
 class RowWriter {
  public:
@@ -113,8 +115,8 @@ Status writeChunkRows(sqlite3* db, const World& world, ChunkWrite how, size_t* w
   for (size_t i = 0; i < world.chunkCount(); ++i) {
     ChunkCoord c = world.chunkAt(i);
     progressAdvance(progress);
-    if (how.onlyUnsaved ? !world.isUnsaved(c) : !stored(world, c, how.unlisted)) continue;
-    Status s = stored(world, c, how.unlisted) ? rows.put(c, *world.chunk(c)) : rows.remove(c);
+    if (how.onlyUnsaved ? !world.isUnsaved(c) : !storesChunk(world, c, how.unlisted)) continue;
+    Status s = storesChunk(world, c, how.unlisted) ? rows.put(c, *world.chunk(c)) : rows.remove(c);
     if (!s) return s;
     if (written) ++*written;
   }

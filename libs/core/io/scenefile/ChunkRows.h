@@ -26,6 +26,10 @@ struct ChunkWrite {
   bool onlyUnsaved = false;  // in place: only the chunks marked unsaved (rows replaced or deleted)
 };
 
+// Whether a chunk is stored as a row: under Unlisted::Air every chunk but uniform air, under
+// Unlisted::Generated every edited chunk (air too: it differs from what the generator makes).
+bool storesChunk(const World& world, ChunkCoord c, Unlisted unlisted);
+
 Status writeChunkRows(sqlite3* db, const World& world, ChunkWrite how, size_t* written, Progress* progress);
 
 struct ChunkRead {
