@@ -100,8 +100,9 @@ TEST_F(SceneFileTest, ASaveKilledAtAnyMomentLeavesTheOldOrTheNewScene) {
   uint64_t after = edited.contentHash();
   int sawOld = 0, sawNew = 0;
   // The child tells us (through a pipe) the moment it starts saving; we kill it at a growing delay
-  // after that, from before the transaction starts to after it has committed.
-  for (int delayUs : {0, 30, 100, 300, 600, 1000, 2000, 4000, 8000, 16000, 100000}) {
+  // after that. The last round (-1) kills it only once it has reported the save finished, since
+  // how long a save takes depends on the build (sanitisers make it several times slower).
+  for (int delayUs : {0, 30, 100, 300, 600, 1000, 2000, 4000, 8000, 16000, 100000, -1}) {
     int fds[2];
     ASSERT_EQ(pipe(fds), 0);
     pid_t pid = fork();
@@ -113,13 +114,22 @@ TEST_F(SceneFileTest, ASaveKilledAtAnyMomentLeavesTheOldOrTheNewScene) {
       edit(*r->world);
       char go = 1;
       if (write(fds[1], &go, 1) != 1) _exit(5);
-      _exit(saveScene(path("a.oescene"), r.value(), SaveMode::ChangedChunks).ok() ? 0 : 4);
+      if (!saveScene(path("a.oescene"), r.value(), SaveMode::ChangedChunks).ok()) _exit(4);
+      char done = 2;
+      if (write(fds[1], &done, 1) != 1) _exit(5);
+      pause();  // wait for the kill
+      _exit(0);
     }
     close(fds[1]);
     char go = 0;
     ASSERT_EQ(read(fds[0], &go, 1), 1);
+    if (delayUs >= 0) {
+      usleep(useconds_t(delayUs));
+    } else {
+      char done = 0;
+      ASSERT_EQ(read(fds[0], &done, 1), 1) << "the save in the child failed";
+    }
     close(fds[0]);
-    usleep(useconds_t(delayUs));
     kill(pid, SIGKILL);
     int status = 0;
     waitpid(pid, &status, 0);
