@@ -21,3 +21,6 @@ target_link_libraries(bench_edit PRIVATE oe_core oe_warnings benchmark::benchmar
 
 add_executable(bench_scenefile bench_scenefile.cpp)
 target_link_libraries(bench_scenefile PRIVATE oe_core oe_warnings benchmark::benchmark)
+
+add_executable(bench_lod bench_lod.cpp)
+target_link_libraries(bench_lod PRIVATE oe_core oe_warnings benchmark::benchmark)

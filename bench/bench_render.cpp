@@ -270,6 +270,83 @@ void BM_FrameNature(benchmark::State& state) {
 }
 BENCHMARK(BM_FrameNature)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 
+// The horizon view of a large world: an 8192 x 512 x 8192 hills world drawn as levels of detail
+// (LodTerrain), the camera 100 m above the ground near its west end, looking east along it to the
+// far side, 8 km away. BM_HorizonCold8km times everything from nothing: generating and meshing the
+// nodes, uploading them and drawing the first frame (written to $OE_BENCH_SHOT as PNG when set).
+// BM_HorizonFrame8km: the following frames.
+struct Horizon {
+  oe::Box bounds = oe::presetBounds("hills", {8192, 512, 8192});
+  std::unique_ptr<oe::Generator> gen = oe::makeGenerator("hills", 1, bounds, nullptr);
+  oe::LevelSource source{gen.get(), bounds, nullptr};
+  std::unique_ptr<oe::render::Renderer> renderer;
+  std::unique_ptr<oe::LodTerrain> terrain;
+  oe::render::FrameParams params;
+  glm::vec3 eye{0.0f};
+};
+
+float groundAt(const oe::Generator& g, const oe::Box& b, int x, int z) {
+  for (int cy = b.max.y / oe::kChunkEdge - 1; cy >= b.min.y / oe::kChunkEdge; --cy) {
+    oe::Chunk ch;
+    g.generateChunk(oe::chunkOf({x, cy * oe::kChunkEdge, z}), ch);
+    oe::IVec3 l = oe::localOf({x, 0, z});
+    for (int y = oe::kChunkEdge - 1; y >= 0; --y)
+      if (ch.get(l.x, y, l.z).solid()) return float(cy * oe::kChunkEdge + y + 1);
+  }
+  return float(b.min.y);
+}
+
+Horizon& horizon() {
+  static Horizon h = [] {
+    Horizon hz;
+    Scene& s = scene();  // the device
+    oe::render::RendererOptions o = oe::render::RendererOptions::forDevice(*s.ctx);
+    bool compute = gRaster == 1 && s.ctx->computeRasterSupported();
+    o.raster = compute ? oe::render::RasterPath::Compute : oe::render::RasterPath::Pipeline;
+    if (compute) o.msaa = VK_SAMPLE_COUNT_1_BIT;
+    hz.renderer = std::make_unique<oe::render::Renderer>(*s.ctx, o);
+    int x = hz.bounds.min.x + 200;
+    hz.eye = {float(x), groundAt(*hz.gen, hz.bounds, x, 0) + 100.0f, 0.0f};
+    hz.params.camera = oe::Camera::lookAt(hz.eye, hz.eye + glm::vec3(1000.0f, -60.0f, 0.0f), 60.0f,
+                                          float(gSize.width) / float(gSize.height));
+    hz.params.camera.nearPlane = 1.0f;
+    hz.params.camera.farPlane = 12000.0f;
+    return hz;
+  }();
+  return h;
+}
+
+void BM_HorizonCold8km(benchmark::State& state) {
+  Horizon& h = horizon();
+  for (auto _ : state) {
+    h.renderer->clearChunks();
+    h.terrain = std::make_unique<oe::LodTerrain>(h.source, oe::LodSettings{});
+    h.renderer->updateLodNodes(*h.terrain, h.terrain->update(h.eye));
+    h.renderer->render(h.params, *scene().target);
+    h.renderer->waitIdle();
+  }
+  if (const char* path = std::getenv("OE_BENCH_SHOT")) (void)oe::writePng(path, scene().target->readPixels());
+  state.counters["triangles_M"] = double(h.renderer->lastFrame().trianglesDrawn) / 1e6;
+  state.counters["meshed_M"] = double(h.terrain->triangleCount()) / 1e6;
+  state.counters["nodes"] = double(h.terrain->meshes().size());
+}
+BENCHMARK(BM_HorizonCold8km)->Iterations(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_HorizonFrame8km(benchmark::State& state) {
+  Horizon& h = horizon();
+  if (!h.terrain) {
+    h.terrain = std::make_unique<oe::LodTerrain>(h.source, oe::LodSettings{});
+    h.renderer->updateLodNodes(*h.terrain, h.terrain->update(h.eye));
+  }
+  for (int i = 0; i < 3; ++i) h.renderer->render(h.params, *scene().target);
+  h.renderer->waitIdle();
+  for (auto _ : state) h.renderer->render(h.params, *scene().target);
+  h.renderer->waitIdle();
+  state.counters["fps"] = benchmark::Counter(1.0, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["triangles_M"] = double(h.renderer->lastFrame().trianglesDrawn) / 1e6;
+}
+BENCHMARK(BM_HorizonFrame8km)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+
 }  // namespace
 
 // Takes "NAME VALUE" out of argv (leaving the rest to Google Benchmark); VALUE, or null.
@@ -321,6 +398,14 @@ int main(int argc, char** argv) {
                   view ? "ground view in the forest" : "overview", gSize.width, gSize.height, dev.c_str(),
                   1.0 / t, bar, 1.0 / t >= bar ? "PASS" : "FAIL", (1.0 / t) / bar);
   }
+  double cold = reporter.find("BM_HorizonCold8km"), hframe = reporter.find("BM_HorizonFrame8km");
+  if (cold > 0)
+    std::printf(
+        "horizon view of an 8 km world (levels of detail), %ux%u on %s: %.2f s from nothing "
+        "(bar 1 s: %s), then %.1f fps; default scene frame / horizon frame: %.2fx\n",
+        gSize.width, gSize.height, dev.c_str(), cold, cold <= 1.0 ? "PASS" : "FAIL",
+        hframe > 0 ? 1.0 / hframe : 0.0, hframe > 0 && frame > 0 ? frame / hframe : 0.0);
+  horizon().renderer.reset();
   scene().renderer.reset();
   scene().target.reset();
   scene().ctx.reset();

@@ -113,6 +113,19 @@ void Renderer::updateChunks(const World& world, const TerrainMesh& mesh,
   shadowDirty_ = skyDirty_ = true;
 }
 
+void Renderer::updateLodNodes(const LodTerrain& terrain, const LodTerrain::Update& u) {
+  std::vector<GpuTerrain::Item> items;
+  // Added first: a node remade for new neighbours is in both lists, and its first item wins.
+  for (const LodNode& n : u.added) {
+    auto it = terrain.meshes().find(n);
+    items.push_back({{n.x, n.level, n.z}, it == terrain.meshes().end() ? nullptr : &it->second});
+  }
+  for (const LodNode& n : u.removed) items.push_back({{n.x, n.level, n.z}, nullptr});
+  if (items.empty()) return;
+  terrain_.upload(items, latestRetired());
+  shadowDirty_ = skyDirty_ = true;
+}
+
 void Renderer::clearChunks() {
   waitIdle();
   terrain_.clear();

@@ -11,6 +11,7 @@
 #include <span>
 #include <vector>
 
+#include "core/mesh/LodTerrain.h"
 #include "core/mesh/TerrainMesh.h"
 #include "core/pick/Frustum.h"
 #include "core/scene/InstanceSet.h"
@@ -46,6 +47,11 @@ class Renderer {
   // (they are drawn in full detail until their next update).
   void updateChunks(const World& world, const TerrainMesh& mesh, std::span<const ChunkCoord> changed);
   void clearChunks();
+  // The terrain of a large world as levels of detail instead of the world's chunks: uploads the
+  // meshes update added and drops those it removed. The nodes take the place of chunks (key
+  // (x, level, z)), so a renderer shows either a world's chunks or a LodTerrain: clearChunks
+  // before switching.
+  void updateLodNodes(const LodTerrain& terrain, const LodTerrain::Update& update);
 
   // Uploads the models of the types in `changedTypes` (the first time each is seen, through the
   // library; that waits for the frames in flight) and those types' instances (no waiting: each

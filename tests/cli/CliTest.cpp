@@ -282,6 +282,24 @@ TEST_F(Cli, ANewSceneIsStoredAsItsPresetAndEditsAsChunks) {
   EXPECT_NE(text.out.find("left to the preset to generate"), std::string::npos) << text.out;
 }
 
+TEST_F(Cli, RenderWithLevelsOfDetailDrawsTheEditsLikeFullDetail) {
+  ASSERT_EQ(run("new " + path("l.oescene") + " --preset flat --size 256,64,256").code, 0);
+  // A rock mound in front of the camera: only the scene's edited chunks hold it, not its preset.
+  writeText(path("mound.json"), R"({"operations": [
+    {"brush": "sphere-full", "operation": "add", "centre": [0, 16, 0], "radius": 14, "strength": 1, "material": "rock"}]})");
+  ASSERT_EQ(run("apply " + path("l.oescene") + " " + path("mound.json")).code, 0);
+  std::string common = " --size 96x54 --validation --camera=0,30,45:0,16,0";
+  Result full = run("render " + path("l.oescene") + " --out " + path("full.png") + common);
+  Result lod = run("render " + path("l.oescene") + " --out " + path("lod.png") + common + " --lod");
+  ASSERT_EQ(full.code, 0) << full.err;
+  ASSERT_EQ(lod.code, 0) << lod.err;
+  ASSERT_EQ(run("new " + path("bare.oescene") + " --preset flat --size 256,64,256").code, 0);
+  ASSERT_EQ(run("render " + path("bare.oescene") + " --out " + path("bare.png") + common + " --lod").code, 0);
+  oe::Image8 f = png(path("full.png")), l = png(path("lod.png")), bare = png(path("bare.png"));
+  EXPECT_LT(differing(f, l), 0.05) << "levels of detail draw what full detail draws";
+  EXPECT_GT(differing(l, bare), 0.05) << "the mound is drawn";
+}
+
 TEST_F(Cli, ApplyRunsStrokesPickedStrokesUndoAndRedo) {
   ASSERT_EQ(run("new " + path("s.oevox") + " --preset flat --size 64,64,64").code, 0);
   std::string original = hashOf(path("s.oevox"));

@@ -1,6 +1,6 @@
 // outdoor-editor render [SCENE] --out shot.png [--size WxH] [--camera EX,EY,EZ:TX,TY,TZ] [--fov DEG]
 //                       [--sun AZ,EL] [--brush X,Y,Z,R] [--no-shadows] [--raster pipeline|compute|auto]
-//                       [--samples N] [--fast] [--validation]
+//                       [--samples N] [--fast] [--lod] [--validation]
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -12,6 +12,8 @@
 #include "commands/Parse.h"
 #include "commands/SceneLoading.h"
 #include "core/image/Png.h"
+#include "core/io/SceneGenerator.h"
+#include "core/mesh/LodTerrain.h"
 #include "core/mesh/MarchingCubes.h"
 #include "core/scene/DefaultScene.h"
 #include "core/voxel/generators/Generator.h"
@@ -33,7 +35,7 @@ struct RenderOpts {
   std::string scene, out, size = "1280x720", camera, sun, brush, bookmark;
   float fov = 60.0f;
   int samples = 2;
-  bool noShadows = false, validation = false, fast = false;
+  bool noShadows = false, validation = false, fast = false, lod = false;
   std::string raster = "pipeline";
 };
 // The scene named (or the built-in default scene) with its models' library.
@@ -74,6 +76,11 @@ render::FrameParams frameParamsFor(const RenderOpts& o, const Scene& scene, floa
   }
   render::FrameParams fp;
   fp.camera = cameraFor(o, scene, aspect);
+  if (o.lod) {  // see the whole world: the far plane beyond its far corner, fog to match
+    glm::vec3 size(scene.world->bounds().size());
+    fp.camera.farPlane = std::max(fp.camera.farPlane, 1.5f * glm::length(size));
+    fp.camera.nearPlane = std::max(fp.camera.nearPlane, fp.camera.farPlane / 20000.0f);
+  }
   fp.sunAzimuthDegrees = sun.empty() ? scene.settings.sunAzimuthDegrees : sun[0];
   fp.sunElevationDegrees = sun.empty() ? scene.settings.sunElevationDegrees : sun[1];
   fp.shadows = !o.noShadows;
@@ -101,16 +108,37 @@ render::RendererOptions rendererOptionsFor(const RenderOpts& o, const vk::Vulkan
   return ro;
 }
 
+// The terrain for the renderer: every chunk of the world at full detail, or with --lod, levels of
+// detail chosen for the camera (its generator's ground, the world's edited chunks).
+struct TerrainForRender {
+  std::unique_ptr<Generator> generator;
+  std::unique_ptr<LevelSource> source;
+  std::unique_ptr<LodTerrain> lod;
+  std::unique_ptr<TerrainMesh> mesh;
+
+  TerrainForRender(const RenderOpts& o, Scene& scene, const render::FrameParams& fp, render::Renderer& r) {
+    World& world = *scene.world;
+    if (!o.lod) {
+      mesh = std::make_unique<TerrainMesh>(world);
+      auto changed = mesh->update(world, MarchingCubes());
+      r.updateChunks(world, *mesh, changed);
+      return;
+    }
+    std::string err;
+    generator = sceneGenerator(scene.settings, world.bounds(), &err);  // null: all from the world
+    source = std::make_unique<LevelSource>(generator.get(), world.bounds(), &world);
+    lod = std::make_unique<LodTerrain>(*source, LodSettings{});
+    r.updateLodNodes(*lod, lod->update(fp.camera.position));
+  }
+};
+
 // Draws the frame into a PNG and says what it drew.
 void renderPng(const RenderOpts& o, const vk::VulkanContext& ctx, Scene& scene, const render::FrameParams& fp,
                VkExtent2D extent) {
-  World& world = *scene.world;
   ModelLibrary library(scene.catalog, {std::filesystem::path(o.scene).parent_path()});
-  TerrainMesh mesh(world);
-  auto changed = mesh.update(world, MarchingCubes());
   render::Renderer renderer(ctx, rendererOptionsFor(o, ctx));
   render::OffscreenTarget target(ctx, extent);
-  renderer.updateChunks(world, mesh, changed);
+  TerrainForRender terrain(o, scene, fp, renderer);
   std::set<uint32_t> types;
   for (const Instance& i : scene.instances.all()) types.insert(i.type);
   renderer.updateInstances(scene.instances, library, types);
@@ -186,6 +214,9 @@ Runner addRenderCommand(CLI::App& app) {
   cmd->add_flag(
       "--fast", o->fast,
       "Use the interactive settings of this device instead of full quality (4x MSAA, full tri-planar)");
+  cmd->add_flag("--lod", o->lod,
+                "Draw the terrain as levels of detail chosen for the camera (coarser with distance, as for "
+                "a world kilometres across) instead of every chunk at full detail");
   cmd->add_flag("--validation", o->validation,
                 "Enable the Vulkan validation layer; any message fails the command (exit 3)");
   return [o]() { return runRender(*o); };

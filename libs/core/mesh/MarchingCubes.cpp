@@ -21,11 +21,11 @@ constexpr uint64_t kCellBits = (uint64_t(1) << kChunkEdge) - 1;
 
 // Per-thread buffers, allocated once per thread and reused for every chunk.
 struct Scratch {
-  int8_t density[N * N * N];   // (x + 1) + N * ((y + 1) + N * (z + 1)) for local x, y, z in [-1, 33]
-  uint64_t solid[M * M];       // [z * M + y]: bit x set when sample (x, y, z) is solid
-  int32_t xEdge[2][M * M];     // vertex of the x-edge starting at (x, y) on planes z % 2
+  int8_t density[N * N * N];  // (x + 1) + N * ((y + 1) + N * (z + 1)) for local x, y, z in [-1, 33]
+  uint64_t solid[M * M];      // [z * M + y]: bit x set when sample (x, y, z) is solid
+  int32_t xEdge[2][M * M];    // vertex of the x-edge starting at (x, y) on planes z % 2
   int32_t yEdge[2][M * M];
-  int32_t zEdge[M * M];        // vertex of the z-edge from (x, y, z) to (x, y, z + 1)
+  int32_t zEdge[M * M];  // vertex of the z-edge from (x, y, z) to (x, y, z + 1)
 };
 
 Scratch& threadScratch() {
@@ -33,13 +33,16 @@ Scratch& threadScratch() {
   return *s;
 }
 
-inline int sampleIndex(int x, int y, int z) { return (x + 1) + N * ((y + 1) + N * (z + 1)); }
+inline int sampleIndex(int x, int y, int z) {
+  return (x + 1) + N * ((y + 1) + N * (z + 1));
+}
 
 uint64_t solidMask(const int8_t* row) {
 #if defined(__SSE2__)
   const __m128i zero = _mm_setzero_si128();
   uint64_t lo = uint32_t(_mm_movemask_epi8(_mm_cmpgt_epi8(_mm_loadu_si128((const __m128i*)row), zero)));
-  uint64_t hi = uint32_t(_mm_movemask_epi8(_mm_cmpgt_epi8(_mm_loadu_si128((const __m128i*)(row + 16)), zero)));
+  uint64_t hi =
+      uint32_t(_mm_movemask_epi8(_mm_cmpgt_epi8(_mm_loadu_si128((const __m128i*)(row + 16)), zero)));
   uint64_t m = lo | (hi << 16);
   for (int x = 32; x < M; ++x) m |= uint64_t(row[x] > kIsoValue) << x;
   return m;
@@ -53,6 +56,7 @@ uint64_t solidMask(const int8_t* row) {
 // The 3 x 3 x 3 chunks around the one being meshed; nullptr outside the world (reads as air).
 struct Neighbourhood {
   const Chunk* at[3][3][3];  // [z + 1][y + 1][x + 1]
+  explicit Neighbourhood(const MarchingCubes::Block& b) { std::memcpy(at, b, sizeof at); }
   Neighbourhood(const World& w, ChunkCoord c) {
     for (int dz = -1; dz <= 1; ++dz)
       for (int dy = -1; dy <= 1; ++dy)
@@ -88,15 +92,17 @@ void gatherDensities(const Neighbourhood& nb, int8_t* out) {
       else
         std::memcpy(row, mid->densities() + localIndex(0, ly, lz), kChunkEdge);
       row[-1] = densityAt(nb.at[cz][cy][0], kChunkMask, ly, lz);
-      for (int x = 0; x < MarchingCubes::kPadHigh; ++x) row[kChunkEdge + x] = densityAt(nb.at[cz][cy][2], x, ly, lz);
+      for (int x = 0; x < MarchingCubes::kPadHigh; ++x)
+        row[kChunkEdge + x] = densityAt(nb.at[cz][cy][2], x, ly, lz);
     }
   }
 }
 
 class ChunkMesherRun {
  public:
-  ChunkMesherRun(Scratch& s, const Neighbourhood& nb, IVec3 origin, ChunkMesh& out)
-      : s_(s), nb_(nb), origin_(origin), out_(out) {}
+  // origin: the sample coordinates of local (0, 0, 0); scale: world voxels per sample.
+  ChunkMesherRun(Scratch& s, const Neighbourhood& nb, IVec3 origin, float scale, ChunkMesh& out)
+      : s_(s), nb_(nb), origin_(origin), scale_(scale), out_(out) {}
 
   void run() {
     for (int z = 0; z < M; ++z)
@@ -121,11 +127,12 @@ class ChunkMesherRun {
         while (cells) {
           int x = std::countr_zero(cells);
           cells &= cells - 1;
-          unsigned cs = unsigned((m00 >> x) & 3) | unsigned((m10 >> x) & 3) << 2 | unsigned((m01 >> x) & 3) << 4 |
-                        unsigned((m11 >> x) & 3) << 6;
+          unsigned cs = unsigned((m00 >> x) & 3) | unsigned((m10 >> x) & 3) << 2 |
+                        unsigned((m01 >> x) & 3) << 4 | unsigned((m11 >> x) & 3) << 6;
           const McCase& c = cases[cs];
           int cell = y * M + x;
-          for (int i = 0; i < 3 * c.triangleCount; ++i) out_.indices.push_back(uint32_t(edgeBase[c.edges[i]][cell]));
+          for (int i = 0; i < 3 * c.triangleCount; ++i)
+            out_.indices.push_back(uint32_t(edgeBase[c.edges[i]][cell]));
         }
       }
     }
@@ -173,6 +180,7 @@ class ChunkMesherRun {
     float t = (float(a) - 0.5f) / float(a - b);
     glm::vec3 p(float(origin_.x + x), float(origin_.y + y), float(origin_.z + z));
     p[axis] += t;
+    p *= scale_;  // exact for level 0
     glm::vec3 g0 = gradient(i0), g1 = gradient(i1);
     glm::vec3 n = g0 + (g1 - g0) * t;
     float len2 = n.x * n.x + n.y * n.y + n.z * n.z;
@@ -191,6 +199,7 @@ class ChunkMesherRun {
   Scratch& s_;
   const Neighbourhood& nb_;
   IVec3 origin_;
+  float scale_;
   ChunkMesh& out_;
 };
 
@@ -217,7 +226,16 @@ void MarchingCubes::meshChunk(const World& world, ChunkCoord c, ChunkMesh& out) 
   if (provablyEmpty(nb)) return;
   Scratch& s = threadScratch();
   gatherDensities(nb, s.density);
-  ChunkMesherRun(s, nb, c.origin(), out).run();
+  ChunkMesherRun(s, nb, c.origin(), 1.0f, out).run();
+}
+
+void MarchingCubes::meshLevelChunk(const Block& block, ChunkCoord c, int level, ChunkMesh& out) {
+  out.clear();
+  Neighbourhood nb(block);
+  if (provablyEmpty(nb)) return;
+  Scratch& s = threadScratch();
+  gatherDensities(nb, s.density);
+  ChunkMesherRun(s, nb, c.origin(), float(1 << level), out).run();
 }
 
 }  // namespace oe

@@ -17,6 +17,13 @@ class MarchingCubes final : public Mesher {
 
   const char* name() const override { return "marching-cubes"; }
   void meshChunk(const World& world, ChunkCoord c, ChunkMesh& out) const override;
+
+  // A chunk and the 26 around it, [z + 1][y + 1][x + 1]; nullptr reads as air.
+  using Block = const Chunk* [3][3][3];
+  // Meshes the middle chunk of a block of level chunks (Generator::generateLevelChunk): chunk c of
+  // the field sampled every 2^level voxels. Vertices are in world voxels. Level 0 with a world's
+  // chunks gives exactly meshChunk's mesh.
+  static void meshLevelChunk(const Block& block, ChunkCoord c, int level, ChunkMesh& out);
 };
 
 }  // namespace oe

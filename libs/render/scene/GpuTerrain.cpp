@@ -72,6 +72,28 @@ void GpuTerrain::update(const World& world, const TerrainMesh& mesh, std::span<c
   std::vector<const ChunkMesh*> meshes;
   for (ChunkCoord c : coords) meshes.push_back(world.containsChunk(c) ? &mesh.mesh(world, c) : nullptr);
   buildLods(meshes, coords, eye, lodDistance);
+  replace(coords, meshes, retired);
+}
+
+void GpuTerrain::upload(std::span<const Item> named, vk::DeletionQueue& retired) {
+  std::vector<Item> items(named.begin(), named.end());
+  std::stable_sort(items.begin(), items.end(), [](const Item& a, const Item& b) { return a.key < b.key; });
+  items.erase(
+      std::unique(items.begin(), items.end(), [](const Item& a, const Item& b) { return a.key == b.key; }),
+      items.end());
+  std::vector<ChunkCoord> coords;
+  std::vector<const ChunkMesh*> meshes;
+  for (const Item& i : items) {
+    coords.push_back(i.key);
+    meshes.push_back(i.mesh);
+  }
+  if (lodScratch_.size() < meshes.size()) lodScratch_.resize(meshes.size());
+  for (size_t i = 0; i < meshes.size(); ++i) lodScratch_[i].clear();
+  replace(coords, meshes, retired);
+}
+
+void GpuTerrain::replace(std::span<const ChunkCoord> coords, std::span<const ChunkMesh* const> meshes,
+                         vk::DeletionQueue& retired) {
   std::vector<Pending> pending;
   VkDeviceSize total = 0;
   for (size_t k = 0; k < coords.size(); ++k) {

@@ -41,6 +41,13 @@ class GpuTerrain {
   // eye is null): edits happen near the camera, and there simplification would only cost time.
   void update(const World& world, const TerrainMesh& mesh, std::span<const ChunkCoord> chunks,
               vk::DeletionQueue& retired, const glm::vec3* eye = nullptr, float lodDistance = 0.0f);
+  // Meshes under keys the caller chooses (the level-of-detail nodes, say), uploaded as update does
+  // but never simplified: a null or empty mesh removes its key. Of items with one key, the first wins.
+  struct Item {
+    ChunkCoord key;
+    const ChunkMesh* mesh;
+  };
+  void upload(std::span<const Item> items, vk::DeletionQueue& retired);
   void clear();
 
   const std::unordered_map<ChunkCoord, GpuChunk, ChunkCoordHash>& chunks() const { return chunks_; }
@@ -52,6 +59,9 @@ class GpuTerrain {
   // Fills lodScratch_[i] with the simplified indices of meshes[i] where it is far enough from eye.
   void buildLods(std::span<const ChunkMesh* const> meshes, std::span<const ChunkCoord> coords,
                  const glm::vec3* eye, float lodDistance);
+  // Replaces the buffers of coords[k] by meshes[k] (lodScratch_[k] their simplified indices).
+  void replace(std::span<const ChunkCoord> coords, std::span<const ChunkMesh* const> meshes,
+               vk::DeletionQueue& retired);
   // A device buffer for the mesh and its simplified indices, with its bounds.
   GpuChunk createChunk(const ChunkMesh& mesh, size_t lodIndices) const;
   void copyThroughStaging(const std::vector<Pending>& pending, VkDeviceSize total);

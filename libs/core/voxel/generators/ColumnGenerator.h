@@ -8,25 +8,29 @@ namespace oe {
 
 class ColumnGenerator : public Generator {
  public:
-  void generateChunk(ChunkCoord c, Chunk& out) const final;
+  ColumnGenerator(uint32_t seed, const Box& bounds);
+  void generateLevelChunk(ChunkCoord c, int level, Chunk& out) const final;
 
  protected:
- public:
-  ColumnGenerator(uint32_t seed, const Box& bounds) : seed_(seed), bounds_(bounds) {}
-
- protected:
-
   // Terrain height at a column, in voxels.
   virtual float height(float x, float z) const = 0;
   // Material of the top few voxels of a column with this height and slope (|gradient of height|).
   virtual MaterialId surfaceMaterial(float x, float z, float h, float slope) const = 0;
   // Whether 3D features may change any voxel within box.
   virtual bool has3D(const Box&) const { return false; }
+  // The coarsest level that still shows the 3D features. Coarser levels leave out features
+  // narrower than their cells, as a filtered field would, instead of sampling them as noise.
+  virtual int coarsest3DLevel() const { return kMaxLevel; }
   // Adjusts the signed distance (voxels, positive = solid) and material of voxel p.
   virtual void apply3D(IVec3, float&, MaterialId&) const {}
 
   uint32_t seed_;
   Box bounds_;
+
+ private:
+  struct Columns;
+  const Columns& columns(int level, int cx, int cz) const;
+  uint64_t id_;  // unique per generator made, so a thread's cached columns never outlive theirs
 };
 
 }  // namespace oe

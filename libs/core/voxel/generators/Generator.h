@@ -26,7 +26,13 @@ class Generator {
   void setOrigin(World::Origin o) { origin_ = std::move(o); }
   // Fills chunk c of a world with the bounds the generator was made for. Depends only on the seed,
   // the bounds and c, so chunks may be generated in any order and in parallel.
-  virtual void generateChunk(ChunkCoord c, Chunk& out) const = 0;
+  void generateChunk(ChunkCoord c, Chunk& out) const { generateLevelChunk(c, 0, out); }
+  // The same field sampled every 2^level voxels: sample (x, y, z) of level chunk c is world voxel
+  // (c.origin() + (x, y, z)) * 2^level, and its density is the signed distance in units of that
+  // spacing (so a coarse level saturates as far from the surface, in its own cells, as level 0).
+  // Level 0 is generateChunk. level in [0, kMaxLevel].
+  virtual void generateLevelChunk(ChunkCoord c, int level, Chunk& out) const = 0;
+  static constexpr int kMaxLevel = 10;
 
  private:
   World::Origin origin_;

@@ -28,10 +28,16 @@ class HillsGenerator final : public ColumnGenerator {
     if (h > base_ + 0.9f * amp_) return id(Material::Snow);
     if (slope > 0.7f) return id(Material::Dirt);
     if (h < base_ - 0.25f * amp_) return id(Material::Sand);
-    return noise::fbm2(x / 30.0f, z / 30.0f, seed_ + 5u, 2) > 0.25f ? id(Material::DryGrass) : id(Material::Grass);
+    return noise::fbm2(x / 30.0f, z / 30.0f, seed_ + 5u, 2) > 0.25f ? id(Material::DryGrass)
+                                                                    : id(Material::Grass);
   }
 
-  bool has3D(const Box& box) const override { return box.min.y < int(base_ + amp_) && box.max.y > bounds_.min.y + 3; }
+  bool has3D(const Box& box) const override {
+    return box.min.y < int(base_ + amp_) && box.max.y > bounds_.min.y + 3;
+  }
+
+  // The tunnels are about 7 voxels wide: levels with 8-voxel cells leave them out.
+  int coarsest3DLevel() const override { return 2; }
 
   void apply3D(IVec3 p, float& dist, MaterialId& m) const override {
     if (dist < -1.0f || p.y < bounds_.min.y + 4) return;  // air stays air; keep a floor

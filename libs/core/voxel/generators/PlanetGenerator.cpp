@@ -23,37 +23,42 @@ class PlanetGenerator final : public Generator {
     amp_ = 0.07f * minSize;
   }
 
-  void generateChunk(ChunkCoord c, Chunk& out) const override {
-    glm::vec3 lo(c.origin()), hi = lo + glm::vec3(float(kChunkEdge - 1));
+  void generateLevelChunk(ChunkCoord c, int level, Chunk& out) const override {
+    const int step = 1 << level;
+    const float fstep = float(step);
+    IVec3 o = c.origin() * step;
+    glm::vec3 lo(o), hi = lo + glm::vec3(float((kChunkEdge - 1) * step));
     glm::vec3 nearest = glm::clamp(centre_, lo, hi);
     float dmin = glm::length(nearest - centre_);
     float dmax = glm::length(glm::max(glm::abs(lo - centre_), glm::abs(hi - centre_)));
     constexpr float kBand = 9.0f;
-    if (dmin > radius_ + amp_ + kBand) return out.fill({kDensityAir, id(Material::Grass)});
-    if (dmax < radius_ - amp_ - kBand) return out.fill({kDensitySolid, id(Material::Rock)});
+    float band = kBand * fstep;
+    if (dmin > radius_ + amp_ + band) return out.fill({kDensityAir, id(Material::Grass)});
+    if (dmax < radius_ - amp_ - band) return out.fill({kDensitySolid, id(Material::Rock)});
     int8_t* dens = out.mutableDensities();
     MaterialId* mats = out.mutableMaterials();
-    IVec3 o = c.origin();
     for (int z = 0; z < kChunkEdge; ++z)
       for (int y = 0; y < kChunkEdge; ++y)
         for (int x = 0; x < kChunkEdge; ++x) {
-          glm::vec3 p = glm::vec3(o + IVec3(x, y, z)) - centre_;
+          glm::vec3 p = glm::vec3(o + IVec3(x, y, z) * step) - centre_;
           float r = glm::length(p);
           float dist;
           MaterialId m = id(Material::Rock);
-          if (r < radius_ - amp_ - kBand) {
-            dist = kBand;
-          } else if (r > radius_ + amp_ + kBand) {
-            dist = -kBand;
+          if (r < radius_ - amp_ - band) {
+            dist = band;
+          } else if (r > radius_ + amp_ + band) {
+            dist = -band;
           } else {
             glm::vec3 dir = r > 0 ? p / r : glm::vec3(0, 1, 0);
             float e = elevation(dir);
             dist = radius_ + e - r;
-            if (dist > -2.0f && dist < 3.0f) m = surface(dir, e);
-            else if (dist < 6.0f) m = id(Material::Dirt);
+            if (dist > -2.0f && dist < 3.0f)
+              m = surface(dir, e);
+            else if (dist < 6.0f)
+              m = id(Material::Dirt);
           }
           int i = localIndex(x, y, z);
-          dens[i] = quantizeDensity(dist);
+          dens[i] = quantizeDensity(dist / fstep);
           mats[i] = m;
         }
     out.compact();
@@ -68,7 +73,8 @@ class PlanetGenerator final : public Generator {
 
   MaterialId surface(glm::vec3 dir, float e) const {
     // Slope from the elevation change over a small step along the surface.
-    glm::vec3 t = glm::normalize(glm::cross(dir, std::fabs(dir.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0)));
+    glm::vec3 t =
+        glm::normalize(glm::cross(dir, std::fabs(dir.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0)));
     float step = 1.5f / radius_;
     float de = std::fabs(elevation(glm::normalize(dir + t * step)) - e) / 1.5f;
     if (e > 0.6f * amp_) return id(Material::Snow);

@@ -1,0 +1,75 @@
+#pragma once
+// The terrain meshed at levels of detail chosen by distance from the camera: each node of the
+// selection (voxel/lod/LodSelection.h) is one mesh of its column of level chunks, made by
+// Marching Cubes on the level's samples. Seams between levels: where a side borders a coarser
+// node, the finer node's samples on that side are replaced by the coarser level's, refined by
+// interpolation, so both meshes cut the side plane along nearly the same curve (the same tunnels
+// and overhangs too); skirts on the four sides then cover the remaining slivers. Level chunks are
+// generated on demand, in parallel, and dropped once no node near the camera reads them.
+#include <unordered_map>
+#include <vector>
+
+#include "core/mesh/ChunkMesh.h"
+#include "core/voxel/lod/LevelSource.h"
+#include "core/voxel/lod/LodSelection.h"
+
+namespace oe {
+
+class LodTerrain {
+ public:
+  // source outlives the terrain.
+  LodTerrain(const LevelSource& source, LodSettings settings);
+
+  struct Update {
+    std::vector<LodNode> added, removed;  // meshes made, and meshes dropped
+  };
+  // Selects the nodes for a camera and meshes those not meshed yet, in parallel (oneTBB).
+  Update update(glm::vec3 camera);
+  // Forgets the meshes and level chunks whose samples meet voxelBox (grown by the meshing apron),
+  // so the next update remakes them from the source: call it after an edit.
+  void invalidate(const Box& voxelBox);
+
+  using Meshes = std::unordered_map<LodNode, ChunkMesh, LodNodeHash>;
+  const Meshes& meshes() const { return meshes_; }
+  // Which sides of a node border a coarser node: bits -x, +x, -z, +z.
+  uint8_t coarserSides(const LodNode& n) const;
+  const LodSettings& settings() const { return settings_; }
+  size_t triangleCount() const;
+  size_t cachedChunkCount() const { return chunks_.size(); }
+
+  // How far skirts reach into the solid, in cells of their node's level.
+  static constexpr float kSkirtCells = 1.0f;
+
+ private:
+  struct Key {
+    int level;
+    ChunkCoord c;
+    friend bool operator==(const Key&, const Key&) = default;
+  };
+  struct KeyHash {
+    size_t operator()(const Key& k) const {
+      return ChunkCoordHash{}(k.c) ^ (size_t(k.level) * 0x9E3779B97F4A7C15ull);
+    }
+  };
+  using KeySet = std::unordered_map<Key, char, KeyHash>;
+
+  using ChunkMap = std::unordered_map<Key, Chunk, KeyHash>;
+  void addNeededChunks(const LodNode& n, KeySet& keys) const;
+  void generateMissing(const std::vector<LodNode>& nodes);
+  void meshNode(const LodNode& n, ChunkMesh& out) const;
+  uint8_t coarserCorners(const LodNode& n) const;
+  // What a node's mesh depends on besides its samples: coarserSides and coarserCorners.
+  uint16_t seamMask(const LodNode& n) const { return uint16_t(coarserSides(n) | coarserCorners(n) << 4); }
+  void patchSide(const LodNode& n, int side, ChunkMap& patched) const;
+  void patchSamples(const LodNode& n, int axis, int plane, int tBegin, int tEnd, ChunkMap& patched) const;
+  Voxel coarseSample(int level, IVec3 p) const;
+
+  const LevelSource& source_;
+  LodSettings settings_;
+  Meshes meshes_;
+  std::unordered_map<LodNode, uint16_t, LodNodeHash> sides_;  // seamMask each mesh was made with
+  std::unordered_map<LodNode, char, LodNodeHash> selected_;   // the nodes of the last update
+  ChunkMap chunks_;
+};
+
+}  // namespace oe

@@ -1,0 +1,39 @@
+#pragma once
+// Which level of detail draws which part of the world: a quadtree over (x, z) columns. A node of
+// level k is the column of level k chunks (kChunkEdge samples every 2^k voxels) at (x, z); it is
+// split into its four children of level k - 1 while the camera is nearer to it than
+// detailDistance times its width. With detailDistance above 2 * sqrt(2), neighbouring nodes differ
+// by at most one level, which keeps the seams between them small.
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "core/voxel/Coords.h"
+
+namespace oe {
+
+struct LodNode {
+  int level = 0;
+  int x = 0, z = 0;  // level chunk coordinates
+  friend bool operator==(const LodNode&, const LodNode&) = default;
+  // World voxel extent along x and z, and the node's width.
+  int width() const { return kChunkEdge << level; }
+  int minX() const { return x * width(); }
+  int minZ() const { return z * width(); }
+};
+
+struct LodNodeHash {
+  size_t operator()(const LodNode& n) const { return ChunkCoordHash{}(ChunkCoord{n.x, n.level, n.z}); }
+};
+
+struct LodSettings {
+  int coarsestLevel = 7;        // roots; 0 .. Generator::kMaxLevel
+  float detailDistance = 3.0f;  // split a node nearer than this many of its widths
+  bool skirts = true;           // cover the seams between levels (off only to show they are needed)
+};
+
+// The leaves of the quadtree for a camera: disjoint columns covering the bounds' (x, z) extent.
+// Distances are measured in 3D to the node's box over the bounds' height.
+std::vector<LodNode> selectLodNodes(const Box& bounds, glm::vec3 camera, const LodSettings& settings);
+
+}  // namespace oe

@@ -1,0 +1,232 @@
+// Levels of detail: the level source samples the same field as the world at every level, the
+// selection covers the world once with neighbours at most one level apart, and the mesh made of
+// nodes of several levels has no hole a ray can pass through.
+#include <gtest/gtest.h>
+
+#include <map>
+#include <random>
+#include <string>
+
+#include "RayGrid.h"
+#include "TerrainSculpt.h"
+#include "core/edit/BrushStroke.h"
+#include "core/mesh/LodTerrain.h"
+#include "core/voxel/generators/Generator.h"
+
+namespace oe {
+namespace {
+
+std::unique_ptr<Generator> hills(const Box& b) {
+  return makeGenerator("hills", 7, b, nullptr);
+}
+
+TEST(LevelSource, LevelZeroIsTheWorldWithItsEdits) {
+  Box b = presetBounds("hills", {128, 96, 128});
+  auto gen = hills(b);
+  World world(b);
+  generateWorld(world, *gen);
+  UndoStack undo;
+  BrushStroke s = *brushPreset("sphere-full");
+  s.centre = {5, 40, 9};
+  s.radius = 14;
+  ASSERT_TRUE(test::sculpt(world, undo, s).ok());
+  ASSERT_GT(world.editedChunkCount(), 0u);
+  LevelSource source(gen.get(), b, &world);
+  LevelSource generatedOnly(gen.get(), b, nullptr);
+  size_t differ = 0;
+  for (size_t i = 0; i < world.chunkCount(); ++i) {
+    ChunkCoord c = world.chunkAt(i);
+    Chunk a, g;
+    source.levelChunk(0, c, a);
+    generatedOnly.levelChunk(0, c, g);
+    const Chunk& w = *world.chunk(c);
+    for (int z = 0; z < kChunkEdge; ++z)
+      for (int y = 0; y < kChunkEdge; ++y)
+        for (int x = 0; x < kChunkEdge; ++x) {
+          ASSERT_EQ(a.get(x, y, z), w.get(x, y, z)) << "chunk " << i;
+          differ += !(g.get(x, y, z) == w.get(x, y, z));
+        }
+  }
+  EXPECT_GT(differ, 1000u);  // the generator alone does not know the edit
+}
+
+TEST(LevelSource, CoarseLevelsSampleTheSameSurface) {
+  Box b = presetBounds("hills", {256, 128, 256});
+  auto gen = hills(b);
+  World world(b);
+  generateWorld(world, *gen);
+  UndoStack undo;
+  BrushStroke s = *brushPreset("sphere-full");
+  s.operation = Operation::Subtract;
+  s.centre = {0, 30, 0};
+  s.radius = 20;
+  ASSERT_TRUE(test::sculpt(world, undo, s).ok());
+  LevelSource source(gen.get(), b, &world);
+  // Levels 1 and 2: the hills leave their tunnels out of coarser levels (coarsest3DLevel).
+  for (int level = 1; level <= 2; ++level) {
+    int step = 1 << level;
+    Box cb = source.levelChunkBox(level);
+    size_t compared = 0;
+    for (int cz = cb.min.z; cz < cb.max.z; ++cz)
+      for (int cy = cb.min.y; cy < cb.max.y; ++cy)
+        for (int cx = cb.min.x; cx < cb.max.x; ++cx) {
+          Chunk ch;
+          source.levelChunk(level, {cx, cy, cz}, ch);
+          for (int z = 0; z < kChunkEdge; z += 3)
+            for (int y = 0; y < kChunkEdge; ++y)
+              for (int x = 0; x < kChunkEdge; x += 3) {
+                IVec3 p = (ChunkCoord{cx, cy, cz}.origin() + IVec3(x, y, z)) * step;
+                Voxel v0 = world.get(p);
+                if (std::abs(int(v0.density)) < 2 * kDensityScale) continue;  // too near the surface to agree
+                ASSERT_EQ(ch.get(x, y, z).solid(), v0.solid())
+                    << "level " << level << " at " << p.x << "," << p.y << "," << p.z;
+                ++compared;
+              }
+        }
+    EXPECT_GT(compared, 10000u);
+  }
+  // The hollow is in every level that has a sample inside it.
+  Chunk ch;
+  source.levelChunk(3, chunkOf(IVec3(0, 32, 0) / 8), ch);
+  IVec3 l = localOf(IVec3(0, 32, 0) / 8);
+  EXPECT_FALSE(ch.get(l.x, l.y, l.z).solid());
+}
+
+TEST(LodSelection, CoversTheWorldOnceWithNeighboursAtMostOneLevelApart) {
+  Box b = presetBounds("hills", {4096, 256, 4096});
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<float> u(-2000.0f, 2000.0f);
+  for (int round = 0; round < 20; ++round) {
+    glm::vec3 cam(u(rng), 50.0f + float(round) * 20.0f, u(rng));
+    auto nodes = selectLodNodes(b, cam, LodSettings{7, 3.0f});
+    // Level of each 32-voxel column, by painting the nodes on a grid.
+    IVec3 n = b.size() / kChunkEdge;
+    std::vector<int> level(size_t(n.x * n.z), -1);
+    for (const LodNode& node : nodes) {
+      int w = node.width() / kChunkEdge;
+      for (int z = 0; z < w; ++z)
+        for (int x = 0; x < w; ++x) {
+          int gx = node.minX() / kChunkEdge + x - b.min.x / kChunkEdge,
+              gz = node.minZ() / kChunkEdge + z - b.min.z / kChunkEdge;
+          if (gx < 0 || gz < 0 || gx >= n.x || gz >= n.z) continue;
+          ASSERT_EQ(level[size_t(gz * n.x + gx)], -1) << "two nodes cover one column";
+          level[size_t(gz * n.x + gx)] = node.level;
+        }
+    }
+    for (int z = 0; z < n.z; ++z)
+      for (int x = 0; x < n.x; ++x) {
+        int l = level[size_t(z * n.x + x)];
+        ASSERT_GE(l, 0) << "a column no node covers";
+        if (x + 1 < n.x) {
+          ASSERT_LE(std::abs(l - level[size_t(z * n.x + x + 1)]), 1);
+        }
+        if (z + 1 < n.z) {
+          ASSERT_LE(std::abs(l - level[size_t((z + 1) * n.x + x)]), 1);
+        }
+      }
+    // Full detail around the camera when it is near the ground.
+    if (cam.y < 100) {
+      IVec3 c = (IVec3(glm::floor(cam)) - b.min) / kChunkEdge;
+      EXPECT_EQ(level[size_t(c.z * n.x + c.x)], 0);
+    }
+  }
+}
+
+// Rays aimed at the seams: from eyes high above the ground towards points of the node borders
+// near the surface, from every side. The first surface a ray meets must face it; a ray that first
+// strikes a back face has passed through a hole into the solid.
+struct RayReport {
+  int rays = 0, hits = 0, backFirst = 0;
+  std::string firstBack;
+};
+
+RayReport castRaysAtSeams(const LodTerrain& terrain, const Box& b) {
+  test::RayGrid grid(float(b.min.x), float(b.min.z), float(b.max.x), float(b.max.z), 16.0f);
+  std::vector<std::pair<glm::vec3, int>> seamPoints;  // border vertices and their node's level
+  std::vector<int> triLevel;
+  for (const auto& [node, mesh] : terrain.meshes()) {
+    grid.add(mesh);
+    triLevel.insert(triLevel.end(), mesh.triangleCount(), node.level);
+    float x0 = float(node.minX()), z0 = float(node.minZ()), w = float(node.width());
+    for (const MeshVertex& v : mesh.vertices) {
+      glm::vec3 p = v.position;
+      bool border = p.x == x0 || p.x == x0 + w || p.z == z0 || p.z == z0 + w;
+      // Not at the world's sides, where a ray may leave the world past the target.
+      float margin = 24.0f + 2.0f * float(1 << node.level);
+      if (border && p.x > float(b.min.x) + margin && p.z > float(b.min.z) + margin &&
+          p.x < float(b.max.x) - margin && p.z < float(b.max.z) - margin)
+        seamPoints.push_back({p, node.level});
+    }
+  }
+  RayReport r;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int i = 0; i < 6000 && !seamPoints.empty(); ++i) {
+    auto [p, level] = seamPoints[size_t(u(rng) * double(seamPoints.size())) % seamPoints.size()];
+    glm::dvec3 target(p);
+    target.y += (u(rng) - 0.5) * 4.0 * double(1 << level);
+    double a = u(rng) * 6.2831853, down = 0.1 + 1.5 * u(rng);
+    glm::dvec3 d = glm::normalize(glm::dvec3(std::cos(a), -down, std::sin(a)));
+    double back = (double(b.max.y) - 1.0 - target.y) / -d.y;  // to the eye, high in the air
+    auto h = grid.cast(target - d * back, d);
+    ++r.rays;
+    if (!h.front && !h.back) continue;
+    ++r.hits;
+    // Coincident hits (a ray grazing the edge where a strip meets the surface) are no hole.
+    if (h.throughHole(1e-3) && r.backFirst++ == 0) {
+      glm::dvec3 q = target - d * back + d * h.back->t;
+      r.firstBack = "at " + std::to_string(q.x) + "," + std::to_string(q.y) + "," + std::to_string(q.z) +
+                    " on a level " + std::to_string(triLevel[h.back->triangle]) + " triangle";
+    }
+  }
+  return r;
+}
+
+TEST(LodTerrain, NoRayPassesThroughASeamBetweenLevels) {
+  Box b = presetBounds("hills", {2048, 128, 2048});
+  auto gen = hills(b);
+  LevelSource source(gen.get(), b, nullptr);
+  glm::vec3 camera(40.0f, 90.0f, -30.0f);
+  LodTerrain terrain(source, LodSettings{4, 3.0f});
+  auto u = terrain.update(camera);
+  std::map<int, int> perLevel;
+  for (const LodNode& n : u.added) perLevel[n.level]++;
+  ASSERT_GE(perLevel.size(), 4u) << "the test needs seams between several levels";
+  RayReport r = castRaysAtSeams(terrain, b);
+  EXPECT_GT(r.hits, r.rays * 9 / 10);
+  EXPECT_EQ(r.backFirst, 0) << "of " << r.hits << " rays that hit; the first " << r.firstBack;
+
+  // The same nodes without skirts leave a hole the rays find (one, with the seam samples shared):
+  // the check can fail.
+  LodTerrain bare(source, LodSettings{4, 3.0f, false});
+  bare.update(camera);
+  RayReport open = castRaysAtSeams(bare, b);
+  EXPECT_GT(open.backFirst, 0);
+  EXPECT_LT(bare.triangleCount(), terrain.triangleCount());
+}
+
+TEST(LodTerrain, MovingTheCameraRemakesOnlyTheNodesThatChange) {
+  Box b = presetBounds("hills", {1024, 128, 1024});
+  auto gen = hills(b);
+  LevelSource source(gen.get(), b, nullptr);
+  LodTerrain terrain(source, LodSettings{4, 3.0f});
+  auto first = terrain.update({0, 80, 0});
+  EXPECT_TRUE(first.removed.empty());
+  size_t nodes = terrain.meshes().size();
+  EXPECT_EQ(first.added.size(), nodes);
+  auto same = terrain.update({0, 80, 0});
+  EXPECT_TRUE(same.added.empty() && same.removed.empty());
+  auto moved = terrain.update({200, 80, 0});
+  EXPECT_FALSE(moved.added.empty());
+  EXPECT_FALSE(moved.removed.empty());
+  EXPECT_LT(moved.added.size(), nodes);
+  // An edit's box drops the meshes that read it; the next update makes them again.
+  terrain.invalidate({{190, 40, -10}, {210, 60, 10}});
+  EXPECT_LT(terrain.meshes().size(), nodes);
+  auto again = terrain.update({200, 80, 0});
+  EXPECT_FALSE(again.added.empty());
+  EXPECT_TRUE(again.removed.empty());
+}
+
+}  // namespace
+}  // namespace oe
