@@ -300,6 +300,26 @@ TEST_F(Cli, RenderWithLevelsOfDetailDrawsTheEditsLikeFullDetail) {
   EXPECT_GT(differing(l, bare), 0.05) << "the mound is drawn";
 }
 
+TEST_F(Cli, AWorldKilometresAcrossIsWrittenAtOnceAndDrawnWithLevelsOfDetail) {
+  Result made = run("new " + path("w.oescene") + " --preset hills --size 8192,512,8192");
+  ASSERT_EQ(made.code, 0) << made.err;
+  EXPECT_LT(fs::file_size(path("w.oescene")), 1024u * 1024u);
+  // Too large to generate whole: refused with the reason, never as a damaged file.
+  Result info = run("info " + path("w.oescene"));
+  expectOneLineError(info, "too many to generate whole");
+  EXPECT_EQ(info.err.find("not a valid"), std::string::npos) << info.err;
+  expectOneLineError(run("new " + path("w.oevox") + " --preset hills --size 8192,512,8192"), "--size");
+  expectOneLineError(run("new " + path("x.oescene") + " --preset hills --size 16384,2048,16384"), "2^38");
+  // A smaller world past the limit draws quickly: 2048 x 512 x 2048.
+  ASSERT_EQ(run("new " + path("m.oescene") + " --preset hills --size 2048,512,2048").code, 0);
+  Result r = run("render " + path("m.oescene") + " --out " + path("m.png") +
+                 " --size 160x90 --validation --lod --camera=-900,330,0:900,200,0");
+  ASSERT_EQ(r.code, 0) << r.err;
+  oe::Image8 im = png(path("m.png"));
+  EXPECT_GT(luminanceSpread(im), 10.0) << "terrain and sky, not a blank picture";
+  expectOneLineError(run("render " + path("m.oescene") + " --out " + path("n.png")), "render --lod");
+}
+
 TEST_F(Cli, ApplyRunsStrokesPickedStrokesUndoAndRedo) {
   ASSERT_EQ(run("new " + path("s.oevox") + " --preset flat --size 64,64,64").code, 0);
   std::string original = hashOf(path("s.oevox"));

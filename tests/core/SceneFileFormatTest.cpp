@@ -13,6 +13,7 @@
 #include "core/io/scenefile/MetaRows.h"
 #include "core/util/Files.h"
 #include "core/voxel/generators/Generator.h"
+#include "core/voxel/lod/LevelSource.h"
 
 namespace oe {
 namespace {
@@ -277,6 +278,53 @@ TEST_F(SceneFileFormat, AFlippedByteAnywhereGivesAnErrorOrTheSameScene) {
     if (::testing::Test::HasFailure()) break;
   }
   EXPECT_GT(loaded, 0u);  // bytes SQLite never reads (free space) are harmless
+}
+
+}  // namespace
+}  // namespace oe
+
+namespace oe {
+namespace {
+
+// A world larger than can be generated whole (2^31 voxels): written as its preset plus one edited
+// chunk, it opens with its edits only (WorldLoad::EditedOnly, for levels of detail) and is refused,
+// with the reason and not as damaged, when asked for whole.
+TEST_F(SceneFileFormat, AWorldTooLargeToHoldWholeOpensWithItsEditsOnly) {
+  Box b = presetBounds("hills", {2048, 512, 2048});
+  ASSERT_STREQ(validateWorldBounds(b), "");
+  ASSERT_STREQ(validateWholeWorld(b), kTooLargeToHoldWhole);
+  Scene s(std::make_unique<World>(b), {"hills", 5});
+  World& w = *s.world;
+  auto gen = makeGenerator("hills", 5, b, nullptr);
+  for (size_t i = 0; i < w.chunkCount(); ++i) w.markGenerated(w.chunkAt(i));
+  w.setGeneratedBy(gen->origin());
+  std::vector<Voxel> block(size_t(kChunkEdge * kChunkEdge * kChunkEdge), Voxel{kDensitySolid, 3});
+  Box edit{{64, 96, 64}, {96, 128, 96}};
+  w.writeVoxels(edit, block.data());
+  ASSERT_EQ(w.editedChunkCount(), 1u);
+  ASSERT_TRUE(saveScene(path("big.oescene"), s, SaveMode::Full).ok());
+  EXPECT_LT(fs::file_size(path("big.oescene")), 64u * 1024u);
+
+  auto whole = loadScene(path("big.oescene"));
+  ASSERT_FALSE(whole.ok());
+  EXPECT_EQ(whole.error(), path("big.oescene") + ": " + kTooLargeToHoldWhole);
+
+  auto edited = loadScene(path("big.oescene"), nullptr, WorldLoad::EditedOnly);
+  ASSERT_TRUE(edited.ok()) << edited.error();
+  const World& r = *edited->world;
+  EXPECT_EQ(r.bounds(), b);
+  EXPECT_EQ(r.editedChunkCount(), 1u);
+  EXPECT_TRUE(r.isEdited(chunkOf(edit.min)));
+  EXPECT_EQ(r.get({70, 100, 70}), (Voxel{kDensitySolid, 3}));
+  EXPECT_EQ(r.generatedBy(), gen->origin());
+  // What levels of detail read of it: the edit where it is, the preset elsewhere.
+  LevelSource source(gen.get(), b, &r);
+  Chunk atEdit, elsewhere, made;
+  source.levelChunk(0, chunkOf(edit.min), atEdit);
+  EXPECT_EQ(atEdit.get(6, 4, 6), (Voxel{kDensitySolid, 3}));
+  source.levelChunk(0, {10, 2, 10}, elsewhere);
+  gen->generateChunk({10, 2, 10}, made);
+  for (int i = 0; i < kChunkEdge; ++i) EXPECT_EQ(elsewhere.get(i, i, i), made.get(i, i, i));
 }
 
 }  // namespace

@@ -8,7 +8,9 @@
 namespace oe {
 namespace {
 
-Box testBounds() { return {{-64, -32, -64}, {64, 64, 32}}; }
+Box testBounds() {
+  return {{-64, -32, -64}, {64, 64, 32}};
+}
 
 TEST(World, OutsideReadsAirAndWritesAreClipped) {
   World w(testBounds());
@@ -94,7 +96,21 @@ TEST(World, ValidatesBounds) {
   EXPECT_STREQ(validateWorldBounds({{0, 0, 0}, {32, 32, 32}}), "");
   EXPECT_STRNE(validateWorldBounds({{0, 0, 0}, {0, 32, 32}}), "");
   EXPECT_STRNE(validateWorldBounds({{0, 0, 0}, {33, 32, 32}}), "");
-  EXPECT_STRNE(validateWorldBounds({{0, 0, 0}, {4096, 4096, 4096}}), "");
+  EXPECT_STRNE(validateWorldBounds({{0, 0, 0}, {8192, 8192, 8192}}), "");
+  // 16384 x 1024 x 16384 is the largest box; of it, at most 2^30 voxels may be generated whole.
+  EXPECT_STREQ(validateWorldBounds({{-8192, 0, -8192}, {8192, 1024, 8192}}), "");
+  EXPECT_STRNE(validateWorldBounds({{-8192, 0, -8192}, {8192, 1056, 8192}}), "");
+  EXPECT_STREQ(validateWholeWorld({{-8192, 0, -8192}, {8192, 1024, 8192}}), kTooLargeToHoldWhole);
+  EXPECT_STREQ(validateWholeWorld({{0, 0, 0}, {2048, 256, 2048}}), "");
+  EXPECT_STRNE(validateWholeWorld({{0, 0, 0}, {33, 32, 32}}), "");
+  // Chunk slots of the largest box: 64-bit indices.
+  World huge({{-8192, 0, -8192}, {8192, 1024, 8192}});
+  EXPECT_EQ(huge.chunkCount(), size_t(512) * 32 * 512);
+  ChunkCoord last{255, 31, 255};
+  EXPECT_EQ(huge.chunkAt(huge.chunkIndex(last)), last);
+  EXPECT_EQ(huge.get({8191, 1023, 8191}), kAirVoxel);
+  EXPECT_TRUE(huge.set({8191, 1023, 8191}, {kDensitySolid, 2}));
+  EXPECT_EQ(huge.get({8191, 1023, 8191}), (Voxel{kDensitySolid, 2}));
   // Found by fuzzing: sizes whose product overflows 64 bits must not pass as small.
   EXPECT_STRNE(validateWorldBounds({{-(1 << 21), -(1 << 21), -(1 << 21)}, {1 << 21, 1 << 21, 1 << 21}}), "");
   EXPECT_STRNE(validateWorldBounds({{0, 0, 0}, {1 << 24, 1 << 24, 1 << 24}}), "");

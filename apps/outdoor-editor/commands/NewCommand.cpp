@@ -68,6 +68,7 @@ Runner addNewCommand(CLI::App& app) {
     Status s;
     if (o->out.size() >= 6 && o->out.compare(o->out.size() - 6, 6, ".oevox") == 0) {
       // The terrain-only format holds every voxel: generate them.
+      if (const char* why = validateWholeWorld(bounds); *why) throw UserError(std::string("--size: ") + why);
       Scene scene(std::make_unique<World>(bounds), settings);
       std::string err;
       auto gen = makeGenerator(o->preset, uint32_t(seed), bounds, &err);

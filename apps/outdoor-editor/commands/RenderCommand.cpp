@@ -40,7 +40,8 @@ struct RenderOpts {
 };
 // The scene named (or the built-in default scene) with its models' library.
 Scene sceneFor(const RenderOpts& o) {
-  if (!o.scene.empty()) return loadSceneOrThrow(o.scene);
+  // Levels of detail read only the edited chunks and generate the rest themselves.
+  if (!o.scene.empty()) return loadSceneOrThrow(o.scene, o.lod ? WorldLoad::EditedOnly : WorldLoad::Whole);
   Box b = presetBounds("default", kDefaultSceneSize);
   Scene scene(std::make_unique<World>(b), {"default", kDefaultSceneSeed});
   std::string err;

@@ -7,8 +7,8 @@
 
 namespace oe::cli {
 
-inline Scene loadSceneOrThrow(const std::string& path) {
-  auto r = loadAnyScene(path);
+inline Scene loadSceneOrThrow(const std::string& path, WorldLoad load = WorldLoad::Whole) {
+  auto r = loadAnyScene(path, nullptr, load);
   if (!r) throw UserError(r.error());
   return std::move(r.value());
 }

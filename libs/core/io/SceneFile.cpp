@@ -223,19 +223,26 @@ Result<std::unique_ptr<Generator>> generatorOf(sqlite3* db, int64_t version, Fil
   return gen;
 }
 
-Result<Scene> readScene(sqlite3* db, int64_t version, Progress* progress) {
+Result<Scene> readScene(sqlite3* db, int64_t version, Progress* progress, WorldLoad load) {
   FileMeta meta;
   if (std::string why = readMeta(db, version, meta); !why.empty()) return Error{why};
+  bool generated = meta.unlisted == Unlisted::Generated;
+  if (load == WorldLoad::Whole || !generated)
+    if (const char* why = validateWholeWorld(meta.bounds); *why) return Error{why};
   auto gen = generatorOf(db, version, meta);
   if (!gen) return Error{gen.error()};
   // The rows first, then (Unlisted::Generated) the chunks they did not fill: the work of a load
   // is in proportion to what the file holds and what the world is, never to both at once.
   auto world = std::make_unique<World>(meta.bounds);
-  bool generated = meta.unlisted == Unlisted::Generated;
   auto rows = readChunkRows(db, *world, {version >= 2, version >= 2 ? nullptr : gen.value().get()}, progress);
   if (!rows) return Error{rows.error()};
   if (meta.chunkRows >= 0 && int64_t(rows->rows) != meta.chunkRows) return Error{"chunk rows are missing"};
-  if (generated) generateWorld(*world, *gen.value(), progress, &rows->listed);
+  if (generated && load == WorldLoad::Whole) generateWorld(*world, *gen.value(), progress, &rows->listed);
+  if (generated && load == WorldLoad::EditedOnly) {  // what has no row is the generator's, unmade
+    for (size_t i = 0; i < world->chunkCount(); ++i)
+      if (!rows->listed[i]) world->markGenerated(world->chunkAt(i));
+    world->setGeneratedBy(gen.value()->origin());
+  }
   if (progressCancelled(progress)) return Error{kCancelled};
   world->markAllDirty();
   world->clearUnsaved();
@@ -249,7 +256,7 @@ Result<Scene> readScene(sqlite3* db, int64_t version, Progress* progress) {
 
 }  // namespace
 
-Result<Scene> loadScene(const std::string& path, Progress* progress) {
+Result<Scene> loadScene(const std::string& path, Progress* progress, WorldLoad load) {
   auto fail = [&](const std::string& why) { return Error{path + ": not a valid .oescene scene: " + why}; };
   auto db = openForReading(path);
   if (!db) return Error{db.error()};
@@ -264,17 +271,23 @@ Result<Scene> loadScene(const std::string& path, Progress* progress) {
                  " is newer than this program supports (" + std::to_string(kSceneFormatVersion) +
                  "); update Outdoor Editor"};
   if (version < 1) return fail("format version " + std::to_string(version));
-  auto scene = readScene(d, version, progress);
-  if (!scene) return scene.error() == kCancelled ? Error{kCancelled} : fail(scene.error());
+  auto scene = readScene(d, version, progress, load);
+  if (!scene) {
+    if (scene.error() == kCancelled) return Error{kCancelled};
+    // A good file of a world too large to load whole is no damaged one: say only why.
+    if (scene.error() == kTooLargeToHoldWhole) return Error{path + ": " + scene.error()};
+    return fail(scene.error());
+  }
   return scene;
 }
 
-Result<Scene> loadAnyScene(const std::string& path, Progress* progress) {
+Result<Scene> loadAnyScene(const std::string& path, Progress* progress, WorldLoad load) {
   char head[16] = {};
   if (FILE* f = std::fopen(path.c_str(), "rb")) {
     size_t n = std::fread(head, 1, sizeof head, f);
     std::fclose(f);
-    if (n == sizeof head && std::memcmp(head, "SQLite format 3", 16) == 0) return loadScene(path, progress);
+    if (n == sizeof head && std::memcmp(head, "SQLite format 3", 16) == 0)
+      return loadScene(path, progress, load);
     return loadVoxelFile(path);
   }
   return Error{"cannot open '" + path + "': " + std::strerror(errno)};

@@ -38,11 +38,20 @@ struct StoredChunks {
 };
 StoredChunks storedChunks(const Scene& scene);
 
-// The world comes back with no unsaved chunks. Nothing from the file is trusted.
-Result<Scene> loadScene(const std::string& path, Progress* progress = nullptr);
+// How much of the world a load makes. Whole: every chunk, the stored ones read and the others
+// generated (worlds up to kMaxWholeWorldVoxels). EditedOnly: the stored chunks only, the others
+// left air and unedited, for a reader that takes the rest from the generator itself (levels of
+// detail, LevelSource); any size of world. Saving such a scene writes what it read.
+enum class WorldLoad { Whole, EditedOnly };
 
-// Either format, told apart by the file's first bytes (SQLite or .oevox).
-Result<Scene> loadAnyScene(const std::string& path, Progress* progress = nullptr);
+// The world comes back with no unsaved chunks. Nothing from the file is trusted.
+Result<Scene> loadScene(const std::string& path, Progress* progress = nullptr,
+                        WorldLoad load = WorldLoad::Whole);
+
+// Either format, told apart by the file's first bytes (SQLite or .oevox; a .oevox holds every
+// voxel, so it always loads whole).
+Result<Scene> loadAnyScene(const std::string& path, Progress* progress = nullptr,
+                           WorldLoad load = WorldLoad::Whole);
 // .oevox paths get the terrain-only format; everything else the native one.
 // Refuses to save placed models or user model types to .oevox (it holds terrain only).
 Status saveAnyScene(const std::string& path, Scene& scene, SaveMode mode, Progress* progress = nullptr);

@@ -98,7 +98,7 @@ Result<Scene> sceneFromJsonUnguarded(const std::string& text) {
       !doc["bounds"].contains("max") || !ivec(doc["bounds"]["min"], &b.min) ||
       !ivec(doc["bounds"]["max"], &b.max))
     return fail("bounds must be {\"min\": [x, y, z], \"max\": [x, y, z]} in whole voxels");
-  if (const char* why = validateWorldBounds(b); *why) return fail(why);
+  if (const char* why = validateWholeWorld(b); *why) return fail(why);
   SceneSettings meta;
   if (doc.contains("generator")) {
     if (!doc["generator"].is_string()) return fail("generator must be text");

@@ -100,7 +100,7 @@ Result<Scene> decodeVoxelFile(const uint8_t* data, size_t size) {
   uint32_t count = body.get<uint32_t>();
   if (!body.ok()) return fail("truncated header");
   if (flags != 0) return fail("unknown flags");
-  if (const char* why = validateWorldBounds(b); *why) return fail(why);
+  if (const char* why = validateWholeWorld(b); *why) return fail(why);
   meta.generator.assign(reinterpret_cast<const char*>(gen), genLen);
 
   auto world = std::make_unique<World>(b);

@@ -28,7 +28,7 @@ Result<std::unique_ptr<SceneSession>> SceneSession::meshed(std::unique_ptr<Scene
 Result<std::unique_ptr<SceneSession>> SceneSession::create(const std::string& preset, IVec3 size,
                                                            uint32_t seed, Progress* progress) {
   Box b = presetBounds(preset, size);
-  if (const char* why = validateWorldBounds(b); *why) return Error{why};
+  if (const char* why = validateWholeWorld(b); *why) return Error{why};
   std::string err;
   auto gen = makeGenerator(preset, seed, b, &err);
   if (!gen) return Error{err};

@@ -18,7 +18,14 @@ const char* validateWorldBounds(const Box& b) {
   // In floating point: the product of three sizes of up to 2^25 overflows 64-bit integers.
   IVec3 s = b.size();
   if (double(s.x) * double(s.y) * double(s.z) > double(kMaxWorldVoxels))
-    return "world has more than 2^30 voxels";
+    return "world has more than 2^38 voxels (16384 x 1024 x 16384)";
+  return "";
+}
+
+const char* validateWholeWorld(const Box& b) {
+  if (const char* why = validateWorldBounds(b); *why) return why;
+  IVec3 s = b.size();
+  if (double(s.x) * double(s.y) * double(s.z) > double(kMaxWholeWorldVoxels)) return kTooLargeToHoldWhole;
   return "";
 }
 

@@ -15,8 +15,13 @@ namespace oe {
 // within this distance dirty so that their aprons are re-read.
 inline constexpr int kMaxMeshPadding = 2;
 
-// Largest world accepted, in voxels (about 2 GiB when every chunk is dense).
-inline constexpr int64_t kMaxWorldVoxels = int64_t(1) << 30;
+// Largest world box accepted, in voxels (16384 x 1024 x 16384). A World of it holds one small slot
+// per chunk (about 160 MB at this size); its voxels are made where they are needed.
+inline constexpr int64_t kMaxWorldVoxels = int64_t(1) << 38;
+// Largest world that may be generated and held whole (about 2 GiB when every chunk is dense): what
+// the editor, apply, info, export and a full-detail render need today. Larger worlds are written
+// by `new` and drawn by levels of detail (`render --lod`), which read only their edited chunks.
+inline constexpr int64_t kMaxWholeWorldVoxels = int64_t(1) << 30;
 
 class World {
  public:
@@ -115,5 +120,11 @@ class World {
 
 // Checks user-supplied world bounds; returns an empty string if valid, else the reason.
 const char* validateWorldBounds(const Box& bounds);
+// The same, and at most kMaxWholeWorldVoxels (else kTooLargeToHoldWhole): for the operations
+// that generate every chunk.
+const char* validateWholeWorld(const Box& bounds);
+inline constexpr const char* kTooLargeToHoldWhole =
+    "world has more than 2^30 voxels, too many to generate whole: such a world can be made with "
+    "'new' (.oescene) and drawn with 'render --lod' only";
 
 }  // namespace oe

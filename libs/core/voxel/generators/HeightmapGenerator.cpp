@@ -55,7 +55,7 @@ Box heightmapBounds(const HeightField& f, float cell, float height) {
   if (x > 16384 || z > 16384 || y > 4096) return {};
   IVec3 size(roundUp(x), std::max(64, roundUp(y)), roundUp(z));
   Box b = presetBounds("heightmap", size);
-  if (*validateWorldBounds(b)) return {};
+  if (*validateWholeWorld(b)) return {};  // an import generates the world whole
   return b;
 }
 
