@@ -19,6 +19,7 @@
 
 #include "BenchUtil.h"
 #include "core/mesh/MarchingCubes.h"
+#include "core/pick/Frustum.h"
 #include "core/scene/GroundProbe.h"
 #include "core/scene/Placement.h"
 #include "core/util/Random.h"
@@ -273,8 +274,8 @@ BENCHMARK(BM_FrameNature)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRea
 // The horizon view of a large world: an 8192 x 512 x 8192 hills world drawn as levels of detail
 // (LodTerrain), the camera 100 m above the ground near its west end, looking east along it to the
 // far side, 8 km away. BM_HorizonCold8km times everything from nothing: generating and meshing the
-// nodes, uploading them and drawing the first frame (written to $OE_BENCH_SHOT as PNG when set).
-// BM_HorizonFrame8km: the following frames.
+// nodes in the view (as `render --lod` does), uploading them and drawing the first frame (written to
+// $OE_BENCH_SHOT as PNG when set). BM_HorizonFrame8km: the following frames.
 struct Horizon {
   oe::Box bounds = oe::presetBounds("hills", {8192, 512, 8192});
   std::unique_ptr<oe::Generator> gen = oe::makeGenerator("hills", 1, bounds, nullptr);
@@ -321,7 +322,10 @@ void BM_HorizonCold8km(benchmark::State& state) {
   for (auto _ : state) {
     h.renderer->clearChunks();
     h.terrain = std::make_unique<oe::LodTerrain>(h.source, oe::LodSettings{});
-    h.renderer->updateLodNodes(*h.terrain, h.terrain->update(h.eye));
+    oe::Frustum view(h.params.camera.viewProjection());
+    h.renderer->updateLodNodes(*h.terrain, h.terrain->update(h.eye, [&](glm::vec3 lo, glm::vec3 hi) {
+      return view.intersectsBox(lo, hi);
+    }));
     h.renderer->render(h.params, *scene().target);
     h.renderer->waitIdle();
   }

@@ -92,13 +92,14 @@ TEST(LevelSource, CoarseLevelsSampleTheSameSurface) {
   EXPECT_FALSE(ch.get(l.x, l.y, l.z).solid());
 }
 
-TEST(LodSelection, CoversTheWorldOnceWithNeighboursAtMostOneLevelApart) {
+TEST(LodSelection, CoversTheWorldOnceWithTouchingNodesAtMostOneLevelApart) {
   Box b = presetBounds("hills", {4096, 256, 4096});
   std::mt19937 rng(3);
   std::uniform_real_distribution<float> u(-2000.0f, 2000.0f);
   for (int round = 0; round < 20; ++round) {
     glm::vec3 cam(u(rng), 50.0f + float(round) * 20.0f, u(rng));
-    auto nodes = selectLodNodes(b, cam, LodSettings{7, 3.0f});
+    // Near splitting alone leaves neighbours two levels apart at 0.6; balancing must not.
+    auto nodes = selectLodNodes(b, cam, LodSettings{7, round % 2 ? 0.6f : 3.0f});
     // Level of each 32-voxel column, by painting the nodes on a grid.
     IVec3 n = b.size() / kChunkEdge;
     std::vector<int> level(size_t(n.x * n.z), -1);
@@ -117,12 +118,12 @@ TEST(LodSelection, CoversTheWorldOnceWithNeighboursAtMostOneLevelApart) {
       for (int x = 0; x < n.x; ++x) {
         int l = level[size_t(z * n.x + x)];
         ASSERT_GE(l, 0) << "a column no node covers";
-        if (x + 1 < n.x) {
-          ASSERT_LE(std::abs(l - level[size_t(z * n.x + x + 1)]), 1);
-        }
-        if (z + 1 < n.z) {
-          ASSERT_LE(std::abs(l - level[size_t((z + 1) * n.x + x)]), 1);
-        }
+        for (int dz = -1; dz <= 1; ++dz)  // sides and corners
+          for (int dx = -1; dx <= 1; ++dx) {
+            int nx = x + dx, nz = z + dz;
+            if (nx < 0 || nz < 0 || nx >= n.x || nz >= n.z) continue;
+            ASSERT_LE(std::abs(l - level[size_t(nz * n.x + nx)]), 1) << "at column " << x << "," << z;
+          }
       }
     // Full detail around the camera when it is near the ground.
     if (cam.y < 100) {
@@ -187,7 +188,7 @@ TEST(LodTerrain, NoRayPassesThroughASeamBetweenLevels) {
   auto gen = hills(b);
   LevelSource source(gen.get(), b, nullptr);
   glm::vec3 camera(40.0f, 90.0f, -30.0f);
-  LodTerrain terrain(source, LodSettings{4, 3.0f});
+  LodTerrain terrain(source, LodSettings{4, 2.0f});
   auto u = terrain.update(camera);
   std::map<int, int> perLevel;
   for (const LodNode& n : u.added) perLevel[n.level]++;
@@ -198,7 +199,7 @@ TEST(LodTerrain, NoRayPassesThroughASeamBetweenLevels) {
 
   // The same nodes without skirts leave a hole the rays find (one, with the seam samples shared):
   // the check can fail.
-  LodTerrain bare(source, LodSettings{4, 3.0f, false});
+  LodTerrain bare(source, LodSettings{4, 2.0f, false});
   bare.update(camera);
   RayReport open = castRaysAtSeams(bare, b);
   EXPECT_GT(open.backFirst, 0);
@@ -209,7 +210,7 @@ TEST(LodTerrain, MovingTheCameraRemakesOnlyTheNodesThatChange) {
   Box b = presetBounds("hills", {1024, 128, 1024});
   auto gen = hills(b);
   LevelSource source(gen.get(), b, nullptr);
-  LodTerrain terrain(source, LodSettings{4, 3.0f});
+  LodTerrain terrain(source, LodSettings{4, 2.0f});
   auto first = terrain.update({0, 80, 0});
   EXPECT_TRUE(first.removed.empty());
   size_t nodes = terrain.meshes().size();
@@ -220,6 +221,15 @@ TEST(LodTerrain, MovingTheCameraRemakesOnlyTheNodesThatChange) {
   EXPECT_FALSE(moved.added.empty());
   EXPECT_FALSE(moved.removed.empty());
   EXPECT_LT(moved.added.size(), nodes);
+  // A filter (a view frustum) leaves the nodes it does not pass unmade until an update sees them.
+  LodTerrain half(source, LodSettings{4, 2.0f});
+  auto east = half.update({0, 80, 0}, [](glm::vec3 lo, glm::vec3 hi) { return hi.x > 0.0f && lo.x < hi.x; });
+  ASSERT_FALSE(east.added.empty());
+  for (const LodNode& n : east.added) EXPECT_GT(n.minX() + n.width(), 0);
+  auto rest = half.update({0, 80, 0});
+  EXPECT_TRUE(rest.removed.empty());
+  EXPECT_EQ(east.added.size() + rest.added.size(), nodes);
+  EXPECT_EQ(half.meshes().size(), nodes);
   // An edit's box drops the meshes that read it; the next update makes them again.
   terrain.invalidate({{190, 40, -10}, {210, 60, 10}});
   EXPECT_LT(terrain.meshes().size(), nodes);

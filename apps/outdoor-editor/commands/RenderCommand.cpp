@@ -15,6 +15,7 @@
 #include "core/io/SceneGenerator.h"
 #include "core/mesh/LodTerrain.h"
 #include "core/mesh/MarchingCubes.h"
+#include "core/pick/Frustum.h"
 #include "core/scene/DefaultScene.h"
 #include "core/voxel/generators/Generator.h"
 #include "render/RasterChoice.h"
@@ -129,7 +130,10 @@ struct TerrainForRender {
     generator = sceneGenerator(scene.settings, world.bounds(), &err);  // null: all from the world
     source = std::make_unique<LevelSource>(generator.get(), world.bounds(), &world);
     lod = std::make_unique<LodTerrain>(*source, LodSettings{});
-    r.updateLodNodes(*lod, lod->update(fp.camera.position));
+    Frustum view(fp.camera.viewProjection());  // one picture: nothing behind the camera is made
+    r.updateLodNodes(*lod, lod->update(fp.camera.position, [&](glm::vec3 lo, glm::vec3 hi) {
+      return view.intersectsBox(lo, hi);
+    }));
   }
 };
 

@@ -156,7 +156,7 @@ void LodTerrain::meshNode(const LodNode& n, ChunkMesh& out) const {
   if (settings_.skirts) addSkirts(out, planes, 4, kSkirtCells * float(1 << n.level));
 }
 
-LodTerrain::Update LodTerrain::update(glm::vec3 camera) {
+LodTerrain::Update LodTerrain::update(glm::vec3 camera, const BoxFilter& visible) {
   std::vector<LodNode> nodes = selectLodNodes(source_.bounds(), camera, settings_);
   selected_.clear();
   for (const LodNode& n : nodes) selected_.emplace(n, 0);
@@ -171,8 +171,13 @@ LodTerrain::Update LodTerrain::update(glm::vec3 camera) {
       it = meshes_.erase(it);
     }
   }
+  const Box& b = source_.bounds();
+  auto seen = [&](const LodNode& n) {
+    glm::vec3 lo(float(n.minX()), float(b.min.y), float(n.minZ()));
+    return !visible || visible(lo, lo + glm::vec3(float(n.width()), float(b.size().y), float(n.width())));
+  };
   for (const LodNode& n : nodes)
-    if (!meshes_.contains(n)) u.added.push_back(n);
+    if (!meshes_.contains(n) && seen(n)) u.added.push_back(n);
 
   generateMissing(u.added);
   std::vector<ChunkMesh> made(u.added.size());

@@ -6,6 +6,7 @@
 // interpolation, so both meshes cut the side plane along nearly the same curve (the same tunnels
 // and overhangs too); skirts on the four sides then cover the remaining slivers. Level chunks are
 // generated on demand, in parallel, and dropped once no node near the camera reads them.
+#include <functional>
 #include <unordered_map>
 #include <vector>
 
@@ -23,8 +24,12 @@ class LodTerrain {
   struct Update {
     std::vector<LodNode> added, removed;  // meshes made, and meshes dropped
   };
-  // Selects the nodes for a camera and meshes those not meshed yet, in parallel (oneTBB).
-  Update update(glm::vec3 camera);
+  // Whether a node's box (world voxels) can be seen; an empty filter sees everything.
+  using BoxFilter = std::function<bool(glm::vec3 lo, glm::vec3 hi)>;
+  // Selects the nodes for a camera and meshes those not meshed yet that `visible` passes (a view
+  // frustum, for one picture: nodes behind the camera are then never made), in parallel (oneTBB).
+  // A selected node it skips is meshed by the first later update that sees it.
+  Update update(glm::vec3 camera, const BoxFilter& visible = {});
   // Forgets the meshes and level chunks whose samples meet voxelBox (grown by the meshing apron),
   // so the next update remakes them from the source: call it after an edit.
   void invalidate(const Box& voxelBox);

@@ -2,8 +2,8 @@
 // Which level of detail draws which part of the world: a quadtree over (x, z) columns. A node of
 // level k is the column of level k chunks (kChunkEdge samples every 2^k voxels) at (x, z); it is
 // split into its four children of level k - 1 while the camera is nearer to it than
-// detailDistance times its width. With detailDistance above 2 * sqrt(2), neighbouring nodes differ
-// by at most one level, which keeps the seams between them small.
+// detailDistance times its width. Then nodes are split further until every two that touch (along
+// a side or at a corner) differ by at most one level: the seams between levels assume it.
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -28,7 +28,7 @@ struct LodNodeHash {
 
 struct LodSettings {
   int coarsestLevel = 7;        // roots; 0 .. Generator::kMaxLevel
-  float detailDistance = 3.0f;  // split a node nearer than this many of its widths
+  float detailDistance = 2.0f;  // split a node nearer than this many of its widths
   bool skirts = true;           // cover the seams between levels (off only to show they are needed)
 };
 
