@@ -9,6 +9,7 @@
 // (defaults: RendererOptions::forDevice)
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -319,16 +320,27 @@ Horizon& horizon() {
 
 void BM_HorizonCold8km(benchmark::State& state) {
   Horizon& h = horizon();
+  double meshMs = 0, uploadMs = 0, frameMs = 0;
   for (auto _ : state) {
     h.renderer->clearChunks();
     h.terrain = std::make_unique<oe::LodTerrain>(h.source, oe::LodSettings{});
     oe::Frustum view(h.params.camera.viewProjection());
-    h.renderer->updateLodNodes(*h.terrain, h.terrain->update(h.eye, [&](glm::vec3 lo, glm::vec3 hi) {
-      return view.intersectsBox(lo, hi);
-    }));
+    auto t0 = std::chrono::steady_clock::now();
+    auto u = h.terrain->update(h.eye, [&](glm::vec3 lo, glm::vec3 hi) { return view.intersectsBox(lo, hi); });
+    auto t1 = std::chrono::steady_clock::now();
+    h.renderer->updateLodNodes(*h.terrain, u);
+    auto t2 = std::chrono::steady_clock::now();
     h.renderer->render(h.params, *scene().target);
     h.renderer->waitIdle();
+    auto t3 = std::chrono::steady_clock::now();
+    meshMs += std::chrono::duration<double, std::milli>(t1 - t0).count();
+    uploadMs += std::chrono::duration<double, std::milli>(t2 - t1).count();
+    frameMs += std::chrono::duration<double, std::milli>(t3 - t2).count();
   }
+  double runs = double(state.iterations());
+  state.counters["make_ms"] = meshMs / runs;
+  state.counters["upload_ms"] = uploadMs / runs;
+  state.counters["frame_ms"] = frameMs / runs;
   if (const char* path = std::getenv("OE_BENCH_SHOT")) (void)oe::writePng(path, scene().target->readPixels());
   state.counters["triangles_M"] = double(h.renderer->lastFrame().trianglesDrawn) / 1e6;
   state.counters["meshed_M"] = double(h.terrain->triangleCount()) / 1e6;
