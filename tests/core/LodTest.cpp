@@ -3,6 +3,7 @@
 // nodes of several levels has no hole a ray can pass through.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <map>
 #include <random>
 #include <string>
@@ -223,9 +224,19 @@ TEST(LodTerrain, MovingTheCameraRemakesOnlyTheNodesThatChange) {
   EXPECT_LT(moved.added.size(), nodes);
   // A filter (a view frustum) leaves the nodes it does not pass unmade until an update sees them.
   LodTerrain half(source, LodSettings{4, 2.0f});
-  auto east = half.update({0, 80, 0}, [](glm::vec3 lo, glm::vec3 hi) { return hi.x > 0.0f && lo.x < hi.x; });
+  auto east = half.update({0, 80, 0}, [](glm::vec3 lo, glm::vec3) { return lo.x < 40.0f; });
   ASSERT_FALSE(east.added.empty());
-  for (const LodNode& n : east.added) EXPECT_GT(n.minX() + n.width(), 0);
+  for (const LodNode& n : east.added) EXPECT_LT(n.minX(), 40);
+  // Each mesh made is the one made without the filter, seams with unmade neighbours included.
+  LodTerrain all(source, LodSettings{4, 2.0f});
+  all.update({0, 80, 0});
+  for (const auto& [n, m] : half.meshes()) {
+    const ChunkMesh& want = all.meshes().at(n);
+    ASSERT_EQ(m.indices, want.indices) << "node " << n.level << ":" << n.x << "," << n.z;
+    ASSERT_EQ(m.vertices.size(), want.vertices.size());
+    for (size_t i = 0; i < m.vertices.size(); ++i)
+      ASSERT_EQ(m.vertices[i].position, want.vertices[i].position);
+  }
   auto rest = half.update({0, 80, 0});
   EXPECT_TRUE(rest.removed.empty());
   EXPECT_EQ(east.added.size() + rest.added.size(), nodes);
@@ -235,7 +246,14 @@ TEST(LodTerrain, MovingTheCameraRemakesOnlyTheNodesThatChange) {
   EXPECT_LT(terrain.meshes().size(), nodes);
   auto again = terrain.update({200, 80, 0});
   EXPECT_FALSE(again.added.empty());
-  EXPECT_TRUE(again.removed.empty());
+  // The dropped meshes are reported removed (a renderer drops them even if they are not remade).
+  EXPECT_EQ(again.removed.size(), again.added.size());
+  for (const LodNode& n : again.removed)
+    EXPECT_TRUE(std::find(again.added.begin(), again.added.end(), n) != again.added.end());
+  terrain.invalidate({{190, 40, -10}, {210, 60, 10}});
+  auto away = terrain.update({-400, 80, 0});
+  for (const LodNode& n : again.added)
+    EXPECT_TRUE(std::find(away.removed.begin(), away.removed.end(), n) != away.removed.end());
 }
 
 }  // namespace

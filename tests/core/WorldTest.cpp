@@ -100,6 +100,9 @@ TEST(World, ValidatesBounds) {
   // 16384 x 1024 x 16384 is the largest box; of it, at most 2^30 voxels may be generated whole.
   EXPECT_STREQ(validateWorldBounds({{-8192, 0, -8192}, {8192, 1024, 8192}}), "");
   EXPECT_STRNE(validateWorldBounds({{-8192, 0, -8192}, {8192, 1056, 8192}}), "");
+  EXPECT_STRNE(validateWorldBounds({{0, 0, 0}, {32, 1 << 24, 512}}), "");  // tall: per axis too
+  EXPECT_STRNE(validateWorldBounds({{0, 0, 0}, {1 << 24, 512, 32}}), "");  // long
+  EXPECT_STREQ(validateWorldBounds({{0, 0, 0}, {256, 4096, 256}}), "");    // tall heightmaps still open
   EXPECT_STREQ(validateWholeWorld({{-8192, 0, -8192}, {8192, 1024, 8192}}), kTooLargeToHoldWhole);
   EXPECT_STREQ(validateWholeWorld({{0, 0, 0}, {2048, 256, 2048}}), "");
   EXPECT_STRNE(validateWholeWorld({{0, 0, 0}, {33, 32, 32}}), "");

@@ -126,8 +126,12 @@ struct TerrainForRender {
       r.updateChunks(world, *mesh, changed);
       return;
     }
+    // The world's edited flags hold only for the generator that made it: with none (a JSON
+    // import) or another, every voxel comes from the world.
     std::string err;
-    generator = sceneGenerator(scene.settings, world.bounds(), &err);  // null: all from the world
+    World::Origin origin{scene.settings.generator, scene.settings.seed};
+    if (!world.generatedBy().preset.empty() && world.generatedBy() == origin)
+      generator = sceneGenerator(scene.settings, world.bounds(), &err);
     source = std::make_unique<LevelSource>(generator.get(), world.bounds(), &world);
     lod = std::make_unique<LodTerrain>(*source, LodSettings{});
     Frustum view(fp.camera.viewProjection());  // one picture: nothing behind the camera is made

@@ -67,7 +67,7 @@ Status writeTables(sqlite3* db, Scene& scene, Unlisted unlisted, bool inPlace, s
   if (st.ok() && !inPlace && unlisted == Unlisted::Generated) {
     std::string err;
     auto gen = sceneGenerator(scene.settings, scene.world->bounds(), &err);
-    st = gen ? writeProbe(db, generatorProbe(*scene.world, *gen)) : Status{Error{err}};
+    st = gen ? writeProbe(db, generatorProbe(scene.world->bounds(), *gen)) : Status{Error{err}};
   }
   if (st.ok()) st = sealMeta(db);
   return st;
@@ -215,8 +215,7 @@ Result<std::unique_ptr<Generator>> generatorOf(sqlite3* db, int64_t version, Fil
   auto gen = sceneGenerator(meta.settings, meta.bounds, &err);
   if (!gen && needed) return Error{err};
   if (needed) {
-    World box(meta.bounds);  // no voxels: the probe generates its own chunks
-    if (!meta.probeStored || generatorProbe(box, *gen) != meta.generatorProbe)
+    if (!meta.probeStored || generatorProbe(meta.bounds, *gen) != meta.generatorProbe)
       return Error{"this build does not generate the terrain of preset '" + meta.settings.generator +
                    "' as the one that saved the scene did (its generator probe differs)"};
   }

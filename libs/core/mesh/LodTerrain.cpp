@@ -23,9 +23,25 @@ void LodTerrain::addNeededChunks(const LodNode& n, KeySet& keys) const {
     }
 }
 
+// The coarser level's chunks under n's side planes, which a node with a coarser neighbour reads
+// to resample its sides (patchSide), whether or not that neighbour is meshed.
+void LodTerrain::addCoarserChunks(const LodNode& n, KeySet& keys) const {
+  if (seamMask(n) == 0) return;
+  Box cb = source_.levelChunkBox(n.level + 1);
+  const int half = kChunkEdge / 2;  // n spans this many samples of the coarser level
+  for (int z = floorDiv(n.z * half, kChunkEdge); z <= floorDiv((n.z + 1) * half, kChunkEdge); ++z)
+    for (int x = floorDiv(n.x * half, kChunkEdge); x <= floorDiv((n.x + 1) * half, kChunkEdge); ++x) {
+      if (x < cb.min.x || x >= cb.max.x || z < cb.min.z || z >= cb.max.z) continue;
+      for (int y = cb.min.y; y < cb.max.y; ++y) keys.emplace(Key{n.level + 1, {x, y, z}}, 0);
+    }
+}
+
 void LodTerrain::generateMissing(const std::vector<LodNode>& nodes) {
   KeySet needed;
-  for (const LodNode& n : nodes) addNeededChunks(n, needed);
+  for (const LodNode& n : nodes) {
+    addNeededChunks(n, needed);
+    addCoarserChunks(n, needed);
+  }
   std::vector<Key> missing;
   for (const auto& [k, unused] : needed)
     if (!chunks_.contains(k)) missing.push_back(k);
@@ -161,6 +177,8 @@ LodTerrain::Update LodTerrain::update(glm::vec3 camera, const BoxFilter& visible
   selected_.clear();
   for (const LodNode& n : nodes) selected_.emplace(n, 0);
   Update u;
+  u.removed = std::move(dropped_);  // meshes invalidate dropped: whoever draws them must drop them too
+  dropped_.clear();
   // Meshes of nodes no longer selected go, and so do those whose neighbours changed level.
   for (auto it = meshes_.begin(); it != meshes_.end();) {
     if (selected_.contains(it->first) && sides_[it->first] == seamMask(it->first)) {
@@ -191,7 +209,10 @@ LodTerrain::Update LodTerrain::update(glm::vec3 camera, const BoxFilter& visible
 
   // Level chunks no node reads any more go; a node that comes back regenerates them.
   KeySet keep;
-  for (const LodNode& n : nodes) addNeededChunks(n, keep);
+  for (const LodNode& n : nodes) {
+    addNeededChunks(n, keep);
+    addCoarserChunks(n, keep);
+  }
   for (auto it = chunks_.begin(); it != chunks_.end();)
     it = keep.contains(it->first) ? std::next(it) : chunks_.erase(it);
   return u;
@@ -215,6 +236,7 @@ void LodTerrain::invalidate(const Box& voxelBox) {
       ++it;
     } else {
       sides_.erase(it->first);
+      dropped_.push_back(it->first);  // the next update reports it removed
       it = meshes_.erase(it);
     }
   }

@@ -31,7 +31,8 @@ class LodTerrain {
   // A selected node it skips is meshed by the first later update that sees it.
   Update update(glm::vec3 camera, const BoxFilter& visible = {});
   // Forgets the meshes and level chunks whose samples meet voxelBox (grown by the meshing apron),
-  // so the next update remakes them from the source: call it after an edit.
+  // so the next update remakes them from the source (and lists them in removed, also when it does
+  // not remake them): call it after an edit.
   void invalidate(const Box& voxelBox);
 
   using Meshes = std::unordered_map<LodNode, ChunkMesh, LodNodeHash>;
@@ -60,6 +61,7 @@ class LodTerrain {
 
   using ChunkMap = std::unordered_map<Key, Chunk, KeyHash>;
   void addNeededChunks(const LodNode& n, KeySet& keys) const;
+  void addCoarserChunks(const LodNode& n, KeySet& keys) const;
   void generateMissing(const std::vector<LodNode>& nodes);
   void meshNode(const LodNode& n, ChunkMesh& out) const;
   uint8_t coarserCorners(const LodNode& n) const;
@@ -74,6 +76,7 @@ class LodTerrain {
   Meshes meshes_;
   std::unordered_map<LodNode, uint16_t, LodNodeHash> sides_;  // seamMask each mesh was made with
   std::unordered_map<LodNode, char, LodNodeHash> selected_;   // the nodes of the last update
+  std::vector<LodNode> dropped_;                              // by invalidate, not yet reported
   ChunkMap chunks_;
 };
 

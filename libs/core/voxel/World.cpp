@@ -15,8 +15,12 @@ const char* validateWorldBounds(const Box& b) {
       return "world bounds must be multiples of the chunk edge (32)";
     if (b.min[i] < -(1 << 24) || b.max[i] > (1 << 24)) return "world bounds exceed +-16777216 voxels";
   }
-  // In floating point: the product of three sizes of up to 2^25 overflows 64-bit integers.
+  // Each axis too: a very tall world makes every column of levels of detail and of the generator
+  // probe as tall, and a very long one puts vertices where a float no longer holds a fraction.
   IVec3 s = b.size();
+  if (s.x > kMaxWorldWidth || s.z > kMaxWorldWidth) return "world is wider than 16384 voxels (x or z)";
+  if (s.y > kMaxWorldHeight) return "world is taller than 4096 voxels";
+  // In floating point: a product of three sizes may not fit 32 bits.
   if (double(s.x) * double(s.y) * double(s.z) > double(kMaxWorldVoxels))
     return "world has more than 2^38 voxels (16384 x 1024 x 16384)";
   return "";

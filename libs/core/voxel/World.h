@@ -15,8 +15,10 @@ namespace oe {
 // within this distance dirty so that their aprons are re-read.
 inline constexpr int kMaxMeshPadding = 2;
 
-// Largest world box accepted, in voxels (16384 x 1024 x 16384). A World of it holds one small slot
-// per chunk (about 160 MB at this size); its voxels are made where they are needed.
+// Largest world box accepted: x and z at most 16384 voxels, y at most 4096, and at most 2^38
+// voxels in all (16384 x 1024 x 16384). A World of it holds one small slot per chunk (about
+// 160 MB at the largest); its voxels are made where they are needed.
+inline constexpr int kMaxWorldWidth = 16384, kMaxWorldHeight = 4096;
 inline constexpr int64_t kMaxWorldVoxels = int64_t(1) << 38;
 // Largest world that may be generated and held whole (about 2 GiB when every chunk is dense): what
 // the editor, apply, info, export and a full-detail render need today. Larger worlds are written

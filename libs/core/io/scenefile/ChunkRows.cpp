@@ -203,7 +203,7 @@ class RowReader {
     tbb::parallel_for(size_t(0), toCompare_.size(), [&](size_t i) {
       ChunkCoord c = toCompare_[i];
       Chunk made;
-      generateWorldChunk(world_, *how_.compareWith, c, made);
+      generateWorldChunk(world_.bounds(), *how_.compareWith, c, made);
       if (sameVoxels(made, *world_.chunk(c))) world_.markGenerated(c);
     });
   }

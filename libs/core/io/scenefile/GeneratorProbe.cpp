@@ -9,8 +9,8 @@
 
 namespace oe::scenefile {
 
-int64_t generatorProbe(const World& world, const Generator& generator) {
-  const Box& cb = world.chunkBox();
+int64_t generatorProbe(const Box& bounds, const Generator& generator) {
+  const Box cb{bounds.min / kChunkEdge, bounds.max / kChunkEdge};
   IVec3 n = cb.size();
   // The centre column and four around it, every chunk from the bottom of the world to the top.
   const int at[5][2] = {{2, 2}, {1, 1}, {3, 1}, {1, 3}, {3, 3}};
@@ -21,7 +21,7 @@ int64_t generatorProbe(const World& world, const Generator& generator) {
   std::vector<uint64_t> hashes(probe.size());
   tbb::parallel_for(size_t(0), probe.size(), [&](size_t i) {
     Chunk ch;
-    generateWorldChunk(world, generator, probe[i], ch);
+    generateWorldChunk(bounds, generator, probe[i], ch);
     Hasher h;
     h.add(IVec3(probe[i].x, probe[i].y, probe[i].z));
     Voxel v;

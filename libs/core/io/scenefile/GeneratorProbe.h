@@ -14,6 +14,6 @@ class Generator;
 
 namespace oe::scenefile {
 
-int64_t generatorProbe(const World& world, const Generator& generator);
+int64_t generatorProbe(const Box& worldBounds, const Generator& generator);
 
 }  // namespace oe::scenefile

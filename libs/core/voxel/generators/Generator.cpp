@@ -38,8 +38,7 @@ std::unique_ptr<Generator> makeGenerator(std::string_view preset, uint32_t seed,
   return g;
 }
 
-void generateWorldChunk(const World& world, const Generator& generator, ChunkCoord c, Chunk& ch) {
-  const Box& b = world.bounds();
+void generateWorldChunk(const Box& b, const Generator& generator, ChunkCoord c, Chunk& ch) {
   generator.generateChunk(c, ch);
   // The outermost voxel layer on the minimum side of each axis stays air, so the surface closes
   // there as it does beyond the maximum side.
@@ -66,7 +65,7 @@ void generateWorld(World& world, const Generator& generator, Progress* progress,
     if (progressCancelled(progress)) return;  // the caller drops the half-made world
     if (keep && (*keep)[i]) return progressAdvance(progress);
     ChunkCoord c = world.chunkAt(i);
-    generateWorldChunk(world, generator, c, *world.chunk(c));
+    generateWorldChunk(world.bounds(), generator, c, *world.chunk(c));
     world.markGenerated(c);  // distinct bytes per chunk: safe in parallel
     progressAdvance(progress);
   });

@@ -57,7 +57,7 @@ std::unique_ptr<Generator> makeGenerator(std::string_view preset, uint32_t seed,
 void generateWorld(World& world, const Generator& generator, Progress* progress = nullptr,
                    const std::vector<uint8_t>* keep = nullptr);
 
-// One chunk as generateWorld makes it (the minimum faces of the world kept air).
-void generateWorldChunk(const World& world, const Generator& generator, ChunkCoord c, Chunk& out);
+// One chunk as generateWorld makes it for a world with these bounds (its minimum faces kept air).
+void generateWorldChunk(const Box& bounds, const Generator& generator, ChunkCoord c, Chunk& out);
 
 }  // namespace oe
