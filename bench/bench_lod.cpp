@@ -10,6 +10,7 @@
 #include <benchmark/benchmark.h>
 
 #include "BenchUtil.h"
+#include "GroundAt.h"
 #include "core/mesh/LodTerrain.h"
 #include "core/mesh/MarchingCubes.h"
 #include "core/mesh/TerrainMesh.h"
@@ -18,26 +19,13 @@
 namespace oe {
 namespace {
 
-// The height of the ground at a column: the top of the highest solid voxel.
-float groundAt(const Generator& g, const Box& b, int x, int z) {
-  for (int cy = b.max.y / kChunkEdge - 1; cy >= b.min.y / kChunkEdge; --cy) {
-    Chunk ch;
-    ChunkCoord c = chunkOf({x, cy * kChunkEdge, z});
-    g.generateChunk(c, ch);
-    IVec3 l = localOf({x, 0, z});
-    for (int y = kChunkEdge - 1; y >= 0; --y)
-      if (ch.get(l.x, y, l.z).solid()) return float(cy * kChunkEdge + y + 1);
-  }
-  return float(b.min.y);
-}
-
 struct BigWorld {
   Box bounds = presetBounds("hills", {8192, 512, 8192});
   std::unique_ptr<Generator> gen = makeGenerator("hills", 1, bounds, nullptr);
   LevelSource source{gen.get(), bounds, nullptr};
   glm::vec3 camera() const {
     int x = bounds.min.x + 200, z = 0;
-    return {float(x), groundAt(*gen, bounds, x, z) + 100.0f, float(z)};
+    return {float(x), bench::groundAt(*gen, bounds, x, z) + 100.0f, float(z)};
   }
 };
 

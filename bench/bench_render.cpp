@@ -19,6 +19,7 @@
 #include <glm/geometric.hpp>
 
 #include "BenchUtil.h"
+#include "GroundAt.h"
 #include "core/mesh/MarchingCubes.h"
 #include "core/pick/Frustum.h"
 #include "core/scene/GroundProbe.h"
@@ -287,17 +288,6 @@ struct Horizon {
   glm::vec3 eye{0.0f};
 };
 
-float groundAt(const oe::Generator& g, const oe::Box& b, int x, int z) {
-  for (int cy = b.max.y / oe::kChunkEdge - 1; cy >= b.min.y / oe::kChunkEdge; --cy) {
-    oe::Chunk ch;
-    g.generateChunk(oe::chunkOf({x, cy * oe::kChunkEdge, z}), ch);
-    oe::IVec3 l = oe::localOf({x, 0, z});
-    for (int y = oe::kChunkEdge - 1; y >= 0; --y)
-      if (ch.get(l.x, y, l.z).solid()) return float(cy * oe::kChunkEdge + y + 1);
-  }
-  return float(b.min.y);
-}
-
 Horizon& horizon() {
   static Horizon h = [] {
     Horizon hz;
@@ -308,7 +298,7 @@ Horizon& horizon() {
     if (compute) o.msaa = VK_SAMPLE_COUNT_1_BIT;
     hz.renderer = std::make_unique<oe::render::Renderer>(*s.ctx, o);
     int x = hz.bounds.min.x + 200;
-    hz.eye = {float(x), groundAt(*hz.gen, hz.bounds, x, 0) + 100.0f, 0.0f};
+    hz.eye = {float(x), oe::bench::groundAt(*hz.gen, hz.bounds, x, 0) + 100.0f, 0.0f};
     hz.params.camera = oe::Camera::lookAt(hz.eye, hz.eye + glm::vec3(1000.0f, -60.0f, 0.0f), 60.0f,
                                           float(gSize.width) / float(gSize.height));
     hz.params.camera.nearPlane = 1.0f;
