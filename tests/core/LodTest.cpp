@@ -7,6 +7,7 @@
 #include <map>
 #include <random>
 #include <string>
+#include <tuple>
 
 #include "RayGrid.h"
 #include "TerrainSculpt.h"
@@ -160,6 +161,11 @@ RayReport castRaysAtSeams(const LodTerrain& terrain, const Box& b) {
         seamPoints.push_back({p, node.level});
     }
   }
+  // The same sample whatever order the meshes are kept in.
+  std::sort(seamPoints.begin(), seamPoints.end(), [](const auto& a, const auto& c) {
+    return std::tie(a.first.x, a.first.y, a.first.z, a.second) <
+           std::tie(c.first.x, c.first.y, c.first.z, c.second);
+  });
   RayReport r;
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(0.0, 1.0);
@@ -167,6 +173,10 @@ RayReport castRaysAtSeams(const LodTerrain& terrain, const Box& b) {
     auto [p, level] = seamPoints[size_t(u(rng) * double(seamPoints.size())) % seamPoints.size()];
     glm::dvec3 target(p);
     target.y += (u(rng) - 0.5) * 4.0 * double(1 << level);
+    // Off the seam lines by a hundredth of a voxel: a ray along a line where four meshes meet
+    // touches their triangles only on their edges, where the ray test's rounding may miss all.
+    target.x += (u(rng) - 0.5) * 0.02;
+    target.z += (u(rng) - 0.5) * 0.02;
     double a = u(rng) * 6.2831853, down = 0.1 + 1.5 * u(rng);
     glm::dvec3 d = glm::normalize(glm::dvec3(std::cos(a), -down, std::sin(a)));
     double back = (double(b.max.y) - 1.0 - target.y) / -d.y;  // to the eye, high in the air
@@ -241,9 +251,10 @@ TEST(LodTerrain, MovingTheCameraRemakesOnlyTheNodesThatChange) {
   EXPECT_TRUE(rest.removed.empty());
   EXPECT_EQ(east.added.size() + rest.added.size(), nodes);
   EXPECT_EQ(half.meshes().size(), nodes);
-  // An edit's box drops the meshes that read it; the next update makes them again.
+  // An edit's box makes the meshes that read it stale (still drawn); the next update remakes them.
   terrain.invalidate({{190, 40, -10}, {210, 60, 10}});
-  EXPECT_LT(terrain.meshes().size(), nodes);
+  EXPECT_GT(terrain.staleCount(), 0u);
+  EXPECT_LT(terrain.staleCount(), nodes);
   auto again = terrain.update({200, 80, 0});
   EXPECT_FALSE(again.added.empty());
   // The dropped meshes are reported removed (a renderer drops them even if they are not remade).
@@ -254,6 +265,58 @@ TEST(LodTerrain, MovingTheCameraRemakesOnlyTheNodesThatChange) {
   auto away = terrain.update({-400, 80, 0});
   for (const LodNode& n : again.added)
     EXPECT_TRUE(std::find(away.removed.begin(), away.removed.end(), n) != away.removed.end());
+}
+
+// How many drawn nodes hold each column of a grid over the bounds (every 16 voxels).
+std::vector<int> drawnCover(const LodTerrain& t, const Box& b) {
+  std::vector<int> cover;
+  for (int z = b.min.z + 8; z < b.max.z; z += 16)
+    for (int x = b.min.x + 8; x < b.max.x; x += 16) {
+      int k = 0;
+      for (const auto& [n, m] : t.meshes())
+        k += x >= n.minX() && x < n.minX() + n.width() && z >= n.minZ() && z < n.minZ() + n.width();
+      cover.push_back(k);
+    }
+  return cover;
+}
+
+TEST(LodTerrain, StreamingInSlicesNeverLeavesAHoleAndEndsWithTheFullSelection) {
+  Box b = presetBounds("hills", {1024, 128, 1024});
+  auto gen = hills(b);
+  LevelSource source(gen.get(), b, nullptr);
+  LodTerrain whole(source, LodSettings{4, 2.0f}), sliced(source, LodSettings{4, 2.0f});
+  int badColumns = 0;  // columns drawn by no node or by two, over all checked updates
+  auto settle = [&](glm::vec3 cam, bool checkCover) {
+    int updates = 0;
+    do {
+      sliced.update(cam, {}, 0.0);  // one batch per update
+      ++updates;
+      for (int k : drawnCover(sliced, b)) badColumns += checkCover && k != 1;
+    } while (sliced.pendingCount() > 0 && updates < 1000);
+    return updates;
+  };
+  glm::vec3 start(0, 80, 0), end(-350, 80, 300);
+  int first = settle(start, false);
+  EXPECT_GT(first, 2) << "a budget of 0 makes a few nodes per update";
+  whole.update(start);
+  ASSERT_EQ(sliced.meshes().size(), whole.meshes().size());
+  for (const auto& [n, m] : whole.meshes()) {
+    ASSERT_TRUE(sliced.meshes().contains(n));
+    EXPECT_EQ(sliced.meshes().at(n).indices, m.indices);
+  }
+  // Moving, every column stays drawn by exactly one node at every step (no hole, no overlap).
+  for (int step = 1; step <= 4; ++step) settle(start + (end - start) * (float(step) / 4.0f), true);
+  EXPECT_EQ(badColumns, 0);
+  whole.update(end);
+  EXPECT_EQ(sliced.meshes().size(), whole.meshes().size());
+  EXPECT_EQ(sliced.triangleCount(), whole.triangleCount());
+  // An edit: the stale node stays drawn until remade, and then it is.
+  sliced.invalidate({{-360, 40, 290}, {-340, 60, 310}});
+  ASSERT_GT(sliced.staleCount(), 0u);
+  for (int k : drawnCover(sliced, b)) ASSERT_EQ(k, 1);
+  settle(end, true);
+  EXPECT_EQ(badColumns, 0);
+  EXPECT_EQ(sliced.staleCount(), 0u);
 }
 
 }  // namespace

@@ -1,12 +1,16 @@
 #include "core/mesh/LodTerrain.h"
 
 #include <algorithm>
+#include <chrono>
+#include <cmath>
 #include <tuple>
 
 #include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 
 #include "core/mesh/MarchingCubes.h"
 #include "core/mesh/MeshSkirt.h"
+#include "core/voxel/generators/Generator.h"
 
 namespace oe {
 
@@ -172,42 +176,105 @@ void LodTerrain::meshNode(const LodNode& n, ChunkMesh& out) const {
   if (settings_.skirts) addSkirts(out, planes, 4, kSkirtCells * float(1 << n.level));
 }
 
-LodTerrain::Update LodTerrain::update(glm::vec3 camera, const BoxFilter& visible) {
-  std::vector<LodNode> nodes = selectLodNodes(source_.bounds(), camera, settings_);
-  selected_.clear();
-  for (const LodNode& n : nodes) selected_.emplace(n, 0);
+// Whether n's drawn mesh is the one the selection needs now.
+bool LodTerrain::drawnCurrent(const LodNode& n) const {
+  auto it = sides_.find(n);
+  return it != sides_.end() && selected_.contains(n) && it->second == seamMask(n) && !stale_.contains(n);
+}
+
+// The selected, visible nodes with neither a current mesh drawn nor one made, nearest first.
+std::vector<LodNode> LodTerrain::nodesToMake(const std::vector<LodNode>& nodes, glm::vec3 camera,
+                                             const BoxFilter& visible) {
+  // Made meshes the selection no longer wants (a node gone, or other neighbours) go.
+  for (auto it = ready_.begin(); it != ready_.end();)
+    it = selected_.contains(it->first) && it->second.mask == seamMask(it->first) ? std::next(it)
+                                                                                 : ready_.erase(it);
+  const Box& b = source_.bounds();
+  std::vector<std::pair<float, LodNode>> todo;
+  for (const LodNode& n : nodes) {
+    if (drawnCurrent(n) || ready_.contains(n)) continue;
+    glm::vec3 lo(float(n.minX()), float(b.min.y), float(n.minZ()));
+    if (visible && !visible(lo, lo + glm::vec3(float(n.width()), float(b.size().y), float(n.width()))))
+      continue;
+    todo.emplace_back(distanceToNode(n, b, camera), n);
+  }
+  std::sort(todo.begin(), todo.end(), [](const auto& p, const auto& q) {
+    return std::tie(p.first, p.second.level, p.second.z, p.second.x) <
+           std::tie(q.first, q.second.level, q.second.z, q.second.x);
+  });
+  std::vector<LodNode> out;
+  for (const auto& [d, n] : todo) out.push_back(n);
+  return out;
+}
+
+void LodTerrain::make(const std::vector<LodNode>& nodes) {
+  generateMissing(nodes);
+  std::vector<Made> made(nodes.size());
+  tbb::parallel_for(size_t(0), nodes.size(), [&](size_t i) {
+    meshNode(nodes[i], made[i].mesh);
+    made[i].mask = seamMask(nodes[i]);
+  });
+  for (size_t i = 0; i < nodes.size(); ++i) ready_.insert_or_assign(nodes[i], std::move(made[i]));
+}
+
+// Swaps made meshes in for the drawn ones they overlap. The nodes involved (drawn meshes not
+// current, made meshes, unmade nodes) are grouped where their columns overlap (one holds the
+// other); a group is swapped once none of its nodes is unmade, so the ground it covers stays drawn.
+LodTerrain::Update LodTerrain::commit(const std::vector<LodNode>& unmade) {
+  enum : uint8_t { kObsolete = 1, kReady = 2, kUnmade = 4 };
+  std::unordered_map<LodNode, size_t, LodNodeHash> index;
+  std::vector<LodNode> nodes;
+  std::vector<uint8_t> flags;
+  auto add = [&](const LodNode& n, uint8_t f) {
+    auto [it, fresh] = index.emplace(n, nodes.size());
+    if (fresh) nodes.push_back(n), flags.push_back(0);
+    flags[it->second] |= f;
+  };
+  for (const auto& [n, mesh] : meshes_)
+    if (!drawnCurrent(n)) add(n, kObsolete);
+  for (const auto& [n, made] : ready_) add(n, kReady);
+  for (const LodNode& n : unmade) add(n, kUnmade);
+
+  std::vector<size_t> parent(nodes.size());
+  for (size_t i = 0; i < parent.size(); ++i) parent[i] = i;
+  auto root = [&](size_t i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  };
+  for (size_t i = 0; i < nodes.size(); ++i)
+    for (int k = nodes[i].level + 1; k <= Generator::kMaxLevel; ++k) {
+      int shift = k - nodes[i].level;
+      auto it = index.find(LodNode{k, floorDiv(nodes[i].x, 1 << shift), floorDiv(nodes[i].z, 1 << shift)});
+      if (it != index.end()) parent[root(i)] = root(it->second);
+    }
+  std::vector<uint8_t> blocked(nodes.size(), 0);
+  for (size_t i = 0; i < nodes.size(); ++i)
+    if (flags[i] & kUnmade) blocked[root(i)] = 1;
+
   Update u;
-  u.removed = std::move(dropped_);  // meshes invalidate dropped: whoever draws them must drop them too
-  dropped_.clear();
-  // Meshes of nodes no longer selected go, and so do those whose neighbours changed level.
-  for (auto it = meshes_.begin(); it != meshes_.end();) {
-    if (selected_.contains(it->first) && sides_[it->first] == seamMask(it->first)) {
-      ++it;
-    } else {
-      u.removed.push_back(it->first);
-      sides_.erase(it->first);
-      it = meshes_.erase(it);
+  for (size_t i = 0; i < nodes.size(); ++i) {
+    if (blocked[root(i)]) continue;
+    const LodNode& n = nodes[i];
+    if (flags[i] & kObsolete) {
+      meshes_.erase(n);
+      sides_.erase(n);
+      stale_.erase(n);
+      u.removed.push_back(n);
+    }
+    if (flags[i] & kReady) {
+      auto it = ready_.find(n);
+      meshes_.insert_or_assign(n, std::move(it->second.mesh));
+      sides_[n] = it->second.mask;
+      stale_.erase(n);
+      ready_.erase(it);
+      u.added.push_back(n);
     }
   }
-  const Box& b = source_.bounds();
-  auto seen = [&](const LodNode& n) {
-    glm::vec3 lo(float(n.minX()), float(b.min.y), float(n.minZ()));
-    return !visible || visible(lo, lo + glm::vec3(float(n.width()), float(b.size().y), float(n.width())));
-  };
-  for (const LodNode& n : nodes)
-    if (!meshes_.contains(n) && seen(n)) u.added.push_back(n);
+  return u;
+}
 
-  generateMissing(u.added);
-  std::vector<ChunkMesh> made(u.added.size());
-  std::vector<uint16_t> sides(u.added.size());
-  for (size_t i = 0; i < u.added.size(); ++i) sides[i] = seamMask(u.added[i]);
-  tbb::parallel_for(size_t(0), u.added.size(), [&](size_t i) { meshNode(u.added[i], made[i]); });
-  for (size_t i = 0; i < u.added.size(); ++i) {
-    meshes_.emplace(u.added[i], std::move(made[i]));
-    sides_[u.added[i]] = sides[i];
-  }
-
-  // Level chunks no node reads any more go; a node that comes back regenerates them.
+// Level chunks no selected node reads any more go; a node that comes back regenerates them.
+void LodTerrain::dropUnreadChunks(const std::vector<LodNode>& nodes) {
   KeySet keep;
   for (const LodNode& n : nodes) {
     addNeededChunks(n, keep);
@@ -215,6 +282,31 @@ LodTerrain::Update LodTerrain::update(glm::vec3 camera, const BoxFilter& visible
   }
   for (auto it = chunks_.begin(); it != chunks_.end();)
     it = keep.contains(it->first) ? std::next(it) : chunks_.erase(it);
+}
+
+LodTerrain::Update LodTerrain::update(glm::vec3 camera, const BoxFilter& visible, double budgetMs) {
+  auto start = std::chrono::steady_clock::now();
+  std::vector<LodNode> nodes = selectLodNodes(source_.bounds(), camera, settings_);
+  selected_.clear();
+  for (const LodNode& n : nodes) selected_.emplace(n, 0);
+  std::vector<LodNode> todo = nodesToMake(nodes, camera, visible);
+  // Without a budget all at once (the chunk generation shares column work best); with one, in
+  // batches of one node per thread.
+  size_t batch =
+      std::isinf(budgetMs) ? todo.size() : size_t(std::max(2, tbb::this_task_arena::max_concurrency()));
+  size_t done = 0;
+  while (done < todo.size()) {
+    size_t n = std::min(batch, todo.size() - done);
+    make({todo.begin() + ptrdiff_t(done), todo.begin() + ptrdiff_t(done + n)});
+    done += n;
+    if (std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() >=
+        budgetMs)
+      break;
+  }
+  std::vector<LodNode> unmade(todo.begin() + ptrdiff_t(done), todo.end());
+  pending_ = unmade.size();
+  Update u = commit(unmade);
+  if (done > 0 || !u.removed.empty()) dropUnreadChunks(nodes);
   return u;
 }
 
@@ -226,20 +318,17 @@ void LodTerrain::invalidate(const Box& voxelBox) {
     Box b{lo, lo + IVec3(span)};
     it = b.intersect(grown).empty() ? std::next(it) : chunks_.erase(it);
   }
-  for (auto it = meshes_.begin(); it != meshes_.end();) {
-    const LodNode& n = it->first;
-    // A node's mesh reads samples one level chunk beyond its column (the apron).
+  // A node's mesh reads samples one level chunk beyond its column (the apron).
+  auto reads = [&](const LodNode& n) {
     int w = n.width();
     Box b{{n.minX() - w, source_.bounds().min.y - w, n.minZ() - w},
           {n.minX() + 2 * w, source_.bounds().max.y + w, n.minZ() + 2 * w}};
-    if (b.intersect(grown).empty()) {
-      ++it;
-    } else {
-      sides_.erase(it->first);
-      dropped_.push_back(it->first);  // the next update reports it removed
-      it = meshes_.erase(it);
-    }
-  }
+    return !b.intersect(grown).empty();
+  };
+  for (const auto& [n, mesh] : meshes_)
+    if (reads(n)) stale_.emplace(n, 0);
+  for (auto it = ready_.begin(); it != ready_.end();)
+    it = reads(it->first) ? ready_.erase(it) : std::next(it);
 }
 
 size_t LodTerrain::triangleCount() const {

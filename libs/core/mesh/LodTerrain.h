@@ -7,6 +7,7 @@
 // and overhangs too); skirts on the four sides then cover the remaining slivers. Level chunks are
 // generated on demand, in parallel, and dropped once no node near the camera reads them.
 #include <functional>
+#include <limits>
 #include <unordered_map>
 #include <vector>
 
@@ -27,13 +28,23 @@ class LodTerrain {
   // Whether a node's box (world voxels) can be seen; an empty filter sees everything.
   using BoxFilter = std::function<bool(glm::vec3 lo, glm::vec3 hi)>;
   // Selects the nodes for a camera and meshes those not meshed yet that `visible` passes (a view
-  // frustum, for one picture: nodes behind the camera are then never made), in parallel (oneTBB).
-  // A selected node it skips is meshed by the first later update that sees it.
-  Update update(glm::vec3 camera, const BoxFilter& visible = {});
-  // Forgets the meshes and level chunks whose samples meet voxelBox (grown by the meshing apron),
-  // so the next update remakes them from the source (and lists them in removed, also when it does
-  // not remake them): call it after an edit.
+  // frustum, for one picture: nodes behind the camera are then never made), nearest first, in
+  // parallel (oneTBB), until budgetMs has passed (at least one batch is made). A selected node it
+  // skips is meshed by the first later update that sees it.
+  //
+  // What is drawn never has a hole: a made mesh replaces the drawn meshes it overlaps (its parent,
+  // its children, its old self) only once every selected node overlapping them is made too;
+  // until then they stay drawn. Nothing is drawn at first, so the nearest ground appears first.
+  Update update(glm::vec3 camera, const BoxFilter& visible = {},
+                double budgetMs = std::numeric_limits<double>::infinity());
+  // Selected, visible nodes the last update left unmade (0: the view is complete).
+  size_t pendingCount() const { return pending_; }
+  // Forgets the level chunks whose samples meet voxelBox (grown by the meshing apron) and marks
+  // the meshes that read them stale, so the next update remakes them from the source (and lists
+  // them in removed, also when it does not remake them): call it after an edit. A stale mesh stays
+  // drawn until its replacement is made.
   void invalidate(const Box& voxelBox);
+  size_t staleCount() const { return stale_.size(); }
 
   using Meshes = std::unordered_map<LodNode, ChunkMesh, LodNodeHash>;
   const Meshes& meshes() const { return meshes_; }
@@ -60,6 +71,16 @@ class LodTerrain {
   using KeySet = std::unordered_map<Key, char, KeyHash>;
 
   using ChunkMap = std::unordered_map<Key, Chunk, KeyHash>;
+  struct Made {
+    ChunkMesh mesh;
+    uint16_t mask = 0;
+  };
+  std::vector<LodNode> nodesToMake(const std::vector<LodNode>& nodes, glm::vec3 camera,
+                                   const BoxFilter& visible);
+  void make(const std::vector<LodNode>& nodes);
+  bool drawnCurrent(const LodNode& n) const;
+  Update commit(const std::vector<LodNode>& unmade);
+  void dropUnreadChunks(const std::vector<LodNode>& nodes);
   void addNeededChunks(const LodNode& n, KeySet& keys) const;
   void addCoarserChunks(const LodNode& n, KeySet& keys) const;
   void generateMissing(const std::vector<LodNode>& nodes);
@@ -73,10 +94,12 @@ class LodTerrain {
 
   const LevelSource& source_;
   LodSettings settings_;
-  Meshes meshes_;
+  Meshes meshes_;                                             // drawn
   std::unordered_map<LodNode, uint16_t, LodNodeHash> sides_;  // seamMask each mesh was made with
   std::unordered_map<LodNode, char, LodNodeHash> selected_;   // the nodes of the last update
-  std::vector<LodNode> dropped_;                              // by invalidate, not yet reported
+  std::unordered_map<LodNode, char, LodNodeHash> stale_;      // drawn, but an edit changed them
+  std::unordered_map<LodNode, Made, LodNodeHash> ready_;      // made, not drawn yet
+  size_t pending_ = 0;
   ChunkMap chunks_;
 };
 

@@ -15,9 +15,11 @@ struct TerrainHit {
   glm::vec3 normal;    // unit face normal, out of the solid (only front faces are hit, as drawn)
   float distance;      // along the ray
   ChunkCoord chunk;
+  int level = 0;  // the level of detail whose mesh was hit (0: full detail)
 };
 
 // ray.direction must be unit length and finite. Nothing within maxDistance: std::nullopt.
-std::optional<TerrainHit> pickTerrain(const World& world, const TerrainMesh& mesh, const Ray& ray, float maxDistance = 2000.0f);
+std::optional<TerrainHit> pickTerrain(const World& world, const TerrainMesh& mesh, const Ray& ray,
+                                      float maxDistance = 2000.0f);
 
 }  // namespace oe

@@ -5,6 +5,7 @@
 #include <set>
 #include <span>
 
+#include "core/mesh/LodTerrain.h"
 #include "core/mesh/TerrainMesh.h"
 #include "core/scene/InstanceSet.h"
 #include "core/scene/ModelLibrary.h"
@@ -27,6 +28,11 @@ class SceneChangeSink {
   // The instances of `types` changed (added, moved or removed); `library` loads their models.
   virtual void instancesChanged(const InstanceSet& instances, ModelLibrary& library,
                                 const std::set<uint32_t>& types) = 0;
+  // A streamed session's levels of detail made the meshes of update.added and dropped those of
+  // update.removed (SceneSession::stream). Whoever draws only whole worlds may ignore it.
+  virtual void levelsChanged(const LodTerrain& terrain, const LodTerrain::Update& update) {
+    (void)terrain, (void)update;
+  }
 };
 
 }  // namespace oe

@@ -2,24 +2,34 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 
 #include <filesystem>
 
 #include "core/io/SceneFile.h"
+#include "core/io/SceneGenerator.h"
 #include "core/scene/DefaultScene.h"
 #include "core/voxel/generators/Generator.h"
 
 namespace oe {
+namespace {
+// How far a streamed world's picks reach: on what is drawn, and on the field where nothing is.
+constexpr float kStreamedPickDistance = 20000.0f, kStreamedMarchDistance = 4000.0f;
+}  // namespace
 
 SceneSession::SceneSession(Scene scene, std::string path) : scene_(std::move(scene)), path_(std::move(path)) {
-  mesh_ = std::make_unique<TerrainMesh>(*scene_.world);  // meshed by the first remesh()
-  scene_.world->markAllDirty();
   library_ = std::make_unique<ModelLibrary>(scene_.catalog,
                                             ModelLoadContext{std::filesystem::path(path_).parent_path()});
 }
 
 Result<std::unique_ptr<SceneSession>> SceneSession::meshed(std::unique_ptr<SceneSession> s,
                                                            Progress* progress) {
+  if (*validateWholeWorld(s->world().bounds())) {
+    if (Status st = s->startStreaming(); !st) return Error{st.error()};
+    return s;
+  }
+  s->mesh_ = std::make_unique<TerrainMesh>(s->world());
+  s->world().markAllDirty();
   s->meshedNotTaken_ = s->mesh_->update(s->world(), s->mesher_, progress);
   if (progressCancelled(progress)) return Error{kCancelled};
   return s;
@@ -28,14 +38,20 @@ Result<std::unique_ptr<SceneSession>> SceneSession::meshed(std::unique_ptr<Scene
 Result<std::unique_ptr<SceneSession>> SceneSession::create(const std::string& preset, IVec3 size,
                                                            uint32_t seed, Progress* progress) {
   Box b = presetBounds(preset, size);
-  if (const char* why = validateWholeWorld(b); *why) return Error{why};
+  if (const char* why = validateWorldBounds(b); *why) return Error{why};
   std::string err;
   auto gen = makeGenerator(preset, seed, b, &err);
   if (!gen) return Error{err};
   auto world = std::make_unique<World>(b);
-  generateWorld(*world, *gen, progress);
-  if (progressCancelled(progress)) return Error{kCancelled};
-  world->markAllUnsaved();
+  if (*validateWholeWorld(b)) {  // streamed: nothing is made until it is needed
+    for (size_t i = 0; i < world->chunkCount(); ++i) world->markGenerated(world->chunkAt(i));
+    world->setGeneratedBy(gen->origin());
+    world->clearUnsaved();
+  } else {
+    generateWorld(*world, *gen, progress);
+    if (progressCancelled(progress)) return Error{kCancelled};
+    world->markAllUnsaved();
+  }
   return meshed(std::unique_ptr<SceneSession>(new SceneSession(Scene(std::move(world), {preset, seed}), "")),
                 progress);
 }
@@ -49,6 +65,9 @@ Result<std::unique_ptr<SceneSession>> SceneSession::builtInDefault(Progress* pro
 
 Result<std::unique_ptr<SceneSession>> SceneSession::open(const std::string& path, Progress* progress) {
   auto r = loadAnyScene(path, progress);
+  // Too large to generate whole: its stored chunks only, the rest streamed from its generator.
+  if (!r && r.error().ends_with(kTooLargeToHoldWhole))
+    r = loadAnyScene(path, progress, WorldLoad::EditedOnly);
   if (!r) return Error{r.error()};
   return meshed(std::unique_ptr<SceneSession>(new SceneSession(std::move(r.value()), path)), progress);
 }
@@ -181,13 +200,61 @@ auto SceneSession::timed(F&& f) {
 
 Result<SceneSculptResult> SceneSession::sculpt(const BrushStroke& s, std::string label) {
   if (label.empty()) label = strokeLabel(s.operation);
-  return timed([&] { return sculptScene(refs(), s, std::move(label)); });
+  return timed([&] {
+    if (std::isfinite(s.radius)) residentAround(s.centre, s.radius + float(kMaxMeshPadding) + 2.0f);
+    return sculptScene(refs(), s, std::move(label));
+  });
 }
 Result<uint32_t> SceneSession::place(const PlaceParams& p) {
-  return timed([&] { return placeModel(refs(), p); });
+  return timed([&] {
+    residentAround(p.point, 4.0f);
+    return placeModel(refs(), p);
+  });
 }
 Result<size_t> SceneSession::scatterModels(const ScatterParams& p) {
-  return timed([&] { return scatter(refs(), p); });
+  return timed([&] {
+    if (std::isfinite(p.radius)) residentAround(p.centre, p.radius + 4.0f);
+    return scatter(refs(), p);
+  });
+}
+
+Status SceneSession::startStreaming() {
+  std::string err;
+  generator_ = sceneGenerator(scene_.settings, world().bounds(), &err);
+  if (!generator_) return Error{"a world this large is streamed from its generator, and it has none: " + err};
+  world().clearAllDirty();
+  streamed_ =
+      std::make_unique<StreamedTerrain>(world(), *generator_, StreamedTerrain::kDefaultResidentBudget);
+  return {};
+}
+
+void SceneSession::residentAround(glm::vec3 p, float reach) {
+  if (!streamed_ || !std::isfinite(p.x) || !std::isfinite(p.z) || !(reach >= 0.0f)) return;
+  // Bad parameters are refused by the edit itself; an absurd reach is clipped to the world here.
+  const Box& b = world().bounds();
+  auto clampTo = [](float v, int lo, int hi) { return int(std::clamp(v, float(lo), float(hi))); };
+  IVec3 lo(clampTo(std::floor(p.x - reach), b.min.x, b.max.x), b.min.y,
+           clampTo(std::floor(p.z - reach), b.min.z, b.max.z));
+  IVec3 hi(clampTo(std::ceil(p.x + reach) + 1, b.min.x, b.max.x), b.max.y,
+           clampTo(std::ceil(p.z + reach) + 1, b.min.z, b.max.z));
+  if (hi.x > lo.x && hi.z > lo.z) streamed_->makeResident({lo, hi});
+}
+
+void SceneSession::stream(const StreamView& view, SceneChangeSink& sink) {
+  if (!streamed_) return;
+  streamed_->takeEdits();
+  LodTerrain::Update u = streamed_->stream(view);
+  if (!u.added.empty() || !u.removed.empty()) sink.levelsChanged(streamed_->levels(), u);
+}
+
+std::optional<TerrainHit> SceneSession::refine(const TerrainHit& hit, glm::vec3 eye) {
+  if (!streamed_ || hit.level == 0) return hit;
+  glm::vec3 d = hit.position - eye;
+  float len = glm::length(d);
+  if (!(len > 0.0f) || !std::isfinite(len)) return std::nullopt;
+  TerrainHit h = hit;
+  h.distance = len;
+  return streamed_->refine(h, Ray{eye, d / len});
 }
 Result<size_t> SceneSession::erase(const EraseParams& p) {
   return timed([&] { return eraseInstances(refs(), p); });
@@ -221,10 +288,17 @@ void SceneSession::endStroke() {
 }
 
 std::optional<TerrainHit> SceneSession::pickAsDrawn(const Ray& ray) const {
+  if (streamed_) return streamed_->pick(ray, kStreamedPickDistance);
   return pickTerrain(world(), *mesh_, ray);
 }
 
 std::optional<TerrainHit> SceneSession::pick(const Ray& ray) {
+  if (streamed_) {
+    streamed_->takeEdits();
+    if (auto h = streamed_->pick(ray, kStreamedPickDistance))
+      return h->level == 0 ? h : streamed_->refine(*h, ray);
+    return streamed_->march(ray, kStreamedMarchDistance);  // nothing drawn there (yet)
+  }
   std::vector<ChunkCoord> changed = mesh_->update(world(), mesher_);
   meshedNotTaken_.insert(meshedNotTaken_.end(), changed.begin(), changed.end());
   return pickTerrain(world(), *mesh_, ray);
@@ -232,9 +306,13 @@ std::optional<TerrainHit> SceneSession::pick(const Ray& ray) {
 
 PublishedChanges SceneSession::publishChanges(SceneChangeSink& sink, Progress* progress) {
   PublishedChanges out;
-  std::vector<ChunkCoord> chunks = remesh(progress);
-  out.chunks = chunks.size();
-  if (!chunks.empty()) sink.chunksChanged(world(), *mesh_, chunks);
+  if (streamed_) {
+    streamed_->takeEdits();  // the levels follow in stream()
+  } else {
+    std::vector<ChunkCoord> chunks = remesh(progress);
+    out.chunks = chunks.size();
+    if (!chunks.empty()) sink.chunksChanged(world(), *mesh_, chunks);
+  }
   out.types = instances().takeChangedTypes();
   if (!published_)
     for (const Instance& i : instances().all()) out.types.insert(i.type);

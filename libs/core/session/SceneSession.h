@@ -18,6 +18,7 @@
 #include "core/scene/Scene.h"
 #include "core/scene/UndoStack.h"
 #include "core/session/SceneChanges.h"
+#include "core/session/StreamedTerrain.h"
 #include "core/util/Progress.h"
 
 namespace oe {
@@ -59,6 +60,18 @@ class SceneSession {
   Status saveCopy(const std::string& path);
   // Where autosaves go: beside the scene file, or in the config folder for a new scene.
   std::string autosavePath(const std::string& configFolder) const;
+
+  // A world too large to generate whole (validateWholeWorld) is streamed: its chunks are made
+  // where edits need them and it is drawn and picked in levels of detail (stream). Such a session
+  // has no full-detail mesh (mesh() must not be called) and cannot be exported whole.
+  bool streamed() const { return streamed_ != nullptr; }
+  const StreamedTerrain* streamedTerrain() const { return streamed_.get(); }
+  // Streamed sessions: makes the levels' meshes for a view, nearest first, for at most
+  // view.budgetMs, and tells `sink` what changed (levelsChanged). Whole sessions: nothing.
+  void stream(const StreamView& view, SceneChangeSink& sink);
+  // Streamed sessions: a pick that hit a coarse level, moved onto the full-detail surface along
+  // the ray from eye (nullopt: no surface found there). Whole sessions: the hit itself.
+  std::optional<TerrainHit> refine(const TerrainHit& hit, glm::vec3 eye);
 
   const Scene& scene() const { return scene_; }
   World& world() { return *scene_.world; }
@@ -117,9 +130,14 @@ class SceneSession {
   template <class F>
   auto timed(F&& f);
   SceneRefs refs() { return {world(), instances(), scene_.catalog, undo_}; }
+  Status startStreaming();
+  // Streamed sessions: makes the chunks of the columns within `reach` of p (x, z) resident.
+  void residentAround(glm::vec3 p, float reach);
 
   Scene scene_;
-  std::unique_ptr<TerrainMesh> mesh_;
+  std::unique_ptr<TerrainMesh> mesh_;     // whole sessions
+  std::unique_ptr<Generator> generator_;  // streamed sessions
+  std::unique_ptr<StreamedTerrain> streamed_;
   std::unique_ptr<ModelLibrary> library_;
   UndoStack undo_;
   MarchingCubes mesher_;

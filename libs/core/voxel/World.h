@@ -58,6 +58,7 @@ class World {
   // Dirty chunks need remeshing. markDirty marks every chunk whose voxels, or mesh apron, meet box.
   void markDirty(const Box& voxelBox);
   void markAllDirty();
+  void clearAllDirty() { std::fill(dirty_.begin(), dirty_.end(), 0); }
   bool isDirty(ChunkCoord c) const { return containsChunk(c) && dirty_[slot(c)]; }
   void clearDirty(ChunkCoord c);
   std::vector<ChunkCoord> dirtyChunks() const;

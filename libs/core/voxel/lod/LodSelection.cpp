@@ -7,7 +7,6 @@
 #include <glm/common.hpp>
 
 namespace oe {
-namespace {
 
 float distanceToNode(const LodNode& n, const Box& bounds, glm::vec3 p) {
   float w = float(n.width());
@@ -16,6 +15,14 @@ float distanceToNode(const LodNode& n, const Box& bounds, glm::vec3 p) {
   glm::vec3 d = glm::max(glm::max(lo - p, p - hi), glm::vec3(0.0f));
   return std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
 }
+
+bool nodeContains(const LodNode& a, const LodNode& b) {
+  if (a.level < b.level) return false;
+  int shift = a.level - b.level;
+  return floorDiv(b.x, 1 << shift) == a.x && floorDiv(b.z, 1 << shift) == a.z;
+}
+
+namespace {
 
 bool overlaps(const LodNode& n, const Box& bounds) {
   int w = n.width();

@@ -35,5 +35,9 @@ struct LodSettings {
 // The leaves of the quadtree for a camera: disjoint columns covering the bounds' (x, z) extent.
 // Distances are measured in 3D to the node's box over the bounds' height.
 std::vector<LodNode> selectLodNodes(const Box& bounds, glm::vec3 camera, const LodSettings& settings);
+// The distance from p to the node's column over the bounds' height (0 inside it).
+float distanceToNode(const LodNode& n, const Box& bounds, glm::vec3 p);
+// Whether a's column holds b's (a is b or one of its ancestors).
+bool nodeContains(const LodNode& a, const LodNode& b);
 
 }  // namespace oe
