@@ -304,10 +304,24 @@ TEST_F(Cli, AWorldKilometresAcrossIsWrittenAtOnceAndDrawnWithLevelsOfDetail) {
   Result made = run("new " + path("w.oescene") + " --preset hills --size 8192,512,8192");
   ASSERT_EQ(made.code, 0) << made.err;
   EXPECT_LT(fs::file_size(path("w.oescene")), 1024u * 1024u);
-  // Too large to generate whole: refused with the reason, never as a damaged file.
-  Result info = run("info " + path("w.oescene"));
-  expectOneLineError(info, "too many to generate whole");
-  EXPECT_EQ(info.err.find("not a valid"), std::string::npos) << info.err;
+  // Too large to generate whole: streamed, held as its stored chunks (none yet).
+  Result info = run("info --json " + path("w.oescene"));
+  ASSERT_EQ(info.code, 0) << info.err;
+  auto j = nlohmann::json::parse(info.out);
+  EXPECT_TRUE(j["streamed"].get<bool>());
+  EXPECT_EQ(j["stored_chunks"].get<size_t>(), 0u);
+  EXPECT_TRUE(j["triangles"].is_null()) << "no whole mesh is made";
+  // apply edits it anywhere: a stroke 3 km out, picked through a camera pixel looking down.
+  writeText(path("far.json"), R"({"version": 1, "operations": [
+    {"brush": "sphere-full", "operation": "add", "radius": 10, "strength": 1, "pixel": [320, 180],
+     "camera": {"eye": [3000, 500, 3000], "target": [3000, 0, 3001], "fov": 60, "size": [640, 360]}}]})");
+  Result applied =
+      run("apply " + path("w.oescene") + " " + path("far.json") + " --out " + path("w2.oescene"));
+  ASSERT_EQ(applied.code, 0) << applied.err;
+  auto edited = nlohmann::json::parse(run("info --json " + path("w2.oescene")).out);
+  EXPECT_GT(edited["stored_chunks"].get<size_t>(), 0u);
+  EXPECT_LT(edited["stored_chunks"].get<size_t>(), 64u);
+  EXPECT_LT(fs::file_size(path("w2.oescene")), 2u * 1024u * 1024u);
   expectOneLineError(run("new " + path("w.oevox") + " --preset hills --size 8192,512,8192"), "--size");
   expectOneLineError(run("new " + path("x.oescene") + " --preset hills --size 16384,2048,16384"), "2^38");
   // A smaller world past the limit draws quickly: 2048 x 512 x 2048.

@@ -2,6 +2,7 @@
 // selection covers the world once with neighbours at most one level apart, and the mesh made of
 // nodes of several levels has no hole a ray can pass through.
 #include <gtest/gtest.h>
+#include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <map>
@@ -280,7 +281,8 @@ std::vector<int> drawnCover(const LodTerrain& t, const Box& b) {
   return cover;
 }
 
-TEST(LodTerrain, StreamingInSlicesNeverLeavesAHoleAndEndsWithTheFullSelection) {
+// Streams with a budget of one batch per update: called with two threads.
+void streamInSlices() {
   Box b = presetBounds("hills", {1024, 128, 1024});
   auto gen = hills(b);
   LevelSource source(gen.get(), b, nullptr);
@@ -317,6 +319,29 @@ TEST(LodTerrain, StreamingInSlicesNeverLeavesAHoleAndEndsWithTheFullSelection) {
   settle(end, true);
   EXPECT_EQ(badColumns, 0);
   EXPECT_EQ(sliced.staleCount(), 0u);
+
+  // Turning the view (a filter that sees ever less): a column drawn stays drawn, by one node.
+  LodTerrain turning(source, LodSettings{4, 2.0f});
+  std::vector<int> before;
+  for (int step = 0; step < 6; ++step) {
+    float limit = 500.0f - 150.0f * float(step);
+    glm::vec3 cam(-100.0f * float(step), 80.0f, 0.0f);
+    auto seen = [limit](glm::vec3 lo, glm::vec3) { return lo.x < limit; };
+    int updates = 0;
+    do {
+      turning.update(cam, seen, 0.0);
+      std::vector<int> now = drawnCover(turning, b);
+      for (size_t i = 0; i < now.size(); ++i)
+        badColumns += now[i] > 1 || (!before.empty() && before[i] > 0 && now[i] == 0);
+      before = now;
+    } while (turning.pendingCount() > 0 && ++updates < 1000);
+  }
+  EXPECT_EQ(badColumns, 0);
+}
+
+TEST(LodTerrain, StreamingInSlicesNeverLeavesAHoleAndEndsWithTheFullSelection) {
+  tbb::task_arena two(2);  // batches of one node per thread: as many threads as this VM has
+  two.execute([] { streamInSlices(); });
 }
 
 }  // namespace

@@ -337,6 +337,57 @@ TEST_F(EditorE2E, LongOperationsRunWhileTheWindowKeepsDrawing) {
   EXPECT_LT(barPixels(after.value()), 200) << "no progress bar once done";
 }
 
+// A world 8 km across opens at once and streams its levels of detail (the window drawing while
+// they are made); a hill sculpted 4 km from its centre is saved as the few chunks it touched.
+TEST_F(EditorE2E, AWorldKilometresAcrossStreamsAndKeepsAnEditFarOut) {
+  ASSERT_EQ(run("new " + path("large.oescene") + " --preset flat --size 8192,128,8192").code, 0);
+  const float g = 32.5f;  // the flat preset's ground in a world 128 tall
+  glm::vec3 eye(3000, 60, 3040), at(3000, g, 3000), hill(2995, g, 3005);
+  Camera cam = Camera::lookAt(eye, at, 60.0f, float(kW) / float(kH));
+  glm::vec4 c = cam.viewProjection() * glm::vec4(hill, 1.0f);
+  std::string pixel = "[" + std::to_string((c.x / c.w * 0.5f + 0.5f) * kW) + ", " +
+                      std::to_string((c.y / c.w * 0.5f + 0.5f) * kH) + "]";
+  std::string script = "{\"events\": [{\"wait\": 1}, {\"screenshot\": \"" + path("first.png") +
+                       "\"}, {\"waitStreamed\": true}, {\"wait\": 1}, {\"screenshot\": \"" +
+                       path("streamed.png") + "\"}, {\"key\": \"1\"}," + click(pixel) +
+                       "{\"key\": \"s\", \"ctrl\": true}, {\"wait\": 2}, " + "{\"quit\": true}]}";
+  std::ofstream(path("input.json")) << script;
+  auto t0 = std::chrono::steady_clock::now();
+  Exec r =
+      run("edit " + path("large.oescene") + " --validation --raster pipeline --size " + std::to_string(kW) +
+          "x" + std::to_string(kH) + " --camera 3000,60,3040:3000,32.5,3000 --script " + path("input.json"));
+  double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  ASSERT_EQ(r.code, 0) << r.out;
+  std::printf("opened, streamed, sculpted and saved an 8 km world in %.1f s\n", seconds);
+
+  // The nearest ground is drawn from the first frame on, and all of it once streamed: the
+  // picture right of the tools panel is the meadow's green (the view looks down on it).
+  auto greenShare = [&](const std::string& file) {
+    auto im = readPng(path(file.c_str()));
+    if (!im) return -1.0;
+    int green = 0, all = 0;
+    for (int y = 40; y < kH - 40; y += 8)
+      for (int x = 320; x < kW; x += 8, ++all) {
+        const uint8_t* p = &im.value().pixels[(size_t(y) * kW + size_t(x)) * size_t(im.value().channels)];
+        green += p[1] > p[0] + 10 && p[1] > p[2] + 10;
+      }
+    return double(green) / all;
+  };
+  EXPECT_GT(greenShare("first.png"), 0.05);
+  EXPECT_GT(greenShare("streamed.png"), 0.8);
+
+  // Saved: the hill's chunks are stored, nothing else is, and the hill is there.
+  auto scene = loadScene(path("large.oescene"), nullptr, WorldLoad::EditedOnly);
+  ASSERT_TRUE(scene) << scene.error();
+  const World& w = *scene.value().world;
+  EXPECT_GT(w.editedChunkCount(), 0u);
+  EXPECT_LT(w.editedChunkCount(), 40u);
+  auto top = probeGround(w, hill.x, hill.z, g, 0.0f, 100.0f);
+  ASSERT_TRUE(top);
+  EXPECT_GT(top->point.y, g + 1.0f) << "the hill";
+  EXPECT_LT(fs::file_size(path("large.oescene")), 1u << 20);
+}
+
 // Keys come from the settings (here paint mode on P and undo on Ctrl+U), and one drag of many
 // stamps is one undo step.
 TEST_F(EditorE2E, RemappedKeysAndADragUndoneInOneStep) {

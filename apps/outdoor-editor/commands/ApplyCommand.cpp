@@ -339,7 +339,7 @@ void runStep(SceneSession& session, Step& s, std::optional<uint32_t> type, size_
   if (s.usePixel) hitNormal = aimAtPixel(session, s);
   if (s.kind == Step::Kind::Place) {
     glm::vec3 at = s.stroke.centre;
-    auto g = probeGround(session.world(), at.x, at.z, at.y, at.y - 8.0f, at.y + 8.0f);
+    auto g = session.groundNear(at, 8.0f, 8.0f);
     if (!g) throw UserError("there is no ground within 8 m of the point");
     auto r = session.place({*type, g->point, hitNormal.value_or(g->normal), s.view, s.stroke.seed});
     if (!r) throw UserError(r.error());

@@ -23,17 +23,24 @@ Runner addInfoCommand(CLI::App& app) {
   cmd->add_option("SCENE", o->scene, "Scene file (.oevox)")->required();
   cmd->add_flag("--json", o->json, "Print one JSON object instead of text");
   return [o]() {
-    Scene sc = loadSceneOrThrow(o->scene);
+    bool streamed = false;
+    Scene sc = loadSceneAsOpened(o->scene, &streamed);
     World& w = *sc.world;
-    TerrainMesh mesh(w);
-    mesh.update(w, MarchingCubes());
+    // A streamed world is held as its stored chunks: those are what its statistics count, and
+    // its whole mesh is never made (it is drawn in levels of detail).
+    size_t surfaceChunks = 0, triangles = 0, vertices = 0;
+    if (!streamed) {
+      TerrainMesh mesh(w);
+      mesh.update(w, MarchingCubes());
+      for (const ChunkMesh& m : mesh.meshes()) surfaceChunks += m.empty() ? 0 : 1;
+      triangles = mesh.triangleCount(), vertices = mesh.vertexCount();
+    }
     World::Stats st = w.stats();
     StoredChunks kept = storedChunks(sc);
-    size_t surfaceChunks = 0;
-    for (const ChunkMesh& m : mesh.meshes()) surfaceChunks += m.empty() ? 0 : 1;
     IVec3 size = w.bounds().size();
     char hash[17];
     std::snprintf(hash, sizeof hash, "%016" PRIx64, w.contentHash());
+    auto orNull = [&](auto v) { return streamed ? nlohmann::json() : nlohmann::json(v); };
     double bytesPerVoxel = double(st.memoryBytes) / double(w.bounds().volume());
     std::map<std::string, size_t> perType;
     for (const Instance& i : sc.instances.all()) perType[sc.catalog[i.type].name]++;
@@ -51,12 +58,13 @@ Runner addInfoCommand(CLI::App& app) {
           {"generated_chunks", kept.generated},
           {"uniform_chunks", st.uniformChunks},
           {"dense_chunks", st.denseChunks},
-          {"surface_chunks", surfaceChunks},
+          {"streamed", streamed},
+          {"surface_chunks", orNull(surfaceChunks)},
           {"voxel_memory_bytes", st.memoryBytes},
           {"bytes_per_voxel", bytesPerVoxel},
-          {"triangles", mesh.triangleCount()},
-          {"vertices", mesh.vertexCount()},
-          {"voxel_hash", hash},
+          {"triangles", orNull(triangles)},
+          {"vertices", orNull(vertices)},
+          {"voxel_hash", orNull(hash)},
           {"instances", sc.instances.size()},
           {"instances_by_type", perType},
           {"user_model_types", userTypes},
@@ -67,13 +75,21 @@ Runner addInfoCommand(CLI::App& app) {
       std::printf("generator      %s (seed %u)\n", sc.settings.generator.c_str(), sc.settings.seed);
       std::printf("size           %d x %d x %d voxels, from (%d, %d, %d)\n", size.x, size.y, size.z,
                   w.bounds().min.x, w.bounds().min.y, w.bounds().min.z);
-      std::printf("chunks         %zu: %zu uniform, %zu dense, %zu with surface\n", st.chunks,
-                  st.uniformChunks, st.denseChunks, surfaceChunks);
+      if (streamed)
+        std::printf("chunks         %zu, streamed: %zu held (the stored ones), the rest made when needed\n",
+                    st.chunks, kept.stored);
+      else
+        std::printf("chunks         %zu: %zu uniform, %zu dense, %zu with surface\n", st.chunks,
+                    st.uniformChunks, st.denseChunks, surfaceChunks);
       std::printf("saving stores  %zu chunks, %zu left to the preset to generate\n", kept.stored,
                   kept.generated);
       std::printf("voxel memory   %zu bytes (%.3f bytes/voxel)\n", st.memoryBytes, bytesPerVoxel);
-      std::printf("mesh           %zu triangles, %zu vertices\n", mesh.triangleCount(), mesh.vertexCount());
-      std::printf("voxel hash     %s\n", hash);
+      if (streamed) {
+        std::printf("mesh           none whole: the world is drawn in levels of detail\n");
+      } else {
+        std::printf("mesh           %zu triangles, %zu vertices\n", triangles, vertices);
+        std::printf("voxel hash     %s\n", hash);
+      }
       std::printf("models         %zu placed", sc.instances.size());
       for (auto& [name, n] : perType)
         std::printf("%s %zu %s", &name == &perType.begin()->first ? ":" : ",", n, name.c_str());

@@ -39,6 +39,10 @@ void BrushDrag::cut() {
 
 void BrushDrag::stamp(bool invert) {
   if (!editor_.hover || editor_.refuseWhileBusy()) return;
+  if (editor_.hover->level > 0) {  // drawn coarse: the tool acts on the full-detail surface
+    editor_.hover = editor_.doc().refine(*editor_.hover, editor_.camera().camera().position);
+    if (!editor_.hover) return;
+  }
   std::string err =
       applyTool(editor_.doc(), editor_.tool, *editor_.hover, invert, editor_.camera().camera().position);
   if (!err.empty()) editor_.status = err;

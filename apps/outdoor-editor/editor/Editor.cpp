@@ -1,6 +1,11 @@
 #include "editor/Editor.h"
 
+#include <algorithm>
 #include <filesystem>
+
+#include <glm/geometric.hpp>
+
+#include "core/pick/Frustum.h"
 
 namespace oe::editor {
 Editor::Editor(Settings& settings, SceneView& view, std::unique_ptr<Document> doc, EditorHooks hooks)
@@ -20,6 +25,10 @@ void Editor::adopt(std::unique_ptr<Document> d) {
   doc_ = std::move(d);
   hover.reset();
   camera_ = std::make_unique<FlyCamera>(Camera::overview(doc_->world().bounds(), 60.0f, 16.0f / 9.0f));
+  if (doc_->streamed()) {  // kilometres across: the view reaches the far side of the world
+    glm::vec3 size(doc_->world().bounds().size());
+    camera_->camera().farPlane = std::max(camera_->camera().farPlane, 1.5f * glm::length(size));
+  }
   camera_->speed = settings_.cameraSpeed;
   const std::string& path = doc_->path();
   status = path.empty() ? "new scene" : "opened " + path;
@@ -35,6 +44,16 @@ void Editor::adopt(std::unique_ptr<Document> d) {
 void Editor::syncScene() {
   for (uint32_t t : doc_->publishChanges(view_).types)
     if (!doc_->library().model(t)) status = "model not drawn: " + doc_->library().error(t);
+}
+
+void Editor::streamTerrain(float aspect, double budgetMs) {
+  if (!doc_->streamed()) return;
+  Camera cam = camera_->camera();
+  cam.aspect = aspect;
+  Frustum view(cam.viewProjection());
+  StreamView v{cam.position, [&](glm::vec3 lo, glm::vec3 hi) { return view.intersectsBox(lo, hi); },
+               budgetMs};
+  doc_->stream(v, view_);
 }
 
 bool Editor::startTask(std::string title, BackgroundTask::Work work, bool cancellable) {

@@ -56,6 +56,10 @@ class Editor {
   void adopt(std::unique_ptr<Document> doc);
   // Remeshes what edits changed and tells the view (SceneSession::publishChanges).
   void syncScene();
+  // Call every frame: a streamed document makes the levels of detail the camera needs (nearest
+  // first, for at most budgetMs) and tells the view. aspect: the picture's width / height.
+  void streamTerrain(float aspect, double budgetMs = kStreamBudgetMs);
+  static constexpr double kStreamBudgetMs = 20.0;
   bool refuseWhileBusy() { return tasks_.refuse(); }
   // Starts a long operation; a drag it cuts short (say by Ctrl+S) stays one undo step.
   bool startTask(std::string title, BackgroundTask::Work work, bool cancellable = false);

@@ -173,7 +173,11 @@ void App::startEditor() {
   materials = materialPictures(state);
   refreshPaletteImages(state, *gui, *renderer, editor->doc(), materials, false);
   if (!settings.problems.empty()) editor->status = "settings: " + settings.problems.front();
-  if (!options.camera.empty()) editor->camera().camera() = cameraOption(options.camera);
+  if (!options.camera.empty()) {
+    Camera c = cameraOption(options.camera);
+    c.farPlane = editor->camera().camera().farPlane;  // as the document needs (a streamed world's reach)
+    editor->camera().camera() = c;
+  }
   actions.saveAndQuit = [this] {
     if (!editor->saveThenQuit()) state.openSaveAs = true;  // Save As first; quitting is then up to the user
   };
@@ -195,6 +199,10 @@ void App::startScript() {
   handlers.screenshot = [this](const std::string& p) { screenshot->request(p); };
   handlers.quit = [this] { close(); };
   handlers.busy = [this] { return editor->tasks().busy(); };
+  handlers.streaming = [this] {
+    const StreamedTerrain* t = editor->doc().streamedTerrain();
+    return t && !t->complete();
+  };
   handlers.command = [this](const Command& c, const CommandArgs& a) { runCommand(c, *commands, a); };
 }
 
@@ -226,6 +234,8 @@ void App::run() {
     frameMs = 1000.0 * dt;
     last = now;
     if (!guiWantsKeys()) editor->camera().update(input->fly(), script ? 1.0f / 30.0f : dt);
+    VkExtent2D e = target->extent();
+    if (!editor->tasks().busy() && e.height > 0) editor->streamTerrain(float(e.width) / float(e.height));
     if (!drawFrame()) continue;
     screenshot->write(*renderer, target->format());
     if (script && script->finished() && !screenshot->pending()) close();

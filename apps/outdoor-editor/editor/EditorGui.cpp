@@ -237,11 +237,16 @@ void statusBar(GuiFrame& f) {
                                     std::to_string(int(std::lround(f.hover->position.y))) + ", " +
                                     std::to_string(int(std::lround(f.hover->position.z))) + ")"
                               : "-";
+  if (f.hover && f.hover->level > 0) where += " level " + std::to_string(f.hover->level);
   std::string file = f.doc.path().empty() ? "untitled" : fs::path(f.doc.path()).filename().string();
-  ImGui::Text("%s%s | %s | %.1f ms | %zu tris, %zu chunks | %zu models | edit %.1f ms | cursor %s | %s",
+  // A streamed world says how much of the view is still being made.
+  std::string streaming;
+  if (const StreamedTerrain* t = f.doc.streamedTerrain())
+    streaming = t->pending() ? " | streaming " + std::to_string(t->pending()) + " nodes" : " | streamed";
+  ImGui::Text("%s%s | %s | %.1f ms | %zu tris, %zu chunks%s | %zu models | edit %.1f ms | cursor %s | %s",
               file.c_str(), f.doc.modified() ? "*" : "", modeName(f.tool.mode), f.frameMs,
-              f.stats.trianglesDrawn + f.stats.modelTriangles, f.stats.chunksDrawn, f.doc.instances().size(),
-              f.doc.lastEditMilliseconds(), where.c_str(), f.status.c_str());
+              f.stats.trianglesDrawn + f.stats.modelTriangles, f.stats.chunksDrawn, streaming.c_str(),
+              f.doc.instances().size(), f.doc.lastEditMilliseconds(), where.c_str(), f.status.c_str());
   ImGui::End();
 }
 

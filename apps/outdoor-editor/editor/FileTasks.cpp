@@ -103,6 +103,11 @@ void FileTasks::importHeightmap(const std::string& path) {
 }
 
 void FileTasks::exportGltf(const std::string& path) {
+  if (editor_.doc().streamed()) {
+    editor_.status =
+        "this world is streamed (too large to generate whole): exporting it is not supported yet";
+    return;
+  }
   // The form is taken now: the dialog may change it while the task runs.
   auto work = [this, path, instanced = exportInstanced](Progress& p) -> BackgroundTask::Finish {
     GltfOptions o;

@@ -140,6 +140,8 @@ Result<InputScript::Event> InputScript::parseEvent(const json& e) {
     ev.args = std::move(args.value());
   } else if (e.contains("waitTask")) {
     ev.kind = Event::Kind::WaitTask;
+  } else if (e.contains("waitStreamed")) {
+    ev.kind = Event::Kind::WaitStreamed;
   } else if (e.contains("quit")) {
     ev.kind = Event::Kind::Quit;
   } else {
@@ -156,6 +158,7 @@ void InputScript::step(const ScriptHandlers& h) {
   // Events run until one asks for frames to pass; at most one screenshot per frame.
   while (next_ < events_.size()) {
     if (events_[next_].kind == Event::Kind::WaitTask && h.busy && h.busy()) return;
+    if (events_[next_].kind == Event::Kind::WaitStreamed && h.streaming && h.streaming()) return;
     if (run(events_[next_++], h)) return;
   }
 }
@@ -196,6 +199,7 @@ bool InputScript::run(const Event& e, const ScriptHandlers& h) {
       wait_ = 1;  // the task starts drawing its progress next frame
       return true;
     case Event::Kind::WaitTask:
+    case Event::Kind::WaitStreamed:
       return false;
   }
   return false;

@@ -11,7 +11,8 @@
 // "shift" and "alt". "menu" runs a command of the command table (Commands.h) by its id, given what
 // it would otherwise ask for: new (preset, size, seed), open, saveAs, export, importHeightmap and
 // importModel (a path), save, cancelTask (the progress dialog's Cancel), undo, ... "waitTask"
-// waits until the long operation they start has finished.
+// waits until the long operation they start has finished; "waitStreamed" until a streamed world's
+// view is complete.
 #include <functional>
 #include <optional>
 #include <string>
@@ -33,7 +34,8 @@ struct ScriptHandlers {
   std::function<void(const std::string& path)> screenshot;
   std::function<void()> quit;
   std::function<void(const Command&, const CommandArgs&)> command;
-  std::function<bool()> busy;  // a long operation is running
+  std::function<bool()> busy;       // a long operation is running
+  std::function<bool()> streaming;  // a streamed world's view is still being made
 };
 
 class InputScript {
@@ -57,7 +59,8 @@ class InputScript {
       Screenshot,
       Quit,
       Menu,
-      WaitTask
+      WaitTask,
+      WaitStreamed
     } kind;
     double x = 0, y = 0;
     Key key = Key::Unknown;

@@ -24,6 +24,9 @@ class RendererView final : public SceneView {
                         const std::set<uint32_t>& types) override {
     renderer_.updateInstances(instances, library, types);
   }
+  void levelsChanged(const LodTerrain& terrain, const LodTerrain::Update& update) override {
+    renderer_.updateLodNodes(terrain, update);
+  }
   void catalogChanged() override { state_.modelImagesOf = nullptr; }
 
  private:

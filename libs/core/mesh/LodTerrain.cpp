@@ -182,28 +182,47 @@ bool LodTerrain::drawnCurrent(const LodNode& n) const {
   return it != sides_.end() && selected_.contains(n) && it->second == seamMask(n) && !stale_.contains(n);
 }
 
-// The selected, visible nodes with neither a current mesh drawn nor one made, nearest first.
+// The selected nodes with neither a current mesh drawn nor one made: the visible ones nearest
+// first, then those out of view that overlap a drawn mesh about to go (its replacement must be
+// whole before it goes, or turning the view would show the gap).
 std::vector<LodNode> LodTerrain::nodesToMake(const std::vector<LodNode>& nodes, glm::vec3 camera,
                                              const BoxFilter& visible) {
   // Made meshes the selection no longer wants (a node gone, or other neighbours) go.
   for (auto it = ready_.begin(); it != ready_.end();)
     it = selected_.contains(it->first) && it->second.mask == seamMask(it->first) ? std::next(it)
                                                                                  : ready_.erase(it);
+  // The drawn meshes about to go, and every column holding one.
+  std::unordered_map<LodNode, char, LodNodeHash> going, aboveGoing;
+  for (const auto& [n, mesh] : meshes_)
+    if (!drawnCurrent(n)) {
+      going.emplace(n, 0);
+      for (int k = n.level; k <= Generator::kMaxLevel; ++k)
+        aboveGoing.emplace(LodNode{k, floorDiv(n.x, 1 << (k - n.level)), floorDiv(n.z, 1 << (k - n.level))},
+                           0);
+    }
+  auto overlapsGoing = [&](const LodNode& n) {
+    if (aboveGoing.contains(n)) return true;  // n holds a mesh about to go
+    for (int k = n.level + 1; k <= Generator::kMaxLevel; ++k)
+      if (going.contains(LodNode{k, floorDiv(n.x, 1 << (k - n.level)), floorDiv(n.z, 1 << (k - n.level))}))
+        return true;  // a mesh about to go holds n
+    return false;
+  };
   const Box& b = source_.bounds();
-  std::vector<std::pair<float, LodNode>> todo;
+  std::vector<std::tuple<bool, float, LodNode>> todo;  // (out of view, distance, node)
   for (const LodNode& n : nodes) {
     if (drawnCurrent(n) || ready_.contains(n)) continue;
     glm::vec3 lo(float(n.minX()), float(b.min.y), float(n.minZ()));
-    if (visible && !visible(lo, lo + glm::vec3(float(n.width()), float(b.size().y), float(n.width()))))
-      continue;
-    todo.emplace_back(distanceToNode(n, b, camera), n);
+    bool seen =
+        !visible || visible(lo, lo + glm::vec3(float(n.width()), float(b.size().y), float(n.width())));
+    if (seen || overlapsGoing(n)) todo.emplace_back(!seen, distanceToNode(n, b, camera), n);
   }
   std::sort(todo.begin(), todo.end(), [](const auto& p, const auto& q) {
-    return std::tie(p.first, p.second.level, p.second.z, p.second.x) <
-           std::tie(q.first, q.second.level, q.second.z, q.second.x);
+    const LodNode &a = std::get<2>(p), &c = std::get<2>(q);
+    return std::tie(std::get<0>(p), std::get<1>(p), a.level, a.z, a.x) <
+           std::tie(std::get<0>(q), std::get<1>(q), c.level, c.z, c.x);
   });
   std::vector<LodNode> out;
-  for (const auto& [d, n] : todo) out.push_back(n);
+  for (const auto& t : todo) out.push_back(std::get<2>(t));
   return out;
 }
 

@@ -33,11 +33,13 @@ class LodTerrain {
   // skips is meshed by the first later update that sees it.
   //
   // What is drawn never has a hole: a made mesh replaces the drawn meshes it overlaps (its parent,
-  // its children, its old self) only once every selected node overlapping them is made too;
-  // until then they stay drawn. Nothing is drawn at first, so the nearest ground appears first.
+  // its children, its old self) only once every selected node overlapping them is made too (out
+  // of view ones included); until then they stay drawn. Nothing is drawn at first, so the nearest
+  // ground appears first. While a group waits, its seams with swapped neighbours may not match.
   Update update(glm::vec3 camera, const BoxFilter& visible = {},
                 double budgetMs = std::numeric_limits<double>::infinity());
-  // Selected, visible nodes the last update left unmade (0: the view is complete).
+  // Selected nodes the last update left unmade that it would have made: the visible ones, and
+  // those out of view that overlap a drawn mesh about to be replaced (0: the view is complete).
   size_t pendingCount() const { return pending_; }
   // Forgets the level chunks whose samples meet voxelBox (grown by the meshing apron) and marks
   // the meshes that read them stale, so the next update remakes them from the source (and lists

@@ -34,7 +34,7 @@ Status checkType(const SceneRefs& s, uint32_t type) {
 
 Status checkBrush(glm::vec3 centre, float radius) {
   if (!finite(centre)) return Error{"the brush centre must be finite"};
-  if (!(radius > 0.0f && radius <= 512.0f)) return Error{"the brush radius must be in (0, 512]"};
+  if (!(radius > 0.0f && radius <= kMaxScatterRadius)) return Error{"the brush radius must be in (0, 512]"};
   return {};
 }
 

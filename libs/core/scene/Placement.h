@@ -38,6 +38,7 @@ struct ScatterParams {
   uint32_t seed = 1;
 };
 inline constexpr size_t kMaxScatterPerStroke = 1'000'000;
+inline constexpr float kMaxScatterRadius = 512.0f;  // metres
 // Fills the brush disc (on the ground nearest the centre's height, within one radius above or
 // below) with instances by dart throwing: Poisson-disk spacing, no overlapping footprints, the
 // slope, height and material filters. Returns how many were added (0 is not an error).

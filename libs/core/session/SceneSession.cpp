@@ -63,11 +63,19 @@ Result<std::unique_ptr<SceneSession>> SceneSession::builtInDefault(Progress* pro
   return s;
 }
 
-Result<std::unique_ptr<SceneSession>> SceneSession::open(const std::string& path, Progress* progress) {
+namespace {
+// A scene file as a session holds it: whole, or (too large to generate whole) its stored chunks
+// only, the rest streamed from its generator.
+Result<Scene> loadForSession(const std::string& path, Progress* progress) {
   auto r = loadAnyScene(path, progress);
-  // Too large to generate whole: its stored chunks only, the rest streamed from its generator.
   if (!r && r.error().ends_with(kTooLargeToHoldWhole))
     r = loadAnyScene(path, progress, WorldLoad::EditedOnly);
+  return r;
+}
+}  // namespace
+
+Result<std::unique_ptr<SceneSession>> SceneSession::open(const std::string& path, Progress* progress) {
+  auto r = loadForSession(path, progress);
   if (!r) return Error{r.error()};
   return meshed(std::unique_ptr<SceneSession>(new SceneSession(std::move(r.value()), path)), progress);
 }
@@ -97,7 +105,7 @@ bool SceneSession::hasNewerAutosave(const std::string& scenePath) {
 Result<std::unique_ptr<SceneSession>> SceneSession::recover(const std::string& autosave,
                                                             const std::string& scenePath,
                                                             Progress* progress) {
-  auto r = loadAnyScene(autosave, progress);
+  auto r = loadForSession(autosave, progress);
   if (!r) return Error{r.error()};
   return adopt(std::move(r.value()), scenePath, progress);
 }
@@ -201,19 +209,17 @@ auto SceneSession::timed(F&& f) {
 Result<SceneSculptResult> SceneSession::sculpt(const BrushStroke& s, std::string label) {
   if (label.empty()) label = strokeLabel(s.operation);
   return timed([&] {
-    if (std::isfinite(s.radius)) residentAround(s.centre, s.radius + float(kMaxMeshPadding) + 2.0f);
+    // Only a valid stroke makes chunks resident (sculptScene refuses the others, changing nothing).
+    if (validateStroke(s)) residentAround(s.centre, s.radius + float(kMaxMeshPadding) + 2.0f);
     return sculptScene(refs(), s, std::move(label));
   });
 }
 Result<uint32_t> SceneSession::place(const PlaceParams& p) {
-  return timed([&] {
-    residentAround(p.point, 4.0f);
-    return placeModel(refs(), p);
-  });
+  return timed([&] { return placeModel(refs(), p); });
 }
 Result<size_t> SceneSession::scatterModels(const ScatterParams& p) {
   return timed([&] {
-    if (std::isfinite(p.radius)) residentAround(p.centre, p.radius + 4.0f);
+    if (p.radius > 0.0f && p.radius <= kMaxScatterRadius) residentAround(p.centre, p.radius + 4.0f);
     return scatter(refs(), p);
   });
 }
@@ -245,6 +251,12 @@ void SceneSession::stream(const StreamView& view, SceneChangeSink& sink) {
   streamed_->takeEdits();
   LodTerrain::Update u = streamed_->stream(view);
   if (!u.added.empty() || !u.removed.empty()) sink.levelsChanged(streamed_->levels(), u);
+}
+
+std::optional<GroundHit> SceneSession::groundNear(glm::vec3 at, float below, float above) {
+  if (!std::isfinite(below) || !std::isfinite(above) || below < 0.0f || above < 0.0f) return std::nullopt;
+  residentAround(at, 2.0f);
+  return probeGround(world(), at.x, at.z, at.y, at.y - below, at.y + above);
 }
 
 std::optional<TerrainHit> SceneSession::refine(const TerrainHit& hit, glm::vec3 eye) {
@@ -295,8 +307,11 @@ std::optional<TerrainHit> SceneSession::pickAsDrawn(const Ray& ray) const {
 std::optional<TerrainHit> SceneSession::pick(const Ray& ray) {
   if (streamed_) {
     streamed_->takeEdits();
-    if (auto h = streamed_->pick(ray, kStreamedPickDistance))
-      return h->level == 0 ? h : streamed_->refine(*h, ray);
+    // Refined at every level: a full-detail mesh may be stale (an edit not streamed yet).
+    if (auto h = streamed_->pick(ray, kStreamedPickDistance)) {
+      auto r = streamed_->refine(*h, ray);
+      return r ? r : h;
+    }
     return streamed_->march(ray, kStreamedMarchDistance);  // nothing drawn there (yet)
   }
   std::vector<ChunkCoord> changed = mesh_->update(world(), mesher_);

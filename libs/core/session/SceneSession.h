@@ -12,6 +12,7 @@
 #include "core/mesh/MarchingCubes.h"
 #include "core/mesh/TerrainMesh.h"
 #include "core/pick/TerrainPick.h"
+#include "core/scene/GroundProbe.h"
 #include "core/scene/ModelLibrary.h"
 #include "core/scene/Placement.h"
 #include "core/scene/Resnap.h"
@@ -72,6 +73,9 @@ class SceneSession {
   // Streamed sessions: a pick that hit a coarse level, moved onto the full-detail surface along
   // the ray from eye (nullopt: no surface found there). Whole sessions: the hit itself.
   std::optional<TerrainHit> refine(const TerrainHit& hit, glm::vec3 eye);
+  // The ground in the column of `at`, between `below` under and `above` over it (probeGround), with
+  // a streamed world's chunks there made first.
+  std::optional<GroundHit> groundNear(glm::vec3 at, float below, float above);
 
   const Scene& scene() const { return scene_; }
   World& world() { return *scene_.world; }

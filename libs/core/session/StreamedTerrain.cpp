@@ -15,7 +15,8 @@ StreamedTerrain::StreamedTerrain(World& world, const Generator& generator, size_
       budgetChunks_(std::max<size_t>(64, residentBudgetBytes / (2 * size_t(kChunkVoxels)))),
       source_(&generator, world.bounds(), &world),
       lod_(std::make_unique<LodTerrain>(source_, lod)),
-      resident_(world.chunkCount(), 0) {
+      resident_(world.chunkCount(), 0),
+      lastUse_(world.chunkCount(), 0) {
   for (size_t i = 0; i < world.chunkCount(); ++i)
     if (world.isEdited(world.chunkAt(i))) resident_[i] = 2;
 }
@@ -31,31 +32,37 @@ void StreamedTerrain::makeResident(const Box& voxelBox) {
            {std::min(hi.x + 1, cb.max.x), cb.max.y, std::min(hi.z + 1, cb.max.z)}};
   if (keep.empty()) return;
   std::vector<ChunkCoord> missing;
+  ++clock_;
   for (int z = keep.min.z; z < keep.max.z; ++z)
     for (int x = keep.min.x; x < keep.max.x; ++x)
-      for (int y = keep.min.y; y < keep.max.y; ++y)
-        if (ChunkCoord c{x, y, z}; !isResident(c)) missing.push_back(c);
+      for (int y = keep.min.y; y < keep.max.y; ++y) {
+        ChunkCoord c{x, y, z};
+        lastUse_[world_.chunkIndex(c)] = clock_;  // used now: the last to go
+        if (!isResident(c)) missing.push_back(c);
+      }
   tbb::parallel_for(size_t(0), missing.size(), [&](size_t i) {
     generateWorldChunk(world_.bounds(), generator_, missing[i], *world_.chunk(missing[i]));
   });
   for (ChunkCoord c : missing) {
     resident_[world_.chunkIndex(c)] = 1;
-    order_.push_back(c);
+    order_.push_back({c, clock_});
   }
   evictBeyondBudget(keep);
 }
 
-// Unedited chunks made here go, oldest first, until the budget holds; edited ones stay (the scene
-// file may not hold them yet), and so do those in keepChunks (the edit about to run reads them).
+// Unedited chunks made here go, least recently used first, until the budget holds; edited ones
+// stay (the scene file may not hold them yet), and so do those in keepChunks (the edit about to
+// run reads them).
 void StreamedTerrain::evictBeyondBudget(const Box& keepChunks) {
   for (size_t tries = order_.size(); order_.size() > budgetChunks_ && tries > 0; --tries) {
-    ChunkCoord c = order_.front();
+    auto [c, stamp] = order_.front();
     order_.pop_front();
-    uint8_t& r = resident_[world_.chunkIndex(c)];
+    size_t i = world_.chunkIndex(c);
+    uint8_t& r = resident_[i];
     if (world_.isEdited(c)) {
       r = 2;
-    } else if (keepChunks.contains({c.x, c.y, c.z})) {
-      order_.push_back(c);
+    } else if (keepChunks.contains({c.x, c.y, c.z}) || lastUse_[i] != stamp) {
+      order_.push_back({c, lastUse_[i]});  // used since it was queued: back in line
     } else {
       world_.chunk(c)->fill(kAirVoxel);  // frees its voxels; as a file load leaves it
       r = 0;
@@ -64,6 +71,8 @@ void StreamedTerrain::evictBeyondBudget(const Box& keepChunks) {
 }
 
 void StreamedTerrain::takeEdits() {
+  if (world_.dirtyStamp() == seenDirty_) return;  // every frame: no scan of all chunks
+  seenDirty_ = world_.dirtyStamp();
   for (ChunkCoord c : world_.dirtyChunks()) {
     lod_->invalidate({c.origin(), c.origin() + IVec3(kChunkEdge)});
     world_.clearDirty(c);
@@ -72,9 +81,11 @@ void StreamedTerrain::takeEdits() {
 
 LodTerrain::Update StreamedTerrain::stream(const StreamView& view) {
   LodTerrain::Update u = lod_->update(view.eye, view.visible, view.budgetMs);
+  streamed_ = true;
   for (const LodNode& n : u.removed) bounds_.erase(n);
   for (const LodNode& n : u.added) {
     const ChunkMesh& m = lod_->meshes().at(n);
+    if (m.empty()) continue;  // nothing to pick
     Bounds b{glm::vec3(1e30f), glm::vec3(-1e30f)};
     for (const MeshVertex& v : m.vertices)
       b.lo = glm::min(b.lo, v.position), b.hi = glm::max(b.hi, v.position);
@@ -148,14 +159,10 @@ float StreamedTerrain::densityAt(glm::vec3 p) const {
 }
 
 std::optional<TerrainHit> StreamedTerrain::refine(const TerrainHit& hit, const Ray& ray) {
-  if (hit.level == 0) return hit;
-  // A level k surface lies within about a cell (2^k voxels) of the full-detail one.
+  // A level k surface lies within about a cell (2^k voxels) of the full-detail one; a level 0
+  // mesh within a few voxels (it may be stale: an edit not streamed yet).
   float reach = float(2 << hit.level) + 2.0f;
-  float t0 = std::max(0.0f, hit.distance - reach), t1 = hit.distance + reach;
-  glm::vec3 a = ray.origin + ray.direction * t0, b = ray.origin + ray.direction * t1;
-  IVec3 lo(glm::floor(glm::min(a, b)) - 2.0f), hi(glm::ceil(glm::max(a, b)) + 3.0f);
-  makeResident({lo, hi});
-  return firstCrossing(ray, t0, t1, 0.25f);
+  return search(ray, std::max(0.0f, hit.distance - reach), hit.distance + reach, 0.25f);
 }
 
 std::optional<TerrainHit> StreamedTerrain::firstCrossing(const Ray& ray, float t0, float t1, float step) {
@@ -178,15 +185,19 @@ std::optional<TerrainHit> StreamedTerrain::firstCrossing(const Ray& ray, float t
 }
 
 std::optional<TerrainHit> StreamedTerrain::march(const Ray& ray, float maxDistance) {
-  // Column by column: each segment's columns are made resident before it is searched.
+  return search(ray, 0.0f, maxDistance, 0.5f);
+}
+
+// Segment by segment, so that only the columns the ray passes are made resident.
+std::optional<TerrainHit> StreamedTerrain::search(const Ray& ray, float t0, float t1, float step) {
   const float segment = float(kChunkEdge);
-  for (float t0 = 0.0f; t0 < maxDistance; t0 += segment) {
-    float t1 = std::min(maxDistance, t0 + segment);
-    glm::vec3 a = ray.origin + ray.direction * t0, b = ray.origin + ray.direction * t1;
-    Box span{IVec3(glm::floor(glm::min(a, b))) - IVec3(1), IVec3(glm::ceil(glm::max(a, b))) + IVec3(2)};
+  for (float s0 = t0; s0 < t1; s0 += segment) {
+    float s1 = std::min(t1, s0 + segment);
+    glm::vec3 a = ray.origin + ray.direction * s0, b = ray.origin + ray.direction * s1;
+    Box span{IVec3(glm::floor(glm::min(a, b))) - IVec3(2), IVec3(glm::ceil(glm::max(a, b))) + IVec3(3)};
     if (span.intersect(world_.bounds()).empty()) continue;
     makeResident(span);
-    if (auto h = firstCrossing(ray, t0, t1 + 0.5f, 0.5f)) return h;
+    if (auto h = firstCrossing(ray, s0, s1 + step, step)) return h;
   }
   return std::nullopt;
 }

@@ -31,9 +31,11 @@ class StreamedTerrain {
   // world: loaded with WorldLoad::EditedOnly (or new), generatedBy set; it and generator outlive
   // this. residentBudgetBytes: the most memory the unedited chunks made for edits may take.
   StreamedTerrain(World& world, const Generator& generator, size_t residentBudgetBytes, LodSettings lod = {});
+  StreamedTerrain(const StreamedTerrain&) = delete;  // the levels refer to source_
+  StreamedTerrain& operator=(const StreamedTerrain&) = delete;
 
   // Makes every chunk of the columns meeting box resident: the generator's voxels where the world
-  // holds none. Evicts the oldest unedited resident chunks outside box beyond the budget.
+  // holds none. Evicts the least recently used unedited chunks outside box beyond the budget.
   void makeResident(const Box& voxelBox);
   bool isResident(ChunkCoord c) const;
   size_t residentCount() const { return order_.size(); }
@@ -44,6 +46,11 @@ class StreamedTerrain {
   LodTerrain::Update stream(const StreamView& view);
   const LodTerrain& levels() const { return *lod_; }
   size_t pending() const { return lod_->pendingCount(); }
+  // The last view streamed is drawn whole and up to date (false before the first, and while an
+  // edit is not drawn yet).
+  bool complete() const {
+    return streamed_ && pending() == 0 && lod_->staleCount() == 0 && world_.dirtyStamp() == seenDirty_;
+  }
 
   // The first drawn triangle facing the ray (level in the hit: which level drew it).
   std::optional<TerrainHit> pick(const Ray& ray, float maxDistance) const;
@@ -58,6 +65,7 @@ class StreamedTerrain {
   void evictBeyondBudget(const Box& keepChunks);
   float densityAt(glm::vec3 p) const;
   std::optional<TerrainHit> firstCrossing(const Ray& ray, float t0, float t1, float step);
+  std::optional<TerrainHit> search(const Ray& ray, float t0, float t1, float step);
 
   World& world_;
   const Generator& generator_;
@@ -65,11 +73,19 @@ class StreamedTerrain {
   LevelSource source_;
   std::unique_ptr<LodTerrain> lod_;
   std::vector<uint8_t> resident_;  // per world chunk: 1 made here, 2 edited (never evicted)
-  std::deque<ChunkCoord> order_;   // chunks made here, oldest first
+  std::vector<uint32_t> lastUse_;  // per world chunk: the clock when last made resident or used
+  struct Queued {
+    ChunkCoord c;
+    uint32_t stamp;  // lastUse_ when queued
+  };
+  std::deque<Queued> order_;  // chunks made here, least recently used first
+  uint32_t clock_ = 0;
   struct Bounds {
     glm::vec3 lo, hi;
   };
   std::unordered_map<LodNode, Bounds, LodNodeHash> bounds_;  // of each drawn mesh
+  bool streamed_ = false;
+  uint64_t seenDirty_ = ~uint64_t(0);  // the world's dirtyStamp when edits were last taken
 };
 
 }  // namespace oe

@@ -158,10 +158,12 @@ void World::markDirty(const Box& voxelBox) {
   for (int cz = c0.z; cz <= c1.z; ++cz)
     for (int cy = c0.y; cy <= c1.y; ++cy)
       for (int cx = c0.x; cx <= c1.x; ++cx) dirty_[slot({cx, cy, cz})] = 1;
+  ++dirtyStamp_;
 }
 
 void World::markAllDirty() {
   std::fill(dirty_.begin(), dirty_.end(), 1);
+  ++dirtyStamp_;
 }
 
 void World::clearDirty(ChunkCoord c) {

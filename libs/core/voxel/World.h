@@ -59,6 +59,8 @@ class World {
   void markDirty(const Box& voxelBox);
   void markAllDirty();
   void clearAllDirty() { std::fill(dirty_.begin(), dirty_.end(), 0); }
+  // Changes whenever chunks are marked dirty: a reader that saw it unchanged need not scan them.
+  uint64_t dirtyStamp() const { return dirtyStamp_; }
   bool isDirty(ChunkCoord c) const { return containsChunk(c) && dirty_[slot(c)]; }
   void clearDirty(ChunkCoord c);
   std::vector<ChunkCoord> dirtyChunks() const;
@@ -119,6 +121,7 @@ class World {
   std::vector<uint8_t> unsaved_;
   std::vector<uint8_t> edited_;
   Origin origin_;
+  uint64_t dirtyStamp_ = 0;
 };
 
 // Checks user-supplied world bounds; returns an empty string if valid, else the reason.
