@@ -24,3 +24,6 @@ target_link_libraries(bench_scenefile PRIVATE oe_core oe_warnings benchmark::ben
 
 add_executable(bench_lod bench_lod.cpp)
 target_link_libraries(bench_lod PRIVATE oe_core oe_warnings benchmark::benchmark)
+
+add_executable(bench_stream bench_stream.cpp)
+target_link_libraries(bench_stream PRIVATE oe_core oe_render oe_warnings)

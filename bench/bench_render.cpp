@@ -288,6 +288,14 @@ struct Horizon {
   glm::vec3 eye{0.0f};
 };
 
+// The levels' settings: the defaults, with --full-detail METRES level 0 out to that distance.
+float gFullDetail = 0.0f;
+oe::LodSettings horizonLod() {
+  oe::LodSettings s;
+  s.fullDetailDistance = gFullDetail;
+  return s;
+}
+
 Horizon& horizon() {
   static Horizon h = [] {
     Horizon hz;
@@ -313,7 +321,7 @@ void BM_HorizonCold8km(benchmark::State& state) {
   double meshMs = 0, uploadMs = 0, frameMs = 0;
   for (auto _ : state) {
     h.renderer->clearChunks();
-    h.terrain = std::make_unique<oe::LodTerrain>(h.source, oe::LodSettings{});
+    h.terrain = std::make_unique<oe::LodTerrain>(h.source, horizonLod());
     oe::Frustum view(h.params.camera.viewProjection());
     auto t0 = std::chrono::steady_clock::now();
     auto u = h.terrain->update(h.eye, [&](glm::vec3 lo, glm::vec3 hi) { return view.intersectsBox(lo, hi); });
@@ -341,7 +349,7 @@ BENCHMARK(BM_HorizonCold8km)->Iterations(2)->Unit(benchmark::kMillisecond)->UseR
 void BM_HorizonFrame8km(benchmark::State& state) {
   Horizon& h = horizon();
   if (!h.terrain) {
-    h.terrain = std::make_unique<oe::LodTerrain>(h.source, oe::LodSettings{});
+    h.terrain = std::make_unique<oe::LodTerrain>(h.source, horizonLod());
     h.renderer->updateLodNodes(*h.terrain, h.terrain->update(h.eye));
   }
   for (int i = 0; i < 3; ++i) h.renderer->render(h.params, *scene().target);
@@ -383,6 +391,7 @@ int main(int argc, char** argv) {
   if (const char* v = takeOption(argc, argv, "--smooth")) gSmooth = std::atoi(v);
   if (const char* v = takeOption(argc, argv, "--shade")) gShade = std::strcmp(v, "resolve") == 0 ? 1 : 0;
   if (const char* v = takeOption(argc, argv, "--cheap")) gCheap = std::atoi(v);
+  if (const char* v = takeOption(argc, argv, "--full-detail")) gFullDetail = float(std::atof(v));
   gPhases = takeOption(argc, argv, "--phases");
   benchmark::Initialize(&argc, argv);
   oe::bench::RecordingReporter reporter;

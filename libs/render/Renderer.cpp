@@ -123,7 +123,13 @@ void Renderer::updateLodNodes(const LodTerrain& terrain, const LodTerrain::Updat
   for (const LodNode& n : u.removed) items.push_back({{n.x, n.level, n.z}, nullptr});
   if (items.empty()) return;
   terrain_.upload(items, latestRetired());
-  shadowDirty_ = skyDirty_ = true;
+  // The depth maps cover all the terrain, so drawing them costs as much as the frame. Swapping a
+  // node's level changes little of them: they are redrawn at once for edits and when the view is
+  // complete, and otherwise (streaming on) at most every kLodMapsInterval.
+  if (u.edited > 0 || u.complete)
+    shadowDirty_ = skyDirty_ = true, lodMapsStale_ = false;
+  else
+    lodMapsStale_ = true;
 }
 
 void Renderer::clearChunks() {
@@ -176,13 +182,18 @@ void Renderer::streamInstances(Frame& f) {
 Renderer::FramePlan Renderer::planFrame(const FrameParams& p, VkExtent2D e, Frame& f) {
   FramePlan plan;
   plan.sun = sunDirection(p.sunAzimuthDegrees, p.sunElevationDegrees);
+  if (lodMapsStale_ && std::chrono::steady_clock::now() - mapsDrawn_ > kLodMapsInterval)
+    shadowDirty_ = skyDirty_ = true, lodMapsStale_ = false;
   plan.renderShadow = p.shadows && (shadowDirty_ || glm::length(plan.sun - shadowSun_) > 1e-5f);
   Camera cam = p.camera;
   cam.aspect = float(e.width) / float(e.height);
   lastEye_ = plan.eye = cam.position;
   hasEye_ = true;
-  plan.lightViewProj = DepthMaps::lightMatrix(terrain_, plan.sun);
-  plan.skyViewProj = DepthMaps::skyMatrix(terrain_);
+  // The maps are sampled with the matrices they were drawn with.
+  if (plan.renderShadow) shadowMatrix_ = DepthMaps::lightMatrix(terrain_, plan.sun);
+  if (skyDirty_) skyMatrix_ = DepthMaps::skyMatrix(terrain_);
+  plan.lightViewProj = shadowMatrix_;
+  plan.skyViewProj = skyMatrix_;
   FrameUniforms u = makeFrameUniforms(p, cam, plan.sun, plan.lightViewProj, plan.skyViewProj,
                                       opt_.shadowMapSize, materials_.averages);
   std::memcpy(f.uniforms.mapped, &u, sizeof u);
@@ -197,6 +208,7 @@ Renderer::FramePlan Renderer::planFrame(const FrameParams& p, VkExtent2D e, Fram
 
 void Renderer::recordDepthMaps(Frame& f, const FramePlan& plan) {
   if (!plan.renderShadow && !skyDirty_) return;
+  mapsDrawn_ = std::chrono::steady_clock::now();
   // Both frames in flight sample these maps: wait for the other one before overwriting them.
   waitForFrame(frames_[frameIndex_ ^ 1]);
   allChunks(terrain_, mapChunks_);

@@ -5,6 +5,7 @@
 // shadow and sky maps, and hands the view to one of two backends (RasterBackend.h): the graphics
 // pipeline or the compute rasteriser.
 #include <array>
+#include <chrono>
 #include <functional>
 #include <memory>
 #include <set>
@@ -136,6 +137,11 @@ class Renderer {
   std::vector<ChunkDraw> viewChunks_, mapChunks_;  // reused every frame
   bool shadowDirty_ = true;
   bool skyDirty_ = true;
+  // Levels of detail swapped since the depth maps were drawn (see updateLodNodes).
+  bool lodMapsStale_ = false;
+  std::chrono::steady_clock::time_point mapsDrawn_{};
+  static constexpr std::chrono::seconds kLodMapsInterval{15};
+  glm::mat4 shadowMatrix_{1.0f}, skyMatrix_{1.0f};  // the depth maps were drawn with these
   glm::vec3 shadowSun_{0.0f};
   FrameStats stats_;
   glm::vec3 lastEye_{0.0f};  // where the last frame was seen from: uploads near it skip LODs

@@ -95,6 +95,21 @@ TEST(LevelSource, CoarseLevelsSampleTheSameSurface) {
   EXPECT_FALSE(ch.get(l.x, l.y, l.z).solid());
 }
 
+TEST(LodSelection, FullDetailReachesItsDistance) {
+  Box b = presetBounds("hills", {4096, 256, 4096});
+  glm::vec3 cam(100.0f, 150.0f, -50.0f);
+  LodSettings s;
+  s.fullDetailDistance = 300.0f;
+  size_t plain = selectLodNodes(b, cam, LodSettings{}).size(), full = 0;
+  for (const LodNode& n : selectLodNodes(b, cam, s)) {
+    ++full;
+    if (distanceToNode(n, b, cam) < 300.0f) {
+      EXPECT_EQ(n.level, 0) << n.minX() << "," << n.minZ();
+    }
+  }
+  EXPECT_GT(full, plain);
+}
+
 TEST(LodSelection, CoversTheWorldOnceWithTouchingNodesAtMostOneLevelApart) {
   Box b = presetBounds("hills", {4096, 256, 4096});
   std::mt19937 rng(3);

@@ -24,6 +24,7 @@ void Editor::adopt(std::unique_ptr<Document> d) {
   view_.sceneReplaced();
   doc_ = std::move(d);
   hover.reset();
+  streamedFrom_.reset();
   camera_ = std::make_unique<FlyCamera>(Camera::overview(doc_->world().bounds(), 60.0f, 16.0f / 9.0f));
   if (doc_->streamed()) {  // kilometres across: the view reaches the far side of the world
     glm::vec3 size(doc_->world().bounds().size());
@@ -46,10 +47,14 @@ void Editor::syncScene() {
     if (!doc_->library().model(t)) status = "model not drawn: " + doc_->library().error(t);
 }
 
-void Editor::streamTerrain(float aspect, double budgetMs) {
+void Editor::streamTerrain(float aspect) {
   if (!doc_->streamed()) return;
   Camera cam = camera_->camera();
   cam.aspect = aspect;
+  bool still = streamedFrom_ && streamedFrom_->position == cam.position && streamedFrom_->yaw == cam.yaw &&
+               streamedFrom_->pitch == cam.pitch && streamedFrom_->aspect == cam.aspect;
+  streamedFrom_ = cam;
+  double budgetMs = still ? kStillStreamBudgetMs : kStreamBudgetMs;
   Frustum view(cam.viewProjection());
   StreamView v{cam.position, [&](glm::vec3 lo, glm::vec3 hi) { return view.intersectsBox(lo, hi); },
                budgetMs};

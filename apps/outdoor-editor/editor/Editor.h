@@ -57,9 +57,11 @@ class Editor {
   // Remeshes what edits changed and tells the view (SceneSession::publishChanges).
   void syncScene();
   // Call every frame: a streamed document makes the levels of detail the camera needs (nearest
-  // first, for at most budgetMs) and tells the view. aspect: the picture's width / height.
-  void streamTerrain(float aspect, double budgetMs = kStreamBudgetMs);
-  static constexpr double kStreamBudgetMs = 20.0;
+  // first) and tells the view. aspect: the picture's width / height. It spends at most
+  // kStreamBudgetMs while the camera moves (the frame rate comes first) and kStillStreamBudgetMs
+  // while it stands still (the view completes sooner).
+  void streamTerrain(float aspect);
+  static constexpr double kStreamBudgetMs = 20.0, kStillStreamBudgetMs = 100.0;
   bool refuseWhileBusy() { return tasks_.refuse(); }
   // Starts a long operation; a drag it cuts short (say by Ctrl+S) stays one undo step.
   bool startTask(std::string title, BackgroundTask::Work work, bool cancellable = false);
@@ -88,6 +90,7 @@ class Editor {
   AutosaveTimer autosave_;
   bool quitAfterTask_ = false;
   std::optional<RecoveryOffer> recovery_;
+  std::optional<Camera> streamedFrom_;  // the camera of the last streamTerrain
 };
 
 }  // namespace oe::editor

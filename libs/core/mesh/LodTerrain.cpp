@@ -277,7 +277,7 @@ LodTerrain::Update LodTerrain::commit(const std::vector<LodNode>& unmade) {
     if (flags[i] & kObsolete) {
       meshes_.erase(n);
       sides_.erase(n);
-      stale_.erase(n);
+      u.edited += stale_.erase(n);
       u.removed.push_back(n);
     }
     if (flags[i] & kReady) {
@@ -325,6 +325,7 @@ LodTerrain::Update LodTerrain::update(glm::vec3 camera, const BoxFilter& visible
   std::vector<LodNode> unmade(todo.begin() + ptrdiff_t(done), todo.end());
   pending_ = unmade.size();
   Update u = commit(unmade);
+  u.complete = pending_ == 0;
   if (done > 0 || !u.removed.empty()) dropUnreadChunks(nodes);
   return u;
 }

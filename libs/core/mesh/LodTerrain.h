@@ -24,6 +24,8 @@ class LodTerrain {
 
   struct Update {
     std::vector<LodNode> added, removed;  // meshes made, and meshes dropped
+    size_t edited = 0;                    // of added: meshes that replaced stale ones (edits)
+    bool complete = false;                // nothing is pending after it
   };
   // Whether a node's box (world voxels) can be seen; an empty filter sees everything.
   using BoxFilter = std::function<bool(glm::vec3 lo, glm::vec3 hi)>;

@@ -33,7 +33,8 @@ bool overlaps(const LodNode& n, const Box& bounds) {
 void refine(const LodNode& n, const Box& bounds, glm::vec3 camera, const LodSettings& s,
             std::vector<LodNode>& out) {
   if (!overlaps(n, bounds)) return;
-  if (n.level == 0 || distanceToNode(n, bounds, camera) >= s.detailDistance * float(n.width())) {
+  float d = distanceToNode(n, bounds, camera);
+  if (n.level == 0 || (d >= s.detailDistance * float(n.width()) && d >= s.fullDetailDistance)) {
     out.push_back(n);
     return;
   }

@@ -2,8 +2,8 @@
 // Which level of detail draws which part of the world: a quadtree over (x, z) columns. A node of
 // level k is the column of level k chunks (kChunkEdge samples every 2^k voxels) at (x, z); it is
 // split into its four children of level k - 1 while the camera is nearer to it than
-// detailDistance times its width. Then nodes are split further until every two that touch (along
-// a side or at a corner) differ by at most one level: the seams between levels assume it.
+// detailDistance times its width, or than fullDetailDistance. Then nodes are split further until every two
+// that touch (along a side or at a corner) differ by at most one level: the seams between levels assume it.
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -27,9 +27,10 @@ struct LodNodeHash {
 };
 
 struct LodSettings {
-  int coarsestLevel = 7;        // roots; 0 .. Generator::kMaxLevel
-  float detailDistance = 2.0f;  // split a node nearer than this many of its widths
-  bool skirts = true;           // cover the seams between levels (off only to show they are needed)
+  int coarsestLevel = 7;            // roots; 0 .. Generator::kMaxLevel
+  float detailDistance = 2.0f;      // split a node nearer than this many of its widths
+  bool skirts = true;               // cover the seams between levels (off only to show they are needed)
+  float fullDetailDistance = 0.0f;  // every node nearer than this (voxels) is split to level 0
 };
 
 // The leaves of the quadtree for a camera: disjoint columns covering the bounds' (x, z) extent.

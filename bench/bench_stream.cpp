@@ -1,0 +1,181 @@
+// Opening and flying a world 8 km across as the editor does, without its window: a new scene file
+// of 8192 x 512 x 8192 voxels (hills) is written and opened as a SceneSession; every frame streams
+// its levels of detail for at most the editor's budget (Editor::kStillStreamBudgetMs, 100 ms, while
+// the camera stands still; kStreamBudgetMs, 20 ms, while it flies) and draws 1280x720 offscreen
+// (--size WxH), waiting for the frame as a presented one would.
+//
+// Prints the time from opening the file to the first frame with terrain and to the complete view,
+// beside its peer (the same view made all at once, no slicing). Then flies OE_FLY_SECONDS (default
+// 60) at 100 m/s along +x, 100 m above the start's ground, and prints the frame time median and
+// 99th percentile and the peak resident memory.
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "GroundAt.h"
+#include "core/io/SceneFile.h"
+#include "core/pick/Frustum.h"
+#include "core/session/SceneSession.h"
+#include "render/Renderer.h"
+#include "render/vk/OffscreenTarget.h"
+#include "render/vk/VulkanContext.h"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double secondsSince(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+struct RendererSink final : oe::SceneChangeSink {
+  explicit RendererSink(oe::render::Renderer& r) : renderer(r) {}
+  void chunksChanged(const oe::World&, const oe::TerrainMesh&, std::span<const oe::ChunkCoord>) override {}
+  void instancesChanged(const oe::InstanceSet&, oe::ModelLibrary&, const std::set<uint32_t>&) override {}
+  void levelsChanged(const oe::LodTerrain& t, const oe::LodTerrain::Update& u) override {
+    renderer.updateLodNodes(t, u);
+  }
+  oe::render::Renderer& renderer;
+};
+
+size_t residentMegabytes() {
+  std::ifstream f("/proc/self/statm");
+  size_t pages = 0, resident = 0;
+  f >> pages >> resident;
+  return resident * size_t(sysconf(_SC_PAGESIZE)) >> 20;
+}
+
+struct Opened {
+  double firstFrame = 0, complete = 0;
+  int frames = 0;
+  size_t triangles = 0, nodes = 0;
+};
+
+// Opens the file and draws frames until the view is complete, the camera standing still (the
+// editor's budget for that is Editor::kStillStreamBudgetMs); budgetMs per frame.
+Opened openAndStream(const std::string& file, const oe::vk::VulkanContext& ctx, VkExtent2D size,
+                     oe::render::FrameParams& fp, double budgetMs,
+                     std::unique_ptr<oe::SceneSession>* keep = nullptr,
+                     std::unique_ptr<oe::render::Renderer>* keepRenderer = nullptr,
+                     std::unique_ptr<oe::render::OffscreenTarget>* keepTarget = nullptr) {
+  auto renderer = std::make_unique<oe::render::Renderer>(ctx, oe::render::RendererOptions::forDevice(ctx));
+  auto target = std::make_unique<oe::render::OffscreenTarget>(ctx, size);
+  RendererSink sink(*renderer);
+  Opened o;
+  auto t0 = Clock::now();
+  auto s = oe::SceneSession::open(file);
+  if (!s) {
+    std::fprintf(stderr, "bench_stream: %s\n", s.error().c_str());
+    std::exit(1);
+  }
+  oe::Frustum view(fp.camera.viewProjection());
+  auto seen = [&](glm::vec3 lo, glm::vec3 hi) { return view.intersectsBox(lo, hi); };
+  while (!s.value()->streamedTerrain()->complete()) {
+    s.value()->stream({fp.camera.position, seen, budgetMs}, sink);
+    renderer->render(fp, *target);
+    renderer->waitIdle();
+    ++o.frames;
+    if (o.firstFrame == 0 && renderer->lastFrame().trianglesDrawn > 0) o.firstFrame = secondsSince(t0);
+  }
+  o.complete = secondsSince(t0);
+  o.triangles = renderer->lastFrame().trianglesDrawn;
+  o.nodes = s.value()->streamedTerrain()->levels().meshes().size();
+  if (keep)
+    *keep = std::move(s.value()), *keepRenderer = std::move(renderer), *keepTarget = std::move(target);
+  return o;
+}
+
+double percentile(std::vector<double> v, double p) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  return v[std::min(v.size() - 1, size_t(p * double(v.size())))];
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  VkExtent2D size{1280, 720};
+  for (int i = 1; i + 1 < argc; ++i)
+    if (std::string(argv[i]) == "--size") std::sscanf(argv[i + 1], "%ux%u", &size.width, &size.height);
+  double flySeconds = std::getenv("OE_FLY_SECONDS") ? std::atof(std::getenv("OE_FLY_SECONDS")) : 60.0;
+
+  namespace fs = std::filesystem;
+  std::string file =
+      (fs::temp_directory_path() / ("bench-stream-" + std::to_string(getpid()) + ".oescene")).string();
+  oe::Box bounds = oe::presetBounds("hills", {8192, 512, 8192});
+  if (oe::Status st = oe::writeNewScene(file, {"hills", 1}, bounds); !st) {
+    std::fprintf(stderr, "bench_stream: %s\n", st.error().c_str());
+    return 1;
+  }
+  auto ctx = oe::vk::VulkanContext::create({});
+  if (!ctx) {
+    std::fprintf(stderr, "bench_stream: %s\n", ctx.error().c_str());
+    return 1;
+  }
+  auto gen = oe::makeGenerator("hills", 1, bounds, nullptr);
+  int x = bounds.min.x + 200;
+  glm::vec3 eye(float(x), oe::bench::groundAt(*gen, bounds, x, 0) + 100.0f, 0.0f);
+  oe::render::FrameParams fp;
+  fp.camera = oe::Camera::lookAt(eye, eye + glm::vec3(1000.0f, -60.0f, 0.0f), 60.0f,
+                                 float(size.width) / float(size.height));
+  fp.camera.nearPlane = 1.0f;
+  fp.camera.farPlane = 1.5f * glm::length(glm::vec3(bounds.size()));  // as the editor sets it
+  std::printf("device: %s, image %ux%u, world 8192 x 512 x 8192 (hills), eye 100 m above ground\n",
+              ctx.value()->deviceName().c_str(), size.width, size.height);
+
+  Opened whole = openAndStream(file, *ctx.value(), size, fp, std::numeric_limits<double>::infinity());
+  std::unique_ptr<oe::SceneSession> session;
+  std::unique_ptr<oe::render::Renderer> renderer;
+  std::unique_ptr<oe::render::OffscreenTarget> target;
+  Opened sliced = openAndStream(file, *ctx.value(), size, fp, 100.0, &session, &renderer, &target);
+  std::printf("open, all at once:  first frame %.2f s, view complete %.2f s (%d frames)\n", whole.firstFrame,
+              whole.complete, whole.frames);
+  std::printf(
+      "open, 100 ms slices: first frame %.2f s, view complete %.2f s (%d frames, %zu nodes, %.2f M triangles "
+      "drawn)\n",
+      sliced.firstFrame, sliced.complete, sliced.frames, sliced.nodes, double(sliced.triangles) / 1e6);
+  std::printf("first frame with slices / all at once: %.2fx\n", sliced.firstFrame / whole.firstFrame);
+
+  // The fly: the clock of the path is the wall clock, as for a user holding a key.
+  RendererSink sink(*renderer);
+  std::vector<double> frameMs, streamMs, drawMs;
+  size_t peakMb = residentMegabytes();
+  auto start = Clock::now();
+  for (auto last = start; secondsSince(start) < flySeconds;) {
+    fp.camera.position = eye + glm::vec3(100.0f * float(secondsSince(start)), 0.0f, 0.0f);
+    oe::Frustum view(fp.camera.viewProjection());
+    auto s0 = Clock::now();
+    session->stream(
+        {fp.camera.position, [&](glm::vec3 lo, glm::vec3 hi) { return view.intersectsBox(lo, hi); }, 20.0},
+        sink);
+    auto s1 = Clock::now();
+    renderer->render(fp, *target);
+    renderer->waitIdle();
+    auto now = Clock::now();
+    streamMs.push_back(std::chrono::duration<double, std::milli>(s1 - s0).count());
+    drawMs.push_back(std::chrono::duration<double, std::milli>(now - s1).count());
+    frameMs.push_back(std::chrono::duration<double, std::milli>(now - last).count());
+    last = now;
+    peakMb = std::max(peakMb, residentMegabytes());
+  }
+  std::printf(
+      "fly %.0f s at 100 m/s: %zu frames, median %.0f ms (%.1f fps), 99th percentile %.0f ms, "
+      "peak resident %zu MB, %zu nodes pending at the end\n",
+      flySeconds, frameMs.size(), percentile(frameMs, 0.5), 1000.0 / percentile(frameMs, 0.5),
+      percentile(frameMs, 0.99), peakMb, session->streamedTerrain()->pending());
+  std::printf(
+      "  of a frame: streaming median %.0f ms, 99th percentile %.0f ms; drawing median %.0f ms, 99th "
+      "percentile %.0f ms\n",
+      percentile(streamMs, 0.5), percentile(streamMs, 0.99), percentile(drawMs, 0.5),
+      percentile(drawMs, 0.99));
+  fs::remove(file);
+  return 0;
+}
