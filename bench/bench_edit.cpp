@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <limits>
 #include <map>
 #include <memory>
 #include <random>
@@ -17,6 +18,7 @@
 #include "core/mesh/MarchingCubes.h"
 #include "core/mesh/TerrainMesh.h"
 #include "core/scene/Resnap.h"
+#include "core/session/SceneSession.h"
 #include "core/voxel/generators/Generator.h"
 
 namespace {
@@ -81,6 +83,50 @@ void BM_SculptStroke(benchmark::State& state) {
 }
 BENCHMARK(BM_SculptStroke)->Arg(4)->Arg(8)->Arg(16)->Arg(32)->Iterations(400)->Unit(benchmark::kMillisecond);
 
+// The same stroke (radius 8) in a streamed world 8 km across (hills, 8192 x 128 x 8192), anywhere
+// within 30 m of the camera, and the levels of detail over it remade (SceneSession::sculpt and
+// stream): the first stroke at a place also generates the chunks it reads. One core.
+std::pair<double, double> gStreamed;  // (median ms, p99 ms)
+struct NullSink final : oe::SceneChangeSink {
+  void chunksChanged(const oe::World&, const oe::TerrainMesh&, std::span<const oe::ChunkCoord>) override {}
+  void instancesChanged(const oe::InstanceSet&, oe::ModelLibrary&, const std::set<uint32_t>&) override {}
+};
+
+void BM_SculptStreamed8km(benchmark::State& state) {
+  tbb::global_control oneCore(tbb::global_control::max_allowed_parallelism, 1);
+  auto s = oe::SceneSession::create("hills", {8192, 128, 8192}, 1);
+  if (!s) return state.SkipWithError(s.error().c_str());
+  oe::SceneSession& session = *s.value();
+  NullSink sink;
+  glm::vec3 eye(2000.0f, 120.0f, -1500.0f);
+  const double all = std::numeric_limits<double>::infinity();
+  session.stream({eye, {}, all}, sink);
+  std::mt19937 rng(42);
+  std::uniform_real_distribution<float> u(-30.0f, 30.0f);
+  oe::BrushStroke stroke = *oe::brushPreset("sphere-smooth");
+  stroke.radius = 8.0f;
+  stroke.strength = 0.5f;
+  std::vector<double> ms;
+  for (auto _ : state) {
+    state.PauseTiming();
+    auto hit = session.pick({{eye.x + u(rng), 127.0f, eye.z + u(rng)}, {0.0f, -1.0f, 0.0f}});
+    state.ResumeTiming();
+    if (!hit) continue;
+    stroke.centre = hit->position;
+    auto t0 = std::chrono::steady_clock::now();
+    auto r = session.sculpt(stroke);
+    session.stream({eye, {}, all}, sink);
+    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    benchmark::DoNotOptimize(r);
+  }
+  std::sort(ms.begin(), ms.end());
+  if (ms.empty()) return state.SkipWithError("no stroke hit the ground");
+  gStreamed = {ms[ms.size() / 2], ms[std::min(ms.size() - 1, size_t(double(ms.size()) * 0.99))]};
+  state.counters["median_ms"] = gStreamed.first;
+  state.counters["p99_ms"] = gStreamed.second;
+}
+BENCHMARK(BM_SculptStreamed8km)->Iterations(200)->Unit(benchmark::kMillisecond);
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -91,6 +137,11 @@ int main(int argc, char** argv) {
     auto [median, p99] = gResults[8];
     std::printf("radius 8 on one core: median %.3f ms (bar < 2 ms: %s), p99 %.3f ms (bar < 5 ms: %s)\n",
                 median, median < 2.0 ? "PASS" : "FAIL", p99, p99 < 5.0 ? "PASS" : "FAIL");
+    if (gStreamed.first > 0)
+      std::printf(
+          "radius 8 in a streamed 8 km world, levels remade: median %.3f ms (%.2fx the whole world's), "
+          "p99 %.3f ms\n",
+          gStreamed.first, gStreamed.first / median, gStreamed.second);
   }
   benchmark::Shutdown();
   return 0;

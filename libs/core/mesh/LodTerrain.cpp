@@ -332,17 +332,21 @@ LodTerrain::Update LodTerrain::update(glm::vec3 camera, const BoxFilter& visible
 
 void LodTerrain::invalidate(const Box& voxelBox) {
   Box grown{voxelBox.min - IVec3(kMaxMeshPadding), voxelBox.max + IVec3(kMaxMeshPadding)};
-  for (auto it = chunks_.begin(); it != chunks_.end();) {
-    int span = kChunkEdge << it->first.level;
-    IVec3 lo = it->first.c.origin() * (1 << it->first.level);
-    Box b{lo, lo + IVec3(span)};
-    it = b.intersect(grown).empty() ? std::next(it) : chunks_.erase(it);
+  // The world chunks the edit wrote: all their samples are the world's now (edited chunks are
+  // read whole), so the cached level chunks take them again there, instead of being made anew.
+  Box edited{chunkOf(grown.min).origin(), chunkOf(grown.max - IVec3(1)).origin() + IVec3(kChunkEdge)};
+  for (auto& [key, chunk] : chunks_) {
+    int span = kChunkEdge << key.level;
+    IVec3 lo = key.c.origin() * (1 << key.level);
+    if (!Box{lo, lo + IVec3(span)}.intersect(edited).empty())
+      source_.refreshEdits(key.level, key.c, edited, chunk);
   }
-  // A node's mesh reads samples one level chunk beyond its column (the apron).
+  // A node's mesh reads its column's samples and a few beyond (Marching Cubes' apron, at its
+  // level's spacing, and the coarser level's samples on its sides).
   auto reads = [&](const LodNode& n) {
-    int w = n.width();
-    Box b{{n.minX() - w, source_.bounds().min.y - w, n.minZ() - w},
-          {n.minX() + 2 * w, source_.bounds().max.y + w, n.minZ() + 2 * w}};
+    int reach = (kMaxMeshPadding + 1) << (n.level + 1);
+    Box b{{n.minX() - reach, source_.bounds().min.y - reach, n.minZ() - reach},
+          {n.minX() + n.width() + reach, source_.bounds().max.y + reach, n.minZ() + n.width() + reach}};
     return !b.intersect(grown).empty();
   };
   for (const auto& [n, mesh] : meshes_)

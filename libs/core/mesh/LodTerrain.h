@@ -43,10 +43,10 @@ class LodTerrain {
   // Selected nodes the last update left unmade that it would have made: the visible ones, and
   // those out of view that overlap a drawn mesh about to be replaced (0: the view is complete).
   size_t pendingCount() const { return pending_; }
-  // Forgets the level chunks whose samples meet voxelBox (grown by the meshing apron) and marks
-  // the meshes that read them stale, so the next update remakes them from the source (and lists
-  // them in removed, also when it does not remake them): call it after an edit. A stale mesh stays
-  // drawn until its replacement is made.
+  // After an edit inside voxelBox (grown by the meshing apron): the cached level chunks there take
+  // the source's edited samples again (LevelSource::refreshEdits), and the meshes that read them
+  // are marked stale, so the next update remakes them (and lists them in removed, also when it
+  // does not remake them). A stale mesh stays drawn until its replacement is made.
   void invalidate(const Box& voxelBox);
   size_t staleCount() const { return stale_.size(); }
 

@@ -28,8 +28,11 @@ void addSkirts(ChunkMesh& mesh, const SkirtPlane* planes, int planeCount, float 
       uint32_t ia = mesh.indices[3 * t + size_t(e)], ib = mesh.indices[3 * t + size_t((e + 1) % 3)];
       for (int p = 0; p < planeCount; ++p) {
         const SkirtPlane& pl = planes[p];
+        // Most edges lie on no side plane: test before copying (the pushes below move vertices).
+        if (mesh.vertices[ia].position[pl.axis] != pl.value ||
+            mesh.vertices[ib].position[pl.axis] != pl.value)
+          continue;
         MeshVertex a = mesh.vertices[ia], b = mesh.vertices[ib];
-        if (a.position[pl.axis] != pl.value || b.position[pl.axis] != pl.value) continue;
         MeshVertex a2 = a, b2 = b;
         a2.position += skirtDirection(a.normal, pl.axis) * length;
         b2.position += skirtDirection(b.normal, pl.axis) * length;

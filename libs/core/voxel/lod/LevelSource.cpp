@@ -42,12 +42,18 @@ void LevelSource::levelChunk(int level, ChunkCoord c, Chunk& out) const {
   overlayEdits(level, c, out);  // after the clip: an edit may fill the minimum faces
 }
 
-// Replaces the samples that fall in edited chunks of the world by the world's voxels.
-void LevelSource::overlayEdits(int level, ChunkCoord c, Chunk& out) const {
+void LevelSource::refreshEdits(int level, ChunkCoord c, const Box& voxelBox, Chunk& chunk) const {
+  overlayEdits(level, c, chunk, &voxelBox);
+}
+
+// Replaces the samples that fall in edited chunks of the world (and in *within, if given) by the
+// world's voxels.
+void LevelSource::overlayEdits(int level, ChunkCoord c, Chunk& out, const Box* within) const {
   if (!edits_) return;
   const int step = 1 << level;
   IVec3 lo = c.origin() * step, hi = lo + IVec3(kChunkEdge * step);
   Box part = Box{lo, hi}.intersect(bounds_);
+  if (within) part = part.intersect(*within);
   if (part.empty()) return;
   ChunkCoord c0 = chunkOf(part.min), c1 = chunkOf(part.max - IVec3(1));
   for (int cz = c0.z; cz <= c1.z; ++cz)
@@ -56,11 +62,15 @@ void LevelSource::overlayEdits(int level, ChunkCoord c, Chunk& out) const {
         ChunkCoord w{cx, cy, cz};
         if (generator_ && !edits_->isEdited(w)) continue;
         const Chunk& src = *edits_->chunk(w);
+        if (level == 0 && w == c && part == Box{lo, hi}) {  // the whole chunk: a copy
+          out = src;
+          continue;
+        }
         // The samples of this level chunk inside world chunk w: multiples of step from lo.
         IVec3 wlo = w.origin(), s0, s1;
         for (int i = 0; i < 3; ++i) {
-          s0[i] = ceilDiv(std::max(wlo[i], lo[i]) - lo[i], step);
-          s1[i] = ceilDiv(std::min(wlo[i] + kChunkEdge, hi[i]) - lo[i], step);
+          s0[i] = ceilDiv(std::max(wlo[i], part.min[i]) - lo[i], step);
+          s1[i] = ceilDiv(std::min(wlo[i] + kChunkEdge, part.max[i]) - lo[i], step);
         }
         for (int z = s0.z; z < s1.z; ++z)
           for (int y = s0.y; y < s1.y; ++y)

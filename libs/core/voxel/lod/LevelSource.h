@@ -20,9 +20,12 @@ class LevelSource {
   void levelChunk(int level, ChunkCoord c, Chunk& out) const;
   // The level chunks (half-open, in level chunk coordinates) that hold samples inside the bounds.
   Box levelChunkBox(int level) const;
+  // Brings a level chunk made earlier up to date after edits inside voxelBox: its samples there
+  // are read again from the world's edited chunks (what levelChunk would make now, cheaper).
+  void refreshEdits(int level, ChunkCoord c, const Box& voxelBox, Chunk& chunk) const;
 
  private:
-  void overlayEdits(int level, ChunkCoord c, Chunk& out) const;
+  void overlayEdits(int level, ChunkCoord c, Chunk& out, const Box* within = nullptr) const;
   void clipToBounds(int level, ChunkCoord c, Chunk& out) const;
 
   const Generator* generator_;
