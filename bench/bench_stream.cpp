@@ -4,10 +4,10 @@
 // the camera stands still; kStreamBudgetMs, 20 ms, while it flies) and draws 1280x720 offscreen
 // (--size WxH), waiting for the frame as a presented one would.
 //
-// Prints the time from opening the file to the first frame with terrain and to the complete view,
-// beside its peer (the same view made all at once, no slicing). Then flies OE_FLY_SECONDS (default
-// 60) at 100 m/s along +x, 100 m above the start's ground, and prints the frame time median and
-// 99th percentile and the peak resident memory.
+// Prints the time from opening the file to the first frame with terrain, to the complete view and
+// to the nodes out of view made too, beside its peer (the view made all at once, no slicing). Then flies
+// OE_FLY_SECONDS (default 60) at 100 m/s along +x, 100 m above the start's ground, and prints the frame time
+// median and 99th percentile and the peak resident memory.
 #include <sys/resource.h>
 #include <unistd.h>
 
@@ -54,15 +54,16 @@ size_t residentMegabytes() {
 }
 
 struct Opened {
-  double firstFrame = 0, complete = 0;
+  double firstFrame = 0, inView = 0, complete = 0;
   int frames = 0;
   size_t triangles = 0, nodes = 0;
 };
 
-// Opens the file and draws frames until the view is complete, the camera standing still (the
-// editor's budget for that is Editor::kStillStreamBudgetMs); budgetMs per frame.
+// Opens the file and draws frames until every node is made, the camera standing still (the
+// editor's budget for that is Editor::kStillStreamBudgetMs); budgetMs per frame, nodes out of view
+// made too (after those in view) with outOfView, as the editor does.
 Opened openAndStream(const std::string& file, const oe::vk::VulkanContext& ctx, VkExtent2D size,
-                     oe::render::FrameParams& fp, double budgetMs,
+                     oe::render::FrameParams& fp, double budgetMs, bool outOfView,
                      std::unique_ptr<oe::SceneSession>* keep = nullptr,
                      std::unique_ptr<oe::render::Renderer>* keepRenderer = nullptr,
                      std::unique_ptr<oe::render::OffscreenTarget>* keepTarget = nullptr) {
@@ -79,14 +80,17 @@ Opened openAndStream(const std::string& file, const oe::vk::VulkanContext& ctx, 
   oe::Frustum view(fp.camera.viewProjection());
   auto seen = [&](glm::vec3 lo, glm::vec3 hi) { return view.intersectsBox(lo, hi); };
   while (!s.value()->streamedTerrain()->complete()) {
-    s.value()->stream({fp.camera.position, seen, budgetMs}, sink);
+    s.value()->stream({fp.camera.position, seen, budgetMs, outOfView}, sink);
     renderer->render(fp, *target);
     renderer->waitIdle();
     ++o.frames;
     if (o.firstFrame == 0 && renderer->lastFrame().trianglesDrawn > 0) o.firstFrame = secondsSince(t0);
+    if (o.inView == 0 && s.value()->streamedTerrain()->pendingInView() == 0) {
+      o.inView = secondsSince(t0);
+      o.triangles = renderer->lastFrame().trianglesDrawn;
+    }
   }
   o.complete = secondsSince(t0);
-  o.triangles = renderer->lastFrame().trianglesDrawn;
   o.nodes = s.value()->streamedTerrain()->levels().meshes().size();
   if (keep)
     *keep = std::move(s.value()), *keepRenderer = std::move(renderer), *keepTarget = std::move(target);
@@ -131,17 +135,18 @@ int main(int argc, char** argv) {
   std::printf("device: %s, image %ux%u, world 8192 x 512 x 8192 (hills), eye 100 m above ground\n",
               ctx.value()->deviceName().c_str(), size.width, size.height);
 
-  Opened whole = openAndStream(file, *ctx.value(), size, fp, std::numeric_limits<double>::infinity());
+  // The peer: only what is in view, all at once (as render --lod makes it).
+  Opened whole = openAndStream(file, *ctx.value(), size, fp, std::numeric_limits<double>::infinity(), false);
   std::unique_ptr<oe::SceneSession> session;
   std::unique_ptr<oe::render::Renderer> renderer;
   std::unique_ptr<oe::render::OffscreenTarget> target;
-  Opened sliced = openAndStream(file, *ctx.value(), size, fp, 100.0, &session, &renderer, &target);
-  std::printf("open, all at once:  first frame %.2f s, view complete %.2f s (%d frames)\n", whole.firstFrame,
-              whole.complete, whole.frames);
+  Opened sliced = openAndStream(file, *ctx.value(), size, fp, 100.0, true, &session, &renderer, &target);
+  std::printf("open, the view at once: first frame %.2f s (%d frames)\n", whole.firstFrame, whole.frames);
   std::printf(
-      "open, 100 ms slices: first frame %.2f s, view complete %.2f s (%d frames, %zu nodes, %.2f M triangles "
-      "drawn)\n",
-      sliced.firstFrame, sliced.complete, sliced.frames, sliced.nodes, double(sliced.triangles) / 1e6);
+      "open, 100 ms slices: first frame %.2f s, view complete %.2f s (%.2f M triangles drawn), out of "
+      "view too %.2f s (%d frames, %zu nodes)\n",
+      sliced.firstFrame, sliced.inView, double(sliced.triangles) / 1e6, sliced.complete, sliced.frames,
+      sliced.nodes);
   std::printf("first frame with slices / all at once: %.2fx\n", sliced.firstFrame / whole.firstFrame);
 
   // The fly: the clock of the path is the wall clock, as for a user holding a key.

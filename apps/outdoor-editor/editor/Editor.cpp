@@ -54,6 +54,7 @@ void Editor::streamTerrain(float aspect) {
   bool still = streamedFrom_ && streamedFrom_->position == cam.position && streamedFrom_->yaw == cam.yaw &&
                streamedFrom_->pitch == cam.pitch && streamedFrom_->aspect == cam.aspect;
   streamedFrom_ = cam;
+  if (still && doc_->streamedTerrain()->complete()) return;  // nothing new to make or select
   double budgetMs = still ? kStillStreamBudgetMs : kStreamBudgetMs;
   Frustum view(cam.viewProjection());
   StreamView v{cam.position, [&](glm::vec3 lo, glm::vec3 hi) { return view.intersectsBox(lo, hi); },

@@ -186,7 +186,7 @@ bool LodTerrain::drawnCurrent(const LodNode& n) const {
 // first, then those out of view that overlap a drawn mesh about to go (its replacement must be
 // whole before it goes, or turning the view would show the gap).
 std::vector<LodNode> LodTerrain::nodesToMake(const std::vector<LodNode>& nodes, glm::vec3 camera,
-                                             const BoxFilter& visible) {
+                                             const BoxFilter& visible, bool outOfView, size_t* visibleCount) {
   // Made meshes the selection no longer wants (a node gone, or other neighbours) go.
   for (auto it = ready_.begin(); it != ready_.end();)
     it = selected_.contains(it->first) && it->second.mask == seamMask(it->first) ? std::next(it)
@@ -214,7 +214,7 @@ std::vector<LodNode> LodTerrain::nodesToMake(const std::vector<LodNode>& nodes, 
     glm::vec3 lo(float(n.minX()), float(b.min.y), float(n.minZ()));
     bool seen =
         !visible || visible(lo, lo + glm::vec3(float(n.width()), float(b.size().y), float(n.width())));
-    if (seen || overlapsGoing(n)) todo.emplace_back(!seen, distanceToNode(n, b, camera), n);
+    if (seen || outOfView || overlapsGoing(n)) todo.emplace_back(!seen, distanceToNode(n, b, camera), n);
   }
   std::sort(todo.begin(), todo.end(), [](const auto& p, const auto& q) {
     const LodNode &a = std::get<2>(p), &c = std::get<2>(q);
@@ -222,7 +222,8 @@ std::vector<LodNode> LodTerrain::nodesToMake(const std::vector<LodNode>& nodes, 
            std::tie(std::get<0>(q), std::get<1>(q), c.level, c.z, c.x);
   });
   std::vector<LodNode> out;
-  for (const auto& t : todo) out.push_back(std::get<2>(t));
+  *visibleCount = 0;
+  for (const auto& t : todo) out.push_back(std::get<2>(t)), *visibleCount += !std::get<0>(t);
   return out;
 }
 
@@ -303,12 +304,14 @@ void LodTerrain::dropUnreadChunks(const std::vector<LodNode>& nodes) {
     it = keep.contains(it->first) ? std::next(it) : chunks_.erase(it);
 }
 
-LodTerrain::Update LodTerrain::update(glm::vec3 camera, const BoxFilter& visible, double budgetMs) {
+LodTerrain::Update LodTerrain::update(glm::vec3 camera, const BoxFilter& visible, double budgetMs,
+                                      bool outOfView) {
   auto start = std::chrono::steady_clock::now();
   std::vector<LodNode> nodes = selectLodNodes(source_.bounds(), camera, settings_);
   selected_.clear();
   for (const LodNode& n : nodes) selected_.emplace(n, 0);
-  std::vector<LodNode> todo = nodesToMake(nodes, camera, visible);
+  size_t inView = 0;
+  std::vector<LodNode> todo = nodesToMake(nodes, camera, visible, outOfView, &inView);
   // Without a budget all at once (the chunk generation shares column work best); with one, in
   // batches of one node per thread.
   size_t batch =
@@ -324,6 +327,7 @@ LodTerrain::Update LodTerrain::update(glm::vec3 camera, const BoxFilter& visible
   }
   std::vector<LodNode> unmade(todo.begin() + ptrdiff_t(done), todo.end());
   pending_ = unmade.size();
+  pendingInView_ = inView > done ? inView - done : 0;  // the visible ones come first
   Update u = commit(unmade);
   u.complete = pending_ == 0;
   if (done > 0 || !u.removed.empty()) dropUnreadChunks(nodes);

@@ -32,17 +32,20 @@ class LodTerrain {
   // Selects the nodes for a camera and meshes those not meshed yet that `visible` passes (a view
   // frustum, for one picture: nodes behind the camera are then never made), nearest first, in
   // parallel (oneTBB), until budgetMs has passed (at least one batch is made). A selected node it
-  // skips is meshed by the first later update that sees it.
+  // skips is meshed by the first later update that sees it. With outOfView, the nodes `visible`
+  // does not pass are made too, after the visible ones (for a view that may turn: the editor).
   //
   // What is drawn never has a hole: a made mesh replaces the drawn meshes it overlaps (its parent,
   // its children, its old self) only once every selected node overlapping them is made too (out
   // of view ones included); until then they stay drawn. Nothing is drawn at first, so the nearest
   // ground appears first. While a group waits, its seams with swapped neighbours may not match.
   Update update(glm::vec3 camera, const BoxFilter& visible = {},
-                double budgetMs = std::numeric_limits<double>::infinity());
-  // Selected nodes the last update left unmade that it would have made: the visible ones, and
-  // those out of view that overlap a drawn mesh about to be replaced (0: the view is complete).
+                double budgetMs = std::numeric_limits<double>::infinity(), bool outOfView = false);
+  // Selected nodes the last update left unmade that it would have made: the visible ones, those
+  // out of view that overlap a drawn mesh about to be replaced and (outOfView) the rest.
   size_t pendingCount() const { return pending_; }
+  // Of those, the visible ones (0: the view is complete).
+  size_t pendingInViewCount() const { return pendingInView_; }
   // After an edit inside voxelBox (grown by the meshing apron): the cached level chunks there take
   // the source's edited samples again (LevelSource::refreshEdits), and the meshes that read them
   // are marked stale, so the next update remakes them (and lists them in removed, also when it
@@ -79,8 +82,9 @@ class LodTerrain {
     ChunkMesh mesh;
     uint16_t mask = 0;
   };
+  // The nodes to make, visible ones first; *visibleCount: how many are visible.
   std::vector<LodNode> nodesToMake(const std::vector<LodNode>& nodes, glm::vec3 camera,
-                                   const BoxFilter& visible);
+                                   const BoxFilter& visible, bool outOfView, size_t* visibleCount);
   void make(const std::vector<LodNode>& nodes);
   bool drawnCurrent(const LodNode& n) const;
   Update commit(const std::vector<LodNode>& unmade);
@@ -103,7 +107,7 @@ class LodTerrain {
   std::unordered_map<LodNode, char, LodNodeHash> selected_;   // the nodes of the last update
   std::unordered_map<LodNode, char, LodNodeHash> stale_;      // drawn, but an edit changed them
   std::unordered_map<LodNode, Made, LodNodeHash> ready_;      // made, not drawn yet
-  size_t pending_ = 0;
+  size_t pending_ = 0, pendingInView_ = 0;
   ChunkMap chunks_;
 };
 

@@ -24,6 +24,7 @@ struct StreamView {
   glm::vec3 eye{0.0f};
   LodTerrain::BoxFilter visible;
   double budgetMs = 20.0;
+  bool outOfView = true;  // make what is out of view too, after the rest: the view may turn
 };
 
 class StreamedTerrain {
@@ -46,6 +47,7 @@ class StreamedTerrain {
   LodTerrain::Update stream(const StreamView& view);
   const LodTerrain& levels() const { return *lod_; }
   size_t pending() const { return lod_->pendingCount(); }
+  size_t pendingInView() const { return lod_->pendingInViewCount(); }
   // The last view streamed is drawn whole and up to date (false before the first, and while an
   // edit is not drawn yet).
   bool complete() const {
