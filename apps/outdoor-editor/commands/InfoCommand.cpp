@@ -24,7 +24,9 @@ Runner addInfoCommand(CLI::App& app) {
   cmd->add_flag("--json", o->json, "Print one JSON object instead of text");
   return [o]() {
     bool streamed = false;
-    Scene sc = loadSceneAsOpened(o->scene, &streamed);
+    auto loaded = loadSceneAsEdited(o->scene, nullptr, &streamed);
+    if (!loaded) throw UserError(loaded.error());
+    Scene sc = std::move(loaded.value());
     World& w = *sc.world;
     // A streamed world is held as its stored chunks: those are what its statistics count, and
     // its whole mesh is never made (it is drawn in levels of detail).

@@ -292,6 +292,14 @@ Result<Scene> loadAnyScene(const std::string& path, Progress* progress, WorldLoa
   return Error{"cannot open '" + path + "': " + std::strerror(errno)};
 }
 
+Result<Scene> loadSceneAsEdited(const std::string& path, Progress* progress, bool* streamed) {
+  auto r = loadAnyScene(path, progress);
+  bool large = !r && r.error().ends_with(kTooLargeToHoldWhole);
+  if (streamed) *streamed = large;
+  if (large) r = loadAnyScene(path, progress, WorldLoad::EditedOnly);
+  return r;
+}
+
 Status saveAnyScene(const std::string& path, Scene& scene, SaveMode mode, Progress* progress) {
   if (path.size() >= 6 && path.compare(path.size() - 6, 6, ".oevox") == 0) {
     if (std::string why = whyNotVoxelFile(scene); !why.empty()) return Error{"'" + path + "': " + why};

@@ -52,6 +52,10 @@ Result<Scene> loadScene(const std::string& path, Progress* progress = nullptr,
 // voxel, so it always loads whole).
 Result<Scene> loadAnyScene(const std::string& path, Progress* progress = nullptr,
                            WorldLoad load = WorldLoad::Whole);
+// A scene as an editing session holds it: whole, or (a world too large to generate whole) its
+// stored chunks only, the rest left to its generator (*streamed tells which; may be null).
+Result<Scene> loadSceneAsEdited(const std::string& path, Progress* progress = nullptr,
+                                bool* streamed = nullptr);
 // .oevox paths get the terrain-only format; everything else the native one.
 // Refuses to save placed models or user model types to .oevox (it holds terrain only).
 Status saveAnyScene(const std::string& path, Scene& scene, SaveMode mode, Progress* progress = nullptr);

@@ -63,19 +63,8 @@ Result<std::unique_ptr<SceneSession>> SceneSession::builtInDefault(Progress* pro
   return s;
 }
 
-namespace {
-// A scene file as a session holds it: whole, or (too large to generate whole) its stored chunks
-// only, the rest streamed from its generator.
-Result<Scene> loadForSession(const std::string& path, Progress* progress) {
-  auto r = loadAnyScene(path, progress);
-  if (!r && r.error().ends_with(kTooLargeToHoldWhole))
-    r = loadAnyScene(path, progress, WorldLoad::EditedOnly);
-  return r;
-}
-}  // namespace
-
 Result<std::unique_ptr<SceneSession>> SceneSession::open(const std::string& path, Progress* progress) {
-  auto r = loadForSession(path, progress);
+  auto r = loadSceneAsEdited(path, progress);
   if (!r) return Error{r.error()};
   return meshed(std::unique_ptr<SceneSession>(new SceneSession(std::move(r.value()), path)), progress);
 }
@@ -105,7 +94,7 @@ bool SceneSession::hasNewerAutosave(const std::string& scenePath) {
 Result<std::unique_ptr<SceneSession>> SceneSession::recover(const std::string& autosave,
                                                             const std::string& scenePath,
                                                             Progress* progress) {
-  auto r = loadForSession(autosave, progress);
+  auto r = loadSceneAsEdited(autosave, progress);
   if (!r) return Error{r.error()};
   return adopt(std::move(r.value()), scenePath, progress);
 }
