@@ -4,9 +4,11 @@
 // the full-detail terrain has none, and a camera move swaps the nodes the renderer holds without
 // leaving old ones behind.
 #include <gtest/gtest.h>
+#include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <cstdlib>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -14,6 +16,8 @@
 #include "ImageChecks.h"
 #include "core/mesh/LodTerrain.h"
 #include "core/mesh/MarchingCubes.h"
+#include "core/pick/Frustum.h"
+#include "core/pick/RayShapes.h"
 #include "core/voxel/generators/Generator.h"
 #include "render/Renderer.h"
 #include "render/vk/OffscreenTarget.h"
@@ -39,11 +43,53 @@ class LodRender : public ::testing::Test {
   static int channelDiff(test::Rgb8 p, test::Rgb8 q) {
     return std::max({std::abs(p.r - q.r), std::abs(p.g - q.g), std::abs(p.b - q.b)});
   }
+  // The meshes drawn (those of the terrain that `drawn` passes), with their boxes, to tell whether
+  // the ray through the centre of pixel (x, y) misses every face turned to the camera: what the
+  // rasteriser shows there is then the sky.
+  struct DrawnMeshes {
+    struct Entry {
+      const ChunkMesh* mesh;
+      glm::vec3 lo{1e30f}, hi{-1e30f};
+    };
+    std::vector<Entry> entries;
+    const Camera& camera;
+    DrawnMeshes(const LodTerrain& terrain, const Camera& cam,
+                const std::function<bool(const LodNode&)>& drawn = {})
+        : camera(cam) {
+      for (const auto& [n, m] : terrain.meshes()) {
+        if ((drawn && !drawn(n)) || m.empty()) continue;
+        Entry e{&m};
+        for (const MeshVertex& v : m.vertices)
+          e.lo = glm::min(e.lo, v.position), e.hi = glm::max(e.hi, v.position);
+        entries.push_back(e);
+      }
+    }
+    bool missed(int x, int y) const {
+      Ray ray = camera.rayThroughPixel(float(x) + 0.5f, float(y) + 0.5f, int(kSize.width), int(kSize.height));
+      for (const Entry& e : entries) {
+        if (!intersectBox(ray, e.lo, e.hi)) continue;
+        const ChunkMesh& m = *e.mesh;
+        for (size_t t = 0; t + 2 < m.indices.size(); t += 3) {
+          glm::vec3 a = m.vertices[m.indices[t]].position, b = m.vertices[m.indices[t + 1]].position,
+                    c = m.vertices[m.indices[t + 2]].position;
+          if (glm::dot(glm::cross(b - a, c - a), ray.direction) < 0.0f && intersectTriangle(ray, a, b, c))
+            return false;
+        }
+      }
+      return true;
+    }
+    std::function<bool(int, int)> misses() const {
+      return [this](int x, int y) { return missed(x, y); };
+    }
+  };
   // Sky seen through holes in `lod` that `full` (the same view at full detail) does not have:
   // pixels where lod shows what `sky` (the view with no terrain at all; below the horizon the sky
   // is ground-coloured) shows while full clearly does not, and that are cut off from the open sky
-  // above (sky joined to it is a silhouette: a coarse far ridge is a little lower).
-  static size_t skyThroughHoles(const Image8& lod, const Image8& full, const Image8& sky) {
+  // above (sky joined to it is a silhouette: a coarse far ridge is a little lower). Far rock in
+  // fog can take the sky's colour, so a candidate counts only where `missesTerrain` (the ray
+  // through it misses the meshes drawn) confirms it.
+  static size_t skyThroughHoles(const Image8& lod, const Image8& full, const Image8& sky,
+                                const std::function<bool(int x, int y)>& missesTerrain) {
     const int w = lod.width, h = lod.height;
     auto isSky = [&](int x, int y) {
       return channelDiff(test::pixel(lod, x, y), test::pixel(sky, x, y)) <= 6;
@@ -66,7 +112,8 @@ class LodRender : public ::testing::Test {
     for (int y = 0; y < h; ++y)
       for (int x = 0; x < w; ++x)
         hole[size_t(y * w + x)] = !open[size_t(y * w + x)] && isSky(x, y) &&
-                                  channelDiff(test::pixel(full, x, y), test::pixel(sky, x, y)) > 40;
+                                  channelDiff(test::pixel(full, x, y), test::pixel(sky, x, y)) > 40 &&
+                                  missesTerrain(x, y);
     // A crack is a run of pixels; a lone one is grey rock that happens to match the ground-coloured
     // lower sky. Count the pixels of groups (8-connected) of at least 4.
     size_t n = 0;
@@ -123,7 +170,7 @@ TEST_F(LodRender, LevelsOfDetailDrawWhatFullDetailDraws) {
 
   EXPECT_LT(test::fractionDiffering(a, c, 48), 0.05);
   EXPECT_LT(test::meanAbsDifference(a, c), 4.0);
-  EXPECT_EQ(skyThroughHoles(c, a, sky), 0u);
+  EXPECT_EQ(skyThroughHoles(c, a, sky, DrawnMeshes(terrain, p.camera).misses()), 0u);
   {  // The check can fail: take out the nodes of the ground 60 to 200 m ahead and sky shows through.
     LodTerrain::Update cut;
     for (const auto& [n, m] : terrain.meshes())
@@ -132,7 +179,10 @@ TEST_F(LodRender, LevelsOfDetailDrawWhatFullDetailDraws) {
     ASSERT_FALSE(cut.removed.empty());
     lod.updateLodNodes(terrain, cut);
     Image8 cutImage = draw(lod, p);
-    EXPECT_GT(skyThroughHoles(cutImage, a, sky), 50u);
+    auto drawn = [&](const LodNode& n) {
+      return std::find(cut.removed.begin(), cut.removed.end(), n) == cut.removed.end();
+    };
+    EXPECT_GT(skyThroughHoles(cutImage, a, sky, DrawnMeshes(terrain, p.camera, drawn).misses()), 50u);
     LodTerrain::Update back;
     back.added = cut.removed;
     lod.updateLodNodes(terrain, back);
@@ -152,8 +202,55 @@ TEST_F(LodRender, LevelsOfDetailDrawWhatFullDetailDraws) {
   for (const LodNode& n : u.added)
     EXPECT_EQ(lod.terrain().chunks().contains({n.x, n.level, n.z}), !terrain.meshes().at(n).empty());
   Image8 moved = draw(lod, p), movedFull = draw(full, p);
-  EXPECT_EQ(skyThroughHoles(moved, movedFull, draw(skyOnly, p)), 0u);
+  EXPECT_EQ(skyThroughHoles(moved, movedFull, draw(skyOnly, p), DrawnMeshes(terrain, p.camera).misses()), 0u);
   EXPECT_LT(test::fractionDiffering(moved, movedFull, 48), 0.05);
+  lod.waitIdle();
+  full.waitIdle();
+  skyOnly.waitIdle();
+}
+
+// Flying and turning with streaming in slices (a few nodes made per frame, those in view first,
+// then the rest, as the editor streams): at every frame, with some nodes of the new view made and
+// others not yet, no sky shows through the terrain where the full-detail terrain has none.
+TEST_F(LodRender, FlyingWhileStreamingInSlicesShowsNoSkyThroughTheTerrain) {
+  Box b = presetBounds("hills", {1024, 128, 1024});
+  auto gen = makeGenerator("hills", 3, b, nullptr);
+  World world(b);
+  generateWorld(world, *gen);
+  render::Renderer skyOnly(*ctx_, render::RendererOptions::forDevice(*ctx_));
+  render::Renderer full(*ctx_, render::RendererOptions::forDevice(*ctx_));
+  TerrainMesh mesh(world);
+  full.updateChunks(world, mesh, mesh.update(world, MarchingCubes()));
+  render::Renderer lod(*ctx_, render::RendererOptions::forDevice(*ctx_));
+  LevelSource source(gen.get(), b, &world);
+  LodTerrain terrain(source, LodSettings{});
+  render::FrameParams p;
+  tbb::task_arena two(2);
+  size_t holes = 0, frames = 0, partial = 0;
+  for (int step = 0; step <= 6; ++step) {
+    glm::vec3 eye(-480.0f + 70.0f * float(step), 90.0f, 20.0f * float(step % 3));
+    p.camera =
+        Camera::lookAt(eye, eye + glm::vec3(480.0f, -50.0f, -30.0f * float(step % 2)), 60.0f, 16.0f / 9.0f);
+    Frustum view(p.camera.viewProjection());
+    auto seen = [&](glm::vec3 lo, glm::vec3 hi) { return view.intersectsBox(lo, hi); };
+    // One batch of nodes, two threads' worth (as on this VM, whatever the machine).
+    auto slice = [&] {
+      LodTerrain::Update u;
+      two.execute([&] { u = terrain.update(eye, seen, 0.0, true); });
+      lod.updateLodNodes(terrain, u);
+    };
+    Image8 sky = draw(skyOnly, p), fullImage = draw(full, p);
+    if (step == 0)  // the first view complete
+      for (int k = 0; k < 1000 && (k == 0 || terrain.pendingCount() > 0); ++k) slice();
+    for (int k = 0; k < 3; ++k) {
+      slice();
+      partial += terrain.pendingCount() > 0;
+      holes += skyThroughHoles(draw(lod, p), fullImage, sky, DrawnMeshes(terrain, p.camera).misses());
+      ++frames;
+    }
+  }
+  EXPECT_GE(partial, 6u) << "most frames drawn with the view still streaming";
+  EXPECT_EQ(holes, 0u) << "over " << frames << " frames";
   lod.waitIdle();
   full.waitIdle();
   skyOnly.waitIdle();
