@@ -140,6 +140,54 @@ TEST(StreamedSession, AnEditFarAwayIsDrawnAtItsLevelSavedAsItsChunksAndReopened)
   fs::remove_all(dir);
 }
 
+// Edits remake only the meshes whose samples they reach: afterwards every level's meshes are those
+// a terrain made afresh from the edited world has, near the camera and far, at node corners and
+// across chunk borders, the first edit of a chunk and later ones, undo too.
+TEST(StreamedSession, EditedLevelsAreThoseMadeAfresh) {
+  auto s = largeHills();
+  ASSERT_TRUE(s);
+  LevelsSink sink;
+  glm::vec3 eye(10.0f, 110.0f, 10.0f);
+  const double all = std::numeric_limits<double>::infinity();
+  s->stream({eye, {}, all}, sink);
+  BrushStroke stroke = *brushPreset("sphere-smooth");
+  stroke.radius = 8.0f;
+  const float places[][2] = {{12, 14},   {31, 33},   {64, 64},  {40, 70},  {31, 33},
+                             {-96, 128}, {300, -20}, {700, 90}, {1600, 0}, {64, 64}};
+  int strokes = 0;
+  for (auto [x, z] : places) {
+    auto hit = s->pick(down(x, z));
+    ASSERT_TRUE(hit);
+    stroke.centre = hit->position;
+    const Operation ops[] = {Operation::Add, Operation::Subtract, Operation::Paint, Operation::Smooth};
+    stroke.operation = ops[strokes % 4];
+    stroke.material = 2;
+    ASSERT_TRUE(s->sculpt(stroke));
+    s->publishChanges(sink);
+    s->stream({eye, {}, all}, sink);
+    ++strokes;
+  }
+  ASSERT_TRUE(s->undo());
+  s->publishChanges(sink);
+  s->stream({eye, {}, all}, sink);
+  const StreamedTerrain& st = *s->streamedTerrain();
+  EXPECT_EQ(st.levels().staleCount(), 0u);
+  LevelSource source(&st.generator(), s->world().bounds(), &s->world());
+  LodTerrain fresh(source, st.levels().settings());
+  fresh.update(eye);
+  ASSERT_EQ(fresh.meshes().size(), st.levels().meshes().size());
+  size_t differing = 0;
+  for (const auto& [n, want] : fresh.meshes()) {
+    const ChunkMesh& got = st.levels().meshes().at(n);
+    bool same = got.indices == want.indices && got.vertices.size() == want.vertices.size();
+    for (size_t i = 0; same && i < got.vertices.size(); ++i)
+      same = got.vertices[i].position == want.vertices[i].position &&
+             got.vertices[i].material == want.vertices[i].material;
+    differing += !same;
+  }
+  EXPECT_EQ(differing, 0u);
+}
+
 TEST(StreamedTerrain, ResidentChunksStayWithinTheirBudgetAndComeBackTheSame) {
   Box b = presetBounds("hills", {8192, 128, 8192});
   auto gen = makeGenerator("hills", 5, b, nullptr);

@@ -65,6 +65,24 @@ TEST(World, WritesDirtyTheChunkAndNeighboursWhoseApronSeesIt) {
   EXPECT_EQ(d[0], (ChunkCoord{0, 0, 0}));
 }
 
+TEST(World, DirtyChunksKnowWhichVoxelsWereWritten) {
+  World w(testBounds());
+  EXPECT_EQ(w.dirtyBox({0, 0, 0}), (Box{{0, 0, 0}, {32, 32, 32}})) << "new: the whole chunk";
+  for (ChunkCoord c : w.dirtyChunks()) w.clearDirty(c);
+  w.set({16, 16, 16}, {10, 0});
+  w.set({20, 17, 16}, {10, 0});
+  EXPECT_EQ(w.dirtyBox({0, 0, 0}), (Box{{16, 16, 16}, {21, 18, 17}})) << "the union of the writes";
+  w.set({33, 16, 16}, {10, 0});  // in the next chunk, within this one's apron
+  EXPECT_EQ(w.dirtyBox({0, 0, 0}), (Box{{16, 16, 16}, {34, 18, 17}}));
+  EXPECT_EQ(w.dirtyBox({1, 0, 0}), (Box{{33, 16, 16}, {34, 17, 17}}));
+  w.clearDirty({0, 0, 0});
+  w.set({1, 1, 1}, {10, 0});
+  EXPECT_EQ(w.dirtyBox({0, 0, 0}), (Box{{1, 1, 1}, {2, 2, 2}})) << "cleared, only what came after";
+  w.markAllDirty();
+  w.set({1, 1, 1}, {10, 0});
+  EXPECT_EQ(w.dirtyBox({0, 0, 0}), (Box{{0, 0, 0}, {32, 32, 32}})) << "all dirty: not known";
+}
+
 TEST(World, HashIgnoresStorageAndSeesEveryVoxel) {
   World a(testBounds()), b(testBounds());
   EXPECT_EQ(a.contentHash(), b.contentHash());

@@ -83,11 +83,11 @@ Voxel LodTerrain::coarseSample(int level, IVec3 p) const {
 // Rewrites the samples of n's side plane (0..3: -x, +x, -z, +z) from the coarser level: its samples
 // where they exist, linear and bilinear interpolation between them elsewhere. The changed chunks
 // are copies in patched.
-void LodTerrain::patchSide(const LodNode& n, int side, ChunkMap& patched) const {
+void LodTerrain::patchSide(const LodNode& n, int side, Rows rows, ChunkMap& patched) const {
   const int axis = side < 2 ? 0 : 2, across = 2 - axis;
   const int plane = ((axis == 0 ? n.x : n.z) + (side & 1)) * kChunkEdge;
   const int t0 = (across == 0 ? n.x : n.z) * kChunkEdge;
-  patchSamples(n, axis, plane, t0, t0 + kChunkEdge, patched);
+  patchSamples(n, axis, plane, t0, t0 + kChunkEdge, rows, patched);
 }
 
 // The corners of n that a coarser node touches, though no side of n borders it: bits for the
@@ -105,11 +105,14 @@ uint8_t LodTerrain::coarserCorners(const LodNode& n) const {
   return mask;
 }
 
-void LodTerrain::patchSamples(const LodNode& n, int axis, int plane, int tBegin, int tEnd,
+// Only the samples Marching Cubes reads for the chunk rows given (theirs and their neighbours').
+void LodTerrain::patchSamples(const LodNode& n, int axis, int plane, int tBegin, int tEnd, Rows rows,
                               ChunkMap& patched) const {
   const int across = 2 - axis;
   Box cb = source_.levelChunkBox(n.level);
-  for (int y = cb.min.y * kChunkEdge; y < cb.max.y * kChunkEdge; ++y)
+  const int yBegin = std::max(cb.min.y, cb.min.y + rows.lo - 1) * kChunkEdge;
+  const int yEnd = std::min(cb.max.y, cb.min.y + rows.hi + 2) * kChunkEdge;
+  for (int y = yBegin; y < yEnd; ++y)
     for (int t = tBegin; t <= tEnd; ++t) {
       IVec3 p;
       p[axis] = plane;
@@ -141,17 +144,18 @@ void LodTerrain::patchSamples(const LodNode& n, int axis, int plane, int tBegin,
     }
 }
 
-void LodTerrain::meshNode(const LodNode& n, ChunkMesh& out) const {
-  out.clear();
+// Meshes the chunk rows given of n's column into out, each with its skirts, and appends where each
+// ends (counting on from out's contents).
+void LodTerrain::meshRows(const LodNode& n, Rows rows, ChunkMesh& out, std::vector<PartEnd>& ends) const {
   ChunkMap patched;
   uint8_t coarser = coarserSides(n);
   for (int side = 0; side < 4; ++side)
-    if (coarser & (1 << side)) patchSide(n, side, patched);
+    if (coarser & (1 << side)) patchSide(n, side, rows, patched);
   uint8_t corners = coarserCorners(n);
   for (int corner = 0; corner < 4; ++corner)
     if (corners & (1 << corner)) {
       int x = (n.x + (corner & 1)) * kChunkEdge, z = (n.z + (corner >> 1)) * kChunkEdge;
-      patchSamples(n, 0, x, z, z, patched);
+      patchSamples(n, 0, x, z, z, rows, patched);
     }
   auto find = [&](const Key& k) -> const Chunk* {
     if (auto it = patched.find(k); it != patched.end()) return &it->second;
@@ -159,27 +163,67 @@ void LodTerrain::meshNode(const LodNode& n, ChunkMesh& out) const {
     return it == chunks_.end() ? nullptr : &it->second;
   };
   Box cb = source_.levelChunkBox(n.level);
+  float lo[2] = {float(n.minX()), float(n.minZ())}, w = float(n.width());
+  SkirtPlane planes[4] = {{0, lo[0], -1}, {0, lo[0] + w, 1}, {2, lo[1], -1}, {2, lo[1] + w, 1}};
   ChunkMesh part;
-  for (int y = cb.min.y; y < cb.max.y; ++y) {
+  for (int row = rows.lo; row <= rows.hi; ++row) {
+    int y = cb.min.y + row;
     MarchingCubes::Block block;
     for (int dz = -1; dz <= 1; ++dz)
       for (int dy = -1; dy <= 1; ++dy)
         for (int dx = -1; dx <= 1; ++dx)
           block[dz + 1][dy + 1][dx + 1] = find(Key{n.level, {n.x + dx, y + dy, n.z + dz}});
     MarchingCubes::meshLevelChunk(block, {n.x, y, n.z}, n.level, part);
+    if (settings_.skirts) addSkirts(part, planes, 4, kSkirtCells * float(1 << n.level));
     auto base = uint32_t(out.vertices.size());
     out.vertices.insert(out.vertices.end(), part.vertices.begin(), part.vertices.end());
     for (uint32_t i : part.indices) out.indices.push_back(base + i);
+    ends.push_back({uint32_t(out.vertices.size()), uint32_t(out.indices.size())});
   }
-  float lo[2] = {float(n.minX()), float(n.minZ())}, w = float(n.width());
-  SkirtPlane planes[4] = {{0, lo[0], -1}, {0, lo[0] + w, 1}, {2, lo[1], -1}, {2, lo[1] + w, 1}};
-  if (settings_.skirts) addSkirts(out, planes, 4, kSkirtCells * float(1 << n.level));
+}
+
+// n's mesh. Where only an edit changed it (its seams the same), the rows the edit reached are
+// made again and the others copied from the drawn mesh.
+void LodTerrain::meshNode(const LodNode& n, Made& out) const {
+  out.mesh.clear();
+  out.ends.clear();
+  out.mask = seamMask(n);
+  const int rowCount = source_.levelChunkBox(n.level).size().y;
+  auto stale = stale_.find(n);
+  auto side = sides_.find(n);
+  auto drawn = meshes_.find(n);
+  auto ends = parts_.find(n);
+  if (stale == stale_.end() || side == sides_.end() || side->second != out.mask || drawn == meshes_.end() ||
+      ends == parts_.end() || int(ends->second.size()) != rowCount) {
+    meshRows(n, {0, rowCount - 1}, out.mesh, out.ends);
+    return;
+  }
+  const ChunkMesh& old = drawn->second;
+  const std::vector<PartEnd>& oldEnds = ends->second;
+  Rows rows = stale->second;
+  PartEnd keepBelow = rows.lo > 0 ? oldEnds[size_t(rows.lo - 1)] : PartEnd{};
+  out.mesh.vertices.assign(old.vertices.begin(), old.vertices.begin() + keepBelow.vertices);
+  out.mesh.indices.assign(old.indices.begin(), old.indices.begin() + keepBelow.indices);
+  out.ends.assign(oldEnds.begin(), oldEnds.begin() + rows.lo);
+  meshRows(n, rows, out.mesh, out.ends);
+  // The rows above, their indices moved by the change in the vertex count below them.
+  PartEnd from = oldEnds[size_t(rows.hi)];
+  auto shift = int64_t(out.mesh.vertices.size()) - int64_t(from.vertices);
+  const auto indexBase = uint32_t(out.mesh.indices.size());
+  out.mesh.vertices.insert(out.mesh.vertices.end(), old.vertices.begin() + from.vertices, old.vertices.end());
+  for (size_t i = from.indices; i < old.indices.size(); ++i)
+    out.mesh.indices.push_back(uint32_t(int64_t(old.indices[i]) + shift));
+  for (size_t j = size_t(rows.hi) + 1; j < oldEnds.size(); ++j)
+    out.ends.push_back({uint32_t(int64_t(oldEnds[j].vertices) + shift),
+                        uint32_t(oldEnds[j].indices - from.indices + indexBase)});
 }
 
 // Whether n's drawn mesh is the one the selection needs now.
 bool LodTerrain::drawnCurrent(const LodNode& n) const {
   auto it = sides_.find(n);
-  return it != sides_.end() && selected_.contains(n) && it->second == seamMask(n) && !stale_.contains(n);
+  if (it == sides_.end()) return false;
+  auto sel = selected_.find(n);
+  return sel != selected_.end() && it->second == sel->second && !stale_.contains(n);
 }
 
 // The selected nodes with neither a current mesh drawn nor one made: the visible ones nearest
@@ -189,8 +233,10 @@ std::vector<LodNode> LodTerrain::nodesToMake(const std::vector<LodNode>& nodes, 
                                              const BoxFilter& visible, bool outOfView, size_t* visibleCount) {
   // Made meshes the selection no longer wants (a node gone, or other neighbours) go.
   for (auto it = ready_.begin(); it != ready_.end();)
-    it = selected_.contains(it->first) && it->second.mask == seamMask(it->first) ? std::next(it)
-                                                                                 : ready_.erase(it);
+    if (auto sel = selected_.find(it->first); sel != selected_.end() && it->second.mask == sel->second)
+      ++it;
+    else
+      it = ready_.erase(it);
   // The drawn meshes about to go, and every column holding one.
   std::unordered_map<LodNode, char, LodNodeHash> going, aboveGoing;
   for (const auto& [n, mesh] : meshes_)
@@ -230,10 +276,7 @@ std::vector<LodNode> LodTerrain::nodesToMake(const std::vector<LodNode>& nodes, 
 void LodTerrain::make(const std::vector<LodNode>& nodes) {
   generateMissing(nodes);
   std::vector<Made> made(nodes.size());
-  tbb::parallel_for(size_t(0), nodes.size(), [&](size_t i) {
-    meshNode(nodes[i], made[i].mesh);
-    made[i].mask = seamMask(nodes[i]);
-  });
+  tbb::parallel_for(size_t(0), nodes.size(), [&](size_t i) { meshNode(nodes[i], made[i]); });
   for (size_t i = 0; i < nodes.size(); ++i) ready_.insert_or_assign(nodes[i], std::move(made[i]));
 }
 
@@ -278,6 +321,7 @@ LodTerrain::Update LodTerrain::commit(const std::vector<LodNode>& unmade) {
     if (flags[i] & kObsolete) {
       meshes_.erase(n);
       sides_.erase(n);
+      parts_.erase(n);
       u.edited += stale_.erase(n);
       u.removed.push_back(n);
     }
@@ -285,6 +329,7 @@ LodTerrain::Update LodTerrain::commit(const std::vector<LodNode>& unmade) {
       auto it = ready_.find(n);
       meshes_.insert_or_assign(n, std::move(it->second.mesh));
       sides_[n] = it->second.mask;
+      parts_[n] = std::move(it->second.ends);
       stale_.erase(n);
       ready_.erase(it);
       u.added.push_back(n);
@@ -307,9 +352,21 @@ void LodTerrain::dropUnreadChunks(const std::vector<LodNode>& nodes) {
 LodTerrain::Update LodTerrain::update(glm::vec3 camera, const BoxFilter& visible, double budgetMs,
                                       bool outOfView) {
   auto start = std::chrono::steady_clock::now();
-  std::vector<LodNode> nodes = selectLodNodes(source_.bounds(), camera, settings_);
-  selected_.clear();
-  for (const LodNode& n : nodes) selected_.emplace(n, 0);
+  // The selection and its seams change only when the camera crosses a node's split distance; an
+  // edit's update (the camera still) skips choosing them again.
+  bool moved = !selectedFrom_ || *selectedFrom_ != camera;
+  if (moved) {
+    std::vector<LodNode> nodes = selectLodNodes(source_.bounds(), camera, settings_);
+    selectedFrom_ = camera;
+    if (nodes != selection_) {
+      selection_ = std::move(nodes);
+      selected_.clear();
+      for (const LodNode& n : selection_) selected_.emplace(n, 0);
+      for (auto& [n, mask] : selected_) mask = computeSeamMask(n);
+      selectionChanged_ = true;
+    }
+  }
+  const std::vector<LodNode>& nodes = selection_;
   size_t inView = 0;
   std::vector<LodNode> todo = nodesToMake(nodes, camera, visible, outOfView, &inView);
   // Without a budget all at once (the chunk generation shares column work best); with one, in
@@ -330,33 +387,52 @@ LodTerrain::Update LodTerrain::update(glm::vec3 camera, const BoxFilter& visible
   pendingInView_ = inView > done ? inView - done : 0;  // the visible ones come first
   Update u = commit(unmade);
   u.complete = pending_ == 0;
-  if (done > 0 || !u.removed.empty()) dropUnreadChunks(nodes);
+  if (selectionChanged_ && (done > 0 || !u.removed.empty())) {
+    dropUnreadChunks(nodes);
+    selectionChanged_ = false;  // the chunks kept are those it reads; later makes add only those
+  }
   return u;
 }
 
-void LodTerrain::invalidate(const Box& voxelBox) {
+void LodTerrain::invalidate(const Box& voxelBox, int fromLevel) {
   Box grown{voxelBox.min - IVec3(kMaxMeshPadding), voxelBox.max + IVec3(kMaxMeshPadding)};
   // The world chunks the edit wrote: all their samples are the world's now (edited chunks are
   // read whole), so the cached level chunks take them again there, instead of being made anew.
   Box edited{chunkOf(grown.min).origin(), chunkOf(grown.max - IVec3(1)).origin() + IVec3(kChunkEdge)};
   for (auto& [key, chunk] : chunks_) {
+    if (key.level < fromLevel) continue;
     int span = kChunkEdge << key.level;
     IVec3 lo = key.c.origin() * (1 << key.level);
     if (!Box{lo, lo + IVec3(span)}.intersect(edited).empty())
       source_.refreshEdits(key.level, key.c, edited, chunk);
   }
-  // A node's mesh reads its column's samples and a few beyond (Marching Cubes' apron, at its
-  // level's spacing, and the coarser level's samples on its sides).
+  // A node's mesh reads its column's samples and a few beyond: Marching Cubes' apron, at its
+  // level's spacing (the coarser level's samples its sides take lie within its column). Samples
+  // are points of the world's voxels, so only those in the box changed.
   auto reads = [&](const LodNode& n) {
-    int reach = (kMaxMeshPadding + 1) << (n.level + 1);
+    int reach = (kMaxMeshPadding + 1) << n.level;
     Box b{{n.minX() - reach, source_.bounds().min.y - reach, n.minZ() - reach},
           {n.minX() + n.width() + reach, source_.bounds().max.y + reach, n.minZ() + n.width() + reach}};
     return !b.intersect(grown).empty();
   };
-  for (const auto& [n, mesh] : meshes_)
-    if (reads(n)) stale_.emplace(n, 0);
+  // A node one level finer reads the level fromLevel's samples where its sides border it.
+  auto affected = [&](const LodNode& n) {
+    return (n.level >= fromLevel || (n.level + 1 == fromLevel && seamMask(n) != 0)) && reads(n);
+  };
+  for (const auto& [n, mesh] : meshes_) {
+    if (!affected(n)) continue;
+    // The chunk rows whose cells read the changed samples (a row's cells read a few beyond it).
+    int span = kChunkEdge << n.level, reach = (kMaxMeshPadding + 1) << n.level;
+    int rowCount = source_.levelChunkBox(n.level).size().y;
+    int base = source_.levelChunkBox(n.level).min.y * span;
+    Rows r{std::max(0, floorDiv(grown.min.y - reach - base, span)),
+           std::min(rowCount - 1, floorDiv(grown.max.y - 1 + reach - base, span))};
+    if (r.lo > r.hi) r = {0, rowCount - 1};
+    auto [it, fresh] = stale_.emplace(n, r);
+    if (!fresh) it->second = {std::min(it->second.lo, r.lo), std::max(it->second.hi, r.hi)};
+  }
   for (auto it = ready_.begin(); it != ready_.end();)
-    it = reads(it->first) ? ready_.erase(it) : std::next(it);
+    it = affected(it->first) ? ready_.erase(it) : std::next(it);
 }
 
 size_t LodTerrain::triangleCount() const {

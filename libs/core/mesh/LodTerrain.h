@@ -8,6 +8,7 @@
 // generated on demand, in parallel, and dropped once no node near the camera reads them.
 #include <functional>
 #include <limits>
+#include <optional>
 #include <unordered_map>
 #include <vector>
 
@@ -49,8 +50,9 @@ class LodTerrain {
   // After an edit inside voxelBox (grown by the meshing apron): the cached level chunks there take
   // the source's edited samples again (LevelSource::refreshEdits), and the meshes that read them
   // are marked stale, so the next update remakes them (and lists them in removed, also when it
-  // does not remake them). A stale mesh stays drawn until its replacement is made.
-  void invalidate(const Box& voxelBox);
+  // does not remake them). A stale mesh stays drawn until its replacement is made. Levels below
+  // fromLevel are left as they are (their samples there did not change).
+  void invalidate(const Box& voxelBox, int fromLevel = 0);
   size_t staleCount() const { return stale_.size(); }
 
   using Meshes = std::unordered_map<LodNode, ChunkMesh, LodNodeHash>;
@@ -78,9 +80,19 @@ class LodTerrain {
   using KeySet = std::unordered_map<Key, char, KeyHash>;
 
   using ChunkMap = std::unordered_map<Key, Chunk, KeyHash>;
+  // A node's mesh is the meshes of its column's level chunks one after the other, bottom up, each
+  // with its skirts: ends[j] is where chunk row j's vertices and indices end, so an edit remakes
+  // only the rows it reaches.
+  struct PartEnd {
+    uint32_t vertices = 0, indices = 0;
+  };
   struct Made {
     ChunkMesh mesh;
     uint16_t mask = 0;
+    std::vector<PartEnd> ends;
+  };
+  struct Rows {  // chunk rows of a node, lo..hi inclusive, counted from the bounds' lowest
+    int lo, hi;
   };
   // The nodes to make, visible ones first; *visibleCount: how many are visible.
   std::vector<LodNode> nodesToMake(const std::vector<LodNode>& nodes, glm::vec3 camera,
@@ -92,21 +104,33 @@ class LodTerrain {
   void addNeededChunks(const LodNode& n, KeySet& keys) const;
   void addCoarserChunks(const LodNode& n, KeySet& keys) const;
   void generateMissing(const std::vector<LodNode>& nodes);
-  void meshNode(const LodNode& n, ChunkMesh& out) const;
+  void meshNode(const LodNode& n, Made& out) const;
+  void meshRows(const LodNode& n, Rows rows, ChunkMesh& out, std::vector<PartEnd>& ends) const;
   uint8_t coarserCorners(const LodNode& n) const;
   // What a node's mesh depends on besides its samples: coarserSides and coarserCorners.
-  uint16_t seamMask(const LodNode& n) const { return uint16_t(coarserSides(n) | coarserCorners(n) << 4); }
-  void patchSide(const LodNode& n, int side, ChunkMap& patched) const;
-  void patchSamples(const LodNode& n, int axis, int plane, int tBegin, int tEnd, ChunkMap& patched) const;
+  uint16_t computeSeamMask(const LodNode& n) const {
+    return uint16_t(coarserSides(n) | coarserCorners(n) << 4);
+  }
+  uint16_t seamMask(const LodNode& n) const {
+    auto it = selected_.find(n);
+    return it != selected_.end() ? it->second : computeSeamMask(n);
+  }
+  void patchSide(const LodNode& n, int side, Rows rows, ChunkMap& patched) const;
+  void patchSamples(const LodNode& n, int axis, int plane, int tBegin, int tEnd, Rows rows,
+                    ChunkMap& patched) const;
   Voxel coarseSample(int level, IVec3 p) const;
 
   const LevelSource& source_;
   LodSettings settings_;
-  Meshes meshes_;                                             // drawn
-  std::unordered_map<LodNode, uint16_t, LodNodeHash> sides_;  // seamMask each mesh was made with
-  std::unordered_map<LodNode, char, LodNodeHash> selected_;   // the nodes of the last update
-  std::unordered_map<LodNode, char, LodNodeHash> stale_;      // drawn, but an edit changed them
-  std::unordered_map<LodNode, Made, LodNodeHash> ready_;      // made, not drawn yet
+  Meshes meshes_;                                                         // drawn
+  std::unordered_map<LodNode, uint16_t, LodNodeHash> sides_;              // seamMask each mesh was made with
+  std::vector<LodNode> selection_;                                        // of the last update
+  std::unordered_map<LodNode, uint16_t, LodNodeHash> selected_;           // its nodes, with their seamMask
+  std::optional<glm::vec3> selectedFrom_;                                 // the camera it was chosen for
+  bool selectionChanged_ = false;                                         // since unread chunks last went
+  std::unordered_map<LodNode, std::vector<PartEnd>, LodNodeHash> parts_;  // of each drawn mesh
+  std::unordered_map<LodNode, Rows, LodNodeHash> stale_;  // drawn, but an edit changed these rows
+  std::unordered_map<LodNode, Made, LodNodeHash> ready_;  // made, not drawn yet
   size_t pending_ = 0, pendingInView_ = 0;
   ChunkMap chunks_;
 };

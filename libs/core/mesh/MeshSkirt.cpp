@@ -1,6 +1,8 @@
 #include "core/mesh/MeshSkirt.h"
 
 #include <cmath>
+#include <cstdint>
+#include <vector>
 
 #include <glm/geometric.hpp>
 
@@ -22,17 +24,25 @@ glm::vec3 skirtDirection(glm::vec3 normal, int axis) {
 }  // namespace
 
 void addSkirts(ChunkMesh& mesh, const SkirtPlane* planes, int planeCount, float length) {
+  // Which planes each vertex lies on (one bit each): most lie on none, so most edges are passed
+  // over with two byte reads.
+  const size_t vertexCount = mesh.vertices.size();
+  thread_local std::vector<uint8_t> on;  // kept: skirts are added per chunk row, many times a frame
+  on.assign(vertexCount, 0);
+  bool any = false;
+  for (size_t v = 0; v < vertexCount; ++v)
+    for (int p = 0; p < planeCount && p < 8; ++p)
+      if (mesh.vertices[v].position[planes[p].axis] == planes[p].value) on[v] |= uint8_t(1 << p), any = true;
+  if (!any) return;
   const size_t triangles = mesh.indices.size() / 3;
   for (size_t t = 0; t < triangles; ++t)
     for (int e = 0; e < 3; ++e) {
       uint32_t ia = mesh.indices[3 * t + size_t(e)], ib = mesh.indices[3 * t + size_t((e + 1) % 3)];
-      for (int p = 0; p < planeCount; ++p) {
+      uint8_t both = on[ia] & on[ib];
+      for (int p = 0; both != 0 && p < planeCount; ++p) {
+        if (!(both & (1 << p))) continue;
         const SkirtPlane& pl = planes[p];
-        // Most edges lie on no side plane: test before copying (the pushes below move vertices).
-        if (mesh.vertices[ia].position[pl.axis] != pl.value ||
-            mesh.vertices[ib].position[pl.axis] != pl.value)
-          continue;
-        MeshVertex a = mesh.vertices[ia], b = mesh.vertices[ib];
+        MeshVertex a = mesh.vertices[ia], b = mesh.vertices[ib];  // copies: the pushes move them
         MeshVertex a2 = a, b2 = b;
         a2.position += skirtDirection(a.normal, pl.axis) * length;
         b2.position += skirtDirection(b.normal, pl.axis) * length;

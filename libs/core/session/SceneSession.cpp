@@ -235,6 +235,11 @@ void SceneSession::residentAround(glm::vec3 p, float reach) {
   if (hi.x > lo.x && hi.z > lo.z) streamed_->makeResident({lo, hi});
 }
 
+void SceneSession::prepareEdit(glm::vec3 centre, float radius) {
+  if (radius > 0.0f && radius <= 2.0f * kMaxBrushRadius)             // a brush's, and a margin for the hover
+    residentAround(centre, radius + float(kMaxMeshPadding) + 2.0f);  // as sculpt and paint do
+}
+
 void SceneSession::stream(const StreamView& view, SceneChangeSink& sink) {
   if (!streamed_) return;
   streamed_->takeEdits();

@@ -76,6 +76,10 @@ class SceneSession {
   // The ground in the column of `at`, between `below` under and `above` over it (probeGround), with
   // a streamed world's chunks there made first.
   std::optional<GroundHit> groundNear(glm::vec3 at, float below, float above);
+  // In a streamed world, makes the chunks an edit of this reach around centre reads resident now,
+  // so that the edit, when it comes, finds them made (the editor calls it while a brush hovers).
+  // Nothing for a whole world, or for values no edit accepts.
+  void prepareEdit(glm::vec3 centre, float radius);
 
   const Scene& scene() const { return scene_; }
   World& world() { return *scene_.world; }

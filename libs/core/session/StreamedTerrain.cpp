@@ -73,10 +73,15 @@ void StreamedTerrain::evictBeyondBudget(const Box& keepChunks) {
 void StreamedTerrain::takeEdits() {
   if (world_.dirtyStamp() == seenDirty_) return;  // every frame: no scan of all chunks
   seenDirty_ = world_.dirtyStamp();
+  // Where the writes were: the levels take the voxels written and keep the generator's samples
+  // elsewhere (World::editedBox), so only meshes that read those samples change.
+  std::vector<Box> boxes;
   for (ChunkCoord c : world_.dirtyChunks()) {
-    lod_->invalidate({c.origin(), c.origin() + IVec3(kChunkEdge)});
+    Box b = world_.dirtyBox(c);
+    if (std::find(boxes.begin(), boxes.end(), b) == boxes.end()) boxes.push_back(b);
     world_.clearDirty(c);
   }
+  for (const Box& b : boxes) lod_->invalidate(b);
 }
 
 LodTerrain::Update StreamedTerrain::stream(const StreamView& view) {

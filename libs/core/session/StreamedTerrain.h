@@ -46,6 +46,7 @@ class StreamedTerrain {
   void takeEdits();
   LodTerrain::Update stream(const StreamView& view);
   const LodTerrain& levels() const { return *lod_; }
+  const Generator& generator() const { return generator_; }
   size_t pending() const { return lod_->pendingCount(); }
   size_t pendingInView() const { return lod_->pendingInViewCount(); }
   // The last view streamed is drawn whole and up to date (false before the first, and while an

@@ -55,6 +55,8 @@ struct Box {
     return p.x >= min.x && p.y >= min.y && p.z >= min.z && p.x < max.x && p.y < max.y && p.z < max.z;
   }
   Box intersect(const Box& o) const;
+  // The smallest box holding both (an empty one adds nothing).
+  Box unite(const Box& o) const;
   friend bool operator==(const Box&, const Box&) = default;
 };
 
@@ -63,6 +65,17 @@ inline Box Box::intersect(const Box& o) const {
   for (int i = 0; i < 3; ++i) {
     r.min[i] = min[i] > o.min[i] ? min[i] : o.min[i];
     r.max[i] = max[i] < o.max[i] ? max[i] : o.max[i];
+  }
+  return r;
+}
+
+inline Box Box::unite(const Box& o) const {
+  if (o.empty()) return *this;
+  if (empty()) return o;
+  Box r;
+  for (int i = 0; i < 3; ++i) {
+    r.min[i] = min[i] < o.min[i] ? min[i] : o.min[i];
+    r.max[i] = max[i] > o.max[i] ? max[i] : o.max[i];
   }
   return r;
 }

@@ -39,6 +39,7 @@ World::World(const Box& bounds) : bounds_(bounds) {
   chunkBox_.max = bounds.max / kChunkEdge;
   chunks_.resize(size_t(chunkBox_.volume()));
   dirty_.assign(chunks_.size(), 1);
+  dirtyCount_ = dirty_.size();
   unsaved_.assign(chunks_.size(), 1);
   edited_.assign(chunks_.size(), 1);
 }
@@ -61,8 +62,7 @@ bool World::set(IVec3 p, Voxel v) {
   if (!bounds_.contains(p)) return false;
   IVec3 l = localOf(p);
   chunks_[slot(chunkOf(p))].set(l.x, l.y, l.z, v);
-  unsaved_[slot(chunkOf(p))] = 1;
-  edited_[slot(chunkOf(p))] = 1;
+  noteWritten(chunkOf(p), {p, p + IVec3(1)});
   markDirty({p, p + IVec3(1)});
   return true;
 }
@@ -144,8 +144,7 @@ void World::writeVoxels(const Box& box, const Voxel* in) {
         for (int x = part.min.x; x < part.max.x; ++x) ch.set(x - o.x, y - o.y, z - o.z, *src++);
       }
     ch.compact();
-    unsaved_[slot(c)] = 1;
-    edited_[slot(c)] = 1;
+    noteWritten(c, part);
   });
   markDirty(box);
 }
@@ -157,17 +156,55 @@ void World::markDirty(const Box& voxelBox) {
   ChunkCoord c0 = chunkOf(clip.min), c1 = chunkOf(clip.max - IVec3(1));
   for (int cz = c0.z; cz <= c1.z; ++cz)
     for (int cy = c0.y; cy <= c1.y; ++cy)
-      for (int cx = c0.x; cx <= c1.x; ++cx) dirty_[slot({cx, cy, cz})] = 1;
+      for (int cx = c0.x; cx <= c1.x; ++cx) {
+        size_t i = slot({cx, cy, cz});
+        auto known = dirtyBoxes_.find(i);
+        if (!dirty_[i])
+          dirtyBoxes_.insert_or_assign(i, voxelBox.intersect(bounds_));
+        else if (known != dirtyBoxes_.end())
+          known->second = known->second.unite(voxelBox.intersect(bounds_));
+        // else dirty for reasons not known (markAllDirty): it stays so
+        dirtyCount_ += !dirty_[i];
+        dirty_[i] = 1;
+      }
   ++dirtyStamp_;
 }
 
 void World::markAllDirty() {
   std::fill(dirty_.begin(), dirty_.end(), 1);
+  dirtyCount_ = dirty_.size();
+  dirtyBoxes_.clear();
   ++dirtyStamp_;
 }
 
 void World::clearDirty(ChunkCoord c) {
-  if (containsChunk(c)) dirty_[slot(c)] = 0;
+  if (!containsChunk(c)) return;
+  dirtyCount_ -= dirty_[slot(c)];
+  dirty_[slot(c)] = 0;
+  dirtyBoxes_.erase(slot(c));
+}
+
+void World::noteWritten(ChunkCoord c, const Box& part) {
+  size_t i = slot(c);
+  unsaved_[i] = 1;
+  if (!edited_[i]) {
+    edited_[i] = 1;
+    editedBoxes_.insert_or_assign(i, part);
+  } else if (auto it = editedBoxes_.find(i); it != editedBoxes_.end()) {
+    it->second = it->second.unite(part);
+  }  // else edited all over already
+}
+
+Box World::editedBox(ChunkCoord c) const {
+  if (!isEdited(c)) return {};
+  auto it = editedBoxes_.find(slot(c));
+  return it != editedBoxes_.end() ? it->second : Box{c.origin(), c.origin() + IVec3(kChunkEdge)};
+}
+
+Box World::dirtyBox(ChunkCoord c) const {
+  auto it = containsChunk(c) ? dirtyBoxes_.find(slot(c)) : dirtyBoxes_.end();
+  if (it != dirtyBoxes_.end()) return it->second;
+  return Box{c.origin(), c.origin() + IVec3(kChunkEdge)};
 }
 
 std::vector<ChunkCoord> World::unsavedChunks() const {
@@ -179,6 +216,13 @@ std::vector<ChunkCoord> World::unsavedChunks() const {
 
 std::vector<ChunkCoord> World::dirtyChunks() const {
   std::vector<ChunkCoord> out;
+  if (dirtyCount_ == dirtyBoxes_.size()) {  // each known by its box: no scan of every chunk
+    std::vector<size_t> slots;
+    for (const auto& [i, box] : dirtyBoxes_) slots.push_back(i);
+    std::sort(slots.begin(), slots.end());
+    for (size_t i : slots) out.push_back(chunkAt(i));
+    return out;
+  }
   for (size_t i = 0; i < chunks_.size(); ++i)
     if (dirty_[i]) out.push_back(chunkAt(i));
   return out;

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "core/voxel/Chunk.h"
@@ -58,7 +59,15 @@ class World {
   // Dirty chunks need remeshing. markDirty marks every chunk whose voxels, or mesh apron, meet box.
   void markDirty(const Box& voxelBox);
   void markAllDirty();
-  void clearAllDirty() { std::fill(dirty_.begin(), dirty_.end(), 0); }
+  void clearAllDirty() {
+    std::fill(dirty_.begin(), dirty_.end(), 0);
+    dirtyCount_ = 0;
+    dirtyBoxes_.clear();
+  }
+  // The voxels written since c was last cleared that made it dirty (the union of their boxes, so
+  // possibly beyond c: its apron), or c's own box where that is not known (markAllDirty). Lets a
+  // reader whose meshes are larger than a chunk remake only those the writes reach.
+  Box dirtyBox(ChunkCoord c) const;
   // Changes whenever chunks are marked dirty: a reader that saw it unchanged need not scan them.
   uint64_t dirtyStamp() const { return dirtyStamp_; }
   bool isDirty(ChunkCoord c) const { return containsChunk(c) && dirty_[slot(c)]; }
@@ -79,11 +88,20 @@ class World {
   // generatedBy matching the scene's settings; the scene file checks that before relying on them.
   bool isEdited(ChunkCoord c) const { return containsChunk(c) && edited_[slot(c)]; }
   void markEdited(ChunkCoord c) {
-    if (containsChunk(c)) edited_[slot(c)] = 1;
+    if (!containsChunk(c)) return;
+    edited_[slot(c)] = 1;
+    editedBoxes_.erase(slot(c));  // all of it
   }
   void markGenerated(ChunkCoord c) {
-    if (containsChunk(c)) edited_[slot(c)] = 0;
+    if (!containsChunk(c)) return;
+    edited_[slot(c)] = 0;
+    editedBoxes_.erase(slot(c));
   }
+  // The part of an edited chunk its writes reached since a generator made it (the voxels beyond
+  // are still the generator's), or all of it where that is not known (marked edited, loaded, never
+  // generated). Empty for an unedited chunk. Lets coarse levels of detail keep the generator's
+  // samples wherever the voxels are its own.
+  Box editedBox(ChunkCoord c) const;
   size_t editedChunkCount() const { return size_t(std::count(edited_.begin(), edited_.end(), uint8_t(1))); }
   // The generator that made the unedited chunks ("preset" and seed), empty if none did.
   struct Origin {
@@ -107,6 +125,7 @@ class World {
   Stats stats() const;
 
  private:
+  void noteWritten(ChunkCoord c, const Box& part);  // part: the voxels written, within c
   size_t slot(ChunkCoord c) const {
     return size_t(c.x - chunkBox_.min.x) +
            size_t(chunkBox_.max.x - chunkBox_.min.x) *
@@ -118,8 +137,11 @@ class World {
   Box chunkBox_;
   std::vector<Chunk> chunks_;
   std::vector<uint8_t> dirty_;
+  std::unordered_map<size_t, Box> dirtyBoxes_;  // by slot, of dirty chunks whose writes are known
+  size_t dirtyCount_ = 0;                       // of dirty_ set
   std::vector<uint8_t> unsaved_;
   std::vector<uint8_t> edited_;
+  std::unordered_map<size_t, Box> editedBoxes_;  // by slot, of edited chunks made by a generator
   Origin origin_;
   uint64_t dirtyStamp_ = 0;
 };

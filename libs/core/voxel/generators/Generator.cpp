@@ -66,9 +66,10 @@ void generateWorld(World& world, const Generator& generator, Progress* progress,
     if (keep && (*keep)[i]) return progressAdvance(progress);
     ChunkCoord c = world.chunkAt(i);
     generateWorldChunk(world.bounds(), generator, c, *world.chunk(c));
-    world.markGenerated(c);  // distinct bytes per chunk: safe in parallel
     progressAdvance(progress);
   });
+  for (size_t i = 0; i < world.chunkCount(); ++i)  // here, not in parallel: it may drop map entries
+    if (!keep || !(*keep)[i]) world.markGenerated(world.chunkAt(i));
   world.setGeneratedBy(generator.origin());
   world.markAllDirty();
 }

@@ -63,15 +63,20 @@ void LevelSource::overlayEdits(int level, ChunkCoord c, Chunk& out, const Box* w
         if (generator_ && !edits_->isEdited(w)) continue;
         const Chunk& src = *edits_->chunk(w);
         if (level == 0 && w == c && part == Box{lo, hi}) {  // the whole chunk: a copy
-          out = src;
+          out = src;  // where it was not written, the generator's voxels: the same samples
           continue;
         }
-        // The samples of this level chunk inside world chunk w: multiples of step from lo.
-        IVec3 wlo = w.origin(), s0, s1;
+        // The samples of this level chunk inside what was written of world chunk w (beyond it
+        // the generator's own samples stay): multiples of step from lo.
+        Box written = generator_ ? edits_->editedBox(w) : Box{w.origin(), w.origin() + IVec3(kChunkEdge)};
+        Box take = written.intersect(part);
+        if (take.empty()) continue;
+        IVec3 s0, s1;
         for (int i = 0; i < 3; ++i) {
-          s0[i] = ceilDiv(std::max(wlo[i], part.min[i]) - lo[i], step);
-          s1[i] = ceilDiv(std::min(wlo[i] + kChunkEdge, part.max[i]) - lo[i], step);
+          s0[i] = ceilDiv(take.min[i] - lo[i], step);
+          s1[i] = ceilDiv(take.max[i] - lo[i], step);
         }
+        IVec3 wlo = w.origin();
         for (int z = s0.z; z < s1.z; ++z)
           for (int y = s0.y; y < s1.y; ++y)
             for (int x = s0.x; x < s1.x; ++x) {
