@@ -300,6 +300,20 @@ TEST_F(Cli, RenderWithLevelsOfDetailDrawsTheEditsLikeFullDetail) {
   EXPECT_GT(differing(l, bare), 0.05) << "the mound is drawn";
 }
 
+// The Khronos glTF validator's report on a file: no errors, no warnings.
+void expectValidGltf(const std::string& file) {
+  std::string cmd = std::string("node ") + OE_SOURCE_DIR + "/tests/tools/validate-gltf.js " + file + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  char buf[512];
+  while (fgets(buf, sizeof buf, p)) out += buf;
+  int status = pclose(p);
+  ASSERT_EQ(WEXITSTATUS(status), 0) << file << ": " << out;
+  auto report = nlohmann::json::parse(out);
+  EXPECT_EQ(report["errors"], 0) << out;
+  EXPECT_EQ(report["warnings"], 0) << out;
+}
+
 TEST_F(Cli, AWorldKilometresAcrossIsWrittenAtOnceAndDrawnWithLevelsOfDetail) {
   Result made = run("new " + path("w.oescene") + " --preset hills --size 8192,512,8192");
   ASSERT_EQ(made.code, 0) << made.err;
@@ -322,6 +336,20 @@ TEST_F(Cli, AWorldKilometresAcrossIsWrittenAtOnceAndDrawnWithLevelsOfDetail) {
   EXPECT_GT(edited["stored_chunks"].get<size_t>(), 0u);
   EXPECT_LT(edited["stored_chunks"].get<size_t>(), 64u);
   EXPECT_LT(fs::file_size(path("w2.oescene")), 2u * 1024u * 1024u);
+  // A region of it exports to glTF, the stroke in it; the whole world does not.
+  const std::string box = " --box 2960,0,2960:3040,512,3040";
+  Result before = run("export " + path("w.oescene") + " --out " + path("b.glb") + box);
+  ASSERT_EQ(before.code, 0) << before.err;
+  Result region = run("export " + path("w2.oescene") + " --out " + path("r.glb") + box);
+  ASSERT_EQ(region.code, 0) << region.err;
+  expectValidGltf(path("r.glb"));
+  auto triangles = [](const std::string& out) { return std::stoul(out.substr(out.find(": ") + 2)); };
+  EXPECT_GT(triangles(region.out), 5000u) << region.out;
+  EXPECT_NE(triangles(region.out), triangles(before.out)) << "the mound is in the region";
+  expectOneLineError(run("export " + path("w2.oescene") + " --out " + path("all.glb")), "--box");
+  expectOneLineError(
+      run("export " + path("w2.oescene") + " --out " + path("big.glb") + " --box 0,0,0:4096,512,4096"),
+      "smaller region");
   expectOneLineError(run("new " + path("w.oevox") + " --preset hills --size 8192,512,8192"), "--size");
   expectOneLineError(run("new " + path("x.oescene") + " --preset hills --size 16384,2048,16384"), "2^38");
   // A smaller world past the limit draws quickly: 2048 x 512 x 2048.
@@ -627,17 +655,7 @@ TEST_F(Cli, GltfExportsPassTheKhronosValidator) {
   for (auto [name, flags] : exports) {
     Result e = run("export " + path("g.oescene") + " --out " + path(name) + flags);
     ASSERT_EQ(e.code, 0) << e.err;
-    std::string cmd =
-        std::string("node ") + OE_SOURCE_DIR + "/tests/tools/validate-gltf.js " + path(name) + " 2>&1";
-    FILE* p = popen(cmd.c_str(), "r");
-    std::string out;
-    char buf[512];
-    while (fgets(buf, sizeof buf, p)) out += buf;
-    int status = pclose(p);
-    ASSERT_EQ(WEXITSTATUS(status), 0) << name << ": " << out;
-    auto report = nlohmann::json::parse(out);
-    EXPECT_EQ(report["errors"], 0) << out;
-    EXPECT_EQ(report["warnings"], 0) << out;
+    expectValidGltf(path(name));
   }
   EXPECT_TRUE(fs::exists(path("g.bin")));
   // The .gltf's JSON: instanced meshes per type, leaves alpha-masked; --no-instancing: a node per

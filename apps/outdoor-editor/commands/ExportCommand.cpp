@@ -1,14 +1,21 @@
 // outdoor-editor export SCENE --out scene.glb|scene.gltf [--terrain-only] [--no-instancing]
 //                          [--box MINX,MINY,MINZ:MAXX,MAXY,MAXZ]
+// A streamed world (too large to generate whole) exports a region only: --box is then required.
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <string>
+#include <vector>
+
+#include <tbb/parallel_for.h>
+#include <glm/common.hpp>
 
 #include "GltfTerrainMaterials.h"
 #include "commands/Command.h"
 #include "commands/Parse.h"
 #include "commands/SceneLoading.h"
 #include "core/io/GltfExport.h"
+#include "core/io/SceneGenerator.h"
 #include "core/mesh/MarchingCubes.h"
 #include "core/mesh/MeshCrop.h"
 #include "core/mesh/TerrainMesh.h"
@@ -58,6 +65,44 @@ void meshRegion(World& world, TerrainMesh& mesh, const Region& r) {
   for (ChunkCoord c : meshed) cropMesh(mesh.mesh(world, c), r.lo, r.hi);
 }
 
+// A world too large to generate whole (streamed): its stored chunks, and the region's others made
+// by its generator (with a chunk around for the meshes' aprons). Only a region of it exports, and
+// at most as many voxels as a whole world may have.
+Scene loadRegionOfStreamed(const std::string& path, const std::string& box) {
+  bool streamed = false;
+  auto loaded = loadSceneAsEdited(path, nullptr, &streamed);
+  if (!loaded) throw UserError(loaded.error());
+  Scene sc = std::move(loaded.value());
+  if (!streamed) return sc;
+  if (box.empty())
+    throw UserError(
+        "this world has more than 2^30 voxels, too many to export whole: export a region of it with "
+        "--box MINX,MINY,MINZ:MAXX,MAXY,MAXZ");
+  Region r = parseRegion(box, *sc.world);
+  World& w = *sc.world;
+  Box region{IVec3(glm::floor(r.lo)) - IVec3(kChunkEdge), IVec3(glm::ceil(r.hi)) + IVec3(kChunkEdge + 1)};
+  region = region.intersect(w.bounds());
+  Box inBox{IVec3(glm::floor(r.lo)), IVec3(glm::ceil(r.hi)) + IVec3(1)};
+  if (double(inBox.intersect(w.bounds()).volume()) > double(kMaxWholeWorldVoxels))
+    throw UserError("--box holds more than " + std::to_string(kMaxWholeWorldVoxels) +
+                    " voxels of a streamed world: export a smaller region");
+  std::string err;
+  auto gen = sceneGenerator(sc.settings, w.bounds(), &err);
+  if (!gen) throw UserError("a streamed world is made by its generator, and it has none: " + err);
+  ChunkCoord c0 = chunkOf(region.min), c1 = chunkOf(region.max - IVec3(1));
+  std::vector<ChunkCoord> make;
+  for (int z = c0.z; z <= c1.z; ++z)
+    for (int y = c0.y; y <= c1.y; ++y)
+      for (int x = c0.x; x <= c1.x; ++x)
+        if (!w.isEdited({x, y, z})) make.push_back({x, y, z});
+  tbb::parallel_for(size_t(0), make.size(),
+                    [&](size_t i) { generateWorldChunk(w.bounds(), *gen, make[i], *w.chunk(make[i])); });
+  // Only the region's chunks are meshed (meshRegion keeps those dirty that meet it).
+  w.clearAllDirty();
+  w.markDirty(region);
+  return sc;
+}
+
 }  // namespace
 
 Runner addExportCommand(CLI::App& app) {
@@ -85,7 +130,7 @@ Runner addExportCommand(CLI::App& app) {
       return o->out.size() >= n && o->out.compare(o->out.size() - n, n, ext) == 0;
     };
     if (!ends(".glb") && !ends(".gltf")) throw UserError("--out must end in .glb or .gltf");
-    Scene sc = loadSceneOrThrow(o->scene);
+    Scene sc = loadRegionOfStreamed(o->scene, o->box);
     Region region = o->box.empty() ? Region{} : parseRegion(o->box, *sc.world);
     TerrainMesh mesh(*sc.world);
     meshRegion(*sc.world, mesh, region);

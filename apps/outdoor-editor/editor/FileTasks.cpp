@@ -105,7 +105,8 @@ void FileTasks::importHeightmap(const std::string& path) {
 void FileTasks::exportGltf(const std::string& path) {
   if (editor_.doc().streamed()) {
     editor_.status =
-        "this world is streamed (too large to generate whole): exporting it is not supported yet";
+        "this world is streamed (too large to generate whole): the window exports whole worlds only; "
+        "export a region of it with 'outdoor-editor export SCENE --box ...'";
     return;
   }
   // The form is taken now: the dialog may change it while the task runs.

@@ -152,7 +152,7 @@ const char* validateWorldBounds(const Box& bounds);
 // that generate every chunk.
 const char* validateWholeWorld(const Box& bounds);
 inline constexpr const char* kTooLargeToHoldWhole =
-    "world has more than 2^30 voxels, too many to generate whole: such a world can be made with "
-    "'new' (.oescene) and drawn with 'render --lod' only";
+    "world has more than 2^30 voxels, too many to generate whole: such a world (.oescene) is "
+    "streamed: the editor, apply, info, 'render --lod' and 'export --box' take it";
 
 }  // namespace oe
