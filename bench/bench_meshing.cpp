@@ -96,8 +96,8 @@ int main(int argc, char** argv) {
     double vtkFloat = reporter.find("BM_VtkFlyingEdges3D/" + std::to_string(t) + "/1");
     if (vtkFloat > 0 && vtkFloat < vtk) vtk = vtkFloat;  // compare with VTK's faster input type
     if (ours > 0 && vtk > 0)
-      std::printf("ratio %d thread(s): vtkFlyingEdges3D time / ours = %.2fx (bar: >= 2.00x) -> %s\n", t,
-                  vtk / ours, vtk / ours >= 2.0 ? "PASS" : "FAIL");
+      std::printf("ratio %d thread(s): vtkFlyingEdges3D time / ours = %.2fx (bar: >= 3.00x) -> %s\n", t,
+                  vtk / ours, vtk / ours >= 3.0 ? "PASS" : "FAIL");
     else if (ours > 0)
       std::printf("ratio %d thread(s): VTK not available, no peer ratio\n", t);
   }

@@ -1,13 +1,13 @@
 // Opening and flying a world 8 km across as the editor does, without its window: a new scene file
 // of 8192 x 512 x 8192 voxels (hills) is written and opened as a SceneSession; every frame streams
-// its levels of detail for at most the editor's budget (Editor::kStillStreamBudgetMs, 100 ms, while
-// the camera stands still; kStreamBudgetMs, 20 ms, while it flies) and draws 1280x720 offscreen
-// (--size WxH), waiting for the frame as a presented one would.
+// its levels of detail as the editor does (on a worker thread: StreamView::background) and draws
+// 1280x720 offscreen (--size WxH), waiting for the frame as a presented one would.
 //
 // Prints the time from opening the file to the first frame with terrain, to the complete view and
-// to the nodes out of view made too, beside its peer (the view made all at once, no slicing). Then flies
-// OE_FLY_SECONDS (default 60) at 100 m/s along +x, 100 m above the start's ground, and prints the frame time
-// median and 99th percentile and the peak resident memory.
+// to the nodes out of view made too, beside its peer (the view made all at once, no slicing). Then
+// flies OE_FLY_SECONDS (default 60) at 100 m/s along +x, 100 m above the start's ground, and prints
+// the frame time median and 99th percentile and the peak resident memory; then the same fly with
+// its peer, streaming on the window's thread in 20 ms slices a frame.
 #include <sys/resource.h>
 #include <unistd.h>
 
@@ -59,11 +59,11 @@ struct Opened {
   size_t triangles = 0, nodes = 0;
 };
 
-// Opens the file and draws frames until every node is made, the camera standing still (the
-// editor's budget for that is Editor::kStillStreamBudgetMs); budgetMs per frame, nodes out of view
-// made too (after those in view) with outOfView, as the editor does.
+// Opens the file and draws frames until every node is made, the camera standing still: in the
+// background (as the editor does), or budgetMs per frame; nodes out of view made too (after those
+// in view) with outOfView, as the editor does.
 Opened openAndStream(const std::string& file, const oe::vk::VulkanContext& ctx, VkExtent2D size,
-                     oe::render::FrameParams& fp, double budgetMs, bool outOfView,
+                     oe::render::FrameParams& fp, double budgetMs, bool outOfView, bool background,
                      std::unique_ptr<oe::SceneSession>* keep = nullptr,
                      std::unique_ptr<oe::render::Renderer>* keepRenderer = nullptr,
                      std::unique_ptr<oe::render::OffscreenTarget>* keepTarget = nullptr) {
@@ -80,7 +80,7 @@ Opened openAndStream(const std::string& file, const oe::vk::VulkanContext& ctx, 
   oe::Frustum view(fp.camera.viewProjection());
   auto seen = [&](glm::vec3 lo, glm::vec3 hi) { return view.intersectsBox(lo, hi); };
   while (!s.value()->streamedTerrain()->complete()) {
-    s.value()->stream({fp.camera.position, seen, budgetMs, outOfView}, sink);
+    s.value()->stream({fp.camera.position, seen, budgetMs, outOfView, background}, sink);
     renderer->render(fp, *target);
     renderer->waitIdle();
     ++o.frames;
@@ -101,6 +101,54 @@ double percentile(std::vector<double> v, double p) {
   if (v.empty()) return 0;
   std::sort(v.begin(), v.end());
   return v[std::min(v.size() - 1, size_t(p * double(v.size())))];
+}
+
+struct Flight {
+  std::vector<double> frameMs, streamMs, drawMs;
+  size_t peakMb = 0, pending = 0;
+};
+
+// The fly: the clock of the path is the wall clock, as for a user holding a key. Streaming in the
+// background, or in 20 ms slices a frame.
+Flight fly(oe::SceneSession& session, oe::render::Renderer& renderer, oe::render::OffscreenTarget& target,
+           oe::render::FrameParams fp, glm::vec3 eye, double seconds, bool background) {
+  RendererSink sink(renderer);
+  Flight f;
+  f.peakMb = residentMegabytes();
+  auto start = Clock::now();
+  for (auto last = start; secondsSince(start) < seconds;) {
+    fp.camera.position = eye + glm::vec3(100.0f * float(secondsSince(start)), 0.0f, 0.0f);
+    oe::Frustum view(fp.camera.viewProjection());
+    auto s0 = Clock::now();
+    oe::StreamView v{fp.camera.position,
+                     [&](glm::vec3 lo, glm::vec3 hi) { return view.intersectsBox(lo, hi); }, 20.0};
+    v.background = background;
+    session.stream(v, sink);
+    auto s1 = Clock::now();
+    renderer.render(fp, target);
+    renderer.waitIdle();
+    auto now = Clock::now();
+    f.streamMs.push_back(std::chrono::duration<double, std::milli>(s1 - s0).count());
+    f.drawMs.push_back(std::chrono::duration<double, std::milli>(now - s1).count());
+    f.frameMs.push_back(std::chrono::duration<double, std::milli>(now - last).count());
+    last = now;
+    f.peakMb = std::max(f.peakMb, residentMegabytes());
+  }
+  f.pending = session.streamedTerrain()->pending();
+  return f;
+}
+
+void printFlight(const char* what, const Flight& f, double seconds) {
+  std::printf(
+      "fly %.0f s at 100 m/s, %s: %zu frames, median %.0f ms (%.1f fps), 99th percentile %.0f ms, "
+      "peak resident %zu MB, %zu nodes pending at the end\n",
+      seconds, what, f.frameMs.size(), percentile(f.frameMs, 0.5), 1000.0 / percentile(f.frameMs, 0.5),
+      percentile(f.frameMs, 0.99), f.peakMb, f.pending);
+  std::printf(
+      "  of a frame: streaming median %.1f ms, 99th percentile %.1f ms; drawing median %.0f ms, 99th "
+      "percentile %.0f ms\n",
+      percentile(f.streamMs, 0.5), percentile(f.streamMs, 0.99), percentile(f.drawMs, 0.5),
+      percentile(f.drawMs, 0.99));
 }
 
 }  // namespace
@@ -136,51 +184,30 @@ int main(int argc, char** argv) {
               ctx.value()->deviceName().c_str(), size.width, size.height);
 
   // The peer: only what is in view, all at once (as render --lod makes it).
-  Opened whole = openAndStream(file, *ctx.value(), size, fp, std::numeric_limits<double>::infinity(), false);
+  Opened whole =
+      openAndStream(file, *ctx.value(), size, fp, std::numeric_limits<double>::infinity(), false, false);
   std::unique_ptr<oe::SceneSession> session;
   std::unique_ptr<oe::render::Renderer> renderer;
   std::unique_ptr<oe::render::OffscreenTarget> target;
-  Opened sliced = openAndStream(file, *ctx.value(), size, fp, 100.0, true, &session, &renderer, &target);
+  Opened opened = openAndStream(file, *ctx.value(), size, fp, 0.0, true, true, &session, &renderer, &target);
   std::printf("open, the view at once: first frame %.2f s (%d frames)\n", whole.firstFrame, whole.frames);
   std::printf(
-      "open, 100 ms slices: first frame %.2f s, view complete %.2f s (%.2f M triangles drawn), out of "
-      "view too %.2f s (%d frames, %zu nodes)\n",
-      sliced.firstFrame, sliced.inView, double(sliced.triangles) / 1e6, sliced.complete, sliced.frames,
-      sliced.nodes);
-  std::printf("first frame with slices / all at once: %.2fx\n", sliced.firstFrame / whole.firstFrame);
+      "open, in the background: first frame %.2f s, view complete %.2f s (%.2f M triangles drawn), out "
+      "of view too %.2f s (%d frames, %zu nodes)\n",
+      opened.firstFrame, opened.inView, double(opened.triangles) / 1e6, opened.complete, opened.frames,
+      opened.nodes);
+  std::printf("first frame in the background / all at once: %.2fx\n", opened.firstFrame / whole.firstFrame);
 
-  // The fly: the clock of the path is the wall clock, as for a user holding a key.
-  RendererSink sink(*renderer);
-  std::vector<double> frameMs, streamMs, drawMs;
-  size_t peakMb = residentMegabytes();
-  auto start = Clock::now();
-  for (auto last = start; secondsSince(start) < flySeconds;) {
-    fp.camera.position = eye + glm::vec3(100.0f * float(secondsSince(start)), 0.0f, 0.0f);
-    oe::Frustum view(fp.camera.viewProjection());
-    auto s0 = Clock::now();
-    session->stream(
-        {fp.camera.position, [&](glm::vec3 lo, glm::vec3 hi) { return view.intersectsBox(lo, hi); }, 20.0},
-        sink);
-    auto s1 = Clock::now();
-    renderer->render(fp, *target);
-    renderer->waitIdle();
-    auto now = Clock::now();
-    streamMs.push_back(std::chrono::duration<double, std::milli>(s1 - s0).count());
-    drawMs.push_back(std::chrono::duration<double, std::milli>(now - s1).count());
-    frameMs.push_back(std::chrono::duration<double, std::milli>(now - last).count());
-    last = now;
-    peakMb = std::max(peakMb, residentMegabytes());
-  }
-  std::printf(
-      "fly %.0f s at 100 m/s: %zu frames, median %.0f ms (%.1f fps), 99th percentile %.0f ms, "
-      "peak resident %zu MB, %zu nodes pending at the end\n",
-      flySeconds, frameMs.size(), percentile(frameMs, 0.5), 1000.0 / percentile(frameMs, 0.5),
-      percentile(frameMs, 0.99), peakMb, session->streamedTerrain()->pending());
-  std::printf(
-      "  of a frame: streaming median %.0f ms, 99th percentile %.0f ms; drawing median %.0f ms, 99th "
-      "percentile %.0f ms\n",
-      percentile(streamMs, 0.5), percentile(streamMs, 0.99), percentile(drawMs, 0.5),
-      percentile(drawMs, 0.99));
+  Flight editor = fly(*session, *renderer, *target, fp, eye, flySeconds, true);
+  printFlight("streaming in the background (the editor)", editor, flySeconds);
+  session.reset();
+  Opened again =
+      openAndStream(file, *ctx.value(), size, fp, 100.0, true, false, &session, &renderer, &target);
+  (void)again;
+  Flight slices = fly(*session, *renderer, *target, fp, eye, flySeconds, false);
+  printFlight("its peer, 20 ms slices on the window's thread", slices, flySeconds);
+  std::printf("median frame, background / slices: %.2fx\n",
+              percentile(editor.frameMs, 0.5) / percentile(slices.frameMs, 0.5));
   fs::remove(file);
   return 0;
 }

@@ -5,9 +5,11 @@
 #include <tbb/task_arena.h>
 
 #include <algorithm>
+#include <chrono>
 #include <map>
 #include <random>
 #include <string>
+#include <thread>
 #include <tuple>
 
 #include "RayGrid.h"
@@ -281,6 +283,58 @@ TEST(LodTerrain, MovingTheCameraRemakesOnlyTheNodesThatChange) {
   auto away = terrain.update({-400, 80, 0});
   for (const LodNode& n : again.added)
     EXPECT_TRUE(std::find(away.removed.begin(), away.removed.end(), n) != away.removed.end());
+}
+
+// Streams in the background until the view is complete; counts the calls that found a batch still
+// being made (they return at once, changing nothing).
+int streamInBackground(LodTerrain& t, glm::vec3 cam, int* whileBusy) {
+  int calls = 0;
+  for (; calls < 20000; ++calls) {
+    bool busy = t.backgroundBusy();
+    auto u = t.updateInBackground(cam, {}, true);
+    if (busy && u.added.empty() && u.removed.empty()) ++*whileBusy;
+    if (u.complete) break;
+    std::this_thread::sleep_for(std::chrono::microseconds(200));
+  }
+  return calls;
+}
+
+void expectSameMeshes(const LodTerrain& got, const LodTerrain& want) {
+  ASSERT_EQ(got.meshes().size(), want.meshes().size());
+  for (const auto& [n, m] : want.meshes()) {
+    ASSERT_TRUE(got.meshes().contains(n)) << "node " << n.level << ":" << n.x << "," << n.z;
+    EXPECT_EQ(got.meshes().at(n).indices, m.indices);
+  }
+}
+
+// The editor's streaming: batches made on a worker thread while the caller goes on. It ends with
+// the meshes update makes, after moving and after an edit that came while a batch was made.
+TEST(LodTerrain, StreamingInTheBackgroundEndsWithWhatUpdateMakes) {
+  Box b = presetBounds("hills", {1024, 128, 1024});
+  auto gen = hills(b);
+  LevelSource source(gen.get(), b, nullptr);
+  LodTerrain bg(source, LodSettings{4, 2.0f});
+  int whileBusy = 0;
+  glm::vec3 cam(0, 80, 0), moved(-300, 80, 250);
+  EXPECT_GT(streamInBackground(bg, cam, &whileBusy), 3);
+  EXPECT_GT(whileBusy, 0) << "calls return while the worker makes a batch";
+  EXPECT_FALSE(bg.backgroundBusy());
+  {
+    LodTerrain want(source, LodSettings{4, 2.0f});
+    want.update(cam);
+    expectSameMeshes(bg, want);
+  }
+  // Moving on, and an edit's box invalidated while a batch is being made.
+  bg.updateInBackground(moved, {}, true);
+  ASSERT_TRUE(bg.backgroundBusy());
+  bg.invalidate({{-310, 40, 240}, {-290, 60, 260}});
+  EXPECT_FALSE(bg.backgroundBusy()) << "invalidate waits for the batch";
+  EXPECT_GT(bg.staleCount(), 0u);
+  streamInBackground(bg, moved, &whileBusy);
+  EXPECT_EQ(bg.staleCount(), 0u);
+  LodTerrain want(source, LodSettings{4, 2.0f});
+  want.update(moved);
+  expectSameMeshes(bg, want);
 }
 
 // How many drawn nodes hold each column of a grid over the bounds (every 16 voxels).

@@ -164,7 +164,15 @@ TEST(StreamedSession, EditedLevelsAreThoseMadeAfresh) {
     stroke.material = 2;
     ASSERT_TRUE(s->sculpt(stroke));
     s->publishChanges(sink);
-    s->stream({eye, {}, all}, sink);
+    if (strokes % 2 == 0) {
+      s->stream({eye, {}, all}, sink);
+    } else {  // as the editor streams: on a worker, the next stroke perhaps while it works
+      StreamView bg{eye, {}, 0.0};
+      bg.background = true;
+      s->stream(bg, sink);
+      if (strokes % 4 == 1)
+        while (!s->streamedTerrain()->complete()) s->stream(bg, sink);
+    }
     ++strokes;
   }
   ASSERT_TRUE(s->undo());

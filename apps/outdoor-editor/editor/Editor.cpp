@@ -59,10 +59,9 @@ void Editor::streamTerrain(float aspect) {
                streamedFrom_->pitch == cam.pitch && streamedFrom_->aspect == cam.aspect;
   streamedFrom_ = cam;
   if (still && doc_->streamedTerrain()->complete()) return;  // nothing new to make or select
-  double budgetMs = still ? kStillStreamBudgetMs : kStreamBudgetMs;
   Frustum view(cam.viewProjection());
-  StreamView v{cam.position, [&](glm::vec3 lo, glm::vec3 hi) { return view.intersectsBox(lo, hi); },
-               budgetMs};
+  StreamView v{cam.position, [view](glm::vec3 lo, glm::vec3 hi) { return view.intersectsBox(lo, hi); }};
+  v.background = true;
   doc_->stream(v, view_);
 }
 

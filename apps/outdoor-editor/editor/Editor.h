@@ -57,11 +57,9 @@ class Editor {
   // Remeshes what edits changed and tells the view (SceneSession::publishChanges).
   void syncScene();
   // Call every frame: a streamed document makes the levels of detail the camera needs (nearest
-  // first) and tells the view. aspect: the picture's width / height. It spends at most
-  // kStreamBudgetMs while the camera moves (the frame rate comes first) and kStillStreamBudgetMs
-  // while it stands still (the view completes sooner).
+  // first, on a worker thread: the frame does not wait for them) and tells the view what the
+  // last batch made. aspect: the picture's width / height.
   void streamTerrain(float aspect);
-  static constexpr double kStreamBudgetMs = 20.0, kStillStreamBudgetMs = 100.0;
   bool refuseWhileBusy() { return tasks_.refuse(); }
   // Starts a long operation; a drag it cuts short (say by Ctrl+S) stays one undo step.
   bool startTask(std::string title, BackgroundTask::Work work, bool cancellable = false);

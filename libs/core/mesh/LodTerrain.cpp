@@ -273,10 +273,15 @@ std::vector<LodNode> LodTerrain::nodesToMake(const std::vector<LodNode>& nodes, 
   return out;
 }
 
-void LodTerrain::make(const std::vector<LodNode>& nodes) {
+void LodTerrain::makeInto(const std::vector<LodNode>& nodes, std::vector<Made>& made) {
   generateMissing(nodes);
-  std::vector<Made> made(nodes.size());
+  made.resize(nodes.size());
   tbb::parallel_for(size_t(0), nodes.size(), [&](size_t i) { meshNode(nodes[i], made[i]); });
+}
+
+void LodTerrain::make(const std::vector<LodNode>& nodes) {
+  std::vector<Made> made;
+  makeInto(nodes, made);
   for (size_t i = 0; i < nodes.size(); ++i) ready_.insert_or_assign(nodes[i], std::move(made[i]));
 }
 
@@ -349,23 +354,82 @@ void LodTerrain::dropUnreadChunks(const std::vector<LodNode>& nodes) {
     it = keep.contains(it->first) ? std::next(it) : chunks_.erase(it);
 }
 
+// The selection and its seams change only when the camera crosses a node's split distance; an
+// edit's update (the camera still) skips choosing them again.
+void LodTerrain::select(glm::vec3 camera) {
+  if (selectedFrom_ && *selectedFrom_ == camera) return;
+  std::vector<LodNode> nodes = selectLodNodes(source_.bounds(), camera, settings_);
+  selectedFrom_ = camera;
+  if (nodes == selection_) return;
+  selection_ = std::move(nodes);
+  selected_.clear();
+  for (const LodNode& n : selection_) selected_.emplace(n, 0);
+  for (auto& [n, mask] : selected_) mask = computeSeamMask(n);
+  selectionChanged_ = true;
+}
+
+void LodTerrain::dropUnreadIfSelectionChanged() {
+  if (!selectionChanged_) return;
+  dropUnreadChunks(selection_);
+  selectionChanged_ = false;  // the chunks kept are those it reads; later makes add only those
+}
+
+LodTerrain::~LodTerrain() {
+  if (worker_) worker_->wait();
+}
+
+void LodTerrain::waitForBackground() {
+  if (!backgroundBusy()) return;
+  worker_->wait();
+  for (size_t i = 0; i < jobNodes_.size(); ++i) ready_.insert_or_assign(jobNodes_[i], std::move(jobMade_[i]));
+  jobNodes_.clear();
+  jobMade_.clear();
+}
+
+LodTerrain::Update LodTerrain::updateInBackground(glm::vec3 camera, const BoxFilter& visible,
+                                                  bool outOfView) {
+  if (backgroundBusy() && !worker_->finished()) {
+    Update still;  // nothing changes while the batch is made
+    return still;
+  }
+  waitForBackground();
+  select(camera);
+  size_t inView = 0;
+  std::vector<LodNode> todo = nodesToMake(selection_, camera, visible, outOfView, &inView);
+  pending_ = todo.size();
+  pendingInView_ = inView;
+  Update u = commit(todo);
+  u.complete = todo.empty();
+  dropUnreadIfSelectionChanged();  // before the worker reads the chunks
+  if (todo.empty()) return u;
+  // Batches of one node per thread, nearest first, for up to kBackgroundJobMs: about a frame, so
+  // the worker is not idle while the window draws, and the order follows the camera.
+  size_t batch = size_t(std::max(2, tbb::this_task_arena::max_concurrency()));
+  jobNodes_ = std::move(todo);
+  if (!worker_) worker_ = std::make_unique<Worker>();
+  worker_->submit([this, batch] {
+    auto start = std::chrono::steady_clock::now();
+    size_t done = 0;
+    std::vector<Made> made;
+    while (done < jobNodes_.size()) {
+      size_t n = std::min(batch, jobNodes_.size() - done);
+      makeInto({jobNodes_.begin() + ptrdiff_t(done), jobNodes_.begin() + ptrdiff_t(done + n)}, made);
+      for (Made& m : made) jobMade_.push_back(std::move(m));
+      done += n;
+      if (std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() >=
+          kBackgroundJobMs)
+        break;
+    }
+    jobNodes_.resize(done);
+  });
+  return u;
+}
+
 LodTerrain::Update LodTerrain::update(glm::vec3 camera, const BoxFilter& visible, double budgetMs,
                                       bool outOfView) {
   auto start = std::chrono::steady_clock::now();
-  // The selection and its seams change only when the camera crosses a node's split distance; an
-  // edit's update (the camera still) skips choosing them again.
-  bool moved = !selectedFrom_ || *selectedFrom_ != camera;
-  if (moved) {
-    std::vector<LodNode> nodes = selectLodNodes(source_.bounds(), camera, settings_);
-    selectedFrom_ = camera;
-    if (nodes != selection_) {
-      selection_ = std::move(nodes);
-      selected_.clear();
-      for (const LodNode& n : selection_) selected_.emplace(n, 0);
-      for (auto& [n, mask] : selected_) mask = computeSeamMask(n);
-      selectionChanged_ = true;
-    }
-  }
+  waitForBackground();
+  select(camera);
   const std::vector<LodNode>& nodes = selection_;
   size_t inView = 0;
   std::vector<LodNode> todo = nodesToMake(nodes, camera, visible, outOfView, &inView);
@@ -387,14 +451,12 @@ LodTerrain::Update LodTerrain::update(glm::vec3 camera, const BoxFilter& visible
   pendingInView_ = inView > done ? inView - done : 0;  // the visible ones come first
   Update u = commit(unmade);
   u.complete = pending_ == 0;
-  if (selectionChanged_ && (done > 0 || !u.removed.empty())) {
-    dropUnreadChunks(nodes);
-    selectionChanged_ = false;  // the chunks kept are those it reads; later makes add only those
-  }
+  if (done > 0 || !u.removed.empty()) dropUnreadIfSelectionChanged();
   return u;
 }
 
 void LodTerrain::invalidate(const Box& voxelBox, int fromLevel) {
+  waitForBackground();  // what it made is then among the made meshes the edit may drop
   Box grown{voxelBox.min - IVec3(kMaxMeshPadding), voxelBox.max + IVec3(kMaxMeshPadding)};
   // The world chunks the edit wrote: all their samples are the world's now (edited chunks are
   // read whole), so the cached level chunks take them again there, instead of being made anew.

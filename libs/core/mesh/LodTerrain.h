@@ -8,11 +8,13 @@
 // generated on demand, in parallel, and dropped once no node near the camera reads them.
 #include <functional>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <unordered_map>
 #include <vector>
 
 #include "core/mesh/ChunkMesh.h"
+#include "core/util/Worker.h"
 #include "core/voxel/lod/LevelSource.h"
 #include "core/voxel/lod/LodSelection.h"
 
@@ -42,6 +44,20 @@ class LodTerrain {
   // ground appears first. While a group waits, its seams with swapped neighbours may not match.
   Update update(glm::vec3 camera, const BoxFilter& visible = {},
                 double budgetMs = std::numeric_limits<double>::infinity(), bool outOfView = false);
+  // update's work on a worker thread, for a window that must not wait: returns at once. A batch
+  // (one node per thread) is made in the background; each call takes the batch made since the
+  // last (an empty Update while it is still being made), swaps in what can be swapped, and starts
+  // the next. While a batch is made the terrain may be drawn and picked (meshes() and the const
+  // members); invalidate, update and the destructor first wait for it, and so must every write to
+  // the source's world (waitForBackground).
+  Update updateInBackground(glm::vec3 camera, const BoxFilter& visible = {}, bool outOfView = false);
+  // Waits for a batch being made in the background, and keeps what it made.
+  void waitForBackground();
+  bool backgroundBusy() const { return worker_ && worker_->pending(); }
+  ~LodTerrain();
+  LodTerrain(const LodTerrain&) = delete;
+  LodTerrain& operator=(const LodTerrain&) = delete;
+
   // Selected nodes the last update left unmade that it would have made: the visible ones, those
   // out of view that overlap a drawn mesh about to be replaced and (outOfView) the rest.
   size_t pendingCount() const { return pending_; }
@@ -63,6 +79,8 @@ class LodTerrain {
   size_t triangleCount() const;
   size_t cachedChunkCount() const { return chunks_.size(); }
 
+  // How long a background job makes batches before its meshes are taken.
+  static constexpr double kBackgroundJobMs = 50.0;
   // How far skirts reach into the solid, in cells of their node's level.
   static constexpr float kSkirtCells = 1.0f;
 
@@ -98,6 +116,9 @@ class LodTerrain {
   std::vector<LodNode> nodesToMake(const std::vector<LodNode>& nodes, glm::vec3 camera,
                                    const BoxFilter& visible, bool outOfView, size_t* visibleCount);
   void make(const std::vector<LodNode>& nodes);
+  void makeInto(const std::vector<LodNode>& nodes, std::vector<Made>& made);
+  void select(glm::vec3 camera);
+  void dropUnreadIfSelectionChanged();
   bool drawnCurrent(const LodNode& n) const;
   Update commit(const std::vector<LodNode>& unmade);
   void dropUnreadChunks(const std::vector<LodNode>& nodes);
@@ -133,6 +154,10 @@ class LodTerrain {
   std::unordered_map<LodNode, Made, LodNodeHash> ready_;  // made, not drawn yet
   size_t pending_ = 0, pendingInView_ = 0;
   ChunkMap chunks_;
+  // The batches being made in the background: their nodes and meshes, while worker_'s job runs.
+  std::unique_ptr<Worker> worker_;
+  std::vector<LodNode> jobNodes_;
+  std::vector<Made> jobMade_;
 };
 
 }  // namespace oe

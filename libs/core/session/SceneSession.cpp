@@ -198,6 +198,7 @@ auto SceneSession::timed(F&& f) {
 Result<SceneSculptResult> SceneSession::sculpt(const BrushStroke& s, std::string label) {
   if (label.empty()) label = strokeLabel(s.operation);
   return timed([&] {
+    if (streamed_) streamed_->settle();  // the levels' worker reads the edited voxels
     // Only a valid stroke makes chunks resident (sculptScene refuses the others, changing nothing).
     if (validateStroke(s)) residentAround(s.centre, s.radius + float(kMaxMeshPadding) + 2.0f);
     return sculptScene(refs(), s, std::move(label));
@@ -268,6 +269,7 @@ Result<size_t> SceneSession::erase(const EraseParams& p) {
 
 bool SceneSession::undo() {
   if (!undo_.canUndo()) return false;
+  if (streamed_) streamed_->settle();
   undoScene(refs());
   modified_ = true;
   return true;
@@ -275,6 +277,7 @@ bool SceneSession::undo() {
 
 bool SceneSession::redo() {
   if (!undo_.canRedo()) return false;
+  if (streamed_) streamed_->settle();
   redoScene(refs());
   modified_ = true;
   return true;

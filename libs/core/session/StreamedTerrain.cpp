@@ -85,7 +85,9 @@ void StreamedTerrain::takeEdits() {
 }
 
 LodTerrain::Update StreamedTerrain::stream(const StreamView& view) {
-  LodTerrain::Update u = lod_->update(view.eye, view.visible, view.budgetMs, view.outOfView);
+  LodTerrain::Update u = view.background
+                             ? lod_->updateInBackground(view.eye, view.visible, view.outOfView)
+                             : lod_->update(view.eye, view.visible, view.budgetMs, view.outOfView);
   streamed_ = true;
   for (const LodNode& n : u.removed) bounds_.erase(n);
   for (const LodNode& n : u.added) {

@@ -25,6 +25,9 @@ struct StreamView {
   LodTerrain::BoxFilter visible;
   double budgetMs = 20.0;
   bool outOfView = true;  // make what is out of view too, after the rest: the view may turn
+  // Make the meshes on a worker thread (LodTerrain::updateInBackground; budgetMs unused): the
+  // call returns at once, with what the last batch made.
+  bool background = false;
 };
 
 class StreamedTerrain {
@@ -45,6 +48,8 @@ class StreamedTerrain {
   // After edits: the levels' meshes over the world's dirty chunks are remade (dirty flags cleared).
   void takeEdits();
   LodTerrain::Update stream(const StreamView& view);
+  // Waits for meshes being made in the background: before anything writes the world's voxels.
+  void settle() { lod_->waitForBackground(); }
   const LodTerrain& levels() const { return *lod_; }
   const Generator& generator() const { return generator_; }
   size_t pending() const { return lod_->pendingCount(); }
