@@ -303,7 +303,10 @@ void expectSameMeshes(const LodTerrain& got, const LodTerrain& want) {
   ASSERT_EQ(got.meshes().size(), want.meshes().size());
   for (const auto& [n, m] : want.meshes()) {
     ASSERT_TRUE(got.meshes().contains(n)) << "node " << n.level << ":" << n.x << "," << n.z;
-    EXPECT_EQ(got.meshes().at(n).indices, m.indices);
+    const ChunkMesh& g = got.meshes().at(n);
+    EXPECT_EQ(g.indices, m.indices);
+    ASSERT_EQ(g.vertices.size(), m.vertices.size());
+    for (size_t i = 0; i < g.vertices.size(); ++i) ASSERT_EQ(g.vertices[i].position, m.vertices[i].position);
   }
 }
 

@@ -175,6 +175,19 @@ TEST(StreamedSession, EditedLevelsAreThoseMadeAfresh) {
     }
     ++strokes;
   }
+  // Two small strokes at opposite corners of one chunk, at coarse levels: the chunk's edited part
+  // grows to their union, beyond either stroke's own box.
+  stroke.radius = 2.0f;
+  stroke.operation = Operation::Add;
+  for (int dx : {160, 288, 544})
+    for (auto [x, z] : {std::pair{28.0f, 38.0f}, std::pair{6.0f, 60.0f}}) {
+      auto hit = s->pick(down(float(dx) + x, z));
+      ASSERT_TRUE(hit);
+      stroke.centre = hit->position;
+      ASSERT_TRUE(s->sculpt(stroke));
+      s->publishChanges(sink);
+      s->stream({eye, {}, all}, sink);
+    }
   ASSERT_TRUE(s->undo());
   s->publishChanges(sink);
   s->stream({eye, {}, all}, sink);

@@ -80,12 +80,14 @@ Scene loadRegionOfStreamed(const std::string& path, const std::string& box) {
         "--box MINX,MINY,MINZ:MAXX,MAXY,MAXZ");
   Region r = parseRegion(box, *sc.world);
   World& w = *sc.world;
-  Box region{IVec3(glm::floor(r.lo)) - IVec3(kChunkEdge), IVec3(glm::ceil(r.hi)) + IVec3(kChunkEdge + 1)};
-  region = region.intersect(w.bounds());
-  Box inBox{IVec3(glm::floor(r.lo)), IVec3(glm::ceil(r.hi)) + IVec3(1)};
-  if (double(inBox.intersect(w.bounds()).volume()) > double(kMaxWholeWorldVoxels))
+  // Clamped to the world before turning into integers (a box may reach far past it), with a chunk
+  // around for the meshes' aprons: what is made, and what the limit counts.
+  glm::vec3 wlo(w.bounds().min), whi(w.bounds().max);
+  IVec3 lo(glm::floor(glm::clamp(r.lo, wlo, whi))), hi(glm::ceil(glm::clamp(r.hi, wlo, whi)));
+  Box region = Box{lo - IVec3(kChunkEdge), hi + IVec3(kChunkEdge + 1)}.intersect(w.bounds());
+  if (double(region.volume()) > double(kMaxWholeWorldVoxels))
     throw UserError("--box holds more than " + std::to_string(kMaxWholeWorldVoxels) +
-                    " voxels of a streamed world: export a smaller region");
+                    " voxels of a streamed world (with a chunk around it): export a smaller region");
   std::string err;
   auto gen = sceneGenerator(sc.settings, w.bounds(), &err);
   if (!gen) throw UserError("a streamed world is made by its generator, and it has none: " + err);

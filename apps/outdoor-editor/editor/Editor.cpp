@@ -51,8 +51,11 @@ void Editor::streamTerrain(float aspect) {
   if (!doc_->streamed()) return;
   // The ground under a brush is made ready before the click, so the stroke itself stays quick.
   // Far away (coarse levels) the hover is refined at the click instead.
-  if (hover && hover->level <= 2 && (tool.mode == Mode::Sculpt || tool.mode == Mode::Paint))
-    doc_->prepareEdit(hover->position, toolRadius(tool) + float(2 << hover->level));
+  if (hover && hover->level <= 2 && (tool.mode == Mode::Sculpt || tool.mode == Mode::Paint)) {
+    glm::vec4 at(hover->position, toolRadius(tool) + float(2 << hover->level));
+    if (at != preparedAt_) doc_->prepareEdit(glm::vec3(at), at.w);  // not every frame of a still hover
+    preparedAt_ = at;
+  }
   Camera cam = camera_->camera();
   cam.aspect = aspect;
   bool still = streamedFrom_ && streamedFrom_->position == cam.position && streamedFrom_->yaw == cam.yaw &&

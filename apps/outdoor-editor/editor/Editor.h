@@ -7,6 +7,8 @@
 #include <optional>
 #include <string>
 
+#include <glm/vec4.hpp>
+
 #include "core/pick/TerrainPick.h"
 #include "editor/AutosaveTimer.h"
 #include "editor/BrushDrag.h"
@@ -88,7 +90,8 @@ class Editor {
   AutosaveTimer autosave_;
   bool quitAfterTask_ = false;
   std::optional<RecoveryOffer> recovery_;
-  std::optional<Camera> streamedFrom_;  // the camera of the last streamTerrain
+  std::optional<Camera> streamedFrom_;             // the camera of the last streamTerrain
+  glm::vec4 preparedAt_{0.0f, 0.0f, 0.0f, -1.0f};  // the last prepareEdit: centre, radius
 };
 
 }  // namespace oe::editor

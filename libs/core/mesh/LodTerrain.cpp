@@ -380,7 +380,16 @@ LodTerrain::~LodTerrain() {
 
 void LodTerrain::waitForBackground() {
   if (!backgroundBusy()) return;
-  worker_->wait();
+  hurry_ = true;  // the job stops after the batch it is making: an edit waits for one batch at most
+  try {
+    worker_->wait();
+  } catch (...) {
+    hurry_ = false;
+    jobNodes_.clear();
+    jobMade_.clear();
+    throw;
+  }
+  hurry_ = false;
   for (size_t i = 0; i < jobNodes_.size(); ++i) ready_.insert_or_assign(jobNodes_[i], std::move(jobMade_[i]));
   jobNodes_.clear();
   jobMade_.clear();
@@ -416,8 +425,9 @@ LodTerrain::Update LodTerrain::updateInBackground(glm::vec3 camera, const BoxFil
       makeInto({jobNodes_.begin() + ptrdiff_t(done), jobNodes_.begin() + ptrdiff_t(done + n)}, made);
       for (Made& m : made) jobMade_.push_back(std::move(m));
       done += n;
-      if (std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() >=
-          kBackgroundJobMs)
+      if (hurry_ ||
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() >=
+              kBackgroundJobMs)
         break;
     }
     jobNodes_.resize(done);
@@ -455,14 +465,13 @@ LodTerrain::Update LodTerrain::update(glm::vec3 camera, const BoxFilter& visible
   return u;
 }
 
-void LodTerrain::invalidate(const Box& voxelBox, int fromLevel) {
+void LodTerrain::invalidate(const Box& voxelBox) {
   waitForBackground();  // what it made is then among the made meshes the edit may drop
   Box grown{voxelBox.min - IVec3(kMaxMeshPadding), voxelBox.max + IVec3(kMaxMeshPadding)};
   // The world chunks the edit wrote: all their samples are the world's now (edited chunks are
   // read whole), so the cached level chunks take them again there, instead of being made anew.
   Box edited{chunkOf(grown.min).origin(), chunkOf(grown.max - IVec3(1)).origin() + IVec3(kChunkEdge)};
   for (auto& [key, chunk] : chunks_) {
-    if (key.level < fromLevel) continue;
     int span = kChunkEdge << key.level;
     IVec3 lo = key.c.origin() * (1 << key.level);
     if (!Box{lo, lo + IVec3(span)}.intersect(edited).empty())
@@ -477,12 +486,8 @@ void LodTerrain::invalidate(const Box& voxelBox, int fromLevel) {
           {n.minX() + n.width() + reach, source_.bounds().max.y + reach, n.minZ() + n.width() + reach}};
     return !b.intersect(grown).empty();
   };
-  // A node one level finer reads the level fromLevel's samples where its sides border it.
-  auto affected = [&](const LodNode& n) {
-    return (n.level >= fromLevel || (n.level + 1 == fromLevel && seamMask(n) != 0)) && reads(n);
-  };
   for (const auto& [n, mesh] : meshes_) {
-    if (!affected(n)) continue;
+    if (!reads(n)) continue;
     // The chunk rows whose cells read the changed samples (a row's cells read a few beyond it).
     int span = kChunkEdge << n.level, reach = (kMaxMeshPadding + 1) << n.level;
     int rowCount = source_.levelChunkBox(n.level).size().y;
@@ -494,7 +499,7 @@ void LodTerrain::invalidate(const Box& voxelBox, int fromLevel) {
     if (!fresh) it->second = {std::min(it->second.lo, r.lo), std::max(it->second.hi, r.hi)};
   }
   for (auto it = ready_.begin(); it != ready_.end();)
-    it = affected(it->first) ? ready_.erase(it) : std::next(it);
+    it = reads(it->first) ? ready_.erase(it) : std::next(it);
 }
 
 size_t LodTerrain::triangleCount() const {

@@ -6,6 +6,7 @@
 // interpolation, so both meshes cut the side plane along nearly the same curve (the same tunnels
 // and overhangs too); skirts on the four sides then cover the remaining slivers. Level chunks are
 // generated on demand, in parallel, and dropped once no node near the camera reads them.
+#include <atomic>
 #include <functional>
 #include <limits>
 #include <memory>
@@ -47,9 +48,10 @@ class LodTerrain {
   // update's work on a worker thread, for a window that must not wait: returns at once. A batch
   // (one node per thread) is made in the background; each call takes the batch made since the
   // last (an empty Update while it is still being made), swaps in what can be swapped, and starts
-  // the next. While a batch is made the terrain may be drawn and picked (meshes() and the const
-  // members); invalidate, update and the destructor first wait for it, and so must every write to
-  // the source's world (waitForBackground).
+  // the next. While a batch is made the terrain may be drawn and picked (meshes(), coarserSides,
+  // triangleCount, pendingCount; not cachedChunkCount); invalidate, update and the destructor
+  // first wait for it (the job stops after its current batch), and so must every write to the
+  // source's world's edited chunks (waitForBackground).
   Update updateInBackground(glm::vec3 camera, const BoxFilter& visible = {}, bool outOfView = false);
   // Waits for a batch being made in the background, and keeps what it made.
   void waitForBackground();
@@ -66,9 +68,8 @@ class LodTerrain {
   // After an edit inside voxelBox (grown by the meshing apron): the cached level chunks there take
   // the source's edited samples again (LevelSource::refreshEdits), and the meshes that read them
   // are marked stale, so the next update remakes them (and lists them in removed, also when it
-  // does not remake them). A stale mesh stays drawn until its replacement is made. Levels below
-  // fromLevel are left as they are (their samples there did not change).
-  void invalidate(const Box& voxelBox, int fromLevel = 0);
+  // does not remake them). A stale mesh stays drawn until its replacement is made.
+  void invalidate(const Box& voxelBox);
   size_t staleCount() const { return stale_.size(); }
 
   using Meshes = std::unordered_map<LodNode, ChunkMesh, LodNodeHash>;
@@ -156,6 +157,7 @@ class LodTerrain {
   ChunkMap chunks_;
   // The batches being made in the background: their nodes and meshes, while worker_'s job runs.
   std::unique_ptr<Worker> worker_;
+  std::atomic<bool> hurry_{false};  // waitForBackground is waiting: stop after this batch
   std::vector<LodNode> jobNodes_;
   std::vector<Made> jobMade_;
 };

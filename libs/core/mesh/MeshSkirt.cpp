@@ -1,5 +1,6 @@
 #include "core/mesh/MeshSkirt.h"
 
+#include <cassert>
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -26,12 +27,13 @@ glm::vec3 skirtDirection(glm::vec3 normal, int axis) {
 void addSkirts(ChunkMesh& mesh, const SkirtPlane* planes, int planeCount, float length) {
   // Which planes each vertex lies on (one bit each): most lie on none, so most edges are passed
   // over with two byte reads.
+  assert(planeCount <= 8);  // a bit each
   const size_t vertexCount = mesh.vertices.size();
   thread_local std::vector<uint8_t> on;  // kept: skirts are added per chunk row, many times a frame
   on.assign(vertexCount, 0);
   bool any = false;
   for (size_t v = 0; v < vertexCount; ++v)
-    for (int p = 0; p < planeCount && p < 8; ++p)
+    for (int p = 0; p < planeCount; ++p)
       if (mesh.vertices[v].position[planes[p].axis] == planes[p].value) on[v] |= uint8_t(1 << p), any = true;
   if (!any) return;
   const size_t triangles = mesh.indices.size() / 3;

@@ -101,14 +101,6 @@ Box restore(World& world, const Box& box, const std::vector<uint8_t>& side) {
   return box;
 }
 
-Box unite(const Box& a, const Box& b) {
-  if (a.empty()) return b;
-  if (b.empty()) return a;
-  Box r;
-  for (int k = 0; k < 3; ++k)
-    r.min[k] = std::min(a.min[k], b.min[k]), r.max[k] = std::max(a.max[k], b.max[k]);
-  return r;
-}
 }  // namespace
 
 Box UndoStack::undo(World& world, InstanceSet* instances) {
@@ -118,7 +110,7 @@ Box UndoStack::undo(World& world, InstanceSet* instances) {
     for (size_t i = s.instances.size(); i-- > 0;) instances->revert(s.instances[i]);
   Box written;
   for (size_t i = s.pieces.size(); i-- > 0;)
-    written = unite(written, restore(world, s.pieces[i].box, s.pieces[i].before));
+    written = written.unite(restore(world, s.pieces[i].box, s.pieces[i].before));
   return written;
 }
 
@@ -128,7 +120,7 @@ Box UndoStack::redo(World& world, InstanceSet* instances) {
   if (instances)
     for (const InstanceDelta& d : s.instances) instances->apply(d);
   Box written;
-  for (const Piece& p : s.pieces) written = unite(written, restore(world, p.box, p.after));
+  for (const Piece& p : s.pieces) written = written.unite(restore(world, p.box, p.after));
   return written;
 }
 

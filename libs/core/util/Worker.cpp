@@ -1,6 +1,7 @@
 #include "core/util/Worker.h"
 
 #include <cassert>
+#include <utility>
 
 namespace oe {
 
@@ -38,6 +39,7 @@ void Worker::wait() {
   std::unique_lock lock(mutex_);
   done_.wait(lock, [this] { return finished_; });
   pending_ = false;
+  if (std::exception_ptr e = std::exchange(failure_, nullptr)) std::rethrow_exception(e);
 }
 
 void Worker::loop() {
@@ -48,8 +50,14 @@ void Worker::loop() {
     std::function<void()> job = std::move(job_);
     job_ = nullptr;
     lock.unlock();
-    job();
+    std::exception_ptr failure;
+    try {
+      job();
+    } catch (...) {
+      failure = std::current_exception();  // for wait() to throw on the caller's thread
+    }
     lock.lock();
+    failure_ = failure;
     running_ = false;
     finished_ = true;
     done_.notify_all();

@@ -4,6 +4,7 @@
 // meshes it allocates over new malloc arenas that freeing on the caller's thread does not give
 // back; this one lives as long as its owner.
 #include <condition_variable>
+#include <exception>
 #include <functional>
 #include <mutex>
 #include <thread>
@@ -23,7 +24,8 @@ class Worker {
   bool pending() const { return pending_; }
   // The submitted job has finished (wait() then returns at once).
   bool finished() const;
-  // Waits for the submitted job to finish and takes it: pending() is false after.
+  // Waits for the submitted job to finish and takes it: pending() is false after. What the job
+  // threw is thrown here.
   void wait();
 
  private:
@@ -32,6 +34,7 @@ class Worker {
   mutable std::mutex mutex_;
   std::condition_variable wake_, done_;
   std::function<void()> job_;
+  std::exception_ptr failure_;
   bool running_ = false, finished_ = false, stop_ = false;
   bool pending_ = false;  // the caller's side: submitted, not waited for
   std::thread thread_;

@@ -191,7 +191,11 @@ void World::noteWritten(ChunkCoord c, const Box& part) {
     edited_[i] = 1;
     editedBoxes_.insert_or_assign(i, part);
   } else if (auto it = editedBoxes_.find(i); it != editedBoxes_.end()) {
-    it->second = it->second.unite(part);
+    Box grown = it->second.unite(part);
+    // Voxels between the two boxes were not written, but from now on coarse levels read them from
+    // the world instead of the generator: they are dirty for those levels' readers too.
+    if (grown != it->second) markDirty(grown);
+    it->second = grown;
   }  // else edited all over already
 }
 

@@ -196,16 +196,19 @@ class RowReader {
   }
 
  public:
-  // With compareWith: the rows read that equal what the generator makes become unedited (in
-  // parallel: each task generates into its own chunk and marks its own byte).
+  // With compareWith: the rows read that equal what the generator makes become unedited (compared
+  // in parallel, each task generating into its own chunk; marked after, as marking may change the
+  // world's shared map of edited parts).
   void compareWithGenerator() {
     if (!how_.compareWith) return;
+    std::vector<uint8_t> same(toCompare_.size(), 0);
     tbb::parallel_for(size_t(0), toCompare_.size(), [&](size_t i) {
-      ChunkCoord c = toCompare_[i];
       Chunk made;
-      generateWorldChunk(world_.bounds(), *how_.compareWith, c, made);
-      if (sameVoxels(made, *world_.chunk(c))) world_.markGenerated(c);
+      generateWorldChunk(world_.bounds(), *how_.compareWith, toCompare_[i], made);
+      same[i] = sameVoxels(made, *world_.chunk(toCompare_[i]));
     });
+    for (size_t i = 0; i < toCompare_.size(); ++i)
+      if (same[i]) world_.markGenerated(toCompare_[i]);
   }
 
  private:
