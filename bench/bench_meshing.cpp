@@ -27,7 +27,8 @@ oe::World& field() {
     oe::Box b = oe::presetBounds("hills", oe::IVec3(kEdge));
     auto w = std::make_unique<oe::World>(b);
     std::string err;
-    oe::generateWorld(*w, *oe::makeGenerator("hills", 1, b, &err));
+    // Version 1 of the hills: caves through the whole field, as every figure of it so far.
+    oe::generateWorld(*w, *oe::makeGenerator("hills", 1, b, &err, 1));
     return w;
   }();
   return *world;

@@ -123,9 +123,9 @@ void Renderer::updateLodNodes(const LodTerrain& terrain, const LodTerrain::Updat
   for (const LodNode& n : u.removed) items.push_back({{n.x, n.level, n.z}, nullptr});
   if (items.empty()) return;
   terrain_.upload(items, latestRetired());
-  // The depth maps cover all the terrain, so drawing them costs as much as the frame. Swapping a
-  // node's level changes little of them: they are redrawn at once for edits and when the view is
-  // complete, and otherwise (streaming on) at most every kLodMapsInterval.
+  // The depth maps cover up to 768 m of the terrain, so drawing them costs a good part of a
+  // frame. Swapping a node's level changes little of them: they are redrawn at once for edits and when the
+  // view is complete, and otherwise (streaming on) at most every kLodMapsInterval.
   if (u.edited > 0 || u.complete)
     shadowDirty_ = skyDirty_ = true, lodMapsStale_ = false;
   else
@@ -184,14 +184,25 @@ Renderer::FramePlan Renderer::planFrame(const FrameParams& p, VkExtent2D e, Fram
   plan.sun = sunDirection(p.sunAzimuthDegrees, p.sunElevationDegrees);
   if (lodMapsStale_ && std::chrono::steady_clock::now() - mapsDrawn_ > kLodMapsInterval)
     shadowDirty_ = skyDirty_ = true, lodMapsStale_ = false;
-  plan.renderShadow = p.shadows && (shadowDirty_ || glm::length(plan.sun - shadowSun_) > 1e-5f);
   Camera cam = p.camera;
   cam.aspect = float(e.width) / float(e.height);
   lastEye_ = plan.eye = cam.position;
   hasEye_ = true;
+  // Over a large terrain the maps follow the camera: once it has moved a step, they are redrawn.
+  DepthMaps::Region shadowRegion = DepthMaps::region(terrain_, cam.position, DepthMaps::kShadowReach);
+  DepthMaps::Region skyRegion = DepthMaps::region(terrain_, cam.position, DepthMaps::kSkyReach);
+  if (shadowRegion.follows && shadowRegion.centre != shadowRegion_.centre) shadowDirty_ = true;
+  if (skyRegion.follows && skyRegion.centre != skyRegion_.centre) skyDirty_ = true;
+  plan.renderShadow = p.shadows && (shadowDirty_ || glm::length(plan.sun - shadowSun_) > 1e-5f);
   // The maps are sampled with the matrices they were drawn with.
-  if (plan.renderShadow) shadowMatrix_ = DepthMaps::lightMatrix(terrain_, plan.sun);
-  if (skyDirty_) skyMatrix_ = DepthMaps::skyMatrix(terrain_);
+  if (plan.renderShadow) {
+    shadowRegion_ = shadowRegion;
+    shadowMatrix_ = DepthMaps::lightMatrix(terrain_, shadowRegion, plan.sun);
+  }
+  if (skyDirty_) {
+    skyRegion_ = skyRegion;
+    skyMatrix_ = DepthMaps::skyMatrix(skyRegion);
+  }
   plan.lightViewProj = shadowMatrix_;
   plan.skyViewProj = skyMatrix_;
   FrameUniforms u = makeFrameUniforms(p, cam, plan.sun, plan.lightViewProj, plan.skyViewProj,
@@ -211,8 +222,8 @@ void Renderer::recordDepthMaps(Frame& f, const FramePlan& plan) {
   mapsDrawn_ = std::chrono::steady_clock::now();
   // Both frames in flight sample these maps: wait for the other one before overwriting them.
   waitForFrame(frames_[frameIndex_ ^ 1]);
-  allChunks(terrain_, mapChunks_);
   if (plan.renderShadow) {
+    chunksInMap(terrain_, plan.lightViewProj, mapChunks_);
     maps_.recordShadowMap(f.cmd, plan.lightViewProj, mapChunks_, *models_, f.stream.buffer,
                           modelDraws_.shadowDraws());
     shadowDirty_ = false;
@@ -220,6 +231,7 @@ void Renderer::recordDepthMaps(Frame& f, const FramePlan& plan) {
     stats_.shadowMapRendered = true;
   }
   if (skyDirty_) {
+    chunksInMap(terrain_, plan.skyViewProj, mapChunks_);
     maps_.recordSkyMap(f.cmd, plan.skyViewProj, mapChunks_);
     skyDirty_ = false;
   }

@@ -8,11 +8,12 @@
 namespace oe {
 namespace {
 
-std::unique_ptr<World> generate(std::string_view preset, uint32_t seed, IVec3 size) {
+std::unique_ptr<World> generate(std::string_view preset, uint32_t seed, IVec3 size,
+                                int version = kGeneratorVersion) {
   Box b = presetBounds(preset, size);
   auto w = std::make_unique<World>(b);
   std::string err;
-  auto g = makeGenerator(preset, seed, b, &err);
+  auto g = makeGenerator(preset, seed, b, &err, version);
   EXPECT_TRUE(g) << err;
   generateWorld(*w, *g);
   return w;
@@ -34,6 +35,50 @@ TEST(Generators, UnknownPresetIsAnError) {
   std::string err;
   EXPECT_FALSE(makeGenerator("volcano", 1, {{0, 0, 0}, {32, 32, 32}}, &err));
   EXPECT_NE(err.find("volcano"), std::string::npos);
+}
+
+TEST(Generators, VersionsOutsideThoseMadeAreAnError) {
+  std::string err;
+  EXPECT_FALSE(makeGenerator("hills", 1, {{0, 0, 0}, {32, 32, 32}}, &err, kGeneratorVersion + 1));
+  EXPECT_NE(err.find("version"), std::string::npos);
+  EXPECT_FALSE(makeGenerator("hills", 1, {{0, 0, 0}, {32, 32, 32}}, &err, 0));
+  auto g = makeGenerator("hills", 1, {{0, 0, 0}, {32, 32, 32}}, &err, 1);
+  ASSERT_TRUE(g);
+  EXPECT_EQ(g->origin(), (World::Origin{"hills", 1, 1}));
+}
+
+// Air voxels of each column deeper than `below` under its topmost solid voxel, and those between
+// `from` and `to` under it.
+struct CaveAir {
+  size_t deep = 0, band = 0;
+};
+CaveAir caveAir(const World& w, int below, int from, int to) {
+  CaveAir out;
+  const Box& b = w.bounds();
+  for (int z = b.min.z + 1; z < b.max.z; z += 3)
+    for (int x = b.min.x + 1; x < b.max.x; x += 3) {
+      int top = b.max.y - 1;
+      while (top > b.min.y && w.get({x, top, z}).density <= 0) --top;
+      for (int y = b.min.y + 5; y < top; ++y) {
+        if (w.get({x, y, z}).density > 0) continue;
+        int depth = top - y;
+        out.deep += depth > below;
+        out.band += depth >= from && depth <= to;
+      }
+    }
+  return out;
+}
+
+// Version 2 of the hills keeps its caves within 40 voxels under the surface; version 1 ran them
+// through the whole ground, and is still made for the files that use it.
+TEST(Generators, HillsCavesKeepToABandUnderTheSurfaceFromVersion2) {
+  IVec3 size(192, 256, 192);
+  auto v1 = generate("hills", 2, size, 1), v2 = generate("hills", 2, size, 2);
+  CaveAir a = caveAir(*v1, 41, 3, 30), b = caveAir(*v2, 41, 3, 30);
+  EXPECT_GT(a.deep, 1000u);
+  EXPECT_EQ(b.deep, 0u);
+  EXPECT_GT(b.band, 100u);  // caves are still there, under the surface
+  EXPECT_NE(v1->contentHash(), v2->contentHash());
 }
 
 TEST(Generators, MinimumFacesStayAirSoTheTerrainIsClosed) {
@@ -101,8 +146,10 @@ TEST_F(DefaultScene, HasCaveAndOverhangWithHeadroom) {
       while (y > b.min.y && !w.get({x, y, z}).solid()) --y;
       int gap = gapTop - y;
       if (y <= b.min.y + 1 || gap < 5) continue;  // no floor under the gap, or too low
-      if (roof >= 8) ++caveColumns;
-      else ++overhangColumns;
+      if (roof >= 8)
+        ++caveColumns;
+      else
+        ++overhangColumns;
     }
   EXPECT_GT(caveColumns, 100);
   EXPECT_GT(overhangColumns, 50);
@@ -134,7 +181,8 @@ TEST(Generators, PlanetIsRound) {
   EXPECT_TRUE(w->get({0, 0, 0}).solid());
   EXPECT_FALSE(w->get({63, 63, 63}).solid());
   // Solid reaches about the same radius along all six axis directions.
-  for (IVec3 d : {IVec3(1, 0, 0), IVec3(-1, 0, 0), IVec3(0, 1, 0), IVec3(0, -1, 0), IVec3(0, 0, 1), IVec3(0, 0, -1)}) {
+  for (IVec3 d :
+       {IVec3(1, 0, 0), IVec3(-1, 0, 0), IVec3(0, 1, 0), IVec3(0, -1, 0), IVec3(0, 0, 1), IVec3(0, 0, -1)}) {
     int r = 0;
     while (r < 64 && w->get(d * r).solid()) ++r;
     EXPECT_GT(r, 30);

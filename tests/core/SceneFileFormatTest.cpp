@@ -165,6 +165,40 @@ TEST_F(SceneFileFormat, OnlyEditedChunksAreStoredAndTheRestIsGeneratedAgain) {
   EXPECT_EQ(errorAfter("UPDATE meta SET value = value WHERE key = 'seed'", true), "");  // the control
 }
 
+// A file made with an older version of the presets keeps its terrain: its unedited chunks are
+// made by that version when it opens, and saving it keeps the version.
+TEST_F(SceneFileFormat, AFileOfAnOlderGeneratorVersionKeepsItsTerrain) {
+  IVec3 size(128, 256, 128);
+  Box b = presetBounds("hills", size);
+  SceneSettings old("hills", 6);
+  old.generatorVersion = 1;
+  ASSERT_TRUE(writeNewScene(path("v1.oescene"), old, b));
+  EXPECT_EQ(query(path("v1.oescene"), "SELECT value FROM meta WHERE key = 'generator_version'"), 1);
+  auto opened = loadScene(path("v1.oescene"));
+  ASSERT_TRUE(opened) << opened.error();
+  EXPECT_EQ(opened->settings.generatorVersion, 1);
+  auto made = [&](int version) {
+    World w(b);
+    generateWorld(w, *makeGenerator("hills", 6, b, nullptr, version));
+    return w.contentHash();
+  };
+  ASSERT_NE(made(1), made(kGeneratorVersion));
+  EXPECT_EQ(opened->world->contentHash(), made(1));
+  // An edit saved in place leaves the rest to version 1 still.
+  std::vector<Voxel> block(size_t(kChunkEdge * kChunkEdge * kChunkEdge), Voxel{kDensitySolid, 3});
+  opened->world->writeVoxels({{0, 64, 0}, {32, 96, 32}}, block.data());
+  ASSERT_TRUE(saveScene(path("v1.oescene"), opened.value(), SaveMode::ChangedChunks));
+  EXPECT_EQ(query(path("v1.oescene"), "SELECT count(*) FROM chunks"), 1);
+  auto again = loadScene(path("v1.oescene"));
+  ASSERT_TRUE(again) << again.error();
+  EXPECT_EQ(again->settings.generatorVersion, 1);
+  EXPECT_EQ(again->world->contentHash(), opened->world->contentHash());
+  // A new scene gets this build's version.
+  ASSERT_TRUE(writeNewScene(path("new.oescene"), {"hills", 6}, b));
+  EXPECT_EQ(query(path("new.oescene"), "SELECT value FROM meta WHERE key = 'generator_version'"),
+            kGeneratorVersion);
+}
+
 TEST_F(SceneFileFormat, AnInPlaceSaveIntoAFileReplacedMeanwhileWritesItWhole) {
   Scene s = generated("hills", {96, 64, 96}, 4);
   ASSERT_TRUE(saveScene(path("a.oescene"), s, SaveMode::Full));

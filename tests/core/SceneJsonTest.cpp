@@ -46,7 +46,15 @@ TEST_F(SceneJson, RoundTripIsBitExact) {
   EXPECT_EQ(r->world->contentHash(), world_->contentHash());
   EXPECT_EQ(r->settings.generator, "default");
   EXPECT_EQ(r->settings.seed, 3u);
+  EXPECT_EQ(r->settings.generatorVersion, kGeneratorVersion);
   auto doc = nlohmann::json::parse(text_);
+  {
+    auto old = doc;  // text from builds before generator versions were written
+    old.erase("generatorVersion");
+    auto o = sceneFromJson(old.dump());
+    ASSERT_TRUE(o.ok()) << o.error();
+    EXPECT_EQ(o->settings.generatorVersion, 1);
+  }
   EXPECT_EQ(doc["version"], 1);
   EXPECT_TRUE(doc["instances"].is_array());
 }
@@ -92,6 +100,11 @@ TEST_F(SceneJson, WrongTypesAndDamageAreRefused) {
     auto d = doc;
     d["seed"] = -4;
     expectError(d, "seed");
+  }
+  {
+    auto d = doc;
+    d["generatorVersion"] = kGeneratorVersion + 1;
+    expectError(d, "generatorVersion");
   }
   {
     auto d = doc;

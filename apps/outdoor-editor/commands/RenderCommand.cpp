@@ -129,7 +129,7 @@ struct TerrainForRender {
     // The world's edited flags hold only for the generator that made it: with none (a JSON
     // import) or another, every voxel comes from the world.
     std::string err;
-    World::Origin origin{scene.settings.generator, scene.settings.seed};
+    World::Origin origin{scene.settings.generator, scene.settings.seed, scene.settings.generatorVersion};
     if (!world.generatedBy().preset.empty() && world.generatedBy() == origin)
       generator = sceneGenerator(scene.settings, world.bounds(), &err);
     source = std::make_unique<LevelSource>(generator.get(), world.bounds(), &world);

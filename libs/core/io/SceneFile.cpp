@@ -49,7 +49,7 @@ Unlisted unlistedFor(const Scene& scene) {
   const World& w = *scene.world;
   const SceneSettings& s = scene.settings;
   bool reproducible = !w.generatedBy().preset.empty() &&
-                      w.generatedBy() == World::Origin{s.generator, s.seed} &&
+                      w.generatedBy() == World::Origin{s.generator, s.seed, s.generatorVersion} &&
                       (s.generator != "heightmap" || s.heightmap);
   return reproducible && w.editedChunkCount() < w.chunkCount() ? Unlisted::Generated : Unlisted::Air;
 }
@@ -111,7 +111,7 @@ bool sameScene(sqlite3* db, const Scene& scene, Unlisted unlisted) {
   const SceneSettings& s = scene.settings;
   return fm.unlisted == unlisted && fm.bounds == scene.world->bounds() &&
          fm.settings.generator == s.generator && fm.settings.seed == s.seed &&
-         fm.generatorVersion == kGeneratorVersion;
+         fm.generatorVersion == s.generatorVersion;
 }
 
 // Returns false (and changes nothing) when the file must be written whole instead (see sameScene).
@@ -201,9 +201,14 @@ Result<Db> openForReading(const std::string& path) {
 // chunks are then told edited or not).
 Result<std::unique_ptr<Generator>> generatorOf(sqlite3* db, int64_t version, FileMeta& meta) {
   bool needed = meta.unlisted == Unlisted::Generated;
-  if (needed && meta.generatorVersion != kGeneratorVersion)
+  // Format 1 stored no version: its files were written by builds making version 1.
+  int64_t gv = meta.generatorVersion == 0 && version < 2 ? 1 : meta.generatorVersion;
+  bool known = gv >= 1 && gv <= kGeneratorVersion;
+  if (needed && !known)
     return Error{"its terrain generator version " + std::to_string(meta.generatorVersion) +
-                 " is not this program's (" + std::to_string(kGeneratorVersion) + ")"};
+                 " is not one this program makes (1 to " + std::to_string(kGeneratorVersion) + ")"};
+  // A file that needs no generator and names no version this program makes gets today's.
+  meta.settings.generatorVersion = known ? int(gv) : kGeneratorVersion;
   if (version >= 2 && queryInt(db, "SELECT count(*) FROM heightmap", -1) != meta.heightmapRows)
     return Error{"heightmap rows are missing"};
   if (needed && meta.settings.generator == "heightmap") {

@@ -44,6 +44,7 @@ std::string sceneToJson(const Scene& scene) {
               {"version", kSceneJsonVersion},
               {"generator", meta.generator},
               {"seed", meta.seed},
+              {"generatorVersion", meta.generatorVersion},
               {"chunkEdge", kChunkEdge},
               {"bounds", {{"min", {b.min.x, b.min.y, b.min.z}}, {"max", {b.max.x, b.max.y, b.max.z}}}},
               {"chunks", chunks},
@@ -108,6 +109,14 @@ Result<Scene> sceneFromJsonUnguarded(const std::string& text) {
     if (!doc["seed"].is_number_unsigned() || doc["seed"].get<uint64_t>() > 0xFFFFFFFFull)
       return fail("seed must be 0..4294967295");
     meta.seed = doc["seed"].get<uint32_t>();
+  }
+  // Text without it was written by builds making generator version 1.
+  meta.generatorVersion = 1;
+  if (doc.contains("generatorVersion")) {
+    const json& v = doc["generatorVersion"];
+    if (!v.is_number_integer() || v.get<int64_t>() < 1 || v.get<int64_t>() > kGeneratorVersion)
+      return fail("generatorVersion must be 1.." + std::to_string(kGeneratorVersion));
+    meta.generatorVersion = v.get<int>();
   }
   if (!doc.contains("chunks") || !doc["chunks"].is_array()) return fail("no chunks array");
   auto world = std::make_unique<World>(b);

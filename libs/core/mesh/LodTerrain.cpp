@@ -8,6 +8,7 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include "core/mesh/BlockField.h"
 #include "core/mesh/MarchingCubes.h"
 #include "core/mesh/MeshSkirt.h"
 #include "core/voxel/generators/Generator.h"
@@ -174,7 +175,11 @@ void LodTerrain::meshRows(const LodNode& n, Rows rows, ChunkMesh& out, std::vect
         for (int dx = -1; dx <= 1; ++dx)
           block[dz + 1][dy + 1][dx + 1] = find(Key{n.level, {n.x + dx, y + dy, n.z + dz}});
     MarchingCubes::meshLevelChunk(block, {n.x, y, n.z}, n.level, part);
-    if (settings_.skirts) addSkirts(part, planes, 4, kSkirtCells * float(1 << n.level));
+    if (settings_.skirts) {
+      BlockField field(block, {n.x, y, n.z}, n.level);
+      addSkirts(part, planes, 4, kSkirtCells * float(1 << n.level),
+                [&](glm::vec3 p, glm::vec3 dir, float length) { return field.solidReach(p, dir, length); });
+    }
     auto base = uint32_t(out.vertices.size());
     out.vertices.insert(out.vertices.end(), part.vertices.begin(), part.vertices.end());
     for (uint32_t i : part.indices) out.indices.push_back(base + i);

@@ -24,7 +24,8 @@ glm::vec3 skirtDirection(glm::vec3 normal, int axis) {
 
 }  // namespace
 
-void addSkirts(ChunkMesh& mesh, const SkirtPlane* planes, int planeCount, float length) {
+void addSkirts(ChunkMesh& mesh, const SkirtPlane* planes, int planeCount, float length,
+               const SkirtReach& reach) {
   // Which planes each vertex lies on (one bit each): most lie on none, so most edges are passed
   // over with two byte reads.
   assert(planeCount <= 8);  // a bit each
@@ -46,8 +47,9 @@ void addSkirts(ChunkMesh& mesh, const SkirtPlane* planes, int planeCount, float 
         const SkirtPlane& pl = planes[p];
         MeshVertex a = mesh.vertices[ia], b = mesh.vertices[ib];  // copies: the pushes move them
         MeshVertex a2 = a, b2 = b;
-        a2.position += skirtDirection(a.normal, pl.axis) * length;
-        b2.position += skirtDirection(b.normal, pl.axis) * length;
+        glm::vec3 da = skirtDirection(a.normal, pl.axis), db = skirtDirection(b.normal, pl.axis);
+        a2.position += da * (reach ? reach(a.position, da, length) : length);
+        b2.position += db * (reach ? reach(b.position, db, length) : length);
         auto ia2 = uint32_t(mesh.vertices.size());
         mesh.vertices.push_back(a2);
         mesh.vertices.push_back(b2);

@@ -30,6 +30,7 @@ struct SceneSettings {
   SceneSettings(std::string gen, uint32_t s) : generator(std::move(gen)), seed(s) {}
   std::string generator;  // how the terrain was made: preset name, at most 255 bytes
   uint32_t seed = 0;
+  int generatorVersion = kGeneratorVersion;  // which version of the preset's output (Generator.h)
   float sunAzimuthDegrees = 135.0f, sunElevationDegrees = 40.0f;
   std::vector<CameraBookmark> cameras;  // at most kMaxCameraBookmarks
   // The heightmap of a world whose generator is "heightmap" (shared: it never changes).

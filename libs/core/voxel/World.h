@@ -107,6 +107,7 @@ class World {
   struct Origin {
     std::string preset;
     uint32_t seed = 0;
+    int version = 0;  // of the presets' output (kGeneratorVersion when made by this build)
     friend bool operator==(const Origin&, const Origin&) = default;
   };
   const Origin& generatedBy() const { return origin_; }

@@ -7,9 +7,18 @@
 
 namespace oe::render {
 
-void allChunks(const GpuTerrain& terrain, std::vector<ChunkDraw>& out) {
+void chunksInMap(const GpuTerrain& terrain, const glm::mat4& orthoViewProj, std::vector<ChunkDraw>& out) {
   out.clear();
-  for (auto& [c, g] : terrain.chunks()) out.push_back({0.0f, &g, false});
+  for (auto& [c, g] : terrain.chunks()) {
+    // The box's corners in the map (an orthographic view: no division by w).
+    glm::vec2 lo(1e30f), hi(-1e30f);
+    for (int i = 0; i < 8; ++i) {
+      glm::vec3 corner((i & 1) ? g.hi.x : g.lo.x, (i & 2) ? g.hi.y : g.lo.y, (i & 4) ? g.hi.z : g.lo.z);
+      glm::vec2 p(orthoViewProj * glm::vec4(corner, 1.0f));
+      lo = glm::min(lo, p), hi = glm::max(hi, p);
+    }
+    if (hi.x >= -1.0f && lo.x <= 1.0f && hi.y >= -1.0f && lo.y <= 1.0f) out.push_back({0.0f, &g, false});
+  }
 }
 
 void visibleChunks(const GpuTerrain& terrain, const Frustum& frustum, glm::vec3 eye, float lodDistance,

@@ -3,6 +3,7 @@
 #include <span>
 #include <vector>
 
+#include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
 #include "core/pick/Frustum.h"
@@ -19,8 +20,9 @@ struct ChunkDraw {
   uint32_t indexCount() const { return simplified ? chunk->lodIndexCount : chunk->indexCount; }
 };
 
-// Every uploaded chunk in full detail (for the shadow and sky maps).
-void allChunks(const GpuTerrain& terrain, std::vector<ChunkDraw>& out);
+// The uploaded chunks in full detail whose boxes overlap the rectangle an orthographic view
+// (the shadow or sky map's) covers, whatever their depth in it.
+void chunksInMap(const GpuTerrain& terrain, const glm::mat4& orthoViewProj, std::vector<ChunkDraw>& out);
 // The chunks seen from eye through the frustum that do not wholly face away, nearest first (so
 // the depth test rejects hidden fragments before shading them), simplified beyond lodDistance;
 // counted into stats.

@@ -103,27 +103,47 @@ void DepthMaps::recordSkyMap(VkCommandBuffer cmd, const glm::mat4& skyViewProj,
   end(cmd, skyMap_);
 }
 
-glm::mat4 DepthMaps::lightMatrix(const GpuTerrain& terrain, glm::vec3 sun) {
-  glm::vec3 lo, hi;
-  terrain.bounds(&lo, &hi);
+DepthMaps::Region DepthMaps::region(const GpuTerrain& terrain, glm::vec3 eye, float reach) {
+  Region r;
+  terrain.bounds(&r.lo, &r.hi);
+  const float step = reach / 4.0f;
+  for (int axis : {0, 2}) {
+    if (r.hi[axis] - r.lo[axis] <= 2.0f * reach) continue;
+    float c = std::round(eye[axis] / step) * step;
+    r.lo[axis] = c - reach, r.hi[axis] = c + reach;
+    r.centre[axis / 2] = c;
+    r.follows = true;
+  }
+  return r;
+}
+
+glm::mat4 DepthMaps::lightMatrix(const GpuTerrain& terrain, const Region& region, glm::vec3 sun) {
+  const glm::vec3 lo = region.lo, hi = region.hi;
   glm::vec3 centre = 0.5f * (lo + hi);
   float radius = std::max(0.5f * glm::length(hi - lo), 1.0f);
   glm::vec3 up = std::fabs(sun.y) > 0.99f ? glm::vec3(0, 0, 1) : glm::vec3(0, 1, 0);
   glm::mat4 view = glm::lookAtRH(centre + sun * radius * 2.0f, centre, up);
-  // Fit the orthographic box to the terrain's bounds as seen from the sun.
-  glm::vec3 mn(1e30f), mx(-1e30f);
-  for (int i = 0; i < 8; ++i) {
-    glm::vec3 corner((i & 1) ? hi.x : lo.x, (i & 2) ? hi.y : lo.y, (i & 4) ? hi.z : lo.z);
-    glm::vec3 p = glm::vec3(view * glm::vec4(corner, 1.0f));
-    mn = glm::min(mn, p), mx = glm::max(mx, p);
-  }
+  // Fit the orthographic rectangle to the region as seen from the sun, and its depth to the whole
+  // terrain, so that what lies outside the region towards the sun still casts its shadow in.
+  auto fit = [&](glm::vec3 a, glm::vec3 b, glm::vec3& mn, glm::vec3& mx) {
+    mn = glm::vec3(1e30f), mx = glm::vec3(-1e30f);
+    for (int i = 0; i < 8; ++i) {
+      glm::vec3 corner((i & 1) ? b.x : a.x, (i & 2) ? b.y : a.y, (i & 4) ? b.z : a.z);
+      glm::vec3 p = glm::vec3(view * glm::vec4(corner, 1.0f));
+      mn = glm::min(mn, p), mx = glm::max(mx, p);
+    }
+  };
+  glm::vec3 mn, mx, allMn, allMx, tlo, thi;
+  fit(lo, hi, mn, mx);
+  terrain.bounds(&tlo, &thi);
+  fit(tlo, thi, allMn, allMx);
+  mn.z = std::min(mn.z, allMn.z), mx.z = std::max(mx.z, allMx.z);
   glm::mat4 proj = glm::orthoRH_ZO(mn.x, mx.x, mn.y, mx.y, -mx.z - 1.0f, -mn.z + 1.0f);
   return proj * view;
 }
 
-glm::mat4 DepthMaps::skyMatrix(const GpuTerrain& terrain) {
-  glm::vec3 lo, hi;
-  terrain.bounds(&lo, &hi);
+glm::mat4 DepthMaps::skyMatrix(const Region& region) {
+  const glm::vec3 lo = region.lo, hi = region.hi;
   glm::vec3 c = 0.5f * (lo + hi);
   glm::mat4 view =
       glm::lookAtRH(glm::vec3(c.x, hi.y + 2.0f, c.z), glm::vec3(c.x, lo.y, c.z), glm::vec3(0, 0, -1));

@@ -80,7 +80,7 @@ Status writeMeta(sqlite3* db, const World& w, const SceneSettings& meta, Unliste
   if (!m.ready()) return Error{dbError(db, "cannot prepare the settings statement")};
   const Box& b = w.bounds();
   bool ok = m.putInt("format_version", kSceneFormatVersion) && m.putText("generator", meta.generator) &&
-            m.putInt("seed", meta.seed) && m.putInt("generator_version", kGeneratorVersion) &&
+            m.putInt("seed", meta.seed) && m.putInt("generator_version", meta.generatorVersion) &&
             m.putText("unlisted_chunks", unlisted == Unlisted::Generated ? "generated" : "air") &&
             m.putInt("min_x", b.min.x) && m.putInt("min_y", b.min.y) && m.putInt("min_z", b.min.z) &&
             m.putInt("max_x", b.max.x) && m.putInt("max_y", b.max.y) && m.putInt("max_z", b.max.z) &&

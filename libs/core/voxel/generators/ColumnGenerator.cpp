@@ -74,7 +74,8 @@ void ColumnGenerator::generateLevelChunk(ChunkCoord c, int level, Chunk& out) co
   const float hmin = k.hmin, hmax = k.hmax;
 
   Box chunkBox{o, o + IVec3(kChunkEdge * step)};
-  bool features = level <= coarsest3DLevel() && has3D(chunkBox);
+  const float reach = featureDepth();
+  bool features = level <= coarsest3DLevel() && has3D(chunkBox) && float(chunkBox.max.y) > hmin - reach;
   if (!features && float(o.y) > hmax + kSaturation * fstep) {
     out.fill({kDensityAir, cols[0].surface});
     return;
@@ -97,7 +98,7 @@ void ColumnGenerator::generateLevelChunk(ChunkCoord c, int level, Chunk& out) co
           bool hard = m == id(Material::Rock) || m == id(Material::Snow);
           m = depth > 6.0f || hard ? id(Material::Rock) : m == id(Material::Sand) ? m : id(Material::Dirt);
         }
-        if (features) apply3D({o.x + x * step, o.y + y * step, o.z + z * step}, dist, m);
+        if (features && depth < reach) apply3D({o.x + x * step, o.y + y * step, o.z + z * step}, dist, m);
         int i = localIndex(x, y, z);
         dens[i] = quantizeDensity(dist / fstep);
         mats[i] = m;

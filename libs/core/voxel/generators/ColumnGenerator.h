@@ -1,6 +1,8 @@
 #pragma once
 // Base for terrains built from a height per (x, z) column, with optional 3D features (caves,
 // overhangs) applied where they can reach. Materials follow slope, height and depth.
+#include <limits>
+
 #include "core/voxel/Materials.h"
 #include "core/voxel/generators/Generator.h"
 
@@ -21,6 +23,9 @@ class ColumnGenerator : public Generator {
   // The coarsest level that still shows the 3D features. Coarser levels leave out features
   // narrower than their cells, as a filtered field would, instead of sampling them as noise.
   virtual int coarsest3DLevel() const { return kMaxLevel; }
+  // How deep under the surface (voxels, straight down) 3D features reach: apply3D is not asked
+  // below that, and a chunk wholly deeper is solid rock at once.
+  virtual float featureDepth() const { return std::numeric_limits<float>::infinity(); }
   // Adjusts the signed distance (voxels, positive = solid) and material of voxel p.
   virtual void apply3D(IVec3, float&, MaterialId&) const {}
 

@@ -23,18 +23,24 @@ Box presetBounds(std::string_view preset, IVec3 size) {
 }
 
 std::unique_ptr<Generator> makeGenerator(std::string_view preset, uint32_t seed, const Box& bounds,
-                                         std::string* error) {
+                                         std::string* error, int version) {
+  if (version < 1 || version > kGeneratorVersion) {
+    if (error)
+      *error = "terrain generator version " + std::to_string(version) +
+               " is not one this program makes (1 to " + std::to_string(kGeneratorVersion) + ")";
+    return nullptr;
+  }
   std::unique_ptr<Generator> g;
   if (preset == "default") g = makeDefaultGenerator(seed, bounds);
   if (preset == "flat") g = makeFlatGenerator(seed, bounds);
-  if (preset == "hills") g = makeHillsGenerator(seed, bounds);
+  if (preset == "hills") g = makeHillsGenerator(seed, bounds, version);
   if (preset == "planet") g = makePlanetGenerator(seed, bounds);
   if (!g) {
     if (error)
       *error = "unknown preset '" + std::string(preset) + "' (choose default, flat, hills or planet)";
     return nullptr;
   }
-  g->setOrigin({std::string(preset), seed});
+  g->setOrigin({std::string(preset), seed, version});
   return g;
 }
 

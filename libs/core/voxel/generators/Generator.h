@@ -14,8 +14,9 @@ namespace oe {
 
 // The version of the built-in generators' output. Scene files store only edited chunks and make
 // the rest again, so any change to what a preset generates for a (seed, bounds, chunk) must bump
-// this and keep the old output available to files written before.
-inline constexpr int kGeneratorVersion = 1;
+// this and keep the old output available to files written before: makeGenerator makes any version
+// from 1. Version 2: the hills' caves keep to a band under the surface.
+inline constexpr int kGeneratorVersion = 2;
 
 class Generator {
  public:
@@ -45,9 +46,9 @@ std::span<const std::string_view> presetNames();
 // Chunk-aligned when size is a multiple of kChunkEdge.
 Box presetBounds(std::string_view preset, IVec3 size);
 
-// Returns nullptr and sets *error for an unknown preset.
+// Returns nullptr and sets *error for an unknown preset or a version outside 1 .. kGeneratorVersion.
 std::unique_ptr<Generator> makeGenerator(std::string_view preset, uint32_t seed, const Box& bounds,
-                                         std::string* error);
+                                         std::string* error, int version = kGeneratorVersion);
 
 // Generates every chunk of world in parallel, keeps the world's minimum faces air (so the terrain is
 // a closed solid on every side), compacts uniform chunks, marks everything dirty and every chunk

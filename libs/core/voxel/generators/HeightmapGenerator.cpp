@@ -66,7 +66,7 @@ std::unique_ptr<Generator> makeHeightmapGenerator(const HeightField& f, float ce
 
 std::unique_ptr<Generator> makeHeightmapGenerator(const HeightSource& s, const Box& b) {
   auto g = makeHeightmapGenerator(s.field, s.cellVoxels, s.heightVoxels, b);
-  g->setOrigin({"heightmap", 0});
+  g->setOrigin({"heightmap", 0, kGeneratorVersion});
   return g;
 }
 

@@ -1,4 +1,10 @@
-// "hills": fractal hills and ridges with worm-like caves through the ground.
+// "hills": fractal hills and ridges with worm-like caves under the ground.
+//
+// Version 1 ran the caves through the whole depth of the ground. Version 2 keeps them to a band
+// under the surface: they narrow to nothing kCaveDepth below it, and the rock beneath is solid.
+// A cave a camera above ground never sees costs generation, meshing and drawing at every level
+// that shows caves: in the 8 km horizon view (bench_render) such caves were 0.56 M of 1.84 M
+// triangles and about a third of the time to make it.
 #include <algorithm>
 #include <cmath>
 
@@ -11,7 +17,7 @@ namespace {
 
 class HillsGenerator final : public ColumnGenerator {
  public:
-  HillsGenerator(uint32_t seed, const Box& b) : ColumnGenerator(seed, b) {
+  HillsGenerator(uint32_t seed, const Box& b, int version) : ColumnGenerator(seed, b), version_(version) {
     base_ = float(b.min.y) + 0.3f * float(b.size().y);
     amp_ = 0.22f * float(b.size().y);
   }
@@ -39,27 +45,38 @@ class HillsGenerator final : public ColumnGenerator {
   // The tunnels are about 7 voxels wide: levels with 8-voxel cells leave them out.
   int coarsest3DLevel() const override { return 2; }
 
+  float featureDepth() const override { return version_ >= 2 ? kCaveDepth : ColumnGenerator::featureDepth(); }
+
   void apply3D(IVec3 p, float& dist, MaterialId& m) const override {
     if (dist < -1.0f || p.y < bounds_.min.y + 4) return;  // air stays air; keep a floor
+    float radius = 0.07f;
+    if (version_ >= 2) {
+      if (dist >= kCaveDepth) return;
+      radius *= std::min(1.0f, (kCaveDepth - dist) / kCaveTaper);
+    }
     constexpr float kScale = 56.0f;
     float x = float(p.x) / kScale, y = float(p.y) / (0.6f * kScale), z = float(p.z) / kScale;
     float a = noise::gradient3(x, y, z, seed_ + 101u);
     if (std::fabs(a) > 0.12f) return;  // cheap reject: far from both zero sheets
     float b = noise::gradient3(x + 31.4f, y, z - 12.7f, seed_ + 202u);
     float tube = std::sqrt(a * a + b * b);
-    float caveDist = (0.07f - tube) * kScale * 0.9f;  // approximate distance to the tube wall, voxels
+    float caveDist = (radius - tube) * kScale * 0.9f;  // approximate distance to the tube wall, voxels
     if (caveDist > -2.0f && m != id(Material::Sand)) m = id(Material::Rock);  // cave walls
     dist = std::min(dist, -caveDist);
   }
 
  private:
+  // Depth below the surface (voxels, along its normal) where version 2's caves end, and over how
+  // much of it above that they narrow.
+  static constexpr float kCaveDepth = 40.0f, kCaveTaper = 16.0f;
   float base_, amp_;
+  int version_;
 };
 
 }  // namespace
 
-std::unique_ptr<Generator> makeHillsGenerator(uint32_t seed, const Box& bounds) {
-  return std::make_unique<HillsGenerator>(seed, bounds);
+std::unique_ptr<Generator> makeHillsGenerator(uint32_t seed, const Box& bounds, int version) {
+  return std::make_unique<HillsGenerator>(seed, bounds, version);
 }
 
 }  // namespace oe

@@ -10,7 +10,8 @@ namespace oe {
 
 std::unique_ptr<Generator> makeDefaultGenerator(uint32_t seed, const Box& bounds);
 std::unique_ptr<Generator> makeFlatGenerator(uint32_t seed, const Box& bounds);
-std::unique_ptr<Generator> makeHillsGenerator(uint32_t seed, const Box& bounds);
+// version: 1 .. kGeneratorVersion (see HillsGenerator.cpp for what changed).
+std::unique_ptr<Generator> makeHillsGenerator(uint32_t seed, const Box& bounds, int version);
 std::unique_ptr<Generator> makePlanetGenerator(uint32_t seed, const Box& bounds);
 
 // Where the default preset puts its features, for furnishing the default scene (x, z on the
