@@ -106,6 +106,8 @@ double percentile(std::vector<double> v, double p) {
 struct Flight {
   std::vector<double> frameMs, streamMs, drawMs;
   size_t peakMb = 0, pending = 0;
+  double triangles = 0;   // drawn, summed over the frames
+  size_t shadowMaps = 0;  // frames that drew the shadow map
 };
 
 // The fly: the clock of the path is the wall clock, as for a user holding a key. Streaming in the
@@ -133,6 +135,8 @@ Flight fly(oe::SceneSession& session, oe::render::Renderer& renderer, oe::render
     f.frameMs.push_back(std::chrono::duration<double, std::milli>(now - last).count());
     last = now;
     f.peakMb = std::max(f.peakMb, residentMegabytes());
+    f.triangles += double(renderer.lastFrame().trianglesDrawn);
+    f.shadowMaps += renderer.lastFrame().shadowMapRendered ? 1 : 0;
   }
   f.pending = session.streamedTerrain()->pending();
   return f;
@@ -146,9 +150,10 @@ void printFlight(const char* what, const Flight& f, double seconds) {
       percentile(f.frameMs, 0.99), f.peakMb, f.pending);
   std::printf(
       "  of a frame: streaming median %.1f ms, 99th percentile %.1f ms; drawing median %.0f ms, 99th "
-      "percentile %.0f ms\n",
+      "percentile %.0f ms; %.2f M triangles drawn on average; the shadow map drawn in %zu frames\n",
       percentile(f.streamMs, 0.5), percentile(f.streamMs, 0.99), percentile(f.drawMs, 0.5),
-      percentile(f.drawMs, 0.99));
+      percentile(f.drawMs, 0.99), f.triangles / 1e6 / double(std::max<size_t>(f.frameMs.size(), 1)),
+      f.shadowMaps);
 }
 
 }  // namespace

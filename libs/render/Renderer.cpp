@@ -123,9 +123,9 @@ void Renderer::updateLodNodes(const LodTerrain& terrain, const LodTerrain::Updat
   for (const LodNode& n : u.removed) items.push_back({{n.x, n.level, n.z}, nullptr});
   if (items.empty()) return;
   terrain_.upload(items, latestRetired());
-  // The depth maps cover up to 768 m of the terrain, so drawing them costs a good part of a
-  // frame. Swapping a node's level changes little of them: they are redrawn at once for edits and when the
-  // view is complete, and otherwise (streaming on) at most every kLodMapsInterval.
+  // The depth maps cover up to 768 m of the terrain about the view, so drawing them costs a good
+  // part of a frame. Swapping a node's level changes little of them: they are redrawn at once for edits and
+  // when the view is complete, and otherwise (streaming on) at most every kLodMapsInterval.
   if (u.edited > 0 || u.complete)
     shadowDirty_ = skyDirty_ = true, lodMapsStale_ = false;
   else
@@ -188,21 +188,19 @@ Renderer::FramePlan Renderer::planFrame(const FrameParams& p, VkExtent2D e, Fram
   cam.aspect = float(e.width) / float(e.height);
   lastEye_ = plan.eye = cam.position;
   hasEye_ = true;
-  // Over a large terrain the maps follow the camera: once it has moved a step, they are redrawn.
-  DepthMaps::Region shadowRegion = DepthMaps::region(terrain_, cam.position, DepthMaps::kShadowReach);
-  DepthMaps::Region skyRegion = DepthMaps::region(terrain_, cam.position, DepthMaps::kSkyReach);
-  if (shadowRegion.follows && shadowRegion.centre != shadowRegion_.centre) shadowDirty_ = true;
-  if (skyRegion.follows && skyRegion.centre != skyRegion_.centre) skyDirty_ = true;
+  // Over a large terrain the maps follow the camera. Drawing both in one frame would double its
+  // time, so when they move the sky map follows a frame after the shadow map.
+  DepthMaps::Region region = DepthMaps::region(terrain_, cam.position, cam.forward(), mapRegion_);
+  if (region.follows && region.centre != mapRegion_.centre) {
+    shadowDirty_ = skyMoves_ = true;
+  } else if (skyMoves_ && (!shadowDirty_ || !p.shadows)) {
+    skyDirty_ = true, skyMoves_ = false;
+  }
+  mapRegion_ = region;
   plan.renderShadow = p.shadows && (shadowDirty_ || glm::length(plan.sun - shadowSun_) > 1e-5f);
   // The maps are sampled with the matrices they were drawn with.
-  if (plan.renderShadow) {
-    shadowRegion_ = shadowRegion;
-    shadowMatrix_ = DepthMaps::lightMatrix(terrain_, shadowRegion, plan.sun);
-  }
-  if (skyDirty_) {
-    skyRegion_ = skyRegion;
-    skyMatrix_ = DepthMaps::skyMatrix(skyRegion);
-  }
+  if (plan.renderShadow) shadowMatrix_ = DepthMaps::lightMatrix(terrain_, region, plan.sun);
+  if (skyDirty_) skyMatrix_ = DepthMaps::skyMatrix(region);
   plan.lightViewProj = shadowMatrix_;
   plan.skyViewProj = skyMatrix_;
   FrameUniforms u = makeFrameUniforms(p, cam, plan.sun, plan.lightViewProj, plan.skyViewProj,

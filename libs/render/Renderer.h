@@ -142,7 +142,8 @@ class Renderer {
   std::chrono::steady_clock::time_point mapsDrawn_{};
   static constexpr std::chrono::seconds kLodMapsInterval{15};
   glm::mat4 shadowMatrix_{1.0f}, skyMatrix_{1.0f};  // the depth maps were drawn with these
-  DepthMaps::Region shadowRegion_, skyRegion_;      // and for these
+  DepthMaps::Region mapRegion_;                     // where they follow the camera to
+  bool skyMoves_ = false;                           // the maps moved: the sky map is due next frame
   glm::vec3 shadowSun_{0.0f};
   FrameStats stats_;
   glm::vec3 lastEye_{0.0f};  // where the last frame was seen from: uploads near it skip LODs

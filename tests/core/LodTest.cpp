@@ -235,6 +235,36 @@ TEST(LodTerrain, NoRayPassesThroughASeamBetweenLevels) {
   EXPECT_LT(bare.triangleCount(), terrain.triangleCount());
 }
 
+// Simplified meshes keep their border vertices (the seams with neighbours) and have far fewer
+// triangles than the whole ones.
+TEST(LodTerrain, SimplifiedMeshesKeepTheirBordersWithFewerTriangles) {
+  Box b = presetBounds("hills", {1024, 128, 1024});
+  auto gen = hills(b);
+  LevelSource source(gen.get(), b, nullptr);
+  LodSettings whole{4, 2.0f};
+  whole.simplifyLevel0 = whole.simplifyCells = 0.0f;
+  LodTerrain simplified(source, LodSettings{4, 2.0f}), full(source, whole);
+  glm::vec3 eye(0, 80, 0);
+  simplified.update(eye);
+  full.update(eye);
+  ASSERT_EQ(simplified.meshes().size(), full.meshes().size());
+  EXPECT_LT(double(simplified.triangleCount()), 0.7 * double(full.triangleCount()));
+  auto borders = [](const LodNode& n, const ChunkMesh& m) {
+    std::vector<std::tuple<float, float, float>> out;
+    float x0 = float(n.minX()), z0 = float(n.minZ()), w = float(n.width());
+    for (const MeshVertex& v : m.vertices) {
+      glm::vec3 p = v.position;
+      if (p.x == x0 || p.x == x0 + w || p.z == z0 || p.z == z0 + w) out.emplace_back(p.x, p.y, p.z);
+    }
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+    return out;
+  };
+  for (const auto& [n, m] : full.meshes())
+    ASSERT_EQ(borders(n, simplified.meshes().at(n)), borders(n, m))
+        << "node " << n.level << ":" << n.x << "," << n.z;
+}
+
 TEST(LodTerrain, MovingTheCameraRemakesOnlyTheNodesThatChange) {
   Box b = presetBounds("hills", {1024, 128, 1024});
   auto gen = hills(b);

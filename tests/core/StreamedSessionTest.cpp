@@ -146,6 +146,10 @@ TEST(StreamedSession, AnEditFarAwayIsDrawnAtItsLevelSavedAsItsChunksAndReopened)
 TEST(StreamedSession, EditedLevelsAreThoseMadeAfresh) {
   auto s = largeHills();
   ASSERT_TRUE(s);
+  // Not simplified: an edit leaves the rows it remakes whole, which a fresh terrain simplifies.
+  LodSettings whole;
+  whole.simplifyLevel0 = whole.simplifyCells = 0.0f;
+  s->setLodSettings(whole);
   LevelsSink sink;
   glm::vec3 eye(10.0f, 110.0f, 10.0f);
   const double all = std::numeric_limits<double>::infinity();

@@ -10,6 +10,7 @@
 
 #include "core/mesh/BlockField.h"
 #include "core/mesh/MarchingCubes.h"
+#include "core/mesh/MeshLod.h"
 #include "core/mesh/MeshSkirt.h"
 #include "core/voxel/generators/Generator.h"
 
@@ -147,7 +148,9 @@ void LodTerrain::patchSamples(const LodNode& n, int axis, int plane, int tBegin,
 
 // Meshes the chunk rows given of n's column into out, each with its skirts, and appends where each
 // ends (counting on from out's contents).
-void LodTerrain::meshRows(const LodNode& n, Rows rows, ChunkMesh& out, std::vector<PartEnd>& ends) const {
+void LodTerrain::meshRows(const LodNode& n, Rows rows, bool simplify, ChunkMesh& out,
+                          std::vector<PartEnd>& ends) const {
+  const float error = n.level == 0 ? settings_.simplifyLevel0 : settings_.simplifyCells * float(1 << n.level);
   ChunkMap patched;
   uint8_t coarser = coarserSides(n);
   for (int side = 0; side < 4; ++side)
@@ -175,6 +178,9 @@ void LodTerrain::meshRows(const LodNode& n, Rows rows, ChunkMesh& out, std::vect
         for (int dx = -1; dx <= 1; ++dx)
           block[dz + 1][dy + 1][dx + 1] = find(Key{n.level, {n.x + dx, y + dy, n.z + dz}});
     MarchingCubes::meshLevelChunk(block, {n.x, y, n.z}, n.level, part);
+    // Before the skirts: the part's borders are then its node's sides and its row's planes, and
+    // they stay where they are.
+    if (simplify && error > 0.0f) simplifyMesh(part, error);
     if (settings_.skirts) {
       BlockField field(block, {n.x, y, n.z}, n.level);
       addSkirts(part, planes, 4, kSkirtCells * float(1 << n.level),
@@ -200,7 +206,7 @@ void LodTerrain::meshNode(const LodNode& n, Made& out) const {
   auto ends = parts_.find(n);
   if (stale == stale_.end() || side == sides_.end() || side->second != out.mask || drawn == meshes_.end() ||
       ends == parts_.end() || int(ends->second.size()) != rowCount) {
-    meshRows(n, {0, rowCount - 1}, out.mesh, out.ends);
+    meshRows(n, {0, rowCount - 1}, true, out.mesh, out.ends);
     return;
   }
   const ChunkMesh& old = drawn->second;
@@ -210,7 +216,7 @@ void LodTerrain::meshNode(const LodNode& n, Made& out) const {
   out.mesh.vertices.assign(old.vertices.begin(), old.vertices.begin() + keepBelow.vertices);
   out.mesh.indices.assign(old.indices.begin(), old.indices.begin() + keepBelow.indices);
   out.ends.assign(oldEnds.begin(), oldEnds.begin() + rows.lo);
-  meshRows(n, rows, out.mesh, out.ends);
+  meshRows(n, rows, false, out.mesh, out.ends);
   // The rows above, their indices moved by the change in the vertex count below them.
   PartEnd from = oldEnds[size_t(rows.hi)];
   auto shift = int64_t(out.mesh.vertices.size()) - int64_t(from.vertices);

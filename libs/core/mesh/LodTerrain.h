@@ -127,7 +127,7 @@ class LodTerrain {
   void addCoarserChunks(const LodNode& n, KeySet& keys) const;
   void generateMissing(const std::vector<LodNode>& nodes);
   void meshNode(const LodNode& n, Made& out) const;
-  void meshRows(const LodNode& n, Rows rows, ChunkMesh& out, std::vector<PartEnd>& ends) const;
+  void meshRows(const LodNode& n, Rows rows, bool simplify, ChunkMesh& out, std::vector<PartEnd>& ends) const;
   uint8_t coarserCorners(const LodNode& n) const;
   // What a node's mesh depends on besides its samples: coarserSides and coarserCorners.
   uint16_t computeSeamMask(const LodNode& n) const {

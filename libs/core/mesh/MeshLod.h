@@ -11,5 +11,8 @@ namespace oe {
 // Writes to out an index buffer over mesh.vertices with about targetRatio of the triangles, moving
 // the surface by at most maxError voxels; out is the full index buffer if that cannot be reached.
 void simplifyChunkMesh(const ChunkMesh& mesh, float targetRatio, float maxError, std::vector<uint32_t>& out);
+// Simplifies mesh in place as far as maxError voxels allow, its border vertices kept, and drops
+// the vertices no triangle uses any more.
+void simplifyMesh(ChunkMesh& mesh, float maxError);
 
 }  // namespace oe

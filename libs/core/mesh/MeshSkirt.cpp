@@ -37,6 +37,15 @@ void addSkirts(ChunkMesh& mesh, const SkirtPlane* planes, int planeCount, float 
     for (int p = 0; p < planeCount; ++p)
       if (mesh.vertices[v].position[planes[p].axis] == planes[p].value) on[v] |= uint8_t(1 << p), any = true;
   if (!any) return;
+  // Each vertex's reach along each plane axis, asked once: most border vertices end two edges.
+  thread_local std::vector<float> reached;
+  if (reach) reached.assign(2 * vertexCount, -1.0f);
+  auto reachOf = [&](uint32_t v, int axis, glm::vec3 p, glm::vec3 dir) {
+    if (!reach) return length;
+    float& r = reached[2 * size_t(v) + (axis == 2)];
+    if (r < 0.0f) r = reach(p, dir, length);
+    return r;
+  };
   const size_t triangles = mesh.indices.size() / 3;
   for (size_t t = 0; t < triangles; ++t)
     for (int e = 0; e < 3; ++e) {
@@ -48,8 +57,8 @@ void addSkirts(ChunkMesh& mesh, const SkirtPlane* planes, int planeCount, float 
         MeshVertex a = mesh.vertices[ia], b = mesh.vertices[ib];  // copies: the pushes move them
         MeshVertex a2 = a, b2 = b;
         glm::vec3 da = skirtDirection(a.normal, pl.axis), db = skirtDirection(b.normal, pl.axis);
-        a2.position += da * (reach ? reach(a.position, da, length) : length);
-        b2.position += db * (reach ? reach(b.position, db, length) : length);
+        a2.position += da * reachOf(ia, pl.axis, a.position, da);
+        b2.position += db * reachOf(ib, pl.axis, b.position, db);
         auto ia2 = uint32_t(mesh.vertices.size());
         mesh.vertices.push_back(a2);
         mesh.vertices.push_back(b2);

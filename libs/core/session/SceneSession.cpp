@@ -224,6 +224,13 @@ Status SceneSession::startStreaming() {
   return {};
 }
 
+void SceneSession::setLodSettings(const LodSettings& settings) {
+  if (!streamed_) return;
+  streamed_->settle();
+  streamed_ = std::make_unique<StreamedTerrain>(world(), *generator_, StreamedTerrain::kDefaultResidentBudget,
+                                                settings);
+}
+
 void SceneSession::residentAround(glm::vec3 p, float reach) {
   if (!streamed_ || !std::isfinite(p.x) || !std::isfinite(p.z) || !(reach >= 0.0f)) return;
   // Bad parameters are refused by the edit itself; an absurd reach is clipped to the world here.

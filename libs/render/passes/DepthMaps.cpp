@@ -103,15 +103,24 @@ void DepthMaps::recordSkyMap(VkCommandBuffer cmd, const glm::mat4& skyViewProj,
   end(cmd, skyMap_);
 }
 
-DepthMaps::Region DepthMaps::region(const GpuTerrain& terrain, glm::vec3 eye, float reach) {
+DepthMaps::Region DepthMaps::region(const GpuTerrain& terrain, glm::vec3 eye, glm::vec3 forward,
+                                    const Region& previous) {
   Region r;
   terrain.bounds(&r.lo, &r.hi);
-  const float step = reach / 4.0f;
-  for (int axis : {0, 2}) {
-    if (r.hi[axis] - r.lo[axis] <= 2.0f * reach) continue;
-    float c = std::round(eye[axis] / step) * step;
-    r.lo[axis] = c - reach, r.hi[axis] = c + reach;
-    r.centre[axis / 2] = c;
+  constexpr float kStep = kMapReach / 4.0f;
+  glm::vec2 ahead(forward.x, forward.z);
+  float len = glm::length(ahead);
+  glm::vec2 want =
+      glm::vec2(eye.x, eye.z) + (len > 0.1f ? ahead / len * (0.5f * kMapReach) : glm::vec2(0.0f));
+  want = glm::round(want / kStep) * kStep;
+  for (int i = 0; i < 2; ++i) {
+    int axis = 2 * i;  // x, then z
+    if (r.hi[axis] - r.lo[axis] <= 2.0f * kMapReach) continue;
+    float c = previous.follows && std::fabs(want[i] - previous.centre[i]) <= 0.5f * kMapReach
+                  ? previous.centre[i]
+                  : want[i];
+    r.lo[axis] = c - kMapReach, r.hi[axis] = c + kMapReach;
+    r.centre[i] = c;
     r.follows = true;
   }
   return r;

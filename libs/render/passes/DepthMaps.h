@@ -32,24 +32,26 @@ class DepthMaps {
   void recordSkyMap(VkCommandBuffer cmd, const glm::mat4& skyViewProj,
                     std::span<const ChunkDraw> chunks) const;
 
-  // The part of the terrain a map covers, seen from eye: all of it along an axis it spans at most
-  // 2 reach along; otherwise the 2 reach about eye, centred on a grid of reach / 4 (so the maps
-  // are drawn again only once the camera has moved that far), over the terrain's height. Beyond
-  // it, a point is lit and open to the sky (a shadow distance, as in every engine).
+  // The part of the terrain the maps cover, seen from eye looking along forward: all of it along
+  // an axis it spans at most 2 kMapReach along; otherwise a square of 2 kMapReach centred half
+  // that ahead of the eye (where the view is), on a grid of kMapReach / 4, over the terrain's
+  // height. The square stays where `previous` had it until its centre would move kMapReach / 2,
+  // so a flying camera redraws the maps every 192 m, not every frame. Beyond it, a point is lit
+  // and open to the sky (a shadow distance, as in every engine).
   struct Region {
     glm::vec3 lo{0.0f}, hi{0.0f};
-    glm::vec2 centre{0.0f};  // of the square that follows the camera: where it moved, the map must follow
+    glm::vec2 centre{0.0f};  // of the square that follows the camera: where it moved, the maps must follow
     bool follows = false;
   };
-  static Region region(const GpuTerrain& terrain, glm::vec3 eye, float reach);
+  static Region region(const GpuTerrain& terrain, glm::vec3 eye, glm::vec3 forward, const Region& previous);
   // The sun's orthographic view of the region, deep enough for every chunk of the terrain that
   // may shade it.
   static glm::mat4 lightMatrix(const GpuTerrain& terrain, const Region& region, glm::vec3 sunDirection);
   // A top-down orthographic view over the region.
   static glm::mat4 skyMatrix(const Region& region);
-  // How far either side of the camera the maps reach over a large terrain (voxels): the shadow
-  // map's 2048 texels then cover 0.375 voxels each, the sky map's 1024 0.5.
-  static constexpr float kShadowReach = 384.0f, kSkyReach = 256.0f;
+  // Half the side of the square the maps cover over a large terrain (voxels): the shadow map's
+  // 2048 texels then cover 0.375 voxels each, the sky map's 1024 0.75.
+  static constexpr float kMapReach = 384.0f;
 
  private:
   void clearMaps();

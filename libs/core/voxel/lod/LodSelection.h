@@ -31,6 +31,10 @@ struct LodSettings {
   float detailDistance = 2.0f;      // split a node nearer than this many of its widths
   bool skirts = true;               // cover the seams between levels (off only to show they are needed)
   float fullDetailDistance = 0.0f;  // every node nearer than this (voxels) is split to level 0
+  // Meshes are simplified (their border vertices kept, so seams stay closed) within this many
+  // voxels at level 0 and this many cells of their level above; 0: not simplified. A row an edit
+  // remakes is left whole, for the edit's latency, until its node is next made.
+  float simplifyLevel0 = 0.25f, simplifyCells = 0.5f;
 };
 
 // The leaves of the quadtree for a camera: disjoint columns covering the bounds' (x, z) extent.
