@@ -169,8 +169,8 @@ TEST_F(LodRender, LevelsOfDetailDrawWhatFullDetailDraws) {
       }());
 
   EXPECT_LT(test::fractionDiffering(a, c, 48), 0.05);
-  // The levels' meshes are simplified within half a cell: their shading differs a little more
-  // (4.8 here) than the whole meshes' did.
+  // The levels' meshes are simplified within 0.15 of a cell: their shading differs a little more
+  // than the whole meshes' did.
   EXPECT_LT(test::meanAbsDifference(a, c), 5.5);
   EXPECT_EQ(skyThroughHoles(c, a, sky, DrawnMeshes(terrain, p.camera).misses()), 0u);
   {  // The check can fail: take out the nodes of the ground 60 to 200 m ahead and sky shows through.

@@ -51,6 +51,7 @@ Runner addInfoCommand(CLI::App& app) {
       nlohmann::json j = {
           {"file", o->scene},
           {"generator", sc.settings.generator},
+          {"generator_version", sc.settings.generatorVersion},
           {"seed", sc.settings.seed},
           {"size", {size.x, size.y, size.z}},
           {"bounds_min", {w.bounds().min.x, w.bounds().min.y, w.bounds().min.z}},
@@ -74,7 +75,8 @@ Runner addInfoCommand(CLI::App& app) {
       std::printf("%s\n", j.dump(2).c_str());
     } else {
       std::printf("scene          %s\n", o->scene.c_str());
-      std::printf("generator      %s (seed %u)\n", sc.settings.generator.c_str(), sc.settings.seed);
+      std::printf("generator      %s (seed %u, version %d)\n", sc.settings.generator.c_str(),
+                  sc.settings.seed, sc.settings.generatorVersion);
       std::printf("size           %d x %d x %d voxels, from (%d, %d, %d)\n", size.x, size.y, size.z,
                   w.bounds().min.x, w.bounds().min.y, w.bounds().min.z);
       if (streamed)

@@ -151,6 +151,7 @@ void LodTerrain::patchSamples(const LodNode& n, int axis, int plane, int tBegin,
 void LodTerrain::meshRows(const LodNode& n, Rows rows, bool simplify, ChunkMesh& out,
                           std::vector<PartEnd>& ends) const {
   const float error = n.level == 0 ? settings_.simplifyLevel0 : settings_.simplifyCells * float(1 << n.level);
+  const float cell = float(1 << n.level);
   ChunkMap patched;
   uint8_t coarser = coarserSides(n);
   for (int side = 0; side < 4; ++side)
@@ -178,9 +179,13 @@ void LodTerrain::meshRows(const LodNode& n, Rows rows, bool simplify, ChunkMesh&
         for (int dx = -1; dx <= 1; ++dx)
           block[dz + 1][dy + 1][dx + 1] = find(Key{n.level, {n.x + dx, y + dy, n.z + dz}});
     MarchingCubes::meshLevelChunk(block, {n.x, y, n.z}, n.level, part);
-    // Before the skirts: the part's borders are then its node's sides and its row's planes, and
-    // they stay where they are.
-    if (simplify && error > 0.0f) simplifyMesh(part, error);
+    // Before the skirts, and not within a cell of the node's sides: there the seams were made to
+    // match the neighbours', and they stay as they are.
+    if (simplify && error > 0.0f)
+      simplifyMesh(part, error, [&](glm::vec3 p) {
+        return p.x <= lo[0] + cell || p.x >= lo[0] + w - cell || p.z <= lo[1] + cell ||
+               p.z >= lo[1] + w - cell;
+      });
     if (settings_.skirts) {
       BlockField field(block, {n.x, y, n.z}, n.level);
       addSkirts(part, planes, 4, kSkirtCells * float(1 << n.level),

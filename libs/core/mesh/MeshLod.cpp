@@ -24,13 +24,34 @@ void simplifyChunkMesh(const ChunkMesh& mesh, float targetRatio, float maxError,
   if (n == 0) out = mesh.indices;
 }
 
-void simplifyMesh(ChunkMesh& mesh, float maxError) {
+void simplifyMesh(ChunkMesh& mesh, float maxError, const std::function<bool(glm::vec3)>& keep) {
   if (mesh.indices.empty()) return;
-  thread_local std::vector<uint32_t> indices, remap;
+  // The kept triangles get vertices of their own, three each: every edge of theirs is then a
+  // border, which meshoptimizer locks, and so are the edges of the triangles next to them.
+  thread_local ChunkMesh work;
+  thread_local std::vector<uint32_t> copyOf, indices, remap;
   thread_local std::vector<MeshVertex> vertices;
-  simplifyChunkMesh(mesh, 0.0f, maxError, indices);
+  const auto original = uint32_t(mesh.vertices.size());
+  work.vertices = mesh.vertices;
+  work.indices = mesh.indices;
+  copyOf.clear();
+  for (size_t t = 0; t + 2 < work.indices.size(); t += 3) {
+    uint32_t* tri = &work.indices[t];
+    if (!keep(mesh.vertices[tri[0]].position) && !keep(mesh.vertices[tri[1]].position) &&
+        !keep(mesh.vertices[tri[2]].position))
+      continue;
+    for (int k = 0; k < 3; ++k) {
+      copyOf.push_back(tri[k]);
+      work.vertices.push_back(mesh.vertices[tri[k]]);
+      tri[k] = uint32_t(work.vertices.size() - 1);
+    }
+  }
+  simplifyChunkMesh(work, 0.0f, maxError, indices);
   if (indices.size() == mesh.indices.size()) return;
-  remap.assign(mesh.vertices.size(), UINT32_MAX);
+  // Back to the shared vertices, then only those still used.
+  for (uint32_t& i : indices)
+    if (i >= original) i = copyOf[i - original];
+  remap.assign(original, UINT32_MAX);
   vertices.clear();
   for (uint32_t& i : indices) {
     if (remap[i] == UINT32_MAX) remap[i] = uint32_t(vertices.size()), vertices.push_back(mesh.vertices[i]);

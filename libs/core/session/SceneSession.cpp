@@ -226,9 +226,7 @@ Status SceneSession::startStreaming() {
 
 void SceneSession::setLodSettings(const LodSettings& settings) {
   if (!streamed_) return;
-  streamed_->settle();
-  streamed_ = std::make_unique<StreamedTerrain>(world(), *generator_, StreamedTerrain::kDefaultResidentBudget,
-                                                settings);
+  streamed_->setLodSettings(settings);
 }
 
 void SceneSession::residentAround(glm::vec3 p, float reach) {

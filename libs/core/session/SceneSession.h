@@ -67,8 +67,9 @@ class SceneSession {
   // has no full-detail mesh (mesh() must not be called) and cannot be exported whole.
   bool streamed() const { return streamed_ != nullptr; }
   const StreamedTerrain* streamedTerrain() const { return streamed_.get(); }
-  // A streamed world's levels of detail are made with these settings from now on; what was made
-  // goes (a sink must then be cleared). For tools and tests that want other levels than the editor's.
+  // A streamed world's levels of detail are made with these settings from now on; the meshes made
+  // go (a sink must then be cleared; streamedTerrain()->levels() is a new terrain). For tools and
+  // tests that want other levels than the editor's.
   void setLodSettings(const LodSettings& settings);
   // Streamed sessions: makes the levels' meshes for a view, nearest first, for at most
   // view.budgetMs, and tells `sink` what changed (levelsChanged). Whole sessions: nothing.

@@ -50,6 +50,12 @@ class StreamedTerrain {
   LodTerrain::Update stream(const StreamView& view);
   // Waits for meshes being made in the background: before anything writes the world's voxels.
   void settle() { lod_->waitForBackground(); }
+  // The levels of detail are made with these settings from now on; the meshes made go (levels()
+  // is a new terrain), the resident chunks stay.
+  void setLodSettings(const LodSettings& settings) {
+    settle();
+    lod_ = std::make_unique<LodTerrain>(source_, settings);
+  }
   const LodTerrain& levels() const { return *lod_; }
   const Generator& generator() const { return generator_; }
   size_t pending() const { return lod_->pendingCount(); }

@@ -116,7 +116,9 @@ DepthMaps::Region DepthMaps::region(const GpuTerrain& terrain, glm::vec3 eye, gl
   for (int i = 0; i < 2; ++i) {
     int axis = 2 * i;  // x, then z
     if (r.hi[axis] - r.lo[axis] <= 2.0f * kMapReach) continue;
-    float c = previous.follows && std::fabs(want[i] - previous.centre[i]) <= 0.5f * kMapReach
+    // Kept while the wanted centre is at most a step short of half the reach away: with its
+    // rounding, the eye then stays 48 m inside the square (192 + 48 + 96 < 384).
+    float c = previous.follows && std::fabs(want[i] - previous.centre[i]) <= 0.5f * kMapReach - kStep
                   ? previous.centre[i]
                   : want[i];
     r.lo[axis] = c - kMapReach, r.hi[axis] = c + kMapReach;

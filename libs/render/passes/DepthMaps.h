@@ -35,9 +35,9 @@ class DepthMaps {
   // The part of the terrain the maps cover, seen from eye looking along forward: all of it along
   // an axis it spans at most 2 kMapReach along; otherwise a square of 2 kMapReach centred half
   // that ahead of the eye (where the view is), on a grid of kMapReach / 4, over the terrain's
-  // height. The square stays where `previous` had it until its centre would move kMapReach / 2,
-  // so a flying camera redraws the maps every 192 m, not every frame. Beyond it, a point is lit
-  // and open to the sky (a shadow distance, as in every engine).
+  // height. The square stays where `previous` had it until its centre would move more than
+  // kMapReach / 4, so a flying camera redraws the maps every 192 m, not every frame. Beyond it, a point is
+  // lit and open to the sky (a shadow distance, as in every engine).
   struct Region {
     glm::vec3 lo{0.0f}, hi{0.0f};
     glm::vec2 centre{0.0f};  // of the square that follows the camera: where it moved, the maps must follow

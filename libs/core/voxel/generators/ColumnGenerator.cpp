@@ -98,7 +98,8 @@ void ColumnGenerator::generateLevelChunk(ChunkCoord c, int level, Chunk& out) co
           bool hard = m == id(Material::Rock) || m == id(Material::Snow);
           m = depth > 6.0f || hard ? id(Material::Rock) : m == id(Material::Sand) ? m : id(Material::Dirt);
         }
-        if (features && depth < reach) apply3D({o.x + x * step, o.y + y * step, o.z + z * step}, dist, m);
+        if (features && depth < reach)
+          apply3D({o.x + x * step, o.y + y * step, o.z + z * step}, depth, dist, m);
         int i = localIndex(x, y, z);
         dens[i] = quantizeDensity(dist / fstep);
         mats[i] = m;

@@ -27,7 +27,8 @@ class ColumnGenerator : public Generator {
   // below that, and a chunk wholly deeper is solid rock at once.
   virtual float featureDepth() const { return std::numeric_limits<float>::infinity(); }
   // Adjusts the signed distance (voxels, positive = solid) and material of voxel p.
-  virtual void apply3D(IVec3, float&, MaterialId&) const {}
+  // depth: the voxel's depth straight down under its column's surface (negative above it).
+  virtual void apply3D(IVec3, float /*depth*/, float& /*dist*/, MaterialId& /*m*/) const {}
 
   uint32_t seed_;
   Box bounds_;

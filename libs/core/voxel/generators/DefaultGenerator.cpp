@@ -102,7 +102,7 @@ class DefaultGenerator final : public ColumnGenerator {
     return near(lo - m, hi + m);
   }
 
-  void apply3D(IVec3 ip, float& dist, MaterialId& m) const override {
+  void apply3D(IVec3 ip, float /*depth*/, float& dist, MaterialId& m) const override {
     glm::vec3 p(ip);
     // Overhang slab (union): a rounded box, slightly roughened.
     glm::vec3 q = glm::abs(p - overhangCentre_) - overhangHalf_;

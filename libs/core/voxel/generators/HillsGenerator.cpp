@@ -47,12 +47,12 @@ class HillsGenerator final : public ColumnGenerator {
 
   float featureDepth() const override { return version_ >= 2 ? kCaveDepth : ColumnGenerator::featureDepth(); }
 
-  void apply3D(IVec3 p, float& dist, MaterialId& m) const override {
+  void apply3D(IVec3 p, float depth, float& dist, MaterialId& m) const override {
     if (dist < -1.0f || p.y < bounds_.min.y + 4) return;  // air stays air; keep a floor
     float radius = 0.07f;
-    if (version_ >= 2) {
-      if (dist >= kCaveDepth) return;
-      radius *= std::min(1.0f, (kCaveDepth - dist) / kCaveTaper);
+    if (version_ >= 2) {  // narrowed by the depth straight down, which featureDepth counts too
+      if (depth >= kCaveDepth) return;
+      radius *= std::min(1.0f, (kCaveDepth - depth) / kCaveTaper);
     }
     constexpr float kScale = 56.0f;
     float x = float(p.x) / kScale, y = float(p.y) / (0.6f * kScale), z = float(p.z) / kScale;
@@ -66,7 +66,7 @@ class HillsGenerator final : public ColumnGenerator {
   }
 
  private:
-  // Depth below the surface (voxels, along its normal) where version 2's caves end, and over how
+  // Depth below the surface (voxels, straight down) where version 2's caves end, and over how
   // much of it above that they narrow.
   static constexpr float kCaveDepth = 40.0f, kCaveTaper = 16.0f;
   float base_, amp_;

@@ -34,7 +34,7 @@ struct LodSettings {
   // Meshes are simplified (their border vertices kept, so seams stay closed) within this many
   // voxels at level 0 and this many cells of their level above; 0: not simplified. A row an edit
   // remakes is left whole, for the edit's latency, until its node is next made.
-  float simplifyLevel0 = 0.25f, simplifyCells = 0.5f;
+  float simplifyLevel0 = 0.15f, simplifyCells = 0.15f;
 };
 
 // The leaves of the quadtree for a camera: disjoint columns covering the bounds' (x, z) extent.
