@@ -17,9 +17,9 @@ void simplifyChunkMesh(const ChunkMesh& mesh, float targetRatio, float maxError,
   for (const MeshVertex& v : mesh.vertices) lo = glm::min(lo, v.position), hi = glm::max(hi, v.position);
   float extent = std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z, 1e-3f});
   size_t target = size_t(double(mesh.indices.size() / 3) * double(targetRatio)) * 3;
-  size_t n = meshopt_simplify(out.data(), mesh.indices.data(), mesh.indices.size(),
-                              &mesh.vertices[0].position.x, mesh.vertices.size(), sizeof(MeshVertex), target,
-                              maxError / extent, meshopt_SimplifyLockBorder, nullptr);
+  size_t n = meshopt_simplify(out.data(), mesh.indices.data(), mesh.indices.size(), &mesh.vertices[0].position.x,
+                              mesh.vertices.size(), sizeof(MeshVertex), target, maxError / extent,
+                              meshopt_SimplifyLockBorder, nullptr);
   out.resize(n);
   if (n == 0) out = mesh.indices;
 }
