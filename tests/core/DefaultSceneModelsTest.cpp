@@ -1,11 +1,14 @@
-// The built-in default scene's models: a forest on the plateau, trees around an open meadow with
-// grass and flowers in it, and the stag at the cave mouth; every model standing on the ground.
+// The built-in default scene: a 4 km streamed world whose middle is furnished (a forest on the
+// plateau, trees around an open meadow with grass and flowers in it, the stag at the cave mouth),
+// every model standing on the ground, and the view starting on the middle.
 #include <gtest/gtest.h>
 
-#include <map>
+#include <set>
+#include <tuple>
 
 #include "core/scene/DefaultScene.h"
 #include "core/scene/GroundProbe.h"
+#include "core/scene/StartCamera.h"
 #include "core/voxel/generators/Generator.h"
 #include "core/voxel/generators/Presets.h"
 
@@ -15,11 +18,12 @@ namespace {
 class DefaultSceneModels : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    Box b = presetBounds("default", kDefaultSceneSize);
-    scene_ = new Scene(std::make_unique<World>(b), {"default", kDefaultSceneSeed});
-    std::string err;
-    generateWorld(*scene_->world, *makeGenerator("default", kDefaultSceneSeed, b, &err));
-    status_ = furnishDefaultScene(*scene_, kDefaultSceneSeed);
+    auto s = makeDefaultScene();
+    if (!s) {
+      status_ = Error{s.error()};
+      return;
+    }
+    scene_ = new Scene(std::move(s.value()));
   }
   static void TearDownTestSuite() { delete scene_; }
   // Instances of a type within radius of p on x/z.
@@ -36,8 +40,19 @@ class DefaultSceneModels : public ::testing::Test {
 Scene* DefaultSceneModels::scene_ = nullptr;
 Status DefaultSceneModels::status_;
 
+TEST_F(DefaultSceneModels, AFourKilometreWorldThatHoldsNoVoxels) {
+  ASSERT_TRUE(scene_) << status_.error();
+  const World& w = *scene_->world;
+  EXPECT_GE(w.bounds().size().x, 4096);
+  EXPECT_GE(w.bounds().size().z, 4096);
+  EXPECT_TRUE(*validateWholeWorld(w.bounds())) << "too large to hold whole: streamed";
+  EXPECT_EQ(w.editedChunkCount(), 0u);
+  EXPECT_EQ(w.generatedBy(), (World::Origin{"default", kDefaultSceneSeed, kGeneratorVersion}));
+  EXPECT_EQ(w.stats().denseChunks, 0u) << "the middle's chunks, made to furnish it, are dropped again";
+}
+
 TEST_F(DefaultSceneModels, AForestAMeadowAndTheStagAtTheCave) {
-  ASSERT_TRUE(status_) << status_.error();
+  ASSERT_TRUE(scene_) << status_.error();
   DefaultLandmarks at = defaultLandmarks(kDefaultSceneSeed, scene_->world->bounds());
   EXPECT_GE(near("conifer", at.plateau, 45) + near("broadleaf", at.plateau, 45), 40) << "a forest";
   EXPECT_GE(near("grass", at.meadow, at.meadowRadius), 300) << "grass in the meadow";
@@ -51,16 +66,44 @@ TEST_F(DefaultSceneModels, AForestAMeadowAndTheStagAtTheCave) {
       10);
   EXPECT_GE(near("rock_boulder", at.valley, 40) + near("bush", at.valley, 40), 5) << "the valley";
   EXPECT_EQ(near("stag", at.caveMouth, 10), 1) << "the stag at the cave mouth";
+  // Everything stands in the middle, where the start camera looks.
+  for (const Instance& i : scene_->instances.all())
+    EXPECT_LT(glm::length(glm::vec2(i.position.x - at.plateau.x, i.position.z - at.plateau.z)),
+              2.0f * at.width);
 }
 
 TEST_F(DefaultSceneModels, EveryModelStandsOnTheGround) {
-  ASSERT_TRUE(status_) << status_.error();
-  const World& w = *scene_->world;
+  ASSERT_TRUE(scene_) << status_.error();
+  // The ground under the models, as a streamed session makes it: the generator's chunks there.
+  World& w = *scene_->world;
+  std::string err;
+  auto gen = makeGenerator("default", kDefaultSceneSeed, w.bounds(), &err);
+  ASSERT_TRUE(gen) << err;
+  std::set<std::tuple<int, int, int>> made;
+  for (const Instance& i : scene_->instances.all())
+    for (int y = w.chunkBox().min.y; y < w.chunkBox().max.y; ++y) {
+      ChunkCoord c = chunkOf(IVec3(int(std::floor(i.position.x)), 0, int(std::floor(i.position.z))));
+      c.y = y;
+      if (made.insert({c.x, c.y, c.z}).second) generateWorldChunk(w.bounds(), *gen, c, *w.chunk(c));
+    }
   for (const Instance& i : scene_->instances.all()) {
     auto g = probeGround(w, i.position.x, i.position.z, i.position.y, i.position.y - 2, i.position.y + 2);
     ASSERT_TRUE(g) << scene_->catalog[i.type].name << " at " << i.position.x << ", " << i.position.z;
     EXPECT_NEAR(g->point.y, i.position.y, 0.5f) << scene_->catalog[i.type].name;
   }
+}
+
+TEST_F(DefaultSceneModels, TheViewStartsOnTheMiddleAndTheBookmarksReachTheCaveAndTheCountry) {
+  ASSERT_TRUE(scene_) << status_.error();
+  DefaultLandmarks at = defaultLandmarks(kDefaultSceneSeed, scene_->world->bounds());
+  Camera c = startCamera(*scene_, 60.0f, 16.0f / 9.0f);
+  // Looking down at the middle from its south-west, as the 256 m scene's overview did.
+  glm::vec3 toMeadow = glm::normalize(at.meadow - c.position);
+  EXPECT_GT(glm::dot(c.forward(), toMeadow), 0.8f);
+  EXPECT_LT(glm::length(c.position - at.meadow), 300.0f);
+  std::set<std::string> names;
+  for (const CameraBookmark& b : scene_->settings.cameras) names.insert(b.name);
+  EXPECT_EQ(names, (std::set<std::string>{"start", "F5", "F6", "F7"}));
 }
 
 }  // namespace

@@ -17,6 +17,7 @@
 #include "core/mesh/MarchingCubes.h"
 #include "core/pick/Frustum.h"
 #include "core/scene/DefaultScene.h"
+#include "core/scene/StartCamera.h"
 #include "core/voxel/generators/Generator.h"
 #include "render/RasterChoice.h"
 #include "render/Renderer.h"
@@ -43,17 +44,15 @@ struct RenderOpts {
 Scene sceneFor(const RenderOpts& o) {
   // Levels of detail read only the edited chunks and generate the rest themselves.
   if (!o.scene.empty()) return loadSceneOrThrow(o.scene, o.lod ? WorldLoad::EditedOnly : WorldLoad::Whole);
-  Box b = presetBounds("default", kDefaultSceneSize);
-  Scene scene(std::make_unique<World>(b), {"default", kDefaultSceneSeed});
-  std::string err;
-  generateWorld(*scene.world, *makeGenerator("default", kDefaultSceneSeed, b, &err));
-  if (Status s = furnishDefaultScene(scene, kDefaultSceneSeed); !s) throw UserError(s.error());
-  return scene;
+  auto scene = makeDefaultScene();
+  if (!scene) throw UserError(scene.error());
+  return std::move(scene.value());
 }
 
-// The camera: --camera, else the scene's bookmark named, else an overview.
+// The camera: --camera, else the scene's bookmark named, else where its view starts.
 Camera cameraFor(const RenderOpts& o, const Scene& scene, float aspect) {
-  Camera cam = Camera::overview(scene.world->bounds(), o.fov, aspect);
+  Camera cam = startCamera(scene, o.fov, aspect);
+  cam.aspect = aspect, cam.fovYDegrees = o.fov;
   if (!o.camera.empty()) {
     auto v = parseFloats(o.camera, 6, "--camera", ",:");
     glm::vec3 eye(v[0], v[1], v[2]), target(v[3], v[4], v[5]);
@@ -170,7 +169,9 @@ void renderPng(const RenderOpts& o, const vk::VulkanContext& ctx, Scene& scene, 
       st.trianglesDrawn, st.instancesDrawn, st.impostorsDrawn, st.billboardsDrawn, st.modelDrawCalls, ms);
 }
 
-int runRender(const RenderOpts& o) {
+int runRender(const RenderOpts& given) {
+  RenderOpts o = given;
+  if (o.scene.empty()) o.lod = true;  // the default scene is streamed: too large to draw whole
   auto size = parseFloats(o.size, 2, "--size", "x");
   if (size[0] < 1 || size[1] < 1 || size[0] > 8192 || size[1] > 8192 || size[0] != std::floor(size[0]) ||
       size[1] != std::floor(size[1]))

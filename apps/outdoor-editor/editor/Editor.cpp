@@ -6,6 +6,7 @@
 #include <glm/geometric.hpp>
 
 #include "core/pick/Frustum.h"
+#include "core/scene/StartCamera.h"
 
 namespace oe::editor {
 Editor::Editor(Settings& settings, SceneView& view, std::unique_ptr<Document> doc, EditorHooks hooks)
@@ -25,7 +26,7 @@ void Editor::adopt(std::unique_ptr<Document> d) {
   doc_ = std::move(d);
   hover.reset();
   streamedFrom_.reset();
-  camera_ = std::make_unique<FlyCamera>(Camera::overview(doc_->world().bounds(), 60.0f, 16.0f / 9.0f));
+  camera_ = std::make_unique<FlyCamera>(startCamera(doc_->scene(), 60.0f, 16.0f / 9.0f));
   if (doc_->streamed()) {  // kilometres across: the view reaches the far side of the world
     glm::vec3 size(doc_->world().bounds().size());
     camera_->camera().farPlane = std::max(camera_->camera().farPlane, 1.5f * glm::length(size));

@@ -1,9 +1,15 @@
 #include "core/scene/DefaultScene.h"
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
+#include <tbb/parallel_for.h>
+
+#include "core/pick/Camera.h"
 #include "core/scene/GroundProbe.h"
 #include "core/scene/Placement.h"
+#include "core/scene/StartCamera.h"
 #include "core/voxel/generators/Presets.h"
 
 namespace oe {
@@ -17,12 +23,64 @@ struct Planting {
   float slopeMax = -1.0f;
 };
 
+// The chunks of the columns within reach of the middle's centre (x, z), every height.
+std::vector<ChunkCoord> middleChunks(const World& w, const DefaultLandmarks& at, float reach) {
+  glm::vec3 c = 0.5f * (at.meadow + at.plateau);
+  const Box& cb = w.chunkBox();
+  ChunkCoord lo = chunkOf(IVec3(int(std::floor(c.x - reach)), 0, int(std::floor(c.z - reach))));
+  ChunkCoord hi = chunkOf(IVec3(int(std::ceil(c.x + reach)), 0, int(std::ceil(c.z + reach))));
+  std::vector<ChunkCoord> out;
+  for (int z = std::max(lo.z, cb.min.z); z <= std::min(hi.z, cb.max.z - 1); ++z)
+    for (int y = cb.min.y; y < cb.max.y; ++y)
+      for (int x = std::max(lo.x, cb.min.x); x <= std::min(hi.x, cb.max.x - 1); ++x) out.push_back({x, y, z});
+  return out;
+}
+
+CameraBookmark bookmark(const char* name, glm::vec3 eye, glm::vec3 target) {
+  Camera c = Camera::lookAt(eye, target, 60.0f, 16.0f / 9.0f);
+  return {name, c.position, c.yaw, c.pitch, c.fovYDegrees};
+}
+
+// Where the editor begins (the middle as the 256 m scene showed it, with the country beyond), the
+// cave mouth from the valley, and the far country from above the plateau.
+std::vector<CameraBookmark> defaultBookmarks(const DefaultLandmarks& at) {
+  glm::vec3 startEye{-107.5f, 121.6f, 158.7f}, startTarget{12.8f, 28.2f, -12.8f};
+  glm::vec3 cave = at.caveMouth + glm::vec3(0, 3, 0), out = -glm::vec3(at.caveInward.x, 0, at.caveInward.z);
+  glm::vec3 east = at.plateau + glm::vec3(116, 0, 313);  // south-east of the plateau, looking north-east
+  return {bookmark(kStartBookmark, startEye, startTarget), bookmark("F5", startEye, startTarget),
+          bookmark("F6", cave + 32.0f * out + glm::vec3(0, 8, 0), cave),
+          bookmark("F7", {east.x, 160.0f, east.z}, {east.x + 400, 60.0f, east.z - 1100})};
+}
+
 }  // namespace
+
+Result<Scene> makeDefaultScene() {
+  Box b = presetBounds("default", kDefaultSceneSize);
+  std::string err;
+  auto gen = makeGenerator("default", kDefaultSceneSeed, b, &err);
+  if (!gen) return Error{err};
+  Scene scene(std::make_unique<World>(b), {"default", kDefaultSceneSeed});
+  World& w = *scene.world;
+  for (size_t i = 0; i < w.chunkCount(); ++i) w.markGenerated(w.chunkAt(i));
+  w.setGeneratedBy(gen->origin());
+  w.clearUnsaved();
+  // The furnishing stands on the middle's ground; afterwards the world holds no voxels again, as a
+  // new streamed world does (a session makes them when an edit or a probe needs them).
+  DefaultLandmarks at = defaultLandmarks(kDefaultSceneSeed, b);
+  std::vector<ChunkCoord> middle = middleChunks(w, at, 0.7f * at.width);
+  tbb::parallel_for(size_t(0), middle.size(),
+                    [&](size_t i) { generateWorldChunk(b, *gen, middle[i], *w.chunk(middle[i])); });
+  Status furnished = furnishDefaultScene(scene, kDefaultSceneSeed);
+  for (ChunkCoord c : middle) w.chunk(c)->fill(kAirVoxel);
+  if (!furnished) return Error{furnished.error()};
+  scene.settings.cameras = defaultBookmarks(at);
+  return scene;
+}
 
 Status furnishDefaultScene(Scene& scene, uint32_t seed) {
   const World& w = *scene.world;
   DefaultLandmarks at = defaultLandmarks(seed, w.bounds());
-  float X = float(w.bounds().size().x), rim = at.meadow.y + 1.5f;
+  float X = at.width, rim = at.meadow.y + 1.5f;
   const Planting plantings[] = {
       {"conifer", at.plateau, 0.16f * X, 0.009f, -1e9f, 25.0f},
       {"broadleaf", at.plateau, 0.16f * X, 0.003f, -1e9f, 25.0f},

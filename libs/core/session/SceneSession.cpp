@@ -57,10 +57,9 @@ Result<std::unique_ptr<SceneSession>> SceneSession::create(const std::string& pr
 }
 
 Result<std::unique_ptr<SceneSession>> SceneSession::builtInDefault(Progress* progress) {
-  auto s = create("default", kDefaultSceneSize, kDefaultSceneSeed, progress);
-  if (!s) return s;
-  if (Status f = furnishDefaultScene(s.value()->scene_, kDefaultSceneSeed); !f) return Error{f.error()};
-  return s;
+  auto scene = makeDefaultScene();
+  if (!scene) return Error{scene.error()};
+  return meshed(std::unique_ptr<SceneSession>(new SceneSession(std::move(scene.value()), "")), progress);
 }
 
 Result<std::unique_ptr<SceneSession>> SceneSession::open(const std::string& path, Progress* progress) {

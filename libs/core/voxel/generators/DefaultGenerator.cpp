@@ -4,16 +4,20 @@
 //   centre    a valley running north-south with a sandy lake bed in the north
 //   east      a plateau ending in a cliff that faces the valley, with an overhang near its north
 //             end and a cave mouth at its foot further south, leading into the plateau
-// Features are placed relative to the world size and keep their size in voxels.
+// Versions 1 and 2 place these features relative to the world size (they keep their size in
+// voxels). From version 3, a world larger than 256 x 128 x 256 keeps them in a middle of that size
+// and surrounds it with country kilometres across (see country()); smaller worlds are as before.
 #include <algorithm>
 #include <cmath>
 
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
+#include <glm/vector_relational.hpp>
 
 #include "core/util/Noise.h"
 #include "core/voxel/generators/ColumnGenerator.h"
 #include "core/voxel/generators/Presets.h"
+#include "core/voxel/generators/WormCaves.h"
 
 namespace oe {
 namespace {
@@ -32,9 +36,11 @@ float distToSegment(glm::vec3 p, glm::vec3 a, glm::vec3 b, glm::vec3* d) {
 
 class DefaultGenerator final : public ColumnGenerator {
  public:
-  DefaultGenerator(uint32_t seed, const Box& b) : ColumnGenerator(seed, b) {
+  DefaultGenerator(uint32_t seed, const Box& b, int version) : ColumnGenerator(seed, b) {
     IVec3 s = b.size();
-    X_ = float(s.x), Y_ = float(s.y), Z_ = float(s.z);
+    large_ = version >= 3 && (s.x > kMiddle.x || s.z > kMiddle.z);
+    IVec3 frame = large_ ? glm::min(s, kMiddle) : s;  // what the hand-made features are laid out in
+    X_ = float(frame.x), Y_ = float(frame.y), Z_ = float(frame.z);
     x0_ = 0.5f * float(b.min.x + b.max.x), z0_ = 0.5f * float(b.min.z + b.max.z), y0_ = float(b.min.y);
     ground_ = y0_ + 0.28f * Y_;
     plateauRise_ = std::min(26.0f, 0.2f * Y_);
@@ -53,6 +59,12 @@ class DefaultGenerator final : public ColumnGenerator {
     cave_[1] = {xc + 16, floorY, zc + 5};
     cave_[2] = {xc + 32, floorY - 2, zc - 3};
     cave_[3] = {xc + 46, floorY - 5, zc + 6};
+    featuresLo_ = glm::min(overhangCentre_ - overhangHalf_, cave_[0]);
+    featuresHi_ = glm::max(overhangCentre_ + overhangHalf_, cave_[0]);
+    for (const glm::vec3& p : cave_)
+      featuresLo_ = glm::min(featuresLo_, p), featuresHi_ = glm::max(featuresHi_, p);
+    mountains_ = std::min(170.0f, 0.66f * float(s.y));
+    middle_ = 0.47f * std::min(X_, Z_);
   }
 
   DefaultLandmarks landmarks() const {
@@ -64,14 +76,17 @@ class DefaultGenerator final : public ColumnGenerator {
             cave_[0] - glm::vec3(0, 5, 0),
             in,
             {px, height(px, pz), pz},
-            {vx, height(vx, vz), vz}};
+            {vx, height(vx, vz), vz},
+            X_};
   }
 
  protected:
   float height(float x, float z) const override {
-    float h = baseHeight(x, z);
+    float w = countryWeight(x, z);
+    float h = w < 1.0f ? baseHeight(x, z) : 0.0f;
+    if (w > 0.0f) h += (country(x, z) - h) * w;
     // Plateau east of the cliff line; its north and south ends slope down gently.
-    float fade = smoothstep(0.42f * Z_, 0.32f * Z_, std::fabs(z - z0_ + 0.02f * Z_));
+    float fade = smoothstep(0.42f * Z_, 0.32f * Z_, std::fabs(z - z0_ + 0.02f * Z_)) * (1.0f - w);
     h += plateauRise_ * smoothstep(-1.5f, 1.5f, x - cliffX(z)) * fade;
     // Flat meadow.
     float dm = std::hypot(x - meadow_[0], z - meadow_[1]);
@@ -81,7 +96,9 @@ class DefaultGenerator final : public ColumnGenerator {
 
   MaterialId surfaceMaterial(float x, float z, float h, float slope) const override {
     float n = noise::fbm2(x / 24.0f, z / 24.0f, seed_ + 9u, 2);
-    if (h > y0_ + 0.66f * Y_ + 4.0f * n && slope < 1.6f) return id(Material::Snow);
+    float snow = y0_ + 0.66f * Y_;
+    if (large_) snow += (ground_ + 0.55f * mountains_ - snow) * countryWeight(x, z);
+    if (h > snow + 4.0f * n && slope < 1.6f) return id(Material::Snow);
     if (slope > 1.2f) return id(Material::Rock);
     if (slope > 0.65f) return n > 0.1f ? id(Material::Gravel) : id(Material::Dirt);
     if (h < ground_ - 0.1f * Y_ + 1.5f * n) return id(Material::Sand);
@@ -99,11 +116,41 @@ class DefaultGenerator final : public ColumnGenerator {
     if (near(overhangCentre_ - overhangHalf_ - m, overhangCentre_ + overhangHalf_ + m)) return true;
     glm::vec3 lo = cave_[0], hi = cave_[0];
     for (const glm::vec3& p : cave_) lo = glm::min(lo, p), hi = glm::max(hi, p);
-    return near(lo - m, hi + m);
+    if (near(lo - m, hi + m)) return true;
+    if (!large_ || float(box.min.y) > ground_ + kCaveCeiling || box.max.y <= bounds_.min.y + 3) return false;
+    // The country's caves: anywhere the box reaches beyond the middle.
+    float fx = std::max(std::fabs(float(box.min.x) - x0_), std::fabs(float(box.max.x) - x0_));
+    float fz = std::max(std::fabs(float(box.min.z) - z0_), std::fabs(float(box.max.z) - z0_));
+    return std::hypot(fx, fz) > middle_ + kCaveFreeMargin;
   }
 
-  void apply3D(IVec3 ip, float /*depth*/, float& dist, MaterialId& m) const override {
-    glm::vec3 p(ip);
+  // The country's tunnels are about 7 voxels wide: levels with 8-voxel cells leave them out, and
+  // the overhang with them. The middle alone keeps its features at every level, as before.
+  int coarsest3DLevel() const override { return large_ ? 2 : ColumnGenerator::coarsest3DLevel(); }
+  float featureDepth() const override {
+    return large_ ? kCaveDepth + kTunnelDepth : ColumnGenerator::featureDepth();
+  }
+
+  void apply3D(IVec3 ip, float depth, float& dist, MaterialId& m) const override {
+    if (!large_) return handMade(glm::vec3(ip), dist, m);
+    glm::vec3 p(ip), margin(16.0f);  // beyond it the features leave every density as it was
+    if (glm::all(glm::greaterThan(p, featuresLo_ - margin)) &&
+        glm::all(glm::lessThan(p, featuresHi_ + margin)))
+      handMade(p, dist, m);
+    if (dist < -1.0f || ip.y < bounds_.min.y + 4 || depth >= kCaveDepth) return;
+    if (std::hypot(p.x - x0_, p.z - z0_) <= middle_ + kCaveFreeMargin) return;
+    // As the hills' caves, in a band under the surface narrowing towards its bottom, but only in
+    // patches of cave country, and narrower just under the ground (fewer holes in the meadows).
+    float patch = smoothstep(0.15f, 0.35f, noise::fbm2(p.x / 700.0f, p.z / 700.0f, seed_ + 28u, 2));
+    if (patch <= 0.0f) return;
+    float band =
+        std::min(1.0f, (kCaveDepth - depth) / 16.0f) * (0.4f + 0.6f * smoothstep(0.0f, 12.0f, depth));
+    carveWormCaves(ip, 0.07f * band * patch, seed_ + 30u, dist, m);
+  }
+
+ private:
+  // The overhang and the walk-in cave.
+  void handMade(glm::vec3 p, float& dist, MaterialId& m) const {
     // Overhang slab (union): a rounded box, slightly roughened.
     glm::vec3 q = glm::abs(p - overhangCentre_) - overhangHalf_;
     float box = glm::length(glm::max(q, glm::vec3(0.0f))) + std::min(std::max(q.x, std::max(q.y, q.z)), 0.0f);
@@ -126,7 +173,39 @@ class DefaultGenerator final : public ColumnGenerator {
     if (inside > -3.0f && dist > -1.0f) m = off.y < -2.0f ? id(Material::Gravel) : id(Material::Rock);
   }
 
- private:
+  // 0 in the middle (which is as versions 1 and 2 made it), 1 in the country around it, with a
+  // ragged edge between.
+  float countryWeight(float x, float z) const {
+    if (!large_) return 0.0f;
+    float d = std::hypot(x - x0_, z - z0_) + 30.0f * noise::fbm2(x / 150.0f, z / 150.0f, seed_ + 25u, 2);
+    return smoothstep(middle_, middle_ + 140.0f, d);
+  }
+
+  // The country, kilometres across: rolling hills, ranges of ridged mountains (more of them west
+  // and north, as in the middle), broad valleys, cliffs where the lowland steps up and a lake bed
+  // north-east of the middle.
+  float country(float x, float z) const {
+    float h = ground_ + 16.0f * noise::fbm2(x / 420.0f, z / 420.0f, seed_ + 20u, 5) +
+              1.5f * noise::fbm2(x / 17.0f, z / 17.0f, seed_ + 1u, 2);
+    float west = std::clamp((x0_ - x) / 1500.0f, -1.0f, 1.0f),
+          north = std::clamp((z0_ - z) / 1500.0f, -1.0f, 1.0f);
+    float range = noise::fbm2(x / 1300.0f, z / 1300.0f, seed_ + 21u, 3) + 0.35f * west + 0.2f * north;
+    float mountain = smoothstep(0.05f, 0.45f, range);
+    h += mountain * mountains_ * noise::ridged2(x / 320.0f, z / 320.0f, seed_ + 22u, 5);
+    // Valleys where a broad noise crosses zero, deeper in the mountains.
+    float v = std::fabs(noise::fbm2(x / 900.0f, z / 900.0f, seed_ + 23u, 3));
+    h -= (12.0f + 40.0f * mountain) * smoothstep(0.12f, 0.0f, v);
+    // Cliffs: the lowland steps up by a storey along a winding line (the noise's zero, its value
+    // about a distance in metres there).
+    float edge = (noise::fbm2(x / 700.0f, z / 700.0f, seed_ + 24u, 3) - 0.2f) * 500.0f;
+    h += 28.0f * (1.0f - mountain) * smoothstep(-3.0f, 3.0f, edge);
+    // The lake bed: a wide, nearly flat sandy floor under the sand line.
+    float dl = std::hypot(x - (x0_ + 620.0f), z - (z0_ - 720.0f)) +
+               60.0f * noise::fbm2(x / 200.0f, z / 200.0f, seed_ + 26u, 2);
+    float bed = ground_ - 0.1f * Y_ - 5.0f + 1.0f * noise::fbm2(x / 40.0f, z / 40.0f, seed_ + 27u, 2);
+    return h + (bed - h) * smoothstep(380.0f, 260.0f, dl);
+  }
+
   float baseHeight(float x, float z) const {
     float hills = noise::fbm2(x / 85.0f, z / 85.0f, seed_, 5);
     float h = ground_ + 0.1f * Y_ * hills + 1.5f * noise::fbm2(x / 17.0f, z / 17.0f, seed_ + 1u, 2);
@@ -145,6 +224,15 @@ class DefaultGenerator final : public ColumnGenerator {
     return x0_ + 0.16f * X_ + 5.0f * noise::fbm2(0.5f, z / 45.0f, seed_ + 6u, 3);
   }
 
+  // The middle's size from version 3, and the country's caves: up to how high above the ground
+  // level (voxels), how deep under the surface, and how far beyond the middle they begin. The
+  // walk-in cave reaches kTunnelDepth under the plateau.
+  static constexpr IVec3 kMiddle{256, 128, 256};
+  static constexpr float kCaveCeiling = 60.0f, kCaveDepth = 40.0f, kTunnelDepth = 20.0f,
+                         kCaveFreeMargin = 80.0f;
+  bool large_ = false;                      // version 3 or later, wider than kMiddle
+  float mountains_ = 0.0f, middle_ = 0.0f;  // the country's highest mountains; the middle's radius
+  glm::vec3 featuresLo_, featuresHi_;       // the overhang and the tunnel's box
   float X_, Y_, Z_, x0_, y0_, z0_;
   float ground_, plateauRise_, meadowLevel_;
   float meadow_[2];
@@ -154,12 +242,12 @@ class DefaultGenerator final : public ColumnGenerator {
 
 }  // namespace
 
-std::unique_ptr<Generator> makeDefaultGenerator(uint32_t seed, const Box& bounds) {
-  return std::make_unique<DefaultGenerator>(seed, bounds);
+std::unique_ptr<Generator> makeDefaultGenerator(uint32_t seed, const Box& bounds, int version) {
+  return std::make_unique<DefaultGenerator>(seed, bounds, version);
 }
 
-DefaultLandmarks defaultLandmarks(uint32_t seed, const Box& bounds) {
-  return DefaultGenerator(seed, bounds).landmarks();
+DefaultLandmarks defaultLandmarks(uint32_t seed, const Box& bounds, int version) {
+  return DefaultGenerator(seed, bounds, version).landmarks();
 }
 
 }  // namespace oe

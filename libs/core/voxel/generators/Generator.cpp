@@ -31,7 +31,7 @@ std::unique_ptr<Generator> makeGenerator(std::string_view preset, uint32_t seed,
     return nullptr;
   }
   std::unique_ptr<Generator> g;
-  if (preset == "default") g = makeDefaultGenerator(seed, bounds);
+  if (preset == "default") g = makeDefaultGenerator(seed, bounds, version);
   if (preset == "flat") g = makeFlatGenerator(seed, bounds);
   if (preset == "hills") g = makeHillsGenerator(seed, bounds, version);
   if (preset == "planet") g = makePlanetGenerator(seed, bounds);

@@ -15,8 +15,10 @@ namespace oe {
 // The version of the built-in generators' output. Scene files store only edited chunks and make
 // the rest again, so any change to what a preset generates for a (seed, bounds, chunk) must bump
 // this and keep the old output available to files written before: makeGenerator makes any version
-// from 1. Version 2: the hills' caves keep to a band under the surface.
-inline constexpr int kGeneratorVersion = 2;
+// from 1. Version 2: the hills' caves keep to a band under the surface. Version 3: the default
+// preset on a world wider than 256 keeps its features in a 256 m middle, in country kilometres
+// across.
+inline constexpr int kGeneratorVersion = 3;
 
 class Generator {
  public:

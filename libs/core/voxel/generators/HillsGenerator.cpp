@@ -11,6 +11,7 @@
 #include "core/util/Noise.h"
 #include "core/voxel/generators/ColumnGenerator.h"
 #include "core/voxel/generators/Presets.h"
+#include "core/voxel/generators/WormCaves.h"
 
 namespace oe {
 namespace {
@@ -54,15 +55,7 @@ class HillsGenerator final : public ColumnGenerator {
       if (depth >= kCaveDepth) return;
       radius *= std::min(1.0f, (kCaveDepth - depth) / kCaveTaper);
     }
-    constexpr float kScale = 56.0f;
-    float x = float(p.x) / kScale, y = float(p.y) / (0.6f * kScale), z = float(p.z) / kScale;
-    float a = noise::gradient3(x, y, z, seed_ + 101u);
-    if (std::fabs(a) > 0.12f) return;  // cheap reject: far from both zero sheets
-    float b = noise::gradient3(x + 31.4f, y, z - 12.7f, seed_ + 202u);
-    float tube = std::sqrt(a * a + b * b);
-    float caveDist = (radius - tube) * kScale * 0.9f;  // approximate distance to the tube wall, voxels
-    if (caveDist > -2.0f && m != id(Material::Sand)) m = id(Material::Rock);  // cave walls
-    dist = std::min(dist, -caveDist);
+    carveWormCaves(p, radius, seed_, dist, m);
   }
 
  private:

@@ -8,9 +8,9 @@
 
 namespace oe {
 
-std::unique_ptr<Generator> makeDefaultGenerator(uint32_t seed, const Box& bounds);
+// version: 1 .. kGeneratorVersion (see DefaultGenerator.cpp and HillsGenerator.cpp for what changed).
+std::unique_ptr<Generator> makeDefaultGenerator(uint32_t seed, const Box& bounds, int version);
 std::unique_ptr<Generator> makeFlatGenerator(uint32_t seed, const Box& bounds);
-// version: 1 .. kGeneratorVersion (see HillsGenerator.cpp for what changed).
 std::unique_ptr<Generator> makeHillsGenerator(uint32_t seed, const Box& bounds, int version);
 std::unique_ptr<Generator> makePlanetGenerator(uint32_t seed, const Box& bounds);
 
@@ -23,7 +23,8 @@ struct DefaultLandmarks {
   glm::vec3 caveInward;  // unit, from the mouth into the plateau
   glm::vec3 plateau;     // the middle of the plateau above the cliff
   glm::vec3 valley;      // the valley floor between the meadow and the cliff
+  float width;           // of the middle they lie in (the world's, up to 256)
 };
-DefaultLandmarks defaultLandmarks(uint32_t seed, const Box& bounds);
+DefaultLandmarks defaultLandmarks(uint32_t seed, const Box& bounds, int version = kGeneratorVersion);
 
 }  // namespace oe
