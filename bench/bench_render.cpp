@@ -14,8 +14,10 @@
 #include <cstdlib>
 #include <cstring>
 #include <memory>
+#include <set>
 #include <string>
 
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
 #include "BenchUtil.h"
@@ -23,6 +25,8 @@
 #include "core/mesh/MarchingCubes.h"
 #include "core/pick/Frustum.h"
 #include "core/scene/GroundProbe.h"
+#include "core/scene/InstanceSet.h"
+#include "core/scene/ModelLibrary.h"
 #include "core/scene/Placement.h"
 #include "core/util/Random.h"
 #include "core/voxel/generators/Generator.h"
@@ -376,6 +380,120 @@ void BM_HorizonFrame8km(benchmark::State& state) {
 }
 BENCHMARK(BM_HorizonFrame8km)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 
+// A million models in the 8 km world: 1,000,000 trees, bushes and boulders spread over all of it
+// (Arg 0), or only those of them in the horizon camera's view (Arg 1, about a sixth), drawn with
+// the terrain of BM_HorizonFrame8km. A frame's work should follow what is in view: Arg 0's frame
+// within a few per cent of Arg 1's. The models stand on the ground as level 5 of the field has it
+// (a sample every 32 m, so some float or sink a little: this times drawing, not placing).
+struct Forest8km {
+  oe::Catalog catalog = oe::Catalog::builtIn();
+  oe::InstanceSet all, inView;
+  std::unique_ptr<oe::ModelLibrary> library;
+};
+
+// The ground's height every 32 m (level 5 of the field), bilinear between.
+struct CoarseGround {
+  static constexpr int kLevel = 5, kStep = 1 << kLevel;
+  oe::Box bounds;
+  int nx = 0, nz = 0;
+  std::vector<float> h;
+  CoarseGround(const oe::Generator& g, const oe::Box& b) : bounds(b) {
+    nx = b.size().x / kStep, nz = b.size().z / kStep;
+    h.assign(size_t(nx) * size_t(nz), float(b.min.y));
+    const int span = oe::kChunkEdge * kStep;
+    oe::Chunk ch;
+    for (int cz = b.min.z / span; cz < b.max.z / span; ++cz)
+      for (int cx = b.min.x / span; cx < b.max.x / span; ++cx)
+        for (int cy = b.min.y / span; cy < (b.max.y + span - 1) / span; ++cy) {
+          g.generateLevelChunk({cx, cy, cz}, kLevel, ch);
+          for (int z = 0; z < oe::kChunkEdge; ++z)
+            for (int x = 0; x < oe::kChunkEdge; ++x)
+              for (int y = oe::kChunkEdge - 1; y >= 0; --y)
+                if (ch.get(x, y, z).density > 0) {
+                  float top = float((cy * oe::kChunkEdge + y) * kStep);
+                  size_t i = size_t(cz * oe::kChunkEdge + z - b.min.z / kStep) * size_t(nx) +
+                             size_t(cx * oe::kChunkEdge + x - b.min.x / kStep);
+                  h[i] = std::max(h[i], top);
+                  break;
+                }
+        }
+  }
+  float at(float x, float z) const {
+    float fx = (x - float(bounds.min.x)) / kStep, fz = (z - float(bounds.min.z)) / kStep;
+    int ix = std::clamp(int(fx), 0, nx - 2), iz = std::clamp(int(fz), 0, nz - 2);
+    float tx = std::clamp(fx - float(ix), 0.0f, 1.0f), tz = std::clamp(fz - float(iz), 0.0f, 1.0f);
+    auto H = [&](int a, int c) { return h[size_t(c) * size_t(nx) + size_t(a)]; };
+    return glm::mix(glm::mix(H(ix, iz), H(ix + 1, iz), tx), glm::mix(H(ix, iz + 1), H(ix + 1, iz + 1), tx),
+                    tz);
+  }
+};
+
+Forest8km& forest8km() {
+  static Forest8km f = [] {
+    Forest8km fo;
+    Horizon& h = horizon();
+    CoarseGround ground(*h.gen, h.bounds);
+    oe::Frustum view(h.params.camera.viewProjection());
+    oe::Random rng(11);
+    const std::pair<const char*, int> kinds[] = {{"conifer", 300000},
+                                                 {"broadleaf", 300000},
+                                                 {"birch", 200000},
+                                                 {"bush", 150000},
+                                                 {"rock_boulder", 50000}};
+    for (auto [name, count] : kinds) {
+      uint32_t t = *fo.catalog.indexOf(name);
+      for (int k = 0; k < count; ++k) {
+        float x = rng.uniform(float(h.bounds.min.x) + 2, float(h.bounds.max.x) - 2),
+              z = rng.uniform(float(h.bounds.min.z) + 2, float(h.bounds.max.z) - 2);
+        glm::vec3 p(x, ground.at(x, z), z);
+        oe::Instance i = oe::makeInstance(fo.catalog[t], t, p, {0, 1, 0}, {0, 0, -1}, rng.next32());
+        fo.all.add(i);
+        if (view.intersectsSphere(p, 15.0f)) fo.inView.add(i);
+      }
+    }
+    fo.library = std::make_unique<oe::ModelLibrary>(fo.catalog, oe::ModelLoadContext{});
+    return fo;
+  }();
+  return f;
+}
+
+void BM_Instances8km(benchmark::State& state) {
+  Horizon& h = horizon();
+  Forest8km& f = forest8km();
+  if (!h.terrain) {
+    h.terrain = std::make_unique<oe::LodTerrain>(h.source, horizonLod());
+    h.renderer->updateLodNodes(*h.terrain, h.terrain->update(h.eye));
+  }
+  oe::InstanceSet& set = state.range(0) == 0 ? f.all : f.inView;
+  std::set<uint32_t> types;
+  for (const oe::Instance& i : set.all()) types.insert(i.type);
+  h.renderer->updateInstances(set, *f.library, types);
+  for (int i = 0; i < 3; ++i) h.renderer->render(h.params, *scene().target);
+  h.renderer->waitIdle();
+  for (auto _ : state) h.renderer->render(h.params, *scene().target);
+  h.renderer->waitIdle();
+  // A frame that redraws the shadow map too (the sun moved, or the maps followed the camera).
+  oe::render::FrameParams moved = h.params;
+  double shadowMs = 0;
+  for (int i = 0; i < 4; ++i) {
+    moved.sunAzimuthDegrees += 0.5f;
+    auto t0 = std::chrono::steady_clock::now();
+    h.renderer->render(moved, *scene().target);
+    h.renderer->waitIdle();
+    shadowMs += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() / 4;
+  }
+  if (const char* path = std::getenv("OE_BENCH_SHOT")) (void)oe::writePng(path, scene().target->readPixels());
+  const oe::render::FrameStats& st = h.renderer->lastFrame();
+  state.counters["instances"] = double(set.size());
+  state.counters["meshes"] = double(st.instancesDrawn);
+  state.counters["impostors"] = double(st.impostorsDrawn);
+  state.counters["draws"] = double(st.modelDrawCalls);
+  state.counters["cpu_ms"] = st.cpuMs;
+  state.counters["shadow_frame_ms"] = shadowMs;
+  h.renderer->clearInstances();
+}
+BENCHMARK(BM_Instances8km)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+
 }  // namespace
 
 // Takes "NAME VALUE" out of argv (leaving the rest to Google Benchmark); VALUE, or null.
@@ -435,6 +553,13 @@ int main(int argc, char** argv) {
         "(bar 1 s: %s), then %.1f fps; default scene frame / horizon frame: %.2fx\n",
         gSize.width, gSize.height, dev.c_str(), cold, cold <= 1.0 ? "PASS" : "FAIL",
         hframe > 0 ? 1.0 / hframe : 0.0, hframe > 0 && frame > 0 ? frame / hframe : 0.0);
+  double all = reporter.find("BM_Instances8km/0"), inView = reporter.find("BM_Instances8km/1");
+  if (all > 0 && inView > 0)
+    std::printf(
+        "1,000,000 models over the 8 km world, %ux%u on %s: %.1f ms a frame; only the %zu in view: %.1f ms "
+        "(%.2fx)\n",
+        gSize.width, gSize.height, dev.c_str(), 1e3 * all, forest8km().inView.size(), 1e3 * inView,
+        all / inView);
   horizon().renderer.reset();
   scene().renderer.reset();
   scene().target.reset();

@@ -725,6 +725,55 @@ TEST_F(Cli, ExportOfABoxHoldsOnlyThatRegionAndPassesTheValidator) {
   EXPECT_FALSE(fs::exists(path("x.glb")));
 }
 
+// Export at a coarser level: a sample every 2^K m, so a region too large at full detail fits, with
+// the surface where full detail has it (within a few of the level's samples).
+TEST_F(Cli, ExportAtACoarseLevelTakesALargerRegionAndKeepsTheSurface) {
+  ASSERT_EQ(run("new " + path("w.oescene") + " --preset hills --size 8192,512,8192").code, 0);
+  const std::string large = " --box 0,0,0:2048,512,2048";  // 2^31 voxels: more than a whole world
+  expectOneLineError(run("export " + path("w.oescene") + " --out " + path("l0.glb") + large),
+                     "smaller region");
+  Result l3 = run("export " + path("w.oescene") + " --out " + path("l3.glb") + large + " --level 3");
+  ASSERT_EQ(l3.code, 0) << l3.err;
+  expectValidGltf(path("l3.glb"));
+  // A small region at full detail and at level 2: a sixteenth of the triangles or fewer, on the
+  // same ground.
+  const std::string small = " --box 2900,0,2900:3100,512,3100";
+  Result f0 = run("export " + path("w.oescene") + " --out " + path("s0.gltf") + small + " --terrain-only");
+  Result f2 =
+      run("export " + path("w.oescene") + " --out " + path("s2.gltf") + small + " --terrain-only --level 2");
+  ASSERT_EQ(f0.code, 0) << f0.err;
+  ASSERT_EQ(f2.code, 0) << f2.err;
+  expectValidGltf(path("s2.gltf"));
+  auto triangles = [](const std::string& out) { return std::stoul(out.substr(out.find(": ") + 2)); };
+  EXPECT_GT(triangles(f2.out), 1000u) << f2.out;
+  EXPECT_LT(triangles(f2.out) * 8, triangles(f0.out)) << f2.out << " / " << f0.out;
+  // Both reach the region's sides and cover the same heights.
+  auto extent = [](const std::string& file) {
+    auto g = nlohmann::json::parse(std::ifstream(file));
+    glm::vec3 lo(1e30f), hi(-1e30f);
+    for (auto& prim : g["meshes"][0]["primitives"]) {
+      auto& acc = g["accessors"][prim["attributes"]["POSITION"].get<int>()];
+      for (int k = 0; k < 3; ++k) {
+        lo[k] = std::min(lo[k], acc["min"][k].get<float>());
+        hi[k] = std::max(hi[k], acc["max"][k].get<float>());
+      }
+    }
+    return std::pair(lo, hi);
+  };
+  auto [lo0, hi0] = extent(path("s0.gltf"));
+  auto [lo2, hi2] = extent(path("s2.gltf"));
+  for (int k : {0, 2}) {
+    EXPECT_NEAR(lo2[k], 2900.0f, 8.0f);
+    EXPECT_NEAR(hi2[k], 3100.0f, 8.0f);
+  }
+  EXPECT_NEAR(lo2.y, lo0.y, 8.0f);
+  EXPECT_NEAR(hi2.y, hi0.y, 8.0f);
+  for (const char* bad : {"7", "-1", "x"})
+    expectOneLineError(
+        run("export " + path("w.oescene") + " --out " + path("x.glb") + small + " --level " + bad),
+        "--level");
+}
+
 TEST_F(Cli, UsageErrorsAreOneLineAndHelpWorksEverywhere) {
   expectOneLineError(run("frobnicate"), "error");
   expectOneLineError(run("new"), "OUT");

@@ -3,7 +3,10 @@
 // every model standing on the ground, and the view starting on the middle.
 #include <gtest/gtest.h>
 
+#include <glm/common.hpp>
+
 #include <set>
+#include <string>
 #include <tuple>
 
 #include "core/scene/DefaultScene.h"
@@ -48,7 +51,8 @@ TEST_F(DefaultSceneModels, AFourKilometreWorldThatHoldsNoVoxels) {
   EXPECT_TRUE(*validateWholeWorld(w.bounds())) << "too large to hold whole: streamed";
   EXPECT_EQ(w.editedChunkCount(), 0u);
   EXPECT_EQ(w.generatedBy(), (World::Origin{"default", kDefaultSceneSeed, kGeneratorVersion}));
-  EXPECT_EQ(w.stats().denseChunks, 0u) << "the middle's chunks, made to furnish it, are dropped again";
+  EXPECT_EQ(w.contentHash(), World(w.bounds()).contentHash())
+      << "the middle's chunks, made to furnish it, are dropped again";
 }
 
 TEST_F(DefaultSceneModels, AForestAMeadowAndTheStagAtTheCave) {
@@ -74,8 +78,9 @@ TEST_F(DefaultSceneModels, AForestAMeadowAndTheStagAtTheCave) {
 
 TEST_F(DefaultSceneModels, EveryModelStandsOnTheGround) {
   ASSERT_TRUE(scene_) << status_.error();
-  // The ground under the models, as a streamed session makes it: the generator's chunks there.
-  World& w = *scene_->world;
+  // The ground under the models, as a streamed session makes it: the generator's chunks there (in
+  // a world of its own: the scene's stays as made).
+  World w(scene_->world->bounds());
   std::string err;
   auto gen = makeGenerator("default", kDefaultSceneSeed, w.bounds(), &err);
   ASSERT_TRUE(gen) << err;
@@ -104,6 +109,24 @@ TEST_F(DefaultSceneModels, TheViewStartsOnTheMiddleAndTheBookmarksReachTheCaveAn
   std::set<std::string> names;
   for (const CameraBookmark& b : scene_->settings.cameras) names.insert(b.name);
   EXPECT_EQ(names, (std::set<std::string>{"start", "F5", "F6", "F7"}));
+  // Every bookmark's eye is in the open air, above the ground of its column.
+  const Box& bounds = scene_->world->bounds();
+  std::string err;
+  auto gen = makeGenerator("default", kDefaultSceneSeed, bounds, &err);
+  ASSERT_TRUE(gen) << err;
+  for (const CameraBookmark& b : scene_->settings.cameras) {
+    IVec3 p(glm::floor(b.position));
+    ASSERT_TRUE(bounds.contains(p)) << b.name;
+    Chunk ch;
+    int top = bounds.min.y;
+    for (int cy = bounds.max.y / kChunkEdge - 1; cy >= 0 && top == bounds.min.y; --cy) {
+      gen->generateChunk(chunkOf({p.x, cy * kChunkEdge, p.z}), ch);
+      IVec3 l = localOf(p);
+      for (int y = kChunkEdge - 1; y >= 0 && top == bounds.min.y; --y)
+        if (ch.get(l.x, y, l.z).solid()) top = cy * kChunkEdge + y + 1;
+    }
+    EXPECT_GT(b.position.y, float(top) + 5.0f) << b.name;
+  }
 }
 
 }  // namespace

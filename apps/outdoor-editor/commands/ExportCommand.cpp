@@ -1,6 +1,8 @@
 // outdoor-editor export SCENE --out scene.glb|scene.gltf [--terrain-only] [--no-instancing]
-//                          [--box MINX,MINY,MINZ:MAXX,MAXY,MAXZ]
-// A streamed world (too large to generate whole) exports a region only: --box is then required.
+//                          [--box MINX,MINY,MINZ:MAXX,MAXY,MAXZ] [--level K]
+// A streamed world (too large to generate whole) exports a region only at full detail: --box is
+// then required. At a coarser level (--level K: a sample every 2^K m) the region may be as much
+// larger as it has fewer samples: all of an 8 km world at level 3.
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -16,6 +18,7 @@
 #include "commands/SceneLoading.h"
 #include "core/io/GltfExport.h"
 #include "core/io/SceneGenerator.h"
+#include "core/mesh/LevelRegion.h"
 #include "core/mesh/MarchingCubes.h"
 #include "core/mesh/MeshCrop.h"
 #include "core/mesh/TerrainMesh.h"
@@ -105,6 +108,22 @@ Scene loadRegionOfStreamed(const std::string& path, const std::string& box) {
   return sc;
 }
 
+// The terrain of a region (the whole world without --box) at level k: the generator's ground and
+// the scene's edited chunks, a sample every 2^k voxels, at most as many samples as a whole world
+// may have voxels.
+LevelRegion terrainAtLevel(const Scene& sc, const Region& r, int level) {
+  std::unique_ptr<Generator> gen = generatorForLevels(sc);
+  LevelSource source(gen.get(), sc.world->bounds(), sc.world.get());
+  const Box& wb = sc.world->bounds();
+  glm::vec3 wlo(wb.min), whi(wb.max);
+  Box box{IVec3(glm::floor(glm::clamp(r.lo, wlo, whi))), IVec3(glm::ceil(glm::clamp(r.hi, wlo, whi)))};
+  if (double(levelRegionSamples(source, level, box).volume()) > double(kMaxWholeWorldVoxels))
+    throw UserError("the region holds more than " + std::to_string(kMaxWholeWorldVoxels) +
+                    " samples at level " + std::to_string(level) +
+                    ": export a smaller --box, or at a coarser --level");
+  return meshLevelRegion(source, level, box);
+}
+
 }  // namespace
 
 Runner addExportCommand(CLI::App& app) {
@@ -114,6 +133,7 @@ Runner addExportCommand(CLI::App& app) {
     std::string scene, out;
     std::string box;
     bool terrainOnly = false, noInstancing = false;
+    int level = 0;
   };
   auto o = std::make_shared<Opts>();
   cmd->add_option("SCENE", o->scene, "Scene file")->required();
@@ -126,16 +146,28 @@ Runner addExportCommand(CLI::App& app) {
   cmd->add_option(
       "--box", o->box,
       "Export only this region, MINX,MINY,MINZ:MAXX,MAXY,MAXZ in metres (world coordinates kept)");
+  cmd->add_option("--level", o->level,
+                  "The terrain at this level of detail: a sample every 2^LEVEL m (0: full detail), so "
+                  "that a larger region fits")
+      ->check(CLI::Range(0, 6));
   return [o]() {
     auto ends = [&](const char* ext) {
       size_t n = std::strlen(ext);
       return o->out.size() >= n && o->out.compare(o->out.size() - n, n, ext) == 0;
     };
     if (!ends(".glb") && !ends(".gltf")) throw UserError("--out must end in .glb or .gltf");
-    Scene sc = loadRegionOfStreamed(o->scene, o->box);
+    bool coarse = o->level > 0;
+    Scene sc =
+        coarse ? loadSceneOrThrow(o->scene, WorldLoad::EditedOnly) : loadRegionOfStreamed(o->scene, o->box);
     Region region = o->box.empty() ? Region{} : parseRegion(o->box, *sc.world);
-    TerrainMesh mesh(*sc.world);
-    meshRegion(*sc.world, mesh, region);
+    LevelRegion terrain;
+    if (coarse) {
+      terrain = terrainAtLevel(sc, region, o->level);
+    } else {
+      terrain.mesh = std::make_unique<TerrainMesh>(*sc.world);
+      meshRegion(*sc.world, *terrain.mesh, region);
+    }
+    const TerrainMesh& mesh = *terrain.mesh;
     InstanceSet inside;
     for (const Instance& i : sc.instances.all())
       if (region.contains(i.position)) inside.add(i);
@@ -150,12 +182,15 @@ Runner addExportCommand(CLI::App& app) {
       opt.instancing = !o->noInstancing;
       opt.skippedTypes = &skipped;
     }
-    Status s = exportGltf(o->out, *sc.world, mesh, opt);
+    Status s = exportGltf(o->out, coarse ? *terrain.samples : *sc.world, mesh, opt);
     if (!s) throw UserError(s.error());
     for (const std::string& k : skipped)
       std::fprintf(stderr, "outdoor-editor: warning: not exported: %s\n", k.c_str());
-    std::printf("wrote %s: %zu terrain triangles, %zu models%s\n", o->out.c_str(), mesh.triangleCount(),
-                o->terrainOnly ? size_t(0) : inside.size(),
+    std::string level = coarse ? " (level " + std::to_string(o->level) + ": a sample every " +
+                                     std::to_string(1 << o->level) + " m)"
+                               : "";
+    std::printf("wrote %s: %zu terrain triangles%s, %zu models%s\n", o->out.c_str(), mesh.triangleCount(),
+                level.c_str(), o->terrainOnly ? size_t(0) : inside.size(),
                 o->terrainOnly || o->noInstancing ? "" : " (EXT_mesh_gpu_instancing)");
     return 0;
   };

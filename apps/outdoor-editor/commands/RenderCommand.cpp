@@ -12,7 +12,6 @@
 #include "commands/Parse.h"
 #include "commands/SceneLoading.h"
 #include "core/image/Png.h"
-#include "core/io/SceneGenerator.h"
 #include "core/mesh/LodTerrain.h"
 #include "core/mesh/MarchingCubes.h"
 #include "core/pick/Frustum.h"
@@ -38,6 +37,7 @@ struct RenderOpts {
   float fov = 60.0f;
   int samples = 2;
   bool noShadows = false, validation = false, fast = false, lod = false;
+  bool fovGiven = false;  // --fov was given: it overrides a bookmark's
   std::string raster = "pipeline";
 };
 // The scene named (or the built-in default scene) with its models' library.
@@ -52,7 +52,7 @@ Scene sceneFor(const RenderOpts& o) {
 // The camera: --camera, else the scene's bookmark named, else where its view starts.
 Camera cameraFor(const RenderOpts& o, const Scene& scene, float aspect) {
   Camera cam = startCamera(scene, o.fov, aspect);
-  cam.aspect = aspect, cam.fovYDegrees = o.fov;
+  cam.aspect = aspect;
   if (!o.camera.empty()) {
     auto v = parseFloats(o.camera, 6, "--camera", ",:");
     glm::vec3 eye(v[0], v[1], v[2]), target(v[3], v[4], v[5]);
@@ -66,6 +66,7 @@ Camera cameraFor(const RenderOpts& o, const Scene& scene, float aspect) {
       throw UserError("the scene has no camera bookmark named '" + o.bookmark + "'");
     cam.position = it->position, cam.yaw = it->yaw, cam.pitch = it->pitch, cam.fovYDegrees = it->fovYDegrees;
   }
+  if (o.fovGiven) cam.fovYDegrees = o.fov;
   return cam;
 }
 
@@ -125,12 +126,7 @@ struct TerrainForRender {
       r.updateChunks(world, *mesh, changed);
       return;
     }
-    // The world's edited flags hold only for the generator that made it: with none (a JSON
-    // import) or another, every voxel comes from the world.
-    std::string err;
-    World::Origin origin{scene.settings.generator, scene.settings.seed, scene.settings.generatorVersion};
-    if (!world.generatedBy().preset.empty() && world.generatedBy() == origin)
-      generator = sceneGenerator(scene.settings, world.bounds(), &err);
+    generator = generatorForLevels(scene);
     source = std::make_unique<LevelSource>(generator.get(), world.bounds(), &world);
     lod = std::make_unique<LodTerrain>(*source, LodSettings{});
     Frustum view(fp.camera.viewProjection());  // one picture: nothing behind the camera is made
@@ -203,8 +199,11 @@ Runner addRenderCommand(CLI::App& app) {
   cmd->add_option("SCENE", o->scene, "Scene file (.oevox); omitted: the built-in default scene");
   cmd->add_option("--out", o->out, "PNG file to write")->required();
   cmd->add_option("--size", o->size, "Image size WxH")->capture_default_str();
-  cmd->add_option("--camera", o->camera, "Eye and target EX,EY,EZ:TX,TY,TZ (default: an overview)");
-  cmd->add_option("--fov", o->fov, "Vertical field of view, degrees")->capture_default_str();
+  cmd->add_option(
+      "--camera", o->camera,
+      "Eye and target EX,EY,EZ:TX,TY,TZ (default: the scene's 'start' bookmark, else an overview)");
+  auto* fov =
+      cmd->add_option("--fov", o->fov, "Vertical field of view, degrees (default: the bookmark's, else 60)");
   cmd->add_option("--sun", o->sun,
                   "Sun azimuth and elevation AZ,EL in degrees (azimuth 0 = north, 90 = east; default: the "
                   "scene's, 135,40 for a new one)");
@@ -229,7 +228,10 @@ Runner addRenderCommand(CLI::App& app) {
                 "a world kilometres across) instead of every chunk at full detail");
   cmd->add_flag("--validation", o->validation,
                 "Enable the Vulkan validation layer; any message fails the command (exit 3)");
-  return [o]() { return runRender(*o); };
+  return [o, fov]() {
+    o->fovGiven = fov->count() > 0;
+    return runRender(*o);
+  };
 }
 
 }  // namespace oe::cli

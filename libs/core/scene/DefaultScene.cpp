@@ -79,7 +79,7 @@ Result<Scene> makeDefaultScene() {
 
 Status furnishDefaultScene(Scene& scene, uint32_t seed) {
   const World& w = *scene.world;
-  DefaultLandmarks at = defaultLandmarks(seed, w.bounds());
+  DefaultLandmarks at = defaultLandmarks(seed, w.bounds(), scene.settings.generatorVersion);
   float X = at.width, rim = at.meadow.y + 1.5f;
   const Planting plantings[] = {
       {"conifer", at.plateau, 0.16f * X, 0.009f, -1e9f, 25.0f},

@@ -28,11 +28,17 @@ void ModelDrawLists::prepare(std::span<const GpuModelType> types, const Frustum&
 }
 
 void ModelDrawLists::addShadowCasters(const GpuModelType& g, const glm::mat4& lightViewProj) {
-  // Every instance but grass and flowers; trees through their impostor turned to the sun (a
-  // silhouette of the tree), the rest through their meshes.
+  // Every instance but grass and flowers in the cells the map covers (over a large world, a
+  // square about the camera: not every instance of the world); trees through their impostor
+  // turned to the sun (a silhouette of the tree), the rest through their meshes.
+  Frustum light(lightViewProj);
   uint32_t first = uint32_t(stream_.size());
-  stream_.insert(stream_.end(), g.instances.begin(), g.instances.end());
-  uint32_t n = uint32_t(g.instances.size());
+  for (const InstanceCell& cell : g.cells)
+    if (light.intersectsBox(cell.lo, cell.hi))
+      stream_.insert(stream_.end(), g.instances.begin() + cell.first,
+                     g.instances.begin() + cell.first + cell.count);
+  uint32_t n = uint32_t(stream_.size()) - first;
+  if (n == 0) return;
   if (g.impostor) {
     ModelPush p{lightViewProj, glm::vec4(g.impostorLayer, 0, 0, 0),
                 glm::vec4(flags::kImpostor + flags::kShadowPass, g.impostorSize, float(kImpostorViews))};

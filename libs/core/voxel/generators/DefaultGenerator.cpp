@@ -137,14 +137,17 @@ class DefaultGenerator final : public ColumnGenerator {
     if (glm::all(glm::greaterThan(p, featuresLo_ - margin)) &&
         glm::all(glm::lessThan(p, featuresHi_ + margin)))
       handMade(p, dist, m);
-    if (dist < -1.0f || ip.y < bounds_.min.y + 4 || depth >= kCaveDepth) return;
+    if (dist < -1.0f || ip.y < bounds_.min.y + 4 || depth >= kCaveDepth || p.y >= ground_ + kCaveCeiling)
+      return;
     if (std::hypot(p.x - x0_, p.z - z0_) <= middle_ + kCaveFreeMargin) return;
     // As the hills' caves, in a band under the surface narrowing towards its bottom, but only in
     // patches of cave country, and narrower just under the ground (fewer holes in the meadows).
     float patch = smoothstep(0.15f, 0.35f, noise::fbm2(p.x / 700.0f, p.z / 700.0f, seed_ + 28u, 2));
     if (patch <= 0.0f) return;
-    float band =
-        std::min(1.0f, (kCaveDepth - depth) / 16.0f) * (0.4f + 0.6f * smoothstep(0.0f, 12.0f, depth));
+    // They also close towards kCaveCeiling, above which has3D leaves the chunks alone.
+    float band = std::min(1.0f, (kCaveDepth - depth) / 16.0f) *
+                 (0.4f + 0.6f * smoothstep(0.0f, 12.0f, depth)) *
+                 smoothstep(ground_ + kCaveCeiling, ground_ + kCaveCeiling - 16.0f, p.y);
     carveWormCaves(ip, 0.07f * band * patch, seed_ + 30u, dist, m);
   }
 

@@ -23,7 +23,7 @@ struct DefaultLandmarks {
   glm::vec3 caveInward;  // unit, from the mouth into the plateau
   glm::vec3 plateau;     // the middle of the plateau above the cliff
   glm::vec3 valley;      // the valley floor between the meadow and the cliff
-  float width;           // of the middle they lie in (the world's, up to 256)
+  float width;           // of the middle they lie in (from version 3 at most 256; before, the world's)
 };
 DefaultLandmarks defaultLandmarks(uint32_t seed, const Box& bounds, int version = kGeneratorVersion);
 
