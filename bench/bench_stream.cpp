@@ -59,6 +59,10 @@ struct Opened {
   size_t triangles = 0, nodes = 0;
 };
 
+// --fade SECONDS: the renderer's cross-fade between levels (RendererOptions::lodFadeSeconds; 0
+// swaps them), for a peer without it; < 0: the renderer's default.
+float gFadeSeconds = -1.0f;
+
 // Opens the file and draws frames until every node is made, the camera standing still: in the
 // background (as the editor does), or budgetMs per frame; nodes out of view made too (after those
 // in view) with outOfView, as the editor does.
@@ -67,7 +71,9 @@ Opened openAndStream(const std::string& file, const oe::vk::VulkanContext& ctx, 
                      std::unique_ptr<oe::SceneSession>* keep = nullptr,
                      std::unique_ptr<oe::render::Renderer>* keepRenderer = nullptr,
                      std::unique_ptr<oe::render::OffscreenTarget>* keepTarget = nullptr) {
-  auto renderer = std::make_unique<oe::render::Renderer>(ctx, oe::render::RendererOptions::forDevice(ctx));
+  oe::render::RendererOptions ro = oe::render::RendererOptions::forDevice(ctx);
+  if (gFadeSeconds >= 0.0f) ro.lodFadeSeconds = gFadeSeconds;
+  auto renderer = std::make_unique<oe::render::Renderer>(ctx, ro);
   auto target = std::make_unique<oe::render::OffscreenTarget>(ctx, size);
   RendererSink sink(*renderer);
   Opened o;
@@ -162,6 +168,8 @@ int main(int argc, char** argv) {
   VkExtent2D size{1280, 720};
   for (int i = 1; i + 1 < argc; ++i)
     if (std::string(argv[i]) == "--size") std::sscanf(argv[i + 1], "%ux%u", &size.width, &size.height);
+  for (int i = 1; i + 1 < argc; ++i)
+    if (std::string(argv[i]) == "--fade") gFadeSeconds = float(std::atof(argv[i + 1]));
   double flySeconds = std::getenv("OE_FLY_SECONDS") ? std::atof(std::getenv("OE_FLY_SECONDS")) : 60.0;
 
   namespace fs = std::filesystem;

@@ -15,6 +15,9 @@ struct FrameParams {
   float sunElevationDegrees = 40.0f;
   std::optional<glm::vec4> brush;  // xyz centre, w radius (voxels)
   bool shadows = true;
+  // The frame's time in seconds, for the cross-fades between levels of detail (LodFades); < 0:
+  // the renderer's clock. Tests give it to see a fade at chosen moments.
+  double timeSeconds = -1.0;
 };
 
 struct FrameStats {

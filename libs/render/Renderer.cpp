@@ -26,7 +26,8 @@ Renderer::Renderer(const vk::VulkanContext& ctx, const RendererOptions& opt)
       bindings_(ctx, deletion_),
       materials_(uploadMaterialTextures(ctx, opt.textureSize)),
       maps_(ctx, bindings_.pipelineLayout(), opt.shadowMapSize, deletion_),
-      terrain_(ctx) {
+      terrain_(ctx),
+      fades_(opt.lodFadeSeconds) {
   vk::keep(deletion_, ctx, materials_.image);
   createFrames();
   models_ = std::make_unique<GpuModels>(ctx, bindings_.modelLayout(), bindings_.pipelineLayout(),
@@ -118,9 +119,10 @@ void Renderer::updateLodNodes(const LodTerrain& terrain, const LodTerrain::Updat
   // Added first: a node remade for new neighbours is in both lists, and its first item wins.
   for (const LodNode& n : u.added) {
     auto it = terrain.meshes().find(n);
-    items.push_back({{n.x, n.level, n.z}, it == terrain.meshes().end() ? nullptr : &it->second});
+    items.push_back({LodFades::keyOf(n), it == terrain.meshes().end() ? nullptr : &it->second});
   }
-  for (const LodNode& n : u.removed) items.push_back({{n.x, n.level, n.z}, nullptr});
+  // The nodes a level change replaced stay drawn while they fade out (dropFadedNodes drops them).
+  for (ChunkCoord k : fades_.update(u.added, u.removed, now())) items.push_back({k, nullptr});
   if (items.empty()) return;
   terrain_.upload(items, latestRetired());
   // The depth maps cover up to 768 m of the terrain about the view, so drawing them costs a good
@@ -132,9 +134,28 @@ void Renderer::updateLodNodes(const LodTerrain& terrain, const LodTerrain::Updat
     lodMapsStale_ = true;
 }
 
+double Renderer::now() const {
+  if (givenTime_) return frameTime_;
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - clockStart_).count();
+}
+
+void Renderer::dropFadedNodes(double t) {
+  if (!fades_.active()) return;
+  std::vector<GpuTerrain::Item> items;
+  for (ChunkCoord k : fades_.expired(t)) items.push_back({k, nullptr});
+  if (!items.empty()) terrain_.upload(items, latestRetired());
+}
+
+void Renderer::dropFadingOut(std::vector<ChunkDraw>& draws) const {
+  // The depth maps show the levels as they will be: what fades out would stay in them after it is
+  // gone, until they are next drawn.
+  if (fades_.active()) std::erase_if(draws, [&](const ChunkDraw& d) { return fades_.fadingOut(d.key); });
+}
+
 void Renderer::clearChunks() {
   waitIdle();
   terrain_.clear();
+  fades_.clear();
   shadowDirty_ = skyDirty_ = true;
 }
 
@@ -181,6 +202,16 @@ void Renderer::streamInstances(Frame& f) {
 
 Renderer::FramePlan Renderer::planFrame(const FrameParams& p, VkExtent2D e, Frame& f) {
   FramePlan plan;
+  if ((p.timeSeconds >= 0.0) != givenTime_ && fades_.active()) {
+    // The time changed source: fades started by the one would never end, or end at once, by the
+    // other. They end now.
+    std::vector<GpuTerrain::Item> items;
+    for (ChunkCoord k : fades_.finish()) items.push_back({k, nullptr});
+    terrain_.upload(items, latestRetired());
+  }
+  givenTime_ = p.timeSeconds >= 0.0;
+  frameTime_ = givenTime_ ? p.timeSeconds : now();
+  dropFadedNodes(frameTime_);
   plan.sun = sunDirection(p.sunAzimuthDegrees, p.sunElevationDegrees);
   if (lodMapsStale_ && std::chrono::steady_clock::now() - mapsDrawn_ > kLodMapsInterval)
     shadowDirty_ = skyDirty_ = true, lodMapsStale_ = false;
@@ -212,6 +243,8 @@ Renderer::FramePlan Renderer::planFrame(const FrameParams& p, VkExtent2D e, Fram
                       plan.renderShadow ? &plan.lightViewProj : nullptr, opt_, stats_);
   streamInstances(f);
   visibleChunks(terrain_, frustum, cam.position, opt_.lodDistance, viewChunks_, stats_);
+  if (fades_.active())
+    for (ChunkDraw& d : viewChunks_) d.fade = fades_.window(d.key, frameTime_);
   return plan;
 }
 
@@ -222,6 +255,7 @@ void Renderer::recordDepthMaps(Frame& f, const FramePlan& plan) {
   waitForFrame(frames_[frameIndex_ ^ 1]);
   if (plan.renderShadow) {
     chunksInMap(terrain_, plan.lightViewProj, mapChunks_);
+    dropFadingOut(mapChunks_);
     maps_.recordShadowMap(f.cmd, plan.lightViewProj, mapChunks_, *models_, f.stream.buffer,
                           modelDraws_.shadowDraws());
     shadowDirty_ = false;
@@ -230,6 +264,7 @@ void Renderer::recordDepthMaps(Frame& f, const FramePlan& plan) {
   }
   if (skyDirty_) {
     chunksInMap(terrain_, plan.skyViewProj, mapChunks_);
+    dropFadingOut(mapChunks_);
     maps_.recordSkyMap(f.cmd, plan.skyViewProj, mapChunks_);
     skyDirty_ = false;
   }

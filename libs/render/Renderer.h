@@ -26,6 +26,7 @@
 #include "render/passes/SceneBindings.h"
 #include "render/scene/GpuModels.h"
 #include "render/scene/GpuTerrain.h"
+#include "render/scene/LodFades.h"
 #include "render/scene/MaterialTextures.h"
 #include "render/vk/DeletionQueue.h"
 #include "render/vk/RenderTarget.h"
@@ -148,6 +149,15 @@ class Renderer {
   FrameStats stats_;
   glm::vec3 lastEye_{0.0f};  // where the last frame was seen from: uploads near it skip LODs
   bool hasEye_ = false;
+  LodFades fades_;
+  // The last frame's time (FrameParams::timeSeconds, or the clock's since clockStart_): when a
+  // level change between frames starts to fade.
+  double frameTime_ = 0.0;
+  bool givenTime_ = false;
+  std::chrono::steady_clock::time_point clockStart_ = std::chrono::steady_clock::now();
+  double now() const;
+  void dropFadedNodes(double now);
+  void dropFadingOut(std::vector<ChunkDraw>& mapDraws) const;
 };
 
 }  // namespace oe::render

@@ -196,6 +196,11 @@ TEST_F(LodRender, LevelsOfDetailDrawWhatFullDetailDraws) {
   ASSERT_FALSE(u.added.empty());
   ASSERT_FALSE(u.removed.empty());
   lod.updateLodNodes(terrain, u);
+  {  // once the level changes have cross-faded
+    render::FrameParams later = p;
+    later.timeSeconds = 1e6;
+    draw(lod, later);
+  }
   for (const LodNode& n : u.removed) {
     if (!terrain.meshes().contains(n)) {
       EXPECT_FALSE(lod.terrain().chunks().contains({n.x, n.level, n.z}));
@@ -210,6 +215,83 @@ TEST_F(LodRender, LevelsOfDetailDrawWhatFullDetailDraws) {
   full.waitIdle();
   skyOnly.waitIdle();
 }
+
+// A change of levels cross-fades: the frame right after it shows the picture before, one halfway
+// through mixes the two pictures pixel by pixel (each pixel the one's or the other's), and once
+// the fade is over the picture is that of the new levels alone, as a renderer that swaps shows it.
+// Through the graphics pipeline (false) and the compute rasteriser (true), whose 2x2 samples a
+// pixel average the dither's: there a halfway pixel lies between the two pictures.
+class LodCrossFade : public LodRender, public ::testing::WithParamInterface<bool> {};
+
+TEST_P(LodCrossFade, ALevelChangeCrossFadesInsteadOfPopping) {
+  Box b = presetBounds("hills", {1024, 128, 1024});
+  auto gen = makeGenerator("hills", 3, b, nullptr);
+  LevelSource source(gen.get(), b, nullptr);
+  LodTerrain terrain(source, LodSettings{});
+  render::FrameParams p;
+  p.camera = Camera::lookAt({-480, 90, 0}, {0, 40, 0}, 60.0f, 16.0f / 9.0f);
+  p.timeSeconds = 0.0;
+  render::RendererOptions o = render::RendererOptions::forDevice(*ctx_);
+  ASSERT_GT(o.lodFadeSeconds, 0.3f);
+  const bool compute = GetParam();
+  ASSERT_TRUE(!compute || ctx_->computeRasterSupported());
+  o.raster = compute ? render::RasterPath::Compute : render::RasterPath::Pipeline;
+  render::Renderer fading(*ctx_, o);
+  o.lodFadeSeconds = 0.0f;
+  render::Renderer swapping(*ctx_, o);
+  // The levels chosen from 600 m ahead of the camera (coarse where it is), then from the camera.
+  LodTerrain::Update first = terrain.update(p.camera.position + glm::vec3(600, 0, 0));
+  fading.updateLodNodes(terrain, first);
+  swapping.updateLodNodes(terrain, first);
+  Image8 before = draw(fading, p);
+  LodTerrain::Update change = terrain.update(p.camera.position);
+  size_t splits = 0;
+  for (const LodNode& n : change.added)
+    splits += std::any_of(change.removed.begin(), change.removed.end(),
+                          [&](const LodNode& r) { return r.level == n.level + 1; });
+  ASSERT_GT(splits, 8u);
+  fading.updateLodNodes(terrain, change);
+  swapping.updateLodNodes(terrain, change);
+  Image8 swapped = draw(swapping, p);
+  Image8 start = draw(fading, p);
+  p.timeSeconds = 0.2;  // halfway through the fading renderer's 0.4 s
+  Image8 mid = draw(fading, p);
+  p.timeSeconds = 1.0;
+  Image8 end = draw(fading, p);
+  EXPECT_GT(test::fractionDiffering(before, swapped, 24), 0.02) << "the change shows";
+  EXPECT_LT(test::fractionDiffering(start, before, 24), 0.005) << "nothing popped";
+  EXPECT_LT(test::fractionDiffering(end, swapped, 24), 0.005) << "the new levels alone";
+  // Of the pixels the change changes: how many the halfway frame shows as before, as after, and
+  // how many outside the span of the two (each channel beyond both by more than 12).
+  size_t changed = 0, old = 0, fresh = 0, outside = 0;
+  auto between = [](int v, int p0, int p1) {
+    return v >= std::min(p0, p1) - 12 && v <= std::max(p0, p1) + 12;
+  };
+  for (int y = 0; y < int(kSize.height); ++y)
+    for (int x = 0; x < int(kSize.width); ++x) {
+      test::Rgb8 b0 = test::pixel(before, x, y), s = test::pixel(swapped, x, y), m = test::pixel(mid, x, y);
+      if (channelDiff(b0, s) <= 24) continue;
+      ++changed;
+      old += channelDiff(m, b0) <= 12;
+      fresh += channelDiff(m, s) <= 12;
+      outside += !between(m.r, b0.r, s.r) || !between(m.g, b0.g, s.g) || !between(m.b, b0.b, s.b);
+    }
+  SCOPED_TRACE(::testing::Message() << changed << " changed: " << old << " as before, " << fresh
+                                    << " as after, " << outside << " outside");
+  EXPECT_LT(outside, changed / 10);
+  if (!compute) {  // one sample a pixel: each pixel is the one picture's or the other's
+    EXPECT_GT(old, changed / 4);
+    EXPECT_GT(fresh, changed / 4);
+    EXPECT_GT(old + fresh, changed * 9 / 10);
+  } else {  // averaged: most pixels are neither picture's, between the two
+    EXPECT_LT(old, changed * 3 / 4);
+    EXPECT_LT(fresh, changed * 3 / 4);
+  }
+  fading.waitIdle();
+  swapping.waitIdle();
+}
+
+INSTANTIATE_TEST_SUITE_P(Raster, LodCrossFade, ::testing::Bool());
 
 // Flying and turning with streaming in slices (a few nodes made per frame, those in view first,
 // then the rest, as the editor streams): at every frame, with some nodes of the new view made and
@@ -247,6 +329,8 @@ TEST_F(LodRender, FlyingWhileStreamingInSlicesShowsNoSkyThroughTheTerrain) {
     for (int k = 0; k < 3; ++k) {
       slice();
       partial += terrain.pendingCount() > 0;
+      // 0.15 s a frame: the levels' changes are seen partway through their 0.4 s cross-fades.
+      p.timeSeconds = 0.15 * double(frames);
       holes += skyThroughHoles(draw(lod, p), fullImage, sky, DrawnMeshes(terrain, p.camera).misses());
       ++frames;
     }

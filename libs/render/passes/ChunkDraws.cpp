@@ -4,6 +4,9 @@
 
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
+#include <glm/vec4.hpp>
+
+#include "render/passes/SceneBindings.h"
 
 namespace oe::render {
 
@@ -17,7 +20,7 @@ void chunksInMap(const GpuTerrain& terrain, const glm::mat4& orthoViewProj, std:
       glm::vec2 p(orthoViewProj * glm::vec4(corner, 1.0f));
       lo = glm::min(lo, p), hi = glm::max(hi, p);
     }
-    if (hi.x >= -1.0f && lo.x <= 1.0f && hi.y >= -1.0f && lo.y <= 1.0f) out.push_back({0.0f, &g, false});
+    if (hi.x >= -1.0f && lo.x <= 1.0f && hi.y >= -1.0f && lo.y <= 1.0f) out.push_back({0.0f, &g, false, c});
   }
 }
 
@@ -31,7 +34,7 @@ void visibleChunks(const GpuTerrain& terrain, const Frustum& frustum, glm::vec3 
     }
     // Distance from the eye to the nearest point of the chunk's box.
     float d = glm::length(glm::clamp(eye, g.lo, g.hi) - eye);
-    out.push_back({d, &g, d > lodDistance && g.lodIndexCount > 0});
+    out.push_back({d, &g, d > lodDistance && g.lodIndexCount > 0, c});
   }
   std::sort(out.begin(), out.end(),
             [](const ChunkDraw& a, const ChunkDraw& b) { return a.distance < b.distance; });
@@ -42,8 +45,14 @@ void visibleChunks(const GpuTerrain& terrain, const Frustum& frustum, glm::vec3 
   }
 }
 
-void drawChunks(VkCommandBuffer cmd, std::span<const ChunkDraw> draws) {
+void drawChunks(VkCommandBuffer cmd, std::span<const ChunkDraw> draws, VkPipelineLayout fadeLayout) {
+  glm::vec2 pushed(-1.0f);
   for (const ChunkDraw& d : draws) {
+    if (fadeLayout != VK_NULL_HANDLE && d.fade != pushed) {
+      glm::vec4 fade(d.fade, 0.0f, 0.0f);
+      vkCmdPushConstants(cmd, fadeLayout, kPushStages, kTerrainFadeOffset, sizeof fade, &fade);
+      pushed = d.fade;
+    }
     VkDeviceSize zero = 0;
     vkCmdBindVertexBuffers(cmd, 0, 1, &d.chunk->buffer.buffer, &zero);
     vkCmdBindIndexBuffer(cmd, d.chunk->buffer.buffer, d.indexOffset(), VK_INDEX_TYPE_UINT32);

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
 #include "core/pick/Frustum.h"
@@ -16,6 +17,9 @@ struct ChunkDraw {
   float distance;
   const GpuChunk* chunk;
   bool simplified;  // its simplified indices
+  ChunkCoord key{};
+  // The pixels drawn: those whose ordered-dither threshold lies in [x, y) (LodFades::window).
+  glm::vec2 fade{0.0f, 1.0f};
   VkDeviceSize indexOffset() const { return simplified ? chunk->lodIndexOffset : chunk->indexOffset; }
   uint32_t indexCount() const { return simplified ? chunk->lodIndexCount : chunk->indexCount; }
 };
@@ -28,7 +32,10 @@ void chunksInMap(const GpuTerrain& terrain, const glm::mat4& orthoViewProj, std:
 // counted into stats.
 void visibleChunks(const GpuTerrain& terrain, const Frustum& frustum, glm::vec3 eye, float lodDistance,
                    std::vector<ChunkDraw>& out, FrameStats& stats);
-// Binds each chunk's buffer and draws it (the pipeline and its constants are bound).
-void drawChunks(VkCommandBuffer cmd, std::span<const ChunkDraw> draws);
+// Binds each chunk's buffer and draws it (the pipeline and its constants are bound). With
+// fadeLayout (the terrain pipeline's), each draw's fade is pushed first, as TerrainPush in
+// terrain.frag.
+void drawChunks(VkCommandBuffer cmd, std::span<const ChunkDraw> draws,
+                VkPipelineLayout fadeLayout = VK_NULL_HANDLE);
 
 }  // namespace oe::render

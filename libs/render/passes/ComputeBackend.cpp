@@ -17,7 +17,7 @@ void ComputeBackend::listWork(const SceneFrame& f) {
   lists_.clear();
   for (const ChunkDraw& d : f.chunks) {
     const GpuChunk& g = *d.chunk;
-    lists_.addTerrain(g.buffer.address, g.buffer.address + d.indexOffset(), d.indexCount() / 3);
+    lists_.addTerrain(g.buffer.address, g.buffer.address + d.indexOffset(), d.indexCount() / 3, d.fade);
   }
   // Nearest first, in phases that each hide what lies behind them from the next: the terrain and
   // the full-detail meshes nearer than the first distance, those in each band up to the next, the

@@ -11,6 +11,7 @@
 #include <functional>
 #include <vector>
 
+#include <glm/vec2.hpp>
 #include <glm/vec4.hpp>
 
 #include "render/scene/GpuModels.h"
@@ -23,7 +24,7 @@ struct RasterDraw {
   glm::uvec4 info;  // kind (0 terrain, 1 mesh part, 2 billboard), flags, first index, vertex offset
   glm::uvec4 addr;  // terrain: vertex and index buffer device addresses (low, high words); mesh
                     // part: its first cluster (GpuPart::firstCluster), 1 if it has clusters
-  glm::vec4 draw;   // ModelPush::draw
+  glm::vec4 draw;   // ModelPush::draw; terrain: its fade window (x, y)
   glm::vec4 shape;  // ModelPush::shape
 };
 static_assert(sizeof(RasterDraw) == 64);
@@ -46,8 +47,10 @@ struct RasterLists {
   void clear() { draws.clear(), batches.clear(), triangles = 0, phaseEnds.clear(); }
   // The batches added since the last phase end form a phase, drawn before those added next.
   void endPhase() { phaseEnds.push_back(batches.size()); }
-  // A terrain chunk's triangles (indices at indexAddress, vertices at vertexAddress).
-  void addTerrain(VkDeviceAddress vertexAddress, VkDeviceAddress indexAddress, uint32_t triangleCount);
+  // A terrain chunk's triangles (indices at indexAddress, vertices at vertexAddress); fade: the
+  // pixels drawn, by their dither threshold (ChunkDraw::fade).
+  void addTerrain(VkDeviceAddress vertexAddress, VkDeviceAddress indexAddress, uint32_t triangleCount,
+                  glm::vec2 fade = {0.0f, 1.0f});
   // An instanced model draw: a mesh part (indexed) or a billboard / impostor quad per instance;
   // of a mesh part, only the instances that `keep` (if given) accepts. firstCluster: the mesh
   // part's bounding spheres in GpuModels::clusterBuffer (kNoClusters: none, never culled whole).

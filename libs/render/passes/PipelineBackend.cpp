@@ -47,6 +47,8 @@ void PipelineBackend::createPipelines(const RendererOptions& o) {
   terrain.samples = o.msaa;
   terrain.fragmentSpecialization = o.cheapSampling ? 1 : 0;
   terrain_ = vk::keep(pipelines_, dev, vk::createGraphicsPipeline(dev, terrain));
+  terrain.fragmentSpecialization1 = 1;  // kFades
+  terrainFading_ = vk::keep(pipelines_, dev, vk::createGraphicsPipeline(dev, terrain));
 
   vk::PipelineDesc sky;
   sky.vertexSpirv = kSkyVert;
@@ -113,8 +115,14 @@ void PipelineBackend::beginRendering(VkCommandBuffer cmd, const TargetImage& ti,
 
 void PipelineBackend::record(const SceneFrame& f) {
   beginRendering(f.cmd, f.target, f.extent);
+  whole_.clear(), fading_.clear();
+  for (const ChunkDraw& d : f.chunks) (d.fade == glm::vec2(0.0f, 1.0f) ? whole_ : fading_).push_back(d);
   vkCmdBindPipeline(f.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, terrain_);
-  drawChunks(f.cmd, f.chunks);
+  drawChunks(f.cmd, whole_);
+  if (!fading_.empty()) {
+    vkCmdBindPipeline(f.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, terrainFading_);
+    drawChunks(f.cmd, fading_, layout_);
+  }
   recordModelDraws(f.cmd, layout_, f.models, f.stream, f.draws.viewDraws(), models_);
   vkCmdBindPipeline(f.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, sky_);
   vkCmdDraw(f.cmd, 3, 1, 0, 0);

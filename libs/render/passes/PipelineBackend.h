@@ -1,6 +1,9 @@
 #pragma once
 // The view through the graphics pipeline: terrain, models and sky into MSAA colour and depth
 // images, resolved into the target.
+#include <vector>
+
+#include "render/passes/ChunkDraws.h"
 #include "render/passes/RasterBackend.h"
 #include "render/passes/SceneBindings.h"
 #include "render/vk/DeletionQueue.h"
@@ -27,7 +30,10 @@ class PipelineBackend final : public RasterBackend {
   VkFormat format_;
   VkSampleCountFlagBits msaa_;
   vk::DeletionQueue pipelines_;
-  VkPipeline terrain_ = VK_NULL_HANDLE, sky_ = VK_NULL_HANDLE;
+  // The terrain, and the terrain cross-fading between levels (its fragments dithered: a shader
+  // that may discard, kept apart so that the rest keeps early depth tests).
+  VkPipeline terrain_ = VK_NULL_HANDLE, terrainFading_ = VK_NULL_HANDLE, sky_ = VK_NULL_HANDLE;
+  std::vector<ChunkDraw> whole_, fading_;  // this frame's chunks of each, reused
   ModelPipelines models_{};
   vk::Image msaaColor_, depth_;  // the target's size (no colour image without MSAA)
 };

@@ -14,11 +14,12 @@ glm::uvec2 split(VkDeviceAddress a) {
 }  // namespace
 
 void RasterLists::addTerrain(VkDeviceAddress vertexAddress, VkDeviceAddress indexAddress,
-                             uint32_t triangleCount) {
+                             uint32_t triangleCount, glm::vec2 fade) {
   if (triangleCount == 0) return;
   uint32_t d = uint32_t(draws.size());
   glm::uvec2 v = split(vertexAddress), i = split(indexAddress);
-  draws.push_back({{kKindTerrain, 0, 0, 0}, {v.x, v.y, i.x, i.y}, glm::vec4(0.0f), glm::vec4(0.0f)});
+  draws.push_back(
+      {{kKindTerrain, 0, 0, 0}, {v.x, v.y, i.x, i.y}, glm::vec4(fade, 0.0f, 0.0f), glm::vec4(0.0f)});
   for (uint32_t t = 0; t < triangleCount; t += ComputeRaster::kBatchTriangles)
     batches.push_back({d, 0, t, std::min(ComputeRaster::kBatchTriangles, triangleCount - t)});
   triangles += triangleCount;

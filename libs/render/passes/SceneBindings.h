@@ -10,6 +10,9 @@
 namespace oe::render {
 
 inline constexpr VkShaderStageFlags kPushStages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
+// Where the terrain pass's one push constant (TerrainPush in terrain.frag: a draw's cross-fade
+// window) lies in the range it shares with the models' ModelPush: over ModelPush::draw.
+inline constexpr uint32_t kTerrainFadeOffset = 64;
 inline constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
 
 class SceneBindings {

@@ -166,6 +166,7 @@ Tri setupTriangle(uint b, uint local) {
       t.material[k] = min(floatBitsToUint(v.v[i + 6u]), 15u);
       t.uv[k] = vec2(0.0);
     }
+    t.fadeOut = d.draw.x, t.fadeIn = d.draw.y;  // the window of thresholds drawn
   } else if (t.kind == kMesh) {
     vec4 posScale = instanceAt(batch.y, 0u), rotation = instanceAt(batch.y, 1u);
     uint seed = floatBitsToUint(instanceAt(batch.y, 2u).x);
@@ -376,8 +377,14 @@ void rasterPixel(Tri t, Edges e, ivec2 p, uint id) {
   uint stored = depthAt(index);
   bool idPass = rp.size.z == 1u;
   if (idPass ? zb != stored : zb >= stored) return;
-  // Fades between levels: the same dither as the raster pipelines.
-  if (t.kind != kTerrain) {
+  // Fades between levels: the same dither as the raster pipelines (terrain: its draw's window of
+  // thresholds, LodFades).
+  if (t.kind == kTerrain) {
+    if (t.fadeOut > 0.0 || t.fadeIn < 1.0) {
+      float bayer = bayerAt(p);
+      if (bayer < t.fadeOut || bayer >= t.fadeIn) return;
+    }
+  } else {
     float bayer = bayerAt(p);
     bool fadeOutHides = t.kind == kBillboard && (t.flags & kFadeOut) == 0u ? bayer >= t.fadeOut : bayer < t.fadeOut;
     if (fadeOutHides || bayer >= t.fadeIn) return;

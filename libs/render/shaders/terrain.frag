@@ -4,6 +4,12 @@
 // 1 on devices where every texture sample is expensive (CPU drivers run both sides of a branch):
 // one sample of the main material along the dominant axis, the second material by its mean colour.
 layout(constant_id = 0) const int kCheapSampling = 0;
+// 1 for chunks cross-fading between levels of detail (LodFades): the pixels whose ordered-dither
+// threshold lies in [fade.x, fade.y) are drawn, the rest discarded.
+layout(constant_id = 1) const int kFades = 0;
+layout(push_constant) uniform TerrainPush {
+  layout(offset = 64) vec4 fade;  // over ModelPush::draw (kTerrainFadeOffset)
+} tp;
 
 layout(set = 0, binding = 1) uniform sampler2DArray materials;
 #include "lighting.glsl"
@@ -20,6 +26,10 @@ layout(location = 5) in vec4 inW3;
 layout(location = 0) out vec4 outColor;
 
 void main() {
+  if (kFades != 0) {
+    float b = bayer4(gl_FragCoord.xy);
+    if (b < tp.fade.x || b >= tp.fade.y) discard;
+  }
   // The two strongest of the 16 interpolated material weights; only they are sampled.
   vec4 weights[4] = vec4[4](inW0, inW1, inW2, inW3);
   float w1 = -1.0, w2 = -1.0;
