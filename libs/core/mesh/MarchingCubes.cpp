@@ -26,6 +26,9 @@ struct Scratch {
   int32_t xEdge[2][M * M];    // vertex of the x-edge starting at (x, y) on planes z % 2
   int32_t yEdge[2][M * M];
   int32_t zEdge[M * M];  // vertex of the z-edge from (x, y, z) to (x, y, z + 1)
+  // One plane of cells' triangles (at most 5 a cell), appended to the mesh at once: writing them
+  // one by one into the mesh's vector reloaded and tested its end and capacity at every index.
+  uint32_t planeIndices[kChunkEdge * kChunkEdge * 15];
 };
 
 Scratch& threadScratch() {
@@ -119,6 +122,7 @@ class ChunkMesherRun {
         edgeBase[4 + k] = s_.yEdge[(z + d1) & 1] + d0;
         edgeBase[8 + k] = s_.zEdge + d1 * M + d0;
       }
+      uint32_t* written = s_.planeIndices;
       for (int y = 0; y < kChunkEdge; ++y) {
         uint64_t m00 = s_.solid[z * M + y], m10 = s_.solid[z * M + y + 1];
         uint64_t m01 = s_.solid[(z + 1) * M + y], m11 = s_.solid[(z + 1) * M + y + 1];
@@ -130,11 +134,12 @@ class ChunkMesherRun {
           unsigned cs = unsigned((m00 >> x) & 3) | unsigned((m10 >> x) & 3) << 2 |
                         unsigned((m01 >> x) & 3) << 4 | unsigned((m11 >> x) & 3) << 6;
           const McCase& c = cases[cs];
-          int cell = y * M + x;
-          for (int i = 0; i < 3 * c.triangleCount; ++i)
-            out_.indices.push_back(uint32_t(edgeBase[c.edges[i]][cell]));
+          const int cell = y * M + x, n = 3 * c.triangleCount;
+          for (int i = 0; i < n; ++i) written[i] = uint32_t(edgeBase[c.edges[i]][cell]);
+          written += n;
         }
       }
+      out_.indices.insert(out_.indices.end(), s_.planeIndices, written);
     }
   }
 

@@ -26,6 +26,7 @@ GpuTerrain::~GpuTerrain() {
 void GpuTerrain::clear() {
   for (auto& [c, g] : chunks_) vk::destroyBuffer(ctx_, g.buffer);
   chunks_.clear();
+  boundsKnown_ = false;
 }
 
 void GpuTerrain::buildLods(std::span<const ChunkMesh* const> meshes, std::span<const ChunkCoord> coords,
@@ -101,9 +102,11 @@ void GpuTerrain::replace(std::span<const ChunkCoord> coords, std::span<const Chu
     if (it != chunks_.end()) {
       vk::destroyLater(retired, ctx_, it->second.buffer);  // frames in flight may still draw it
       chunks_.erase(it);
+      boundsKnown_ = false;
     }
     if (!meshes[k] || meshes[k]->empty()) continue;
     GpuChunk& g = chunks_[coords[k]] = createChunk(*meshes[k], lodScratch_[k].size());
+    boundsKnown_ = false;
     VkDeviceSize vb = g.indexOffset, ib = g.lodIndexOffset - vb, lb = g.lodIndexCount * sizeof(uint32_t);
     pending.push_back({meshes[k], &g, total, vb, ib, lb, k});
     total += vb + ib + lb;
@@ -140,10 +143,14 @@ bool facesAwayFrom(const GpuChunk& c, glm::vec3 eye) {
 }
 
 void GpuTerrain::bounds(glm::vec3* lo, glm::vec3* hi) const {
-  *lo = glm::vec3(1e30f);
-  *hi = glm::vec3(-1e30f);
-  for (auto& [c, g] : chunks_) *lo = glm::min(*lo, g.lo), *hi = glm::max(*hi, g.hi);
-  if (chunks_.empty()) *lo = *hi = glm::vec3(0.0f);
+  // Asked twice a frame (the depth maps' region and fit); the chunks change far less often.
+  if (!boundsKnown_) {
+    boundsLo_ = glm::vec3(1e30f), boundsHi_ = glm::vec3(-1e30f);
+    for (auto& [c, g] : chunks_) boundsLo_ = glm::min(boundsLo_, g.lo), boundsHi_ = glm::max(boundsHi_, g.hi);
+    if (chunks_.empty()) boundsLo_ = boundsHi_ = glm::vec3(0.0f);
+    boundsKnown_ = true;
+  }
+  *lo = boundsLo_, *hi = boundsHi_;
 }
 
 }  // namespace oe::render

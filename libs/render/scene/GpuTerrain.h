@@ -70,6 +70,8 @@ class GpuTerrain {
   std::unordered_map<ChunkCoord, GpuChunk, ChunkCoordHash> chunks_;
   vk::Buffer staging_;
   std::vector<std::vector<uint32_t>> lodScratch_;
+  mutable glm::vec3 boundsLo_{0.0f}, boundsHi_{0.0f};  // of chunks_, while boundsKnown_
+  mutable bool boundsKnown_ = false;
 };
 
 }  // namespace oe::render
