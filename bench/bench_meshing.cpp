@@ -3,6 +3,8 @@
 // field (same int8 samples) is meshed by vtkFlyingEdges3D with normals on, and the ratio printed.
 #include <malloc.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <memory>
 #include <vector>
@@ -78,6 +80,47 @@ BENCHMARK(BM_VtkFlyingEdges3D)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->MinTime(1.0);
+
+// The ratio again, one thread, measured in rounds that alternate ours and VTK's (each the best of
+// five meshings): the VM's speed changes between runs and within one, and the benchmarks above
+// run one after the other. Prints each round's ratio and their median.
+void alternatingRatio(int rounds) {
+  tbb::global_control threads(tbb::global_control::max_allowed_parallelism, 1);
+  oe::bench::VtkFlyingEdgesPeer::setThreads(1);
+  oe::World& w = field();
+  oe::TerrainMesh mesh(w);
+  oe::MarchingCubes mc;
+  std::vector<int8_t> samples(size_t(w.bounds().volume()));
+  w.readDensities(w.bounds(), samples.data());
+  oe::bench::VtkFlyingEdgesPeer asInt8(samples.data(), kEdge, kEdge, kEdge, 0.5, false);
+  oe::bench::VtkFlyingEdgesPeer asFloat(samples.data(), kEdge, kEdge, kEdge, 0.5, true);
+  auto best = [](auto&& run) {
+    double ms = 1e30;
+    for (int i = 0; i < 5; ++i) {
+      auto t0 = std::chrono::steady_clock::now();
+      run();
+      ms = std::min(ms,
+                    std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    }
+    return ms;
+  };
+  auto ours = [&] {
+    w.markAllDirty();
+    mesh.update(w, mc);
+  };
+  ours(), asInt8.run(), asFloat.run();  // warm up
+  std::vector<double> ratios;
+  for (int r = 0; r < rounds; ++r) {
+    double o = best(ours), vi = best([&] { asInt8.run(); }), vf = best([&] { asFloat.run(); });
+    ratios.push_back(std::min(vi, vf) / o);
+    std::printf("round %d: ours %.1f ms, vtkFlyingEdges3D int8 %.1f ms, float %.1f ms: %.2fx\n", r + 1, o, vi,
+                vf, ratios.back());
+  }
+  std::sort(ratios.begin(), ratios.end());
+  double median = ratios[ratios.size() / 2];
+  std::printf("ratio 1 thread, alternating, median of %d rounds: %.2fx (bar: >= 3.00x) -> %s\n", rounds,
+              median, median >= 3.0 ? "PASS" : "FAIL");
+}
 #endif
 
 }  // namespace
@@ -102,6 +145,9 @@ int main(int argc, char** argv) {
     else if (ours > 0)
       std::printf("ratio %d thread(s): VTK not available, no peer ratio\n", t);
   }
+#ifdef OE_HAVE_VTK
+  alternatingRatio(7);
+#endif
   benchmark::Shutdown();
   return 0;
 }

@@ -3,8 +3,9 @@
 // its levels of detail as the editor does (on a worker thread: StreamView::background) and draws
 // 1280x720 offscreen (--size WxH), waiting for the frame as a presented one would.
 //
-// Prints the time from opening the file to the first frame with terrain, to the complete view and
-// to the nodes out of view made too, beside its peer (the view made all at once, no slicing). Then
+// Prints the time from opening the file to the first frame with terrain, to the complete view and,
+// the camera standing still, to full detail out to the resting distance (in view, then all round),
+// beside its peer (the view made all at once, no slicing). Then
 // flies OE_FLY_SECONDS (default 60) at 100 m/s along +x, 100 m above the start's ground, and prints
 // the frame time median and 99th percentile and the peak resident memory; then the same fly with
 // its peer, streaming on the window's thread in 20 ms slices a frame.
@@ -54,14 +55,26 @@ size_t residentMegabytes() {
 }
 
 struct Opened {
-  double firstFrame = 0, inView = 0, complete = 0;
+  double firstFrame = 0, inView = 0, rested = 0, restedInView = 0;
   int frames = 0;
-  size_t triangles = 0, nodes = 0;
+  size_t triangles = 0, nodes = 0, restTriangles = 0;
+  float fullDetailTo = 0;  // the nearest node above level 0 at the end
 };
+
+// How far level 0 reaches: the distance to the nearest drawn node of a coarser level.
+float nearestCoarse(const oe::StreamedTerrain& st, glm::vec3 camera) {
+  float d = std::numeric_limits<float>::infinity();
+  for (const auto& [n, mesh] : st.levels().meshes())
+    if (n.level > 0) d = std::min(d, oe::distanceToNode(n, st.levels().source().bounds(), camera));
+  return d;
+}
 
 // --fade SECONDS: the renderer's cross-fade between levels (RendererOptions::lodFadeSeconds; 0
 // swaps them), for a peer without it; < 0: the renderer's default.
 float gFadeSeconds = -1.0f;
+// --rest METRES: LodSettings::restFullDetailDistance (0: a still camera keeps the moving one's
+// selection), for a peer; < 0: the default.
+float gRestMetres = -1.0f;
 
 // Opens the file and draws frames until every node is made, the camera standing still: in the
 // background (as the editor does), or budgetMs per frame; nodes out of view made too (after those
@@ -85,19 +98,31 @@ Opened openAndStream(const std::string& file, const oe::vk::VulkanContext& ctx, 
   }
   oe::Frustum view(fp.camera.viewProjection());
   auto seen = [&](glm::vec3 lo, glm::vec3 hi) { return view.intersectsBox(lo, hi); };
-  while (!s.value()->streamedTerrain()->complete()) {
+  if (gRestMetres >= 0.0f) {
+    oe::LodSettings lod;
+    lod.restFullDetailDistance = gRestMetres;
+    s.value()->setLodSettings(lod);
+  }
+  const oe::StreamedTerrain& st = *s.value()->streamedTerrain();
+  // Until the view is complete, and then (the camera standing still) refined to full detail out
+  // to the resting distance.
+  while (!st.settled()) {
     s.value()->stream({fp.camera.position, seen, budgetMs, outOfView, background}, sink);
     renderer->render(fp, *target);
     renderer->waitIdle();
     ++o.frames;
     if (o.firstFrame == 0 && renderer->lastFrame().trianglesDrawn > 0) o.firstFrame = secondsSince(t0);
+    if (o.restedInView == 0 && st.levels().resting() && st.pendingInView() == 0)
+      o.restedInView = secondsSince(t0);
     if (o.inView == 0 && s.value()->streamedTerrain()->pendingInView() == 0) {
       o.inView = secondsSince(t0);
       o.triangles = renderer->lastFrame().trianglesDrawn;
     }
   }
-  o.complete = secondsSince(t0);
-  o.nodes = s.value()->streamedTerrain()->levels().meshes().size();
+  o.rested = secondsSince(t0);
+  o.restTriangles = renderer->lastFrame().trianglesDrawn;
+  o.fullDetailTo = nearestCoarse(st, fp.camera.position);
+  o.nodes = st.levels().meshes().size();
   if (keep)
     *keep = std::move(s.value()), *keepRenderer = std::move(renderer), *keepTarget = std::move(target);
   return o;
@@ -170,6 +195,8 @@ int main(int argc, char** argv) {
     if (std::string(argv[i]) == "--size") std::sscanf(argv[i + 1], "%ux%u", &size.width, &size.height);
   for (int i = 1; i + 1 < argc; ++i)
     if (std::string(argv[i]) == "--fade") gFadeSeconds = float(std::atof(argv[i + 1]));
+  for (int i = 1; i + 1 < argc; ++i)
+    if (std::string(argv[i]) == "--rest") gRestMetres = float(std::atof(argv[i + 1]));
   double flySeconds = std::getenv("OE_FLY_SECONDS") ? std::atof(std::getenv("OE_FLY_SECONDS")) : 60.0;
 
   namespace fs = std::filesystem;
@@ -204,11 +231,19 @@ int main(int argc, char** argv) {
   std::unique_ptr<oe::render::OffscreenTarget> target;
   Opened opened = openAndStream(file, *ctx.value(), size, fp, 0.0, true, true, &session, &renderer, &target);
   std::printf("open, the view at once: first frame %.2f s (%d frames)\n", whole.firstFrame, whole.frames);
-  std::printf(
-      "open, in the background: first frame %.2f s, view complete %.2f s (%.2f M triangles drawn), out "
-      "of view too %.2f s (%d frames, %zu nodes)\n",
-      opened.firstFrame, opened.inView, double(opened.triangles) / 1e6, opened.complete, opened.frames,
-      opened.nodes);
+  if (opened.restedInView > 0)
+    std::printf(
+        "open, in the background: first frame %.2f s, view complete %.2f s (%.2f M triangles drawn); at "
+        "rest, full detail out to %.0f m: in view %.2f s, all round %.2f s (%.2f M triangles drawn, %d "
+        "frames, %zu nodes)\n",
+        opened.firstFrame, opened.inView, double(opened.triangles) / 1e6, opened.fullDetailTo,
+        opened.restedInView, opened.rested, double(opened.restTriangles) / 1e6, opened.frames, opened.nodes);
+  else
+    std::printf(
+        "open, in the background (no resting): first frame %.2f s, view complete %.2f s (%.2f M triangles "
+        "drawn), all round %.2f s, full detail out to %.0f m (%d frames, %zu nodes)\n",
+        opened.firstFrame, opened.inView, double(opened.triangles) / 1e6, opened.rested, opened.fullDetailTo,
+        opened.frames, opened.nodes);
   std::printf("first frame in the background / all at once: %.2fx\n", opened.firstFrame / whole.firstFrame);
 
   Flight editor = fly(*session, *renderer, *target, fp, eye, flySeconds, true);

@@ -139,11 +139,16 @@ double Renderer::now() const {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - clockStart_).count();
 }
 
-void Renderer::dropFadedNodes(double t) {
-  if (!fades_.active()) return;
+void Renderer::dropNodes(std::span<const ChunkCoord> keys) {
+  if (keys.empty()) return;
   std::vector<GpuTerrain::Item> items;
-  for (ChunkCoord k : fades_.expired(t)) items.push_back({k, nullptr});
-  if (!items.empty()) terrain_.upload(items, latestRetired());
+  items.reserve(keys.size());
+  for (ChunkCoord k : keys) items.push_back({k, nullptr});
+  terrain_.upload(items, latestRetired());
+}
+
+void Renderer::dropFadedNodes(double t) {
+  if (fades_.active()) dropNodes(fades_.expired(t));
 }
 
 void Renderer::dropFadingOut(std::vector<ChunkDraw>& draws) const {
@@ -205,9 +210,7 @@ Renderer::FramePlan Renderer::planFrame(const FrameParams& p, VkExtent2D e, Fram
   if ((p.timeSeconds >= 0.0) != givenTime_ && fades_.active()) {
     // The time changed source: fades started by the one would never end, or end at once, by the
     // other. They end now.
-    std::vector<GpuTerrain::Item> items;
-    for (ChunkCoord k : fades_.finish()) items.push_back({k, nullptr});
-    terrain_.upload(items, latestRetired());
+    dropNodes(fades_.finish());
   }
   givenTime_ = p.timeSeconds >= 0.0;
   frameTime_ = givenTime_ ? p.timeSeconds : now();

@@ -156,6 +156,7 @@ class Renderer {
   bool givenTime_ = false;
   std::chrono::steady_clock::time_point clockStart_ = std::chrono::steady_clock::now();
   double now() const;
+  void dropNodes(std::span<const ChunkCoord> keys);  // terrain nodes: their meshes go from the GPU
   void dropFadedNodes(double now);
   void dropFadingOut(std::vector<ChunkDraw>& mapDraws) const;
 };

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <limits>
 #include <map>
 #include <random>
 #include <string>
@@ -265,11 +266,18 @@ TEST(LodTerrain, SimplifiedMeshesKeepTheirBordersWithFewerTriangles) {
         << "node " << n.level << ":" << n.x << "," << n.z;
 }
 
+// Settings without the resting refinement: the selection follows the camera only.
+LodSettings travelling(int coarsest, float detail) {
+  LodSettings s{coarsest, detail};
+  s.restFullDetailDistance = 0.0f;
+  return s;
+}
+
 TEST(LodTerrain, MovingTheCameraRemakesOnlyTheNodesThatChange) {
   Box b = presetBounds("hills", {1024, 128, 1024});
   auto gen = hills(b);
   LevelSource source(gen.get(), b, nullptr);
-  LodTerrain terrain(source, LodSettings{4, 2.0f});
+  LodTerrain terrain(source, travelling(4, 2.0f));
   auto first = terrain.update({0, 80, 0});
   EXPECT_TRUE(first.removed.empty());
   size_t nodes = terrain.meshes().size();
@@ -281,12 +289,12 @@ TEST(LodTerrain, MovingTheCameraRemakesOnlyTheNodesThatChange) {
   EXPECT_FALSE(moved.removed.empty());
   EXPECT_LT(moved.added.size(), nodes);
   // A filter (a view frustum) leaves the nodes it does not pass unmade until an update sees them.
-  LodTerrain half(source, LodSettings{4, 2.0f});
+  LodTerrain half(source, travelling(4, 2.0f));
   auto east = half.update({0, 80, 0}, [](glm::vec3 lo, glm::vec3) { return lo.x < 40.0f; });
   ASSERT_FALSE(east.added.empty());
   for (const LodNode& n : east.added) EXPECT_LT(n.minX(), 40);
   // Each mesh made is the one made without the filter, seams with unmade neighbours included.
-  LodTerrain all(source, LodSettings{4, 2.0f});
+  LodTerrain all(source, travelling(4, 2.0f));
   all.update({0, 80, 0});
   for (const auto& [n, m] : half.meshes()) {
     const ChunkMesh& want = all.meshes().at(n);
@@ -313,6 +321,66 @@ TEST(LodTerrain, MovingTheCameraRemakesOnlyTheNodesThatChange) {
   auto away = terrain.update({-400, 80, 0});
   for (const LodNode& n : again.added)
     EXPECT_TRUE(std::find(away.removed.begin(), away.removed.end(), n) != away.removed.end());
+}
+
+// The nearest node of a level above 0 to the camera, or infinity.
+float nearestCoarse(const LodTerrain& t, const Box& b, glm::vec3 camera) {
+  float d = std::numeric_limits<float>::infinity();
+  for (const auto& [n, mesh] : t.meshes())
+    if (n.level > 0) d = std::min(d, distanceToNode(n, b, camera));
+  return d;
+}
+
+TEST(LodTerrain, AStillCameraRefinesToFullDetailOutToTheRestingDistanceAndAMovingOneDoesNot) {
+  Box b = presetBounds("hills", {1024, 128, 1024});
+  auto gen = hills(b);
+  LevelSource source(gen.get(), b, nullptr);
+  LodSettings s{4, 2.0f};
+  s.restFullDetailDistance = 200.0f;
+  s.restAfterSeconds = 0.0f;  // at the first still update
+  LodTerrain t(source, s);
+  glm::vec3 cam(0, 80, 0);
+  ASSERT_TRUE(t.update(cam).complete);
+  EXPECT_FALSE(t.resting());
+  float travel = nearestCoarse(t, b, cam);
+  EXPECT_LT(travel, 150.0f);  // the selection for a moving camera: level 0 reaches only so far
+  // The same camera again, the view complete: it rests, and level 0 reaches the resting distance.
+  auto refined = t.update(cam);
+  EXPECT_TRUE(t.resting());
+  EXPECT_TRUE(refined.complete);
+  EXPECT_FALSE(refined.added.empty());
+  EXPECT_GE(nearestCoarse(t, b, cam), 200.0f);
+  // A step within kRestReach keeps it; further, the camera travels and the selection coarsens.
+  glm::vec3 step = cam + glm::vec3(LodTerrain::kRestReach * 0.5f, 0, 0);
+  t.update(step);
+  EXPECT_TRUE(t.resting());
+  EXPECT_GE(nearestCoarse(t, b, step), 200.0f);
+  glm::vec3 away = cam + glm::vec3(2.0f * LodTerrain::kRestReach, 0, 0);
+  ASSERT_TRUE(t.update(away).complete);
+  EXPECT_FALSE(t.resting());
+  EXPECT_LT(nearestCoarse(t, b, away), 150.0f);
+  // A camera that moves at every update never rests, however complete each view.
+  for (int i = 1; i <= 4; ++i) {
+    ASSERT_TRUE(t.update(away + glm::vec3(0, 0, 2.0f * float(i))).complete);
+    EXPECT_FALSE(t.resting());
+  }
+  // A view with nodes still pending (a budget of one batch of two nodes) does not rest either.
+  tbb::task_arena two(2);
+  two.execute([&] {
+    LodTerrain sliced(source, s);
+    sliced.update(cam, {}, 0.0);
+    ASSERT_GT(sliced.pendingInViewCount(), 0u);
+    sliced.update(cam, {}, 0.0);
+    EXPECT_FALSE(sliced.resting());
+  });
+  // Nor a camera still for less than restAfterSeconds.
+  LodSettings later = s;
+  later.restAfterSeconds = 3600.0f;
+  LodTerrain waiting(source, later);
+  ASSERT_TRUE(waiting.update(cam).complete);
+  waiting.update(cam);
+  EXPECT_FALSE(waiting.resting());
+  EXPECT_TRUE(waiting.awaitsRest());
 }
 
 // Streams in the background until the view is complete; counts the calls that found a batch still

@@ -62,7 +62,7 @@ void Editor::streamTerrain(float aspect) {
   bool still = streamedFrom_ && streamedFrom_->position == cam.position && streamedFrom_->yaw == cam.yaw &&
                streamedFrom_->pitch == cam.pitch && streamedFrom_->aspect == cam.aspect;
   streamedFrom_ = cam;
-  if (still && doc_->streamedTerrain()->complete()) return;  // nothing new to make or select
+  if (still && doc_->streamedTerrain()->settled()) return;  // nothing new to make or select
   Frustum view(cam.viewProjection());
   StreamView v{cam.position, [view](glm::vec3 lo, glm::vec3 hi) { return view.intersectsBox(lo, hi); }};
   v.background = true;

@@ -7,6 +7,7 @@
 
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
+#include <glm/geometric.hpp>
 
 #include "core/mesh/BlockField.h"
 #include "core/mesh/MarchingCubes.h"
@@ -370,12 +371,35 @@ void LodTerrain::dropUnreadChunks(const std::vector<LodNode>& nodes) {
     it = keep.contains(it->first) ? std::next(it) : chunks_.erase(it);
 }
 
+// Comes to rest once the camera has stood still (within kStill of one point) for
+// restAfterSeconds, is where the last selection was chosen, and that update left nothing in view
+// pending; nothing is stale. Leaves it beyond kRestReach.
+bool LodTerrain::restsAt(glm::vec3 camera) {
+  if (settings_.restFullDetailDistance <= settings_.fullDetailDistance) return false;
+  auto now = std::chrono::steady_clock::now();
+  if (!stillAt_ || glm::distance(camera, *stillAt_) > kStill) stillAt_ = camera, stillSince_ = now;
+  if (restAt_ && glm::distance(camera, *restAt_) > kRestReach) restAt_.reset();
+  double held = std::chrono::duration<double>(now - stillSince_).count();
+  if (!restAt_ && held >= settings_.restAfterSeconds && selectedFrom_ &&
+      glm::distance(camera, *selectedFrom_) <= kStill && pendingInView_ == 0 && stale_.empty())
+    restAt_ = camera;
+  return restAt_.has_value();
+}
+
+bool LodTerrain::awaitsRest() const {
+  return settings_.restFullDetailDistance > settings_.fullDetailDistance && !restAt_;
+}
+
 // The selection and its seams change only when the camera crosses a node's split distance; an
 // edit's update (the camera still) skips choosing them again.
 void LodTerrain::select(glm::vec3 camera) {
-  if (selectedFrom_ && *selectedFrom_ == camera) return;
-  std::vector<LodNode> nodes = selectLodNodes(source_.bounds(), camera, settings_);
+  bool resting = restsAt(camera);
+  if (selectedFrom_ && *selectedFrom_ == camera && resting == selectedResting_) return;
+  LodSettings s = settings_;
+  if (resting) s.fullDetailDistance = settings_.restFullDetailDistance;
+  std::vector<LodNode> nodes = selectLodNodes(source_.bounds(), camera, s);
   selectedFrom_ = camera;
+  selectedResting_ = resting;
   if (nodes == selection_) return;
   selection_ = std::move(nodes);
   selected_.clear();
@@ -391,6 +415,7 @@ void LodTerrain::dropUnreadIfSelectionChanged() {
 }
 
 LodTerrain::~LodTerrain() {
+  hurry_ = true;  // the job stops after its current batch
   if (worker_) worker_->wait();
 }
 
@@ -432,7 +457,8 @@ LodTerrain::Update LodTerrain::updateInBackground(glm::vec3 camera, const BoxFil
   size_t batch = size_t(std::max(2, tbb::this_task_arena::max_concurrency()));
   jobNodes_ = std::move(todo);
   if (!worker_) worker_ = std::make_unique<Worker>();
-  worker_->submit([this, batch] {
+  double jobMs = resting() ? kRestingJobMs : kBackgroundJobMs;
+  worker_->submit([this, batch, jobMs] {
     auto start = std::chrono::steady_clock::now();
     size_t done = 0;
     std::vector<Made> made;
@@ -443,7 +469,7 @@ LodTerrain::Update LodTerrain::updateInBackground(glm::vec3 camera, const BoxFil
       done += n;
       if (hurry_ ||
           std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() >=
-              kBackgroundJobMs)
+              jobMs)
         break;
     }
     jobNodes_.resize(done);

@@ -7,6 +7,7 @@
 // and overhangs too); skirts on the four sides then cover the remaining slivers. Level chunks are
 // generated on demand, in parallel, and dropped once no node near the camera reads them.
 #include <atomic>
+#include <chrono>
 #include <functional>
 #include <limits>
 #include <memory>
@@ -38,6 +39,13 @@ class LodTerrain {
   // parallel (oneTBB), until budgetMs has passed (at least one batch is made). A selected node it
   // skips is meshed by the first later update that sees it. With outOfView, the nodes `visible`
   // does not pass are made too, after the visible ones (for a view that may turn: the editor).
+  //
+  // Resting: once the camera has stood still (within kStill) for settings.restAfterSeconds, at
+  // the point the last update chose the nodes for, and that update left nothing in view pending
+  // and nothing is stale, the nodes are chosen again with level 0 out to
+  // settings.restFullDetailDistance, until the camera moves more than kRestReach from there. A
+  // still view refines to full detail in the middle distance, while a moving one keeps the coarser
+  // selection and its frame rate.
   //
   // What is drawn never has a hole: a made mesh replaces the drawn meshes it overlaps (its parent,
   // its children, its old self) only once every selected node overlapping them is made too (out
@@ -77,13 +85,26 @@ class LodTerrain {
   // Which sides of a node border a coarser node: bits -x, +x, -z, +z.
   uint8_t coarserSides(const LodNode& n) const;
   const LodSettings& settings() const { return settings_; }
+  const LevelSource& source() const { return source_; }
   size_t triangleCount() const;
   size_t cachedChunkCount() const { return chunks_.size(); }
 
   // How long a background job makes batches before its meshes are taken.
   static constexpr double kBackgroundJobMs = 50.0;
+  // The same while resting: the view stands still, so its frames may wait for the cores a while
+  // longer and the refinement comes sooner.
+  static constexpr double kRestingJobMs = 200.0;
   // How far skirts reach into the solid, in cells of their node's level.
   static constexpr float kSkirtCells = 1.0f;
+  // How far (voxels) the camera may move and still count as standing still (kStill: what a
+  // camera at rest drifts between frames), and how far from where it rested the refined
+  // selection is kept (kRestReach: an orbit's few degrees, a step to the side).
+  static constexpr float kStill = 0.25f, kRestReach = 32.0f;
+  // Whether the nodes are chosen with level 0 out to the resting distance.
+  bool resting() const { return restAt_.has_value(); }
+  // Whether a still camera would still come to rest (resting is on and not reached): a window
+  // keeps updating a still view until then.
+  bool awaitsRest() const;
 
  private:
   struct Key {
@@ -119,6 +140,7 @@ class LodTerrain {
   void make(const std::vector<LodNode>& nodes);
   void makeInto(const std::vector<LodNode>& nodes, std::vector<Made>& made);
   void select(glm::vec3 camera);
+  bool restsAt(glm::vec3 camera);
   void dropUnreadIfSelectionChanged();
   bool drawnCurrent(const LodNode& n) const;
   Update commit(const std::vector<LodNode>& unmade);
@@ -149,6 +171,10 @@ class LodTerrain {
   std::vector<LodNode> selection_;                                        // of the last update
   std::unordered_map<LodNode, uint16_t, LodNodeHash> selected_;           // its nodes, with their seamMask
   std::optional<glm::vec3> selectedFrom_;                                 // the camera it was chosen for
+  bool selectedResting_ = false;                                          // with the resting distance
+  std::optional<glm::vec3> restAt_;                                       // where the camera came to rest
+  std::optional<glm::vec3> stillAt_;                                      // where it has stood still
+  std::chrono::steady_clock::time_point stillSince_;                      // since when
   bool selectionChanged_ = false;                                         // since unread chunks last went
   std::unordered_map<LodNode, std::vector<PartEnd>, LodNodeHash> parts_;  // of each drawn mesh
   std::unordered_map<LodNode, Rows, LodNodeHash> stale_;  // drawn, but an edit changed these rows

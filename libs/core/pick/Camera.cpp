@@ -22,10 +22,15 @@ Camera Camera::lookAt(glm::vec3 eye, glm::vec3 target, float fov, float aspect) 
   return c;
 }
 
-Camera Camera::overview(const Box& world, float fov, float aspect) {
+Camera::Framing Camera::overviewFraming(const Box& world) {
   glm::vec3 lo(world.min), hi(world.max), size = hi - lo, c = 0.5f * (lo + hi);
-  return lookAt({c.x - 0.42f * size.x, lo.y + 0.95f * size.y, c.z + 0.62f * size.z},
-                {c.x + 0.05f * size.x, lo.y + 0.22f * size.y, c.z - 0.05f * size.z}, fov, aspect);
+  return {{c.x - 0.42f * size.x, lo.y + 0.95f * size.y, c.z + 0.62f * size.z},
+          {c.x + 0.05f * size.x, lo.y + 0.22f * size.y, c.z - 0.05f * size.z}};
+}
+
+Camera Camera::overview(const Box& world, float fov, float aspect) {
+  Framing f = overviewFraming(world);
+  return lookAt(f.eye, f.target, fov, aspect);
 }
 
 glm::vec3 Camera::forward() const {

@@ -29,6 +29,11 @@ struct Camera {
   // The overview of a world's box from the south-west, above it: the view a scene opens with and
   // the render command's default.
   static Camera overview(const Box& world, float fovYDegrees, float aspect);
+  // Where the overview stands and what it looks at.
+  struct Framing {
+    glm::vec3 eye, target;
+  };
+  static Framing overviewFraming(const Box& world);
 
   glm::vec3 forward() const;
   glm::vec3 right() const;

@@ -44,7 +44,9 @@ CameraBookmark bookmark(const char* name, glm::vec3 eye, glm::vec3 target) {
 // Where the editor begins (the middle as the 256 m scene showed it, with the country beyond), the
 // cave mouth from the valley, and the far country from above the plateau.
 std::vector<CameraBookmark> defaultBookmarks(const DefaultLandmarks& at) {
-  glm::vec3 startEye{-107.5f, 121.6f, 158.7f}, startTarget{12.8f, 28.2f, -12.8f};
+  // The start: the overview of the 256 m default world, whose middle this scene keeps.
+  Camera::Framing middle = Camera::overviewFraming(presetBounds("default", {256, 128, 256}));
+  glm::vec3 startEye = middle.eye, startTarget = middle.target;
   glm::vec3 cave = at.caveMouth + glm::vec3(0, 3, 0), out = -glm::vec3(at.caveInward.x, 0, at.caveInward.z);
   glm::vec3 east = at.plateau + glm::vec3(116, 0, 313);  // south-east of the plateau, looking north-east
   return {bookmark(kStartBookmark, startEye, startTarget), bookmark("F5", startEye, startTarget),

@@ -65,6 +65,9 @@ class StreamedTerrain {
   bool complete() const {
     return streamed_ && pending() == 0 && lod_->staleCount() == 0 && world_.dirtyStamp() == seenDirty_;
   }
+  // Complete, and refined as far as a still camera gets (LodTerrain's resting): a window may stop
+  // streaming a still view.
+  bool settled() const { return complete() && !lod_->awaitsRest(); }
 
   // The first drawn triangle facing the ray (level in the hit: which level drew it).
   std::optional<TerrainHit> pick(const Ray& ray, float maxDistance) const;

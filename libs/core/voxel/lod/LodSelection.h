@@ -31,6 +31,11 @@ struct LodSettings {
   float detailDistance = 2.0f;      // split a node nearer than this many of its widths
   bool skirts = true;               // cover the seams between levels (off only to show they are needed)
   float fullDetailDistance = 0.0f;  // every node nearer than this (voxels) is split to level 0
+  // Once the camera stands still and the view is complete, level 0 reaches this far (voxels)
+  // until the camera moves away (mesh/LodTerrain.h): a still view gets full detail to the middle
+  // distance, a moving one keeps the cheaper selection above, which holds its frame rate.
+  float restFullDetailDistance = 300.0f;
+  float restAfterSeconds = 0.3f;  // how long the camera must stand still first
   // Meshes are simplified (their border vertices kept, so seams stay closed) within this many
   // voxels at level 0 and this many cells of their level above; 0: not simplified. A row an edit
   // remakes is left whole, for the edit's latency, until its node is next made.
