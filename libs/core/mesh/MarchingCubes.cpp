@@ -74,29 +74,39 @@ struct Neighbourhood {
   }
 };
 
+// One chunk's samples as rows are read from it: its densities, or its one density (uniform, or
+// air outside the world).
+struct RowSource {
+  const int8_t* data;
+  int8_t fill;
+  explicit RowSource(const Chunk* ch)
+      : data(ch && !ch->isUniform() ? ch->densities() : nullptr),
+        fill(!ch               ? kDensityAir
+             : ch->isUniform() ? ch->uniformValue().density
+                               : int8_t(0)) {}
+  int8_t at(int i) const { return data ? data[i] : fill; }
+};
+
 // Fills the padded density block from the neighbourhood: whole 32-voxel rows from the chunks on
-// the row's line, plus the apron samples from the -x and +x neighbours.
+// the row's line, plus the apron samples from the -x and +x neighbours. The chunks are chosen once
+// per band of rows (below, inside, above the chunk), not per row.
 void gatherDensities(const Neighbourhood& nb, int8_t* out) {
-  auto densityAt = [](const Chunk* ch, int x, int y, int z) -> int8_t {
-    if (!ch) return kDensityAir;
-    if (ch->isUniform()) return ch->uniformValue().density;
-    return ch->densities()[localIndex(x, y, z)];
-  };
-  for (int z = -MarchingCubes::kPadLow; z < kChunkEdge + MarchingCubes::kPadHigh; ++z) {
+  constexpr int kLo = -MarchingCubes::kPadLow, kHi = kChunkEdge + MarchingCubes::kPadHigh;
+  constexpr int kBand[4] = {kLo, 0, kChunkEdge, kHi};
+  for (int z = kLo; z < kHi; ++z) {
     int cz = z < 0 ? 0 : z < kChunkEdge ? 1 : 2, lz = z & kChunkMask;
-    for (int y = -MarchingCubes::kPadLow; y < kChunkEdge + MarchingCubes::kPadHigh; ++y) {
-      int cy = y < 0 ? 0 : y < kChunkEdge ? 1 : 2, ly = y & kChunkMask;
-      int8_t* row = out + sampleIndex(0, y, z);
-      const Chunk* mid = nb.at[cz][cy][1];
-      if (!mid)
-        std::memset(row, uint8_t(kDensityAir), kChunkEdge);
-      else if (mid->isUniform())
-        std::memset(row, uint8_t(mid->uniformValue().density), kChunkEdge);
-      else
-        std::memcpy(row, mid->densities() + localIndex(0, ly, lz), kChunkEdge);
-      row[-1] = densityAt(nb.at[cz][cy][0], kChunkMask, ly, lz);
-      for (int x = 0; x < MarchingCubes::kPadHigh; ++x)
-        row[kChunkEdge + x] = densityAt(nb.at[cz][cy][2], x, ly, lz);
+    for (int cy = 0; cy < 3; ++cy) {
+      RowSource left(nb.at[cz][cy][0]), mid(nb.at[cz][cy][1]), right(nb.at[cz][cy][2]);
+      for (int y = kBand[cy]; y < kBand[cy + 1]; ++y) {
+        int8_t* row = out + sampleIndex(0, y, z);
+        int base = int(localIndex(0, y & kChunkMask, lz));
+        if (mid.data)
+          std::memcpy(row, mid.data + base, kChunkEdge);
+        else
+          std::memset(row, uint8_t(mid.fill), kChunkEdge);
+        row[-1] = left.at(base + kChunkMask);
+        for (int x = 0; x < MarchingCubes::kPadHigh; ++x) row[kChunkEdge + x] = right.at(base + x);
+      }
     }
   }
 }
@@ -105,7 +115,10 @@ class ChunkMesherRun {
  public:
   // origin: the sample coordinates of local (0, 0, 0); scale: world voxels per sample.
   ChunkMesherRun(Scratch& s, const Neighbourhood& nb, IVec3 origin, float scale, ChunkMesh& out)
-      : s_(s), nb_(nb), origin_(origin), scale_(scale), out_(out) {}
+      : s_(s), nb_(nb), origin_(origin), scale_(scale), out_(out) {
+    const Chunk* own = nb.at[1][1][1];
+    ownMaterials_ = own && !own->isUniform() ? own->materials() : nullptr;
+  }
 
   void run() {
     for (int z = 0; z < M; ++z)
@@ -197,7 +210,12 @@ class ChunkMesherRun {
     }
     IVec3 solidEnd(x, y, z);
     if (a <= kIsoValue) solidEnd[axis] += 1;
-    out_.vertices.push_back({p, n, nb_.material(solidEnd.x, solidEnd.y, solidEnd.z)});
+    // Most solid ends lie in the chunk itself: its materials straight away, without choosing
+    // among the neighbours.
+    MaterialId m = (solidEnd.x | solidEnd.y | solidEnd.z) < kChunkEdge && ownMaterials_
+                       ? ownMaterials_[localIndex(solidEnd.x, solidEnd.y, solidEnd.z)]
+                       : nb_.material(solidEnd.x, solidEnd.y, solidEnd.z);
+    out_.vertices.push_back({p, n, m});
     return int32_t(out_.vertices.size() - 1);
   }
 
@@ -206,6 +224,7 @@ class ChunkMesherRun {
   IVec3 origin_;
   float scale_;
   ChunkMesh& out_;
+  const MaterialId* ownMaterials_;  // the chunk's own, unless it is uniform
 };
 
 // True when the chunk and every neighbour its apron reads are uniform on the same side of the surface.
