@@ -109,12 +109,14 @@ void Renderer::waitForFrame(Frame& f) {
 void Renderer::updateChunks(const World& world, const TerrainMesh& mesh,
                             std::span<const ChunkCoord> changed) {
   if (changed.empty()) return;
+  fogFloor_ = float(world.bounds().min.y);
   terrain_.update(world, mesh, changed, latestRetired(), hasEye_ ? &lastEye_ : nullptr,
                   opt_.lodDistance * 0.8f);
   shadowDirty_ = skyDirty_ = true;
 }
 
 void Renderer::updateLodNodes(const LodTerrain& terrain, const LodTerrain::Update& u) {
+  fogFloor_ = float(terrain.source().bounds().min.y);
   std::vector<GpuTerrain::Item> items;
   // Added first: a node remade for new neighbours is in both lists, and its first item wins.
   for (const LodNode& n : u.added) {
@@ -239,6 +241,7 @@ Renderer::FramePlan Renderer::planFrame(const FrameParams& p, VkExtent2D e, Fram
   plan.skyViewProj = skyMatrix_;
   FrameUniforms u = makeFrameUniforms(p, cam, plan.sun, plan.lightViewProj, plan.skyViewProj,
                                       opt_.shadowMapSize, materials_.averages);
+  u.fog.w = fogFloor_;
   std::memcpy(f.uniforms.mapped, &u, sizeof u);
   plan.pixelFootprint = 2.0f * std::tan(glm::radians(cam.fovYDegrees) * 0.5f) / float(e.height);
   Frustum frustum(u.viewProj);

@@ -140,6 +140,7 @@ class Renderer {
   bool skyDirty_ = true;
   // Levels of detail swapped since the depth maps were drawn (see updateLodNodes).
   bool lodMapsStale_ = false;
+  float fogFloor_ = 0.0f;  // the bottom of the world's box: FrameUniforms::fog.w
   std::chrono::steady_clock::time_point mapsDrawn_{};
   static constexpr std::chrono::seconds kLodMapsInterval{15};
   glm::mat4 shadowMatrix_{1.0f}, skyMatrix_{1.0f};  // the depth maps were drawn with these

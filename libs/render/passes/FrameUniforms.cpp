@@ -27,9 +27,12 @@ FrameUniforms makeFrameUniforms(const FrameParams& p, const Camera& cam, glm::ve
   u.skyZenith = glm::vec4(0.16f, 0.32f, 0.75f, 1.0f);
   u.skyHorizon = glm::vec4(0.62f, 0.74f, 0.90f, 1.0f);
   u.groundColor = glm::vec4(0.28f, 0.25f, 0.20f, 1.0f);
-  // Fog thickens to the same share at the far plane however far it is (0.0016 per voxel for the
-  // default 3 km), so a view of several kilometres fades into the sky instead of ending in a wall.
-  u.fog = glm::vec4(0.0016f * 3000.0f / std::max(cam.farPlane, 1.0f), 0.0f, 1.0f, 0.0f);
+  // Fog thickens to about the same share at the far plane however far it is (0.0012 per voxel at
+  // 100 m over the fog floor for the default 3 km), so a view of several kilometres fades into the
+  // sky instead of ending in a wall. Its density falls with height (by e every 400 m: frame.glsl's
+  // fogDepth), so the ground seen from high above stays clear where a view along it fades. The
+  // floor (w) is set by the renderer from the world's box.
+  u.fog = glm::vec4(0.0012f * 3000.0f / std::max(cam.farPlane, 1.0f), 1.0f / 400.0f, 1.0f, 0.0f);
   u.brush = p.brush.value_or(glm::vec4(0.0f));
   u.brushColor = glm::vec4(0.9f, 0.05f, 0.03f, 0.35f);  // linear display colour after tone mapping
   // Normal offset covers the simplified meshes of distant chunks (up to 0.5 voxel off the surface).

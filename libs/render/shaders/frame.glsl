@@ -10,7 +10,7 @@ layout(set = 0, binding = 0, std140) uniform Frame {
   vec4 skyZenith;     // rgb
   vec4 skyHorizon;    // rgb
   vec4 groundColor;   // rgb, for hemisphere ambient
-  vec4 fog;           // x: density per voxel, y: height falloff, z: exposure
+  vec4 fog;           // x: density per voxel at kFogHeight, y: its falloff per voxel up, z: exposure, w: fog floor
   vec4 brush;         // xyz centre, w radius (<= 0: no brush)
   vec4 brushColor;    // rgb, a: ring width in voxels at distance 0
   vec4 shadowParams;  // x: 1 / shadow map size, y: normal offset (voxels), w: 1 / sky map size
@@ -24,10 +24,9 @@ vec3 tonemapAces(vec3 x) {
   return clamp((x * (2.51 * x + 0.03)) / (x * (2.43 * x + 0.59) + 0.14), 0.0, 1.0);
 }
 
-vec3 skyColor(vec3 dir) {
-  float h = clamp(dir.y, -1.0, 1.0);
-  vec3 sky = mix(frame.skyHorizon.rgb, frame.skyZenith.rgb, sqrt(max(h, 0.0)));
-  sky = mix(sky, frame.groundColor.rgb * 0.6, smoothstep(0.0, -0.25, h));
+// The sky above the horizon in direction dir (its height clamped at 0), with the sun's glow.
+vec3 daySky(vec3 dir) {
+  vec3 sky = mix(frame.skyHorizon.rgb, frame.skyZenith.rgb, sqrt(max(dir.y, 0.0)));
   // Sun glow: s^8 and s^64 by squaring (pow is costly on CPU drivers).
   float s = max(dot(dir, frame.sunDir.xyz), 0.0);
   float s8 = s * s;
@@ -35,8 +34,38 @@ vec3 skyColor(vec3 dir) {
   s8 *= s8;
   float s64 = s8 * s8;
   s64 *= s64 * s64;
-  sky += frame.sunColor.rgb * (0.35 * s8 + 0.25 * s64);
-  return sky;
+  return sky + frame.sunColor.rgb * (0.35 * s8 + 0.25 * s64);
+}
+
+// The haze that distant ground fades into along dir: the sky in that direction, taken at the
+// horizon where dir looks down (looking down from high up, not the colour below the horizon).
+vec3 hazeColor(vec3 dir) {
+  return daySky(normalize(vec3(dir.x, max(dir.y, 0.0), dir.z) + vec3(0.0, 1e-4, 0.0)));
+}
+
+// The fog's optical depth along the segment from a to b. Its density is frame.fog.x at
+// kFogHeight above the world's fog floor (frame.fog.w) and falls by e every 1 / frame.fog.y of
+// height, as air thins: looking down from high up sees through less of it than looking along the
+// ground (the integral's closed form, from the segment's lower end; the exponent is clamped, so a
+// camera kilometres up or down gives no inf or NaN). The first few hundred metres stay nearly
+// clear (the length counts as len^2 / (len + kFogClear)), so near ground keeps its colours and the
+// far distance still fades.
+const float kFogHeight = 100.0, kFogClear = 300.0;
+float fogDepth(vec3 a, vec3 b) {
+  float k = frame.fog.y, rise = k * abs(b.y - a.y), len = length(b - a);
+  float shape = rise > 1e-3 ? (1.0 - exp(-rise)) / rise : 1.0 - 0.5 * rise;
+  float low = min(a.y, b.y) - frame.fog.w - kFogHeight;
+  return frame.fog.x * (len * len / (len + kFogClear)) * exp(clamp(-k * low, -80.0, 80.0)) * shape;
+}
+
+// The sky seen in direction dir. Below the horizon nothing is drawn there (beyond the world's
+// edge): it shows ground far off in the haze, as if a plain at the fog floor went on (at least 10
+// voxels below the eye), fogged as the terrain is for the distance the ray travels to it.
+vec3 skyColor(vec3 dir) {
+  if (dir.y >= 0.0) return daySky(dir);
+  float d = max(frame.cameraPos.y - frame.fog.w, 10.0) / max(-dir.y, 1e-4);
+  float fogAmount = 1.0 - exp(-fogDepth(frame.cameraPos.xyz, frame.cameraPos.xyz + d * dir));
+  return mix(frame.groundColor.rgb * 0.6, hazeColor(dir), fogAmount);
 }
 
 // The tone-mapped sky with the sun disc, seen through a point of the screen (NDC).

@@ -31,12 +31,13 @@ float skyOpenness(vec3 p, vec3 n) {
   return sum * 0.25;
 }
 
-// Distance fog towards the sky colour in the view direction, then tone mapping.
+// Distance fog towards the horizon's haze in the view direction (aerial perspective matching the
+// sky), then tone mapping.
 vec3 fogAndTonemap(vec3 color, vec3 world) {
   vec3 toFrag = world - frame.cameraPos.xyz;
   float dist = length(toFrag);
-  float fogAmount = 1.0 - exp(-dist * frame.fog.x);
-  return tonemapAces(mix(color, skyColor(toFrag / max(dist, 1e-4)), fogAmount));
+  float fogAmount = 1.0 - exp(-fogDepth(frame.cameraPos.xyz, world));
+  return tonemapAces(mix(color, hazeColor(toFrag / max(dist, 1e-4)), fogAmount));
 }
 
 // An ordered 4x4 Bayer threshold in (0, 1) for dithered fades between levels of detail.
