@@ -74,6 +74,7 @@ Scene& scene() {
     sc.ctx = std::move(ctx.value());
     std::printf("device: %s, image %ux%u\n", sc.ctx->deviceName().c_str(), gSize.width, gSize.height);
     oe::render::RendererOptions o = oe::render::RendererOptions::forDevice(*sc.ctx);
+    o.reuseUnchangedFrames = false;  // every frame timed is drawn
     if (gMsaa) o.msaa = VkSampleCountFlagBits(gMsaa);
     if (gCheap >= 0) o.cheapSampling = gCheap != 0;
     if (gLod[0] > 0) o.detailDistance = gLod[0];
@@ -307,6 +308,7 @@ Horizon& horizon() {
     Horizon hz;
     Scene& s = scene();  // the device
     oe::render::RendererOptions o = oe::render::RendererOptions::forDevice(*s.ctx);
+    o.reuseUnchangedFrames = false;
     bool compute = gRaster == 1 && s.ctx->computeRasterSupported();
     o.raster = compute ? oe::render::RasterPath::Compute : oe::render::RasterPath::Pipeline;
     if (compute) o.msaa = VK_SAMPLE_COUNT_1_BIT;

@@ -5,7 +5,7 @@
 //
 // Prints the time from opening the file to the first frame with terrain, to the complete view and,
 // the camera standing still, to full detail out to the resting distance (in view, then all round),
-// beside its peer (the view made all at once, no slicing). Then
+// beside its peers (the view made all at once, no slicing; every frame drawn, none reused). Then
 // flies OE_FLY_SECONDS (default 60) at 100 m/s along +x, 100 m above the start's ground, and prints
 // the frame time median and 99th percentile and the peak resident memory; then the same fly with
 // its peer, streaming on the window's thread in 20 ms slices a frame.
@@ -20,6 +20,7 @@
 #include <fstream>
 #include <limits>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "GroundAt.h"
@@ -56,7 +57,7 @@ size_t residentMegabytes() {
 
 struct Opened {
   double firstFrame = 0, inView = 0, rested = 0, restedInView = 0;
-  int frames = 0;
+  int frames = 0, drawn = 0;  // frames, and those drawn (not a copy of the last)
   size_t triangles = 0, nodes = 0, restTriangles = 0;
   float fullDetailTo = 0;  // the nearest node above level 0 at the end
 };
@@ -76,16 +77,23 @@ float gFadeSeconds = -1.0f;
 // selection), for a peer; < 0: the default.
 float gRestMetres = -1.0f;
 
-// Opens the file and draws frames until every node is made, the camera standing still: in the
-// background (as the editor does), or budgetMs per frame; nodes out of view made too (after those
-// in view) with outOfView, as the editor does.
+// How the terrain is streamed and drawn while the file opens.
+struct Streaming {
+  double budgetMs;    // of a frame, when not in the background
+  bool outOfView;     // nodes out of view made too (after those in view), as the editor does
+  bool background;    // on a worker thread, as the editor does
+  bool reuse = true;  // a frame with nothing new to show copies the last (as the editor's renderer)
+};
+
+// Opens the file and draws frames until every node is made, the camera standing still.
 Opened openAndStream(const std::string& file, const oe::vk::VulkanContext& ctx, VkExtent2D size,
-                     oe::render::FrameParams& fp, double budgetMs, bool outOfView, bool background,
+                     oe::render::FrameParams& fp, const Streaming& how,
                      std::unique_ptr<oe::SceneSession>* keep = nullptr,
                      std::unique_ptr<oe::render::Renderer>* keepRenderer = nullptr,
                      std::unique_ptr<oe::render::OffscreenTarget>* keepTarget = nullptr) {
   oe::render::RendererOptions ro = oe::render::RendererOptions::forDevice(ctx);
   if (gFadeSeconds >= 0.0f) ro.lodFadeSeconds = gFadeSeconds;
+  ro.reuseUnchangedFrames = how.reuse;
   auto renderer = std::make_unique<oe::render::Renderer>(ctx, ro);
   auto target = std::make_unique<oe::render::OffscreenTarget>(ctx, size);
   RendererSink sink(*renderer);
@@ -107,10 +115,16 @@ Opened openAndStream(const std::string& file, const oe::vk::VulkanContext& ctx, 
   // Until the view is complete, and then (the camera standing still) refined to full detail out
   // to the resting distance.
   while (!st.settled()) {
-    s.value()->stream({fp.camera.position, seen, budgetMs, outOfView, background}, sink);
+    auto frameStart = Clock::now();
+    s.value()->stream({fp.camera.position, seen, how.budgetMs, how.outOfView, how.background}, sink);
     renderer->render(fp, *target);
     renderer->waitIdle();
+    // As the editor does: a frame that only copied the last picture waits a while before the next.
+    if (renderer->lastFrame().sceneReused)
+      std::this_thread::sleep_until(frameStart +
+                                    std::chrono::duration<double>(oe::render::Renderer::kIdleFrameSeconds));
     ++o.frames;
+    o.drawn += !renderer->lastFrame().sceneReused;
     if (o.firstFrame == 0 && renderer->lastFrame().trianglesDrawn > 0) o.firstFrame = secondsSince(t0);
     if (o.restedInView == 0 && st.levels().resting() && st.pendingInView() == 0)
       o.restedInView = secondsSince(t0);
@@ -225,19 +239,23 @@ int main(int argc, char** argv) {
 
   // The peer: only what is in view, all at once (as render --lod makes it).
   Opened whole =
-      openAndStream(file, *ctx.value(), size, fp, std::numeric_limits<double>::infinity(), false, false);
+      openAndStream(file, *ctx.value(), size, fp, {std::numeric_limits<double>::infinity(), false, false});
+  // The peer of the editor's opening: every frame drawn, as before frames were reused.
+  Opened drawing = openAndStream(file, *ctx.value(), size, fp, {0.0, true, true, false});
   std::unique_ptr<oe::SceneSession> session;
   std::unique_ptr<oe::render::Renderer> renderer;
   std::unique_ptr<oe::render::OffscreenTarget> target;
-  Opened opened = openAndStream(file, *ctx.value(), size, fp, 0.0, true, true, &session, &renderer, &target);
+  Opened opened =
+      openAndStream(file, *ctx.value(), size, fp, {0.0, true, true}, &session, &renderer, &target);
   std::printf("open, the view at once: first frame %.2f s (%d frames)\n", whole.firstFrame, whole.frames);
   if (opened.restedInView > 0)
     std::printf(
         "open, in the background: first frame %.2f s, view complete %.2f s (%.2f M triangles drawn); at "
         "rest, full detail out to %.0f m: in view %.2f s, all round %.2f s (%.2f M triangles drawn, %d "
-        "frames, %zu nodes)\n",
+        "frames, %d drawn, %zu nodes)\n",
         opened.firstFrame, opened.inView, double(opened.triangles) / 1e6, opened.fullDetailTo,
-        opened.restedInView, opened.rested, double(opened.restTriangles) / 1e6, opened.frames, opened.nodes);
+        opened.restedInView, opened.rested, double(opened.restTriangles) / 1e6, opened.frames, opened.drawn,
+        opened.nodes);
   else
     std::printf(
         "open, in the background (no resting): first frame %.2f s, view complete %.2f s (%.2f M triangles "
@@ -245,12 +263,19 @@ int main(int argc, char** argv) {
         opened.firstFrame, opened.inView, double(opened.triangles) / 1e6, opened.rested, opened.fullDetailTo,
         opened.frames, opened.nodes);
   std::printf("first frame in the background / all at once: %.2fx\n", opened.firstFrame / whole.firstFrame);
+  std::printf(
+      "its peer, every frame drawn: view complete %.2f s; at rest, full detail in view %.2f s, all round "
+      "%.2f s "
+      "(%d frames)\n",
+      drawing.inView, drawing.restedInView, drawing.rested, drawing.frames);
+  std::printf("all round at rest, frames reused / every frame drawn: %.2fx\n",
+              opened.rested / drawing.rested);
 
   Flight editor = fly(*session, *renderer, *target, fp, eye, flySeconds, true);
   printFlight("streaming in the background (the editor)", editor, flySeconds);
   session.reset();
   Opened again =
-      openAndStream(file, *ctx.value(), size, fp, 100.0, true, false, &session, &renderer, &target);
+      openAndStream(file, *ctx.value(), size, fp, {100.0, true, false}, &session, &renderer, &target);
   (void)again;
   Flight slices = fly(*session, *renderer, *target, fp, eye, flySeconds, false);
   printFlight("its peer, 20 ms slices on the window's thread", slices, flySeconds);

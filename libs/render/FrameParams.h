@@ -18,6 +18,8 @@ struct FrameParams {
   // The frame's time in seconds, for the cross-fades between levels of detail (LodFades); < 0:
   // the renderer's clock. Tests give it to see a fade at chosen moments.
   double timeSeconds = -1.0;
+
+  bool operator==(const FrameParams&) const = default;
 };
 
 struct FrameStats {
@@ -27,6 +29,9 @@ struct FrameStats {
   // Host time to cull, list, record and submit the frame after its fence (on lavapipe, whose
   // submission runs the work, it includes the drawing).
   double cpuMs = 0;
+  // Nothing the scene shows had changed: the last frame's picture was copied, under a new overlay
+  // (the counts above are the last drawn frame's).
+  bool sceneReused = false;
 };
 
 }  // namespace oe::render

@@ -12,7 +12,10 @@ double msPerFrame(Renderer& r, RasterPath path, const FrameParams& params, Rende
   r.render(params, target);
   r.waitIdle();
   auto start = std::chrono::steady_clock::now();
-  for (int i = 0; i < frames; ++i) r.render(params, target);
+  for (int i = 0; i < frames; ++i) {
+    r.redrawNextFrame();  // timed frames are drawn, not copies of the last
+    r.render(params, target);
+  }
   r.waitIdle();
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() / frames;
 }

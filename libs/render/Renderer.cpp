@@ -44,6 +44,7 @@ Renderer::~Renderer() {
   pipelineBackend_.reset();
   models_.reset();
   terrain_.clear();
+  vk::destroyImage(ctx_, kept_);
   for (Frame& f : frames_) f.retired.flush();
   deletion_.flush();
 }
@@ -85,6 +86,7 @@ void Renderer::setRasterPath(RasterPath path) {
   if (backend_ && backend_->path() == path) return;
   backend_ = &backendFor(path);
   opt_.raster = path;
+  sceneChanged_ = true;
   targetExtent_ = {0, 0};  // the next frame sizes the backend's buffers (after the frames in flight)
 }
 
@@ -112,7 +114,7 @@ void Renderer::updateChunks(const World& world, const TerrainMesh& mesh,
   fogFloor_ = float(world.bounds().min.y);
   terrain_.update(world, mesh, changed, latestRetired(), hasEye_ ? &lastEye_ : nullptr,
                   opt_.lodDistance * 0.8f);
-  shadowDirty_ = skyDirty_ = true;
+  shadowDirty_ = skyDirty_ = sceneChanged_ = true;
 }
 
 void Renderer::updateLodNodes(const LodTerrain& terrain, const LodTerrain::Update& u) {
@@ -126,7 +128,9 @@ void Renderer::updateLodNodes(const LodTerrain& terrain, const LodTerrain::Updat
   // The nodes a level change replaced stay drawn while they fade out (dropFadedNodes drops them).
   for (ChunkCoord k : fades_.update(u.added, u.removed, now())) items.push_back({k, nullptr});
   if (items.empty()) return;
+  bool seen = drawnInLastView(u.removed);  // fading out, or gone
   terrain_.upload(items, latestRetired());
+  if (seen || drawnInLastView(u.added)) sceneChanged_ = true;
   // The depth maps cover up to 768 m of the terrain about the view, so drawing them costs a good
   // part of a frame. Swapping a node's level changes little of them: they are redrawn at once for edits and
   // when the view is complete, and otherwise (streaming on) at most every kLodMapsInterval.
@@ -134,6 +138,18 @@ void Renderer::updateLodNodes(const LodTerrain& terrain, const LodTerrain::Updat
     shadowDirty_ = skyDirty_ = true, lodMapsStale_ = false;
   else
     lodMapsStale_ = true;
+}
+
+// Whether one of the nodes' meshes on the GPU reaches into the last frame's view: one outside it
+// changes nothing drawn (the depth maps, which may see it, are redrawn later: see above). A node
+// with an empty mesh, or none, draws nothing.
+bool Renderer::drawnInLastView(std::span<const LodNode> nodes) const {
+  if (!keptValid_) return true;
+  Frustum view(keptViewProj_);
+  return std::any_of(nodes.begin(), nodes.end(), [&](const LodNode& n) {
+    auto it = terrain_.chunks().find(LodFades::keyOf(n));
+    return it != terrain_.chunks().end() && view.intersectsBox(it->second.lo, it->second.hi);
+  });
 }
 
 double Renderer::now() const {
@@ -163,7 +179,7 @@ void Renderer::clearChunks() {
   waitIdle();
   terrain_.clear();
   fades_.clear();
-  shadowDirty_ = skyDirty_ = true;
+  shadowDirty_ = skyDirty_ = sceneChanged_ = true;
 }
 
 void Renderer::updateInstances(const InstanceSet& set, ModelLibrary& library,
@@ -174,11 +190,12 @@ void Renderer::updateInstances(const InstanceSet& set, ModelLibrary& library,
     for (Frame& f : frames_) waitForFrame(f);
   models_->uploadTypes(library, changed);
   models_->updateInstances(set, library.catalog(), changed);
-  shadowDirty_ = true;
+  shadowDirty_ = sceneChanged_ = true;
 }
 
 Image8 Renderer::modelThumbnail(ModelLibrary& library, uint32_t type, uint32_t size) {
   waitIdle();  // uploading a type replaces the model buffers frames in flight may read
+  sceneChanged_ = true;
   return models_->renderThumbnail(library, type, size);
 }
 
@@ -186,13 +203,13 @@ void Renderer::clearModels() {
   waitIdle();
   models_->clearInstances();
   models_->clearTypes();
-  shadowDirty_ = true;
+  shadowDirty_ = sceneChanged_ = true;
 }
 
 void Renderer::clearInstances() {
   waitIdle();
   models_->clearInstances();
-  shadowDirty_ = true;
+  shadowDirty_ = sceneChanged_ = true;
 }
 
 void Renderer::streamInstances(Frame& f) {
@@ -249,8 +266,13 @@ Renderer::FramePlan Renderer::planFrame(const FrameParams& p, VkExtent2D e, Fram
                       plan.renderShadow ? &plan.lightViewProj : nullptr, opt_, stats_);
   streamInstances(f);
   visibleChunks(terrain_, frustum, cam.position, opt_.lodDistance, viewChunks_, stats_);
+  fadingInView_ = false;
   if (fades_.active())
-    for (ChunkDraw& d : viewChunks_) d.fade = fades_.window(d.key, frameTime_);
+    for (ChunkDraw& d : viewChunks_) {
+      d.fade = fades_.window(d.key, frameTime_);
+      fadingInView_ = fadingInView_ || d.fade != glm::vec2(0.0f, 1.0f);
+    }
+  keptViewProj_ = u.viewProj;
   return plan;
 }
 
@@ -277,7 +299,7 @@ void Renderer::recordDepthMaps(Frame& f, const FramePlan& plan) {
 }
 
 void Renderer::recordFrame(Frame& f, const TargetImage& ti, VkExtent2D e, const FramePlan& plan,
-                           const Overlay& overlay) {
+                           const Overlay& overlay, bool keep) {
   OE_VK(vkResetFences(ctx_.device(), 1, &f.fence));
   OE_VK(vkResetCommandBuffer(f.cmd, 0));
   VkCommandBufferBeginInfo bi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
@@ -289,6 +311,8 @@ void Renderer::recordFrame(Frame& f, const TargetImage& ti, VkExtent2D e, const 
   recordDepthMaps(f, plan);
   backend_->record(SceneFrame{f.cmd, frameIndex_, ti, e, f.set, *models_, f.stream.buffer, viewChunks_,
                               modelDraws_, plan.eye, plan.pixelFootprint});
+  keptValid_ = keep;
+  if (keep) keepPicture(f.cmd, ti, e);
   if (overlay) overlay(f.cmd, ti, e);
   vk::transition(f.cmd, ti.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                  ti.finalLayout);
@@ -308,6 +332,74 @@ void Renderer::submit(Frame& f, const TargetImage& ti) {
   OE_VK(vkQueueSubmit(ctx_.queue(), 1, &s, f.fence));
 }
 
+bool Renderer::sceneUnchanged(const FrameParams& p, const RenderTarget& target) const {
+  if (!opt_.reuseUnchangedFrames || !keptValid_ || sceneChanged_ || fadingInView_ || !target.acceptsCopies())
+    return false;
+  VkExtent2D e = target.extent();
+  if (kept_.desc.extent.width != e.width || kept_.desc.extent.height != e.height ||
+      kept_.desc.format != target.format())
+    return false;
+  // Depth maps due would change the shading.
+  if ((shadowDirty_ && p.shadows) || skyDirty_ || skyMoves_) return false;
+  if (lodMapsStale_ && std::chrono::steady_clock::now() - mapsDrawn_ > kLodMapsInterval) return false;
+  return p == keptParams_;
+}
+
+// An image for the picture of frames of this size and format (before a frame is recorded).
+void Renderer::sizeKept(VkExtent2D e, VkFormat format) {
+  if (kept_.desc.extent.width == e.width && kept_.desc.extent.height == e.height &&
+      kept_.desc.format == format)
+    return;
+  for (Frame& other : frames_) waitForFrame(other);  // the old picture may be read by a frame in flight
+  vk::destroyImage(ctx_, kept_);
+  keptValid_ = false;
+  vk::ImageDesc d;
+  d.extent = e;
+  d.format = format;
+  // Sampled: createImage makes a view, which needs a usage that views allow.
+  d.usage = VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_SAMPLED_BIT;
+  kept_ = vk::createImage(ctx_, d);
+}
+
+// Copies the frame's scene (the target image, in COLOR_ATTACHMENT_OPTIMAL, left so) to kept_.
+void Renderer::keepPicture(VkCommandBuffer cmd, const TargetImage& ti, VkExtent2D e) {
+  vk::transition(cmd, ti.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                 VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
+  vk::transition(cmd, kept_.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                 VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL);
+  VkImageCopy c{};
+  c.srcSubresource = c.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+  c.extent = {e.width, e.height, 1};
+  vkCmdCopyImage(cmd, ti.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, kept_.image,
+                 VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &c);
+  vk::transition(cmd, kept_.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                 VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
+  vk::transition(cmd, ti.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                 VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
+}
+
+// A frame that shows the kept picture, with the overlay drawn over it.
+void Renderer::recordReused(Frame& f, const TargetImage& ti, VkExtent2D e, const Overlay& overlay) {
+  OE_VK(vkResetFences(ctx_.device(), 1, &f.fence));
+  OE_VK(vkResetCommandBuffer(f.cmd, 0));
+  VkCommandBufferBeginInfo bi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+  bi.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+  OE_VK(vkBeginCommandBuffer(f.cmd, &bi));
+  vk::transition(f.cmd, ti.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                 VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL);
+  VkImageCopy c{};
+  c.srcSubresource = c.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+  c.extent = {e.width, e.height, 1};
+  vkCmdCopyImage(f.cmd, kept_.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, ti.image,
+                 VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &c);
+  vk::transition(f.cmd, ti.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                 VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
+  if (overlay) overlay(f.cmd, ti, e);
+  vk::transition(f.cmd, ti.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                 ti.finalLayout);
+  OE_VK(vkEndCommandBuffer(f.cmd));
+}
+
 bool Renderer::render(const FrameParams& p, RenderTarget& target, const Overlay& overlay) {
   Frame& f = frames_[frameIndex_];
   waitForFrame(f);
@@ -315,14 +407,25 @@ bool Renderer::render(const FrameParams& p, RenderTarget& target, const Overlay&
   TargetImage ti;
   if (!target.acquire(frameIndex_, ti)) return false;
   VkExtent2D e = target.extent();
-  if (e.width != targetExtent_.width || e.height != targetExtent_.height) {
-    for (Frame& other : frames_) waitForFrame(other);
-    backend_->resize(e);
-    targetExtent_ = e;
+  if (sceneUnchanged(p, target)) {
+    // Fades out of view end unseen: their nodes go as they would in a drawn frame.
+    if (!givenTime_) dropFadedNodes(now());
+    recordReused(f, ti, e, overlay);
+    stats_.sceneReused = true;
+  } else {
+    if (e.width != targetExtent_.width || e.height != targetExtent_.height) {
+      for (Frame& other : frames_) waitForFrame(other);
+      backend_->resize(e);
+      targetExtent_ = e;
+    }
+    bool keep = opt_.reuseUnchangedFrames && target.acceptsCopies();
+    if (keep) sizeKept(e, target.format());
+    stats_ = {};
+    FramePlan plan = planFrame(p, e, f);
+    recordFrame(f, ti, e, plan, overlay, keep);
+    keptParams_ = p;
+    sceneChanged_ = false;
   }
-  stats_ = {};
-  FramePlan plan = planFrame(p, e, f);
-  recordFrame(f, ti, e, plan, overlay);
   submit(f, ti);
   stats_.cpuMs =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - cpuStart).count();

@@ -71,7 +71,16 @@ class Renderer {
   using Overlay = std::function<void(VkCommandBuffer cmd, const TargetImage& image, VkExtent2D extent)>;
 
   // Records and submits one frame. Returns false (drawing nothing) when the target is out of date.
+  // When nothing the scene shows changed since the last frame (the same params and target size,
+  // no update that reaches into the last frame's view, no fade or depth map due), the scene is not
+  // drawn: the last frame's picture is copied and the overlay recorded over it
+  // (FrameStats::sceneReused; RendererOptions::reuseUnchangedFrames).
   bool render(const FrameParams& params, RenderTarget& target, const Overlay& overlay = {});
+  // The next frame is drawn even if nothing changed (a frame that is timed).
+  void redrawNextFrame() { sceneChanged_ = true; }
+  // How long a window that was shown a reused frame may wait for input before the next: the
+  // picture needs no more frames than that while nothing moves.
+  static constexpr double kIdleFrameSeconds = 1.0 / 60.0;
   void waitIdle() const;
 
   // Draws the following frames through `path`; each backend is created the first time it is
@@ -115,8 +124,14 @@ class Renderer {
   void streamInstances(Frame& f);
   void recordDepthMaps(Frame& f, const FramePlan& plan);
   void recordFrame(Frame& f, const TargetImage& ti, VkExtent2D extent, const FramePlan& plan,
-                   const Overlay& overlay);
+                   const Overlay& overlay, bool keep);
   void submit(Frame& f, const TargetImage& ti);
+  // The picture kept of the last drawn frame (before its overlay), and its reuse.
+  bool sceneUnchanged(const FrameParams& params, const RenderTarget& target) const;
+  void sizeKept(VkExtent2D extent, VkFormat format);
+  void keepPicture(VkCommandBuffer cmd, const TargetImage& ti, VkExtent2D extent);
+  void recordReused(Frame& f, const TargetImage& ti, VkExtent2D extent, const Overlay& overlay);
+  bool drawnInLastView(std::span<const LodNode> nodes) const;
   RasterBackend& backendFor(RasterPath path);
 
   const vk::VulkanContext& ctx_;
@@ -148,7 +163,13 @@ class Renderer {
   bool skyMoves_ = false;                           // the maps moved: the sky map is due next frame
   glm::vec3 shadowSun_{0.0f};
   FrameStats stats_;
-  glm::vec3 lastEye_{0.0f};  // where the last frame was seen from: uploads near it skip LODs
+  vk::Image kept_;  // the last drawn frame's scene, while keptValid_
+  bool keptValid_ = false;
+  FrameParams keptParams_;        // what it showed
+  bool sceneChanged_ = true;      // since it was drawn (an update that may show in it)
+  bool fadingInView_ = false;     // it showed a level change fading
+  glm::mat4 keptViewProj_{1.0f};  // its view: updates outside it change nothing drawn
+  glm::vec3 lastEye_{0.0f};       // where the last frame was seen from: uploads near it skip LODs
   bool hasEye_ = false;
   LodFades fades_;
   // The last frame's time (FrameParams::timeSeconds, or the clock's since clockStart_): when a

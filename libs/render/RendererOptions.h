@@ -20,9 +20,12 @@ struct RendererOptions {
   VkSampleCountFlagBits msaa = VK_SAMPLE_COUNT_4_BIT;  // of the graphics pipeline path only
   uint32_t shadowMapSize = 2048;
   int textureSize = 256;
-  bool cheapSampling = false;      // one material sample per pixel (dominant axis), one shadow tap
-  float lodDistance = 160.0f;      // chunks farther than this (voxels) draw their simplified mesh
-  float lodFadeSeconds = 0.4f;     // a change of the terrain's levels cross-fades this long (0: swaps)
+  bool cheapSampling = false;   // one material sample per pixel (dominant axis), one shadow tap
+  float lodDistance = 160.0f;   // chunks farther than this (voxels) draw their simplified mesh
+  float lodFadeSeconds = 0.4f;  // a change of the terrain's levels cross-fades this long (0: swaps)
+  // A frame whose scene shows nothing new copies the last one's picture instead of drawing it
+  // (Renderer::render): a still view costs a copy, not a frame, and leaves the CPU to streaming.
+  bool reuseUnchangedFrames = true;
   float detailDistance = 20.0f;    // trees beyond this draw their simplified level (cross-fading)
   float impostorDistance = 60.0f;  // trees beyond this are impostors (cross-fading over the last 20%)
   float grassDistance = 90.0f;     // grass and flowers thin out over the last 30% of this

@@ -514,5 +514,39 @@ TEST(LodTerrain, StreamingInSlicesNeverLeavesAHoleAndEndsWithTheFullSelection) {
   two.execute([] { streamInSlices(); });
 }
 
+// Streaming in slices to a moved camera, the view first: once nothing in view is pending, the view
+// shows the new selection wherever it is in view, also where a mesh it replaces reaches out of
+// view (that mesh goes only with all the nodes replacing it, which are made with the view's).
+void viewFirst() {
+  Box b = presetBounds("hills", {1024, 128, 1024});
+  auto gen = hills(b);
+  LevelSource source(gen.get(), b, nullptr);
+  LodSettings s{4, 2.0f};
+  s.restFullDetailDistance = 0.0f;
+  LodTerrain t(source, s);
+  t.update({0, 80, 0});
+  glm::vec3 cam(-350, 80, 300);
+  auto inView = [](glm::vec3 lo, glm::vec3) { return lo.x < -200.0f; };  // a view that looks west
+  int updates = 0;
+  do {
+    t.update(cam, inView, 0.0, true);
+  } while (t.pendingInViewCount() > 0 && ++updates < 1000);
+  EXPECT_GT(updates, 2);
+  ASSERT_GT(t.pendingCount(), 0u) << "what is out of view comes after";
+  size_t seen = 0, shown = 0;
+  for (const LodNode& n : selectLodNodes(b, cam, s)) {
+    if (!inView(glm::vec3(float(n.minX()), 0.0f, 0.0f), {})) continue;
+    ++seen;
+    shown += t.meshes().contains(n);
+  }
+  EXPECT_GT(seen, 20u);
+  EXPECT_EQ(shown, seen);
+}
+
+TEST(LodTerrain, OnceNothingInViewIsPendingTheViewShowsTheNewSelection) {
+  tbb::task_arena two(2);
+  two.execute([] { viewFirst(); });
+}
+
 }  // namespace
 }  // namespace oe

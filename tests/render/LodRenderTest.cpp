@@ -2,7 +2,7 @@
 // the world's chunks at full detail and once from LodTerrain nodes, validation layer on. The two
 // pictures agree (the coarse levels are far away), no sky shows through the levels' terrain where
 // the full-detail terrain has none, and a camera move swaps the nodes the renderer holds without
-// leaving old ones behind.
+// leaving old ones behind. A still view is not drawn again until what it shows changes.
 #include <gtest/gtest.h>
 #include <tbb/task_arena.h>
 
@@ -215,6 +215,115 @@ TEST_F(LodRender, LevelsOfDetailDrawWhatFullDetailDraws) {
   full.waitIdle();
   skyOnly.waitIdle();
 }
+
+// A still view is not drawn again: the renderer copies its last picture until something it shows
+// changes. Levels changed out of view change nothing drawn, and are not drawn; in view they are,
+// and a level change is drawn at every frame of its fade. Every frame is compared with a peer
+// renderer that draws each one. Through the graphics pipeline (false) and the compute rasteriser.
+class LodReuse : public LodRender, public ::testing::WithParamInterface<bool> {};
+
+TEST_P(LodReuse, AStillViewReusesItsPictureUntilWhatItShowsChanges) {
+  Box b = presetBounds("hills", {1024, 128, 1024});
+  auto gen = makeGenerator("hills", 3, b, nullptr);
+  LevelSource source(gen.get(), b, nullptr);
+  LodTerrain terrain(source, LodSettings{});
+  render::FrameParams p;
+  p.camera = Camera::lookAt({-480, 90, 0}, {0, 40, 0}, 60.0f, 16.0f / 9.0f);
+  p.timeSeconds = 0.0;
+  render::RendererOptions o = render::RendererOptions::forDevice(*ctx_);
+  ASSERT_TRUE(o.reuseUnchangedFrames);
+  ASSERT_TRUE(!GetParam() || ctx_->computeRasterSupported());
+  o.raster = GetParam() ? render::RasterPath::Compute : render::RasterPath::Pipeline;
+  render::Renderer r(*ctx_, o);
+  o.reuseUnchangedFrames = false;
+  render::Renderer drawing(*ctx_, o);
+  auto update = [&](const LodTerrain::Update& u) {
+    r.updateLodNodes(terrain, u);
+    drawing.updateLodNodes(terrain, u);
+  };
+  render::OffscreenTarget target(*ctx_, kSize);
+  Image8 drawn;  // the peer's picture of the last frame
+  auto frame = [&](const render::FrameParams& q) {
+    EXPECT_TRUE(drawing.render(q, target));
+    drawn = target.readPixels();
+    EXPECT_FALSE(drawing.lastFrame().sceneReused);
+    EXPECT_TRUE(r.render(q, target));
+    return target.readPixels();
+  };
+  auto reused = [&] { return r.lastFrame().sceneReused; };
+  update(terrain.update(p.camera.position));
+  frame(p);
+  EXPECT_FALSE(reused());
+  Image8 first = frame(p);  // the sky's depth map follows the shadow map's a frame later
+  EXPECT_FALSE(reused());
+  size_t triangles = r.lastFrame().trianglesDrawn;
+  Image8 again = frame(p);
+  EXPECT_TRUE(reused());
+  EXPECT_EQ(test::fractionDiffering(first, again, 0), 0.0);
+  EXPECT_LT(test::fractionDiffering(again, drawn, 8), 0.001);
+  EXPECT_EQ(r.lastFrame().trianglesDrawn, triangles);  // the drawn frame's counts
+
+  render::FrameParams turned = p;
+  turned.camera.yaw += 0.01f;
+  frame(turned);
+  EXPECT_FALSE(reused());
+  frame(p);
+  EXPECT_FALSE(reused());
+  EXPECT_EQ(test::fractionDiffering(first, frame(p), 0), 0.0);
+  EXPECT_TRUE(reused());
+
+  // Out of view: the nodes beside the view go.
+  LodTerrain::Update beside;
+  Frustum view(p.camera.viewProjection());
+  for (const auto& [n, m] : terrain.meshes()) {
+    glm::vec3 lo(float(n.minX()), float(b.min.y), float(n.minZ()));
+    if (!view.intersectsBox(lo, lo + glm::vec3(float(n.width()), float(b.max.y - b.min.y), float(n.width()))))
+      beside.removed.push_back(n);
+  }
+  ASSERT_GT(beside.removed.size(), 3u);
+  update(beside);
+  Image8 kept = frame(p);
+  EXPECT_TRUE(reused());
+  EXPECT_LT(test::fractionDiffering(kept, drawn, 8), 0.001) << "as a drawn frame shows it";
+
+  // In view: the nodes of the ground 60 to 200 m ahead go.
+  LodTerrain::Update ahead;
+  for (const auto& [n, m] : terrain.meshes())
+    if (n.minX() + n.width() > -420 && n.minX() < -280 && n.minZ() < 40 && n.minZ() + n.width() > -40)
+      ahead.removed.push_back(n);
+  ASSERT_FALSE(ahead.removed.empty());
+  update(ahead);
+  Image8 cut = frame(p);
+  EXPECT_FALSE(reused());
+  EXPECT_GT(test::fractionDiffering(cut, kept, 24), 0.01);
+  EXPECT_LT(test::fractionDiffering(cut, drawn, 8), 0.001);
+  LodTerrain::Update back;
+  back.added = ahead.removed;
+  update(back);
+  frame(p);
+  EXPECT_FALSE(reused());
+
+  // A level change in view: every frame of its fade is drawn, and once it is over the picture is
+  // kept again.
+  ASSERT_GT(o.lodFadeSeconds, 0.0f);
+  update(terrain.update(p.camera.position + glm::vec3(600, 0, 0)));
+  for (double t : {0.0, 0.0, 0.1, 0.1}) {
+    p.timeSeconds = t;
+    frame(p);
+    EXPECT_FALSE(reused()) << "at " << t << " s";
+  }
+  p.timeSeconds = 1.0;
+  Image8 faded = frame(p);
+  EXPECT_FALSE(reused());
+  Image8 still = frame(p);
+  EXPECT_TRUE(reused());
+  EXPECT_EQ(test::fractionDiffering(faded, still, 0), 0.0);
+  EXPECT_LT(test::fractionDiffering(still, drawn, 8), 0.001);
+  r.waitIdle();
+  drawing.waitIdle();
+}
+
+INSTANTIATE_TEST_SUITE_P(Raster, LodReuse, ::testing::Bool());
 
 // A change of levels cross-fades: the frame right after it shows the picture before, one halfway
 // through mixes the two pictures pixel by pixel (each pixel the one's or the other's), and once

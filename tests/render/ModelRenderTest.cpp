@@ -86,6 +86,7 @@ class ModelRender : public ::testing::TestWithParam<bool> {
     render::RendererOptions o = render::RendererOptions::forDevice(*ctx_);
     o.raster = GetParam() ? render::RasterPath::Compute : render::RasterPath::Pipeline;
     if (GetParam()) o.msaa = VK_SAMPLE_COUNT_1_BIT;
+    o.reuseUnchangedFrames = !work;  // the work is counted in frames drawn
     render::Renderer r(*ctx_, o);
     r.updateChunks(*scene_.world, *mesh_, changed_);
     ModelLibrary lib(scene_.catalog, {});

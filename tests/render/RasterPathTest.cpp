@@ -21,9 +21,12 @@ class RasterPaths : public test::RasterPathsTest {
     RasterPathsTest::SetUp();
     params_.camera = scene().overview(float(kSize.width) / float(kSize.height));
   }
-  std::unique_ptr<render::Renderer> makeRenderer(render::RasterPath path) {
+  // reuse: RendererOptions::reuseUnchangedFrames (off: frames in flight that draw, with the buffers
+  // they read).
+  std::unique_ptr<render::Renderer> makeRenderer(render::RasterPath path, bool reuse = false) {
     render::RendererOptions o = render::RendererOptions::forDevice(*ctx_);
     o.raster = path;
+    o.reuseUnchangedFrames = reuse;
     auto r = std::make_unique<render::Renderer>(*ctx_, o);
     r->updateChunks(*scene().world, *scene().mesh, scene().chunks);
     return r;
@@ -58,15 +61,19 @@ TEST_F(RasterPaths, OneRendererSwitchesPathsAndDrawsWhatEachDrawsAlone) {
 }
 
 TEST_F(RasterPaths, ChooseRasterPathTimesBothAndKeepsTheFaster) {
-  auto r = makeRenderer(render::RasterPath::Pipeline);
+  auto r = makeRenderer(render::RasterPath::Pipeline, true);
   render::OffscreenTarget target(*ctx_, kSize);
   render::RasterTiming t = render::chooseRasterPath(*r, params_, target, 2);
+  EXPECT_FALSE(r->lastFrame().sceneReused) << "the frames timed are drawn, though nothing changed";
   EXPECT_GT(t.pipelineMs, 0.0);
   EXPECT_GT(t.computeMs, 0.0);
   EXPECT_EQ(t.faster,
             t.computeMs < t.pipelineMs ? render::RasterPath::Compute : render::RasterPath::Pipeline);
   EXPECT_EQ(r->rasterPath(), t.faster);
+  r->redrawNextFrame();  // the path chosen draws once more
   EXPECT_TRUE(r->render(params_, target));
+  EXPECT_TRUE(r->render(params_, target));
+  EXPECT_TRUE(r->lastFrame().sceneReused);
 }
 
 TEST_F(RasterPaths, ChunksReuploadedWhileFramesAreInFlightShowTogetherInTheNextFrame) {

@@ -151,6 +151,7 @@ void renderPng(const RenderOpts& o, const vk::VulkanContext& ctx, Scene& scene, 
       std::fprintf(stderr, "outdoor-editor: warning: %s (its models are not drawn)\n",
                    library.error(t).c_str());
   if (o.raster == "auto") printRasterChoice(render::chooseRasterPath(renderer, fp, target));
+  renderer.redrawNextFrame();  // drawn and timed, also after the raster paths' timing drew the same
   auto t0 = std::chrono::steady_clock::now();
   renderer.render(fp, target);
   Image8 im = target.readPixels();

@@ -271,12 +271,23 @@ std::vector<LodNode> LodTerrain::nodesToMake(const std::vector<LodNode>& nodes, 
     return false;
   };
   const Box& b = source_.bounds();
+  auto inView = [&](const LodNode& n) {
+    glm::vec3 lo(float(n.minX()), float(b.min.y), float(n.minZ()));
+    return !visible || visible(lo, lo + glm::vec3(float(n.width()), float(b.size().y), float(n.width())));
+  };
+  // A node replacing a mesh in view counts as in view: the mesh goes only once all the nodes that
+  // replace it are made (commit), so the view shows its new detail only then.
+  auto replacesSeen = [&](const LodNode& n) {
+    for (int k = n.level + 1; k <= Generator::kMaxLevel; ++k) {
+      LodNode a{k, floorDiv(n.x, 1 << (k - n.level)), floorDiv(n.z, 1 << (k - n.level))};
+      if (going.contains(a)) return inView(a);
+    }
+    return false;
+  };
   std::vector<std::tuple<bool, float, LodNode>> todo;  // (out of view, distance, node)
   for (const LodNode& n : nodes) {
     if (drawnCurrent(n) || ready_.contains(n)) continue;
-    glm::vec3 lo(float(n.minX()), float(b.min.y), float(n.minZ()));
-    bool seen =
-        !visible || visible(lo, lo + glm::vec3(float(n.width()), float(b.size().y), float(n.width())));
+    bool seen = inView(n) || replacesSeen(n);
     if (seen || outOfView || overlapsGoing(n)) todo.emplace_back(!seen, distanceToNode(n, b, camera), n);
   }
   std::sort(todo.begin(), todo.end(), [](const auto& p, const auto& q) {

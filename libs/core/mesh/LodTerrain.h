@@ -71,7 +71,8 @@ class LodTerrain {
   // Selected nodes the last update left unmade that it would have made: the visible ones, those
   // out of view that overlap a drawn mesh about to be replaced and (outOfView) the rest.
   size_t pendingCount() const { return pending_; }
-  // Of those, the visible ones (0: the view is complete).
+  // Of those, the visible ones and those replacing a visible mesh along with them (the mesh goes
+  // when all are made): 0, the view is complete.
   size_t pendingInViewCount() const { return pendingInView_; }
   // After an edit inside voxelBox (grown by the meshing apron): the cached level chunks there take
   // the source's edited samples again (LevelSource::refreshEdits), and the meshes that read them
@@ -134,7 +135,8 @@ class LodTerrain {
   struct Rows {  // chunk rows of a node, lo..hi inclusive, counted from the bounds' lowest
     int lo, hi;
   };
-  // The nodes to make, visible ones first; *visibleCount: how many are visible.
+  // The nodes to make, visible ones (and those replacing a visible mesh) first; *visibleCount: how
+  // many those are.
   std::vector<LodNode> nodesToMake(const std::vector<LodNode>& nodes, glm::vec3 camera,
                                    const BoxFilter& visible, bool outOfView, size_t* visibleCount);
   void make(const std::vector<LodNode>& nodes);

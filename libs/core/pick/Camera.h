@@ -45,6 +45,8 @@ struct Camera {
   // The ray from the eye through the centre of pixel (px, py) of a width x height image; pixel
   // centres are at +0.5 (so px = 0 and py = 0 is the top-left pixel).
   Ray rayThroughPixel(float px, float py, int width, int height) const;
+
+  bool operator==(const Camera&) const = default;
 };
 
 }  // namespace oe

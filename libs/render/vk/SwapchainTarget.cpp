@@ -65,6 +65,7 @@ void SwapchainTarget::create(VkExtent2D want) {
   // Transfer destination where offered (nearly everywhere): the compute rasteriser copies its frame in.
   ci.imageUsage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT |
                   (caps.supportedUsageFlags & VK_IMAGE_USAGE_TRANSFER_DST_BIT);
+  acceptsCopies_ = (caps.supportedUsageFlags & VK_IMAGE_USAGE_TRANSFER_DST_BIT) != 0;
   ci.imageSharingMode = VK_SHARING_MODE_EXCLUSIVE;
   ci.preTransform = caps.currentTransform;
   ci.compositeAlpha = VK_COMPOSITE_ALPHA_OPAQUE_BIT_KHR;

@@ -16,6 +16,7 @@ class SwapchainTarget final : public RenderTarget {
 
   VkExtent2D extent() const override { return extent_; }
   VkFormat format() const override { return format_; }
+  bool acceptsCopies() const override { return acceptsCopies_; }
   bool acquire(uint32_t slot, TargetImage& out) override;
   void finish(const TargetImage& image) override;
 
@@ -40,6 +41,7 @@ class SwapchainTarget final : public RenderTarget {
   VkSemaphore acquired_[2] = {};       // one per frame slot
   uint32_t current_ = 0;
   bool outOfDate_ = false;
+  bool acceptsCopies_ = false;
 };
 
 }  // namespace oe::render
