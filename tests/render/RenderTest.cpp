@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 
@@ -221,6 +222,43 @@ TEST_F(RenderDefaultScene, GpuQualityOptionsRenderTheSameScene) {
   Image8 gpu = render(p);
   EXPECT_LT(test::fractionDiffering(cpu, gpu, 60), 0.10);
   EXPECT_GT(test::fractionDiffering(cpu, gpu, 2), 0.01);  // but not identical: detail and AA differ
+}
+
+// The sky follows the sun: at the horizon towards a low sun it glows warm (more red than blue), less
+// so away from it; under a high sun the horizon is blue-white all round.
+TEST(RenderSky, ALowSunWarmsTheHorizonTowardsItAndAHighSunLeavesItBlue) {
+  auto ctx = makeContext();
+  ASSERT_TRUE(ctx);
+  {
+    render::Renderer r(*ctx, render::RendererOptions::forDevice(*ctx));
+    // Mean red minus blue (0..255) of the rows just above the horizon, looking level at azimuth az.
+    auto warmth = [&](float sunElevation, float az) {
+      render::FrameParams p;
+      p.sunAzimuthDegrees = 135.0f;
+      p.sunElevationDegrees = sunElevation;
+      glm::vec3 eye(0.0f, 50.0f, 0.0f);
+      float a = glm::radians(az);
+      p.camera = Camera::lookAt(eye, eye + glm::vec3(std::sin(a), 0.0f, -std::cos(a)), 60.0f, 16.0f / 9.0f);
+      render::OffscreenTarget target(*ctx, kSize);
+      EXPECT_TRUE(r.render(p, target));
+      Image8 im = target.readPixels();
+      double sum = 0;
+      int n = 0;
+      for (int y = int(kSize.height) / 2 - 8; y < int(kSize.height) / 2 - 1; ++y)
+        for (int x = 0; x < im.width; ++x, ++n) sum += double(pixel(im, x, y).r) - double(pixel(im, x, y).b);
+      return sum / n;
+    };
+    double lowToward = warmth(4.0f, 135.0f), lowAway = warmth(4.0f, 315.0f);
+    double highToward = warmth(60.0f, 135.0f), highAway = warmth(60.0f, 315.0f);
+    SCOPED_TRACE(::testing::Message() << "red - blue: low sun " << lowToward << " towards, " << lowAway
+                                      << " away; high sun " << highToward << ", " << highAway);
+    EXPECT_GT(lowToward, 30.0);
+    EXPECT_GT(lowToward, lowAway + 20.0);
+    EXPECT_LT(highToward, 0.0);
+    EXPECT_LT(highAway, 0.0);
+    r.waitIdle();
+  }
+  test::releaseExpectingNoValidationMessages(ctx);
 }
 
 TEST(RenderLifetime, RepeatedCreateUploadDestroyLeaksNothing) {

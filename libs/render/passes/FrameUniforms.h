@@ -23,6 +23,7 @@ struct FrameUniforms {
   glm::vec4 skyZenith;
   glm::vec4 skyHorizon;
   glm::vec4 groundColor;
+  glm::vec4 skyGlow;  // rgb: added at the horizon towards the sun (DaylightSky::glow)
   glm::vec4 fog;
   glm::vec4 brush;
   glm::vec4 brushColor;
@@ -30,8 +31,8 @@ struct FrameUniforms {
   glm::vec4 materialScale[kMaterialLayers];
   glm::vec4 materialAverage[kMaterialLayers];
 };
-static_assert(sizeof(FrameUniforms) == 4 * 64 + 10 * 16 + 2 * kMaterialLayers * 16, "std140 layout");
-static_assert(offsetof(FrameUniforms, cameraPos) == 256 && offsetof(FrameUniforms, materialScale) == 416);
+static_assert(sizeof(FrameUniforms) == 4 * 64 + 11 * 16 + 2 * kMaterialLayers * 16, "std140 layout");
+static_assert(offsetof(FrameUniforms, cameraPos) == 256 && offsetof(FrameUniforms, materialScale) == 432);
 
 struct FrameParams;
 

@@ -3,20 +3,22 @@ layout(set = 0, binding = 0, std140) uniform Frame {
   mat4 viewProj;
   mat4 lightViewProj;
   mat4 invViewProj;
-  mat4 skyViewProj;   // top-down orthographic view of the terrain, for sky occlusion
-  vec4 cameraPos;     // xyz
-  vec4 sunDir;        // xyz: unit vector towards the sun; w: 1 when shadows are on
-  vec4 sunColor;      // rgb, linear
-  vec4 skyZenith;     // rgb
-  vec4 skyHorizon;    // rgb
-  vec4 groundColor;   // rgb, for hemisphere ambient
-  vec4 fog;           // x: density per voxel at kFogHeight, y: its falloff per voxel up, z: exposure, w: fog floor
-  vec4 brush;         // xyz centre, w radius (<= 0: no brush)
-  vec4 brushColor;    // rgb, a: ring width in voxels at distance 0
-  vec4 shadowParams;  // x: 1 / shadow map size, y: normal offset (voxels), w: 1 / sky map size
+  mat4 skyViewProj;  // top-down orthographic view of the terrain, for sky occlusion
+  vec4 cameraPos;    // xyz
+  vec4 sunDir;       // xyz: unit vector towards the sun; w: 1 when shadows are on
+  vec4 sunColor;     // rgb, linear
+  vec4 skyZenith;    // rgb
+  vec4 skyHorizon;   // rgb
+  vec4 groundColor;  // rgb, for hemisphere ambient
+  vec4 skyGlow;      // rgb: added at the horizon towards the sun (warm when it is low)
+  vec4 fog;    // x: density per voxel at kFogHeight, y: its falloff per voxel up, z: exposure, w: fog floor
+  vec4 brush;  // xyz centre, w radius (<= 0: no brush)
+  vec4 brushColor;           // rgb, a: ring width in voxels at distance 0
+  vec4 shadowParams;         // x: 1 / shadow map size, y: normal offset (voxels), w: 1 / sky map size
   vec4 materialScale[16];    // x: metres per texture repeat
   vec4 materialAverage[16];  // rgb: mean linear albedo of the layer (its last mip)
-} frame;
+}
+frame;
 
 vec3 tonemapAces(vec3 x) {
   // Narkowicz's fit of the ACES filmic curve.
@@ -24,9 +26,19 @@ vec3 tonemapAces(vec3 x) {
   return clamp((x * (2.51 * x + 0.03)) / (x * (2.43 * x + 0.59) + 0.14), 0.0, 1.0);
 }
 
-// The sky above the horizon in direction dir (its height clamped at 0), with the sun's glow.
+// The sky above the horizon in direction dir (its height clamped at 0), with the sun's glow. The
+// colours come from the sun's elevation (DaylightSky.h): a low sun's warm light tints the horizon,
+// most towards the sun and a little all round, fading within a few degrees up.
 vec3 daySky(vec3 dir) {
-  vec3 sky = mix(frame.skyHorizon.rgb, frame.skyZenith.rgb, sqrt(max(dir.y, 0.0)));
+  float up = max(dir.y, 0.0);
+  vec3 sky = mix(frame.skyHorizon.rgb, frame.skyZenith.rgb, sqrt(up));
+  float band = 1.0 - up;
+  band *= band;
+  band *= band;
+  band *= band;  // (1 - y)^8
+  float toward = dot(dir, frame.sunDir.xyz) * 0.5 + 0.5;
+  toward *= toward;
+  sky += frame.skyGlow.rgb * band * (0.2 + 0.8 * toward * toward);
   // Sun glow: s^8 and s^64 by squaring (pow is costly on CPU drivers).
   float s = max(dot(dir, frame.sunDir.xyz), 0.0);
   float s8 = s * s;
