@@ -418,7 +418,9 @@ bool Renderer::render(const FrameParams& p, RenderTarget& target, const Overlay&
       backend_->resize(e);
       targetExtent_ = e;
     }
-    bool keep = opt_.reuseUnchangedFrames && target.acceptsCopies();
+    // Kept only when the view stood still since the last frame drawn: a moving view (a flight) pays
+    // no copy a frame, and one that stops is drawn once more, kept.
+    bool keep = opt_.reuseUnchangedFrames && target.acceptsCopies() && p == keptParams_;
     if (keep) sizeKept(e, target.format());
     stats_ = {};
     FramePlan plan = planFrame(p, e, f);

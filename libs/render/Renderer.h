@@ -74,7 +74,8 @@ class Renderer {
   // When nothing the scene shows changed since the last frame (the same params and target size,
   // no update that reaches into the last frame's view, no fade or depth map due), the scene is not
   // drawn: the last frame's picture is copied and the overlay recorded over it
-  // (FrameStats::sceneReused; RendererOptions::reuseUnchangedFrames).
+  // (FrameStats::sceneReused; RendererOptions::reuseUnchangedFrames). A picture is kept only by a
+  // frame with the params of the frame drawn before it, so a view that stops is drawn twice.
   bool render(const FrameParams& params, RenderTarget& target, const Overlay& overlay = {});
   // The next frame is drawn even if nothing changed (a frame that is timed).
   void redrawNextFrame() { sceneChanged_ = true; }
@@ -165,7 +166,7 @@ class Renderer {
   FrameStats stats_;
   vk::Image kept_;  // the last drawn frame's scene, while keptValid_
   bool keptValid_ = false;
-  FrameParams keptParams_;        // what it showed
+  FrameParams keptParams_;        // what the last drawn frame showed (kept or not)
   bool sceneChanged_ = true;      // since it was drawn (an update that may show in it)
   bool fadingInView_ = false;     // it showed a level change fading
   glm::mat4 keptViewProj_{1.0f};  // its view: updates outside it change nothing drawn

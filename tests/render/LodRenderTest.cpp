@@ -254,7 +254,9 @@ TEST_P(LodReuse, AStillViewReusesItsPictureUntilWhatItShowsChanges) {
   update(terrain.update(p.camera.position));
   frame(p);
   EXPECT_FALSE(reused());
-  Image8 first = frame(p);  // the sky's depth map follows the shadow map's a frame later
+  // Drawn again: the sky's depth map follows the shadow map's a frame later, and a picture is kept
+  // only once the view stands still.
+  Image8 first = frame(p);
   EXPECT_FALSE(reused());
   size_t triangles = r.lastFrame().trianglesDrawn;
   Image8 again = frame(p);
@@ -268,6 +270,8 @@ TEST_P(LodReuse, AStillViewReusesItsPictureUntilWhatItShowsChanges) {
   frame(turned);
   EXPECT_FALSE(reused());
   frame(p);
+  EXPECT_FALSE(reused());
+  frame(p);  // standing still: drawn once more, kept
   EXPECT_FALSE(reused());
   EXPECT_EQ(test::fractionDiffering(first, frame(p), 0), 0.0);
   EXPECT_TRUE(reused());
@@ -313,6 +317,8 @@ TEST_P(LodReuse, AStillViewReusesItsPictureUntilWhatItShowsChanges) {
     EXPECT_FALSE(reused()) << "at " << t << " s";
   }
   p.timeSeconds = 1.0;
+  frame(p);
+  EXPECT_FALSE(reused());
   Image8 faded = frame(p);
   EXPECT_FALSE(reused());
   Image8 still = frame(p);

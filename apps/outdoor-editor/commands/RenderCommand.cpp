@@ -111,7 +111,7 @@ render::RendererOptions rendererOptionsFor(const RenderOpts& o, const vk::Vulkan
 }
 
 // The terrain for the renderer: every chunk of the world at full detail, or with --lod, levels of
-// detail chosen for the camera (its generator's ground, the world's edited chunks).
+// detail chosen for the camera at rest (its generator's ground, the world's edited chunks).
 struct TerrainForRender {
   std::unique_ptr<Generator> generator;
   std::unique_ptr<LevelSource> source;
@@ -128,7 +128,10 @@ struct TerrainForRender {
     }
     generator = generatorForLevels(scene);
     source = std::make_unique<LevelSource>(generator.get(), world.bounds(), &world);
-    lod = std::make_unique<LodTerrain>(*source, LodSettings{});
+    // One still picture: the detail a camera at rest gets in the editor, at once.
+    LodSettings still;
+    still.fullDetailDistance = std::max(still.fullDetailDistance, still.restFullDetailDistance);
+    lod = std::make_unique<LodTerrain>(*source, still);
     Frustum view(fp.camera.viewProjection());  // one picture: nothing behind the camera is made
     r.updateLodNodes(*lod, lod->update(fp.camera.position, [&](glm::vec3 lo, glm::vec3 hi) {
       return view.intersectsBox(lo, hi);

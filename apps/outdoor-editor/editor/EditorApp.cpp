@@ -201,7 +201,7 @@ void App::startScript() {
   handlers.busy = [this] { return editor->tasks().busy(); };
   handlers.streaming = [this] {
     const StreamedTerrain* t = editor->doc().streamedTerrain();
-    return t && !t->complete();
+    return t && !t->settled();
   };
   handlers.command = [this](const Command& c, const CommandArgs& a) { runCommand(c, *commands, a); };
 }

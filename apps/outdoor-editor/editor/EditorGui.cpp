@@ -97,10 +97,10 @@ void brushControls(ToolSettings& t) {
     }();
     auto label = [](void*, int i, const char** out) { return *out = labels[size_t(i)].c_str(), true; };
     if (ImGui::Combo("Falloff", &fo, label, nullptr, int(labels.size()))) t.falloff = Falloff(fo);
-    ImGui::SliderFloat("Strength", &t.strength, 0.02f, 1.0f, "%.2f");
+    ImGui::SliderFloat("Strength", &t.strength, 0.02f, 1.0f, "%.2f", ImGuiSliderFlags_AlwaysClamp);
   }
   ImGui::SliderFloat("Radius", &t.radius, kMinBrushRadius, kMaxBrushRadius, "%.1f m",
-                     ImGuiSliderFlags_Logarithmic);
+                     ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp);
 }
 
 void materialPalette(GuiState& st, ToolSettings& t) {
@@ -148,7 +148,7 @@ void modelPalette(GuiState& st, GuiFrame& f) {
   ImGui::Checkbox(("Scatter brush (" + k.label("toggle_scatter") + ")").c_str(), &t.scatter);
   if (t.scatter)
     ImGui::SliderFloat("Density", &t.scatterDensity, -1.0f, 3.0f,
-                       t.scatterDensity < 0 ? "type default" : "%.2f /m2");
+                       t.scatterDensity < 0 ? "type default" : "%.2f /m2", ImGuiSliderFlags_AlwaysClamp);
   const Catalog& c = f.doc.catalog();
   ImGui::Text("Model (%s / %s): %s", k.label("next").c_str(), k.label("previous").c_str(),
               t.modelType < c.size() ? c[t.modelType].name.c_str() : "-");
@@ -173,9 +173,10 @@ void sceneSettings(GuiFrame& f) {
   if (!ImGui::CollapsingHeader("Scene")) return;
   ImGui::BeginDisabled(f.task != nullptr);  // a save may be reading the settings
   float az = f.doc.settings().sunAzimuthDegrees, el = f.doc.settings().sunElevationDegrees;
-  if (ImGui::SliderFloat("Sun azimuth", &az, 0.0f, 360.0f, "%.0f deg"))
+  // Clamped also when a value is typed (Ctrl+click): the scene file accepts only these ranges.
+  if (ImGui::SliderFloat("Sun azimuth", &az, 0.0f, 360.0f, "%.0f deg", ImGuiSliderFlags_AlwaysClamp))
     f.doc.editSettings().sunAzimuthDegrees = az;
-  if (ImGui::SliderFloat("Sun elevation", &el, 2.0f, 90.0f, "%.0f deg"))
+  if (ImGui::SliderFloat("Sun elevation", &el, 2.0f, 90.0f, "%.0f deg", ImGuiSliderFlags_AlwaysClamp))
     f.doc.editSettings().sunElevationDegrees = el;
   ImGui::EndDisabled();
   ImGui::TextDisabled("F5-F8: camera bookmarks (Ctrl+F5-F8 store)");

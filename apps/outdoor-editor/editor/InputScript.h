@@ -12,7 +12,7 @@
 // it would otherwise ask for: new (preset, size, seed), open, saveAs, export, importHeightmap and
 // importModel (a path), save, cancelTask (the progress dialog's Cancel), undo, ... "waitTask"
 // waits until the long operation they start has finished; "waitStreamed" until a streamed world's
-// view is complete.
+// view is complete and, the camera standing still, refined as far as a camera at rest gets.
 #include <functional>
 #include <optional>
 #include <string>

@@ -247,7 +247,8 @@ bool LodTerrain::drawnCurrent(const LodNode& n) const {
 // first, then those out of view that overlap a drawn mesh about to go (its replacement must be
 // whole before it goes, or turning the view would show the gap).
 std::vector<LodNode> LodTerrain::nodesToMake(const std::vector<LodNode>& nodes, glm::vec3 camera,
-                                             const BoxFilter& visible, bool outOfView, size_t* visibleCount) {
+                                             const BoxFilter& visible, bool outOfView, bool completeGroups,
+                                             size_t* visibleCount) {
   // Made meshes the selection no longer wants (a node gone, or other neighbours) go.
   for (auto it = ready_.begin(); it != ready_.end();)
     if (auto sel = selected_.find(it->first); sel != selected_.end() && it->second.mask == sel->second)
@@ -275,9 +276,12 @@ std::vector<LodNode> LodTerrain::nodesToMake(const std::vector<LodNode>& nodes, 
     glm::vec3 lo(float(n.minX()), float(b.min.y), float(n.minZ()));
     return !visible || visible(lo, lo + glm::vec3(float(n.width()), float(b.size().y), float(n.width())));
   };
-  // A node replacing a mesh in view counts as in view: the mesh goes only once all the nodes that
-  // replace it are made (commit), so the view shows its new detail only then.
+  // For a still camera, a node replacing a mesh in view counts as in view: the mesh goes only once
+  // all the nodes that replace it are made (commit), so the view shows its new detail only then.
+  // (While the camera moves the view changes anyway: there the nodes it sees come first; counting
+  // the whole of every group replacing a coarse mesh in view made a flight fall behind.)
   auto replacesSeen = [&](const LodNode& n) {
+    if (!completeGroups) return false;
     for (int k = n.level + 1; k <= Generator::kMaxLevel; ++k) {
       LodNode a{k, floorDiv(n.x, 1 << (k - n.level)), floorDiv(n.z, 1 << (k - n.level))};
       if (going.contains(a)) return inView(a);
@@ -454,9 +458,10 @@ LodTerrain::Update LodTerrain::updateInBackground(glm::vec3 camera, const BoxFil
     return still;
   }
   waitForBackground();
+  bool still = selectedFrom_ && *selectedFrom_ == camera;
   select(camera);
   size_t inView = 0;
-  std::vector<LodNode> todo = nodesToMake(selection_, camera, visible, outOfView, &inView);
+  std::vector<LodNode> todo = nodesToMake(selection_, camera, visible, outOfView, still, &inView);
   pending_ = todo.size();
   pendingInView_ = inView;
   Update u = commit(todo);
@@ -492,10 +497,11 @@ LodTerrain::Update LodTerrain::update(glm::vec3 camera, const BoxFilter& visible
                                       bool outOfView) {
   auto start = std::chrono::steady_clock::now();
   waitForBackground();
+  bool still = selectedFrom_ && *selectedFrom_ == camera;
   select(camera);
   const std::vector<LodNode>& nodes = selection_;
   size_t inView = 0;
-  std::vector<LodNode> todo = nodesToMake(nodes, camera, visible, outOfView, &inView);
+  std::vector<LodNode> todo = nodesToMake(nodes, camera, visible, outOfView, still, &inView);
   // Without a budget all at once (the chunk generation shares column work best); with one, in
   // batches of one node per thread.
   size_t batch =

@@ -71,8 +71,8 @@ class LodTerrain {
   // Selected nodes the last update left unmade that it would have made: the visible ones, those
   // out of view that overlap a drawn mesh about to be replaced and (outOfView) the rest.
   size_t pendingCount() const { return pending_; }
-  // Of those, the visible ones and those replacing a visible mesh along with them (the mesh goes
-  // when all are made): 0, the view is complete.
+  // Of those, the visible ones and, the camera standing still, those replacing a visible mesh along
+  // with them (the mesh goes when all are made): 0, the view is complete.
   size_t pendingInViewCount() const { return pendingInView_; }
   // After an edit inside voxelBox (grown by the meshing apron): the cached level chunks there take
   // the source's edited samples again (LevelSource::refreshEdits), and the meshes that read them
@@ -135,10 +135,11 @@ class LodTerrain {
   struct Rows {  // chunk rows of a node, lo..hi inclusive, counted from the bounds' lowest
     int lo, hi;
   };
-  // The nodes to make, visible ones (and those replacing a visible mesh) first; *visibleCount: how
-  // many those are.
+  // The nodes to make, visible ones (and with completeGroups those replacing a visible mesh) first;
+  // *visibleCount: how many those are.
   std::vector<LodNode> nodesToMake(const std::vector<LodNode>& nodes, glm::vec3 camera,
-                                   const BoxFilter& visible, bool outOfView, size_t* visibleCount);
+                                   const BoxFilter& visible, bool outOfView, bool completeGroups,
+                                   size_t* visibleCount);
   void make(const std::vector<LodNode>& nodes);
   void makeInto(const std::vector<LodNode>& nodes, std::vector<Made>& made);
   void select(glm::vec3 camera);
