@@ -136,6 +136,21 @@ class LodRender : public ::testing::Test {
     return n;
   }
 
+  // The 1 km hills world in levels of detail (nothing made yet), and a low view across it at a
+  // given time (the fades' clock).
+  struct HillsView {
+    Box bounds = presetBounds("hills", {1024, 128, 1024});
+    std::unique_ptr<Generator> generator = makeGenerator("hills", 3, bounds, nullptr);
+    LevelSource source{generator.get(), bounds, nullptr};
+    LodTerrain terrain{source, LodSettings{}};
+    render::FrameParams params = [] {
+      render::FrameParams q;
+      q.camera = Camera::lookAt({-480, 90, 0}, {0, 40, 0}, 60.0f, 16.0f / 9.0f);
+      q.timeSeconds = 0.0;
+      return q;
+    }();
+  };
+
   std::unique_ptr<vk::VulkanContext> ctx_;
 };
 
@@ -223,13 +238,10 @@ TEST_F(LodRender, LevelsOfDetailDrawWhatFullDetailDraws) {
 class LodReuse : public LodRender, public ::testing::WithParamInterface<bool> {};
 
 TEST_P(LodReuse, AStillViewReusesItsPictureUntilWhatItShowsChanges) {
-  Box b = presetBounds("hills", {1024, 128, 1024});
-  auto gen = makeGenerator("hills", 3, b, nullptr);
-  LevelSource source(gen.get(), b, nullptr);
-  LodTerrain terrain(source, LodSettings{});
-  render::FrameParams p;
-  p.camera = Camera::lookAt({-480, 90, 0}, {0, 40, 0}, 60.0f, 16.0f / 9.0f);
-  p.timeSeconds = 0.0;
+  HillsView h;
+  const Box& b = h.bounds;
+  LodTerrain& terrain = h.terrain;
+  render::FrameParams& p = h.params;
   render::RendererOptions o = render::RendererOptions::forDevice(*ctx_);
   ASSERT_TRUE(o.reuseUnchangedFrames);
   ASSERT_TRUE(!GetParam() || ctx_->computeRasterSupported());
@@ -339,13 +351,9 @@ INSTANTIATE_TEST_SUITE_P(Raster, LodReuse, ::testing::Bool());
 class LodCrossFade : public LodRender, public ::testing::WithParamInterface<bool> {};
 
 TEST_P(LodCrossFade, ALevelChangeCrossFadesInsteadOfPopping) {
-  Box b = presetBounds("hills", {1024, 128, 1024});
-  auto gen = makeGenerator("hills", 3, b, nullptr);
-  LevelSource source(gen.get(), b, nullptr);
-  LodTerrain terrain(source, LodSettings{});
-  render::FrameParams p;
-  p.camera = Camera::lookAt({-480, 90, 0}, {0, 40, 0}, 60.0f, 16.0f / 9.0f);
-  p.timeSeconds = 0.0;
+  HillsView h;
+  LodTerrain& terrain = h.terrain;
+  render::FrameParams& p = h.params;
   render::RendererOptions o = render::RendererOptions::forDevice(*ctx_);
   ASSERT_GT(o.lodFadeSeconds, 0.3f);
   const bool compute = GetParam();
