@@ -30,7 +30,7 @@ struct FrameStats {
   // submission runs the work, it includes the drawing).
   double cpuMs = 0;
   // Nothing the scene shows had changed: the last frame's picture was copied, under a new overlay
-  // (the counts above are the last drawn frame's).
+  // (the counts above are the last drawn frame's; cpuMs is this frame's).
   bool sceneReused = false;
 };
 

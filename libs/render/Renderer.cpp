@@ -133,7 +133,7 @@ void Renderer::updateLodNodes(const LodTerrain& terrain, const LodTerrain::Updat
   if (seen || drawnInLastView(u.added)) sceneChanged_ = true;
   // The depth maps cover up to 768 m of the terrain about the view, so drawing them costs a good
   // part of a frame. Swapping a node's level changes little of them: they are redrawn at once for edits and
-  // when the view is complete, and otherwise (streaming on) at most every kLodMapsInterval.
+  // when the view is complete, and otherwise (streaming on) at most every lodMapsIntervalSeconds.
   if (u.edited > 0 || u.complete)
     shadowDirty_ = skyDirty_ = true, lodMapsStale_ = false;
   else
@@ -150,6 +150,12 @@ bool Renderer::drawnInLastView(std::span<const LodNode> nodes) const {
     auto it = terrain_.chunks().find(LodFades::keyOf(n));
     return it != terrain_.chunks().end() && view.intersectsBox(it->second.lo, it->second.hi);
   });
+}
+
+bool Renderer::lodMapsDue() const {
+  return lodMapsStale_ &&
+         std::chrono::duration<double>(std::chrono::steady_clock::now() - mapsDrawn_).count() >
+             double(opt_.lodMapsIntervalSeconds);
 }
 
 double Renderer::now() const {
@@ -235,8 +241,7 @@ Renderer::FramePlan Renderer::planFrame(const FrameParams& p, VkExtent2D e, Fram
   frameTime_ = givenTime_ ? p.timeSeconds : now();
   dropFadedNodes(frameTime_);
   plan.sun = sunDirection(p.sunAzimuthDegrees, p.sunElevationDegrees);
-  if (lodMapsStale_ && std::chrono::steady_clock::now() - mapsDrawn_ > kLodMapsInterval)
-    shadowDirty_ = skyDirty_ = true, lodMapsStale_ = false;
+  if (lodMapsDue()) shadowDirty_ = skyDirty_ = true, lodMapsStale_ = false;
   Camera cam = p.camera;
   cam.aspect = float(e.width) / float(e.height);
   lastEye_ = plan.eye = cam.position;
@@ -341,7 +346,7 @@ bool Renderer::sceneUnchanged(const FrameParams& p, const RenderTarget& target) 
     return false;
   // Depth maps due would change the shading.
   if ((shadowDirty_ && p.shadows) || skyDirty_ || skyMoves_) return false;
-  if (lodMapsStale_ && std::chrono::steady_clock::now() - mapsDrawn_ > kLodMapsInterval) return false;
+  if (lodMapsDue()) return false;
   return p == keptParams_;
 }
 

@@ -158,7 +158,6 @@ class Renderer {
   bool lodMapsStale_ = false;
   float fogFloor_ = 0.0f;  // the bottom of the world's box: FrameUniforms::fog.w
   std::chrono::steady_clock::time_point mapsDrawn_{};
-  static constexpr std::chrono::seconds kLodMapsInterval{15};
   glm::mat4 shadowMatrix_{1.0f}, skyMatrix_{1.0f};  // the depth maps were drawn with these
   DepthMaps::Region mapRegion_;                     // where they follow the camera to
   bool skyMoves_ = false;                           // the maps moved: the sky map is due next frame
@@ -182,6 +181,7 @@ class Renderer {
   void dropNodes(std::span<const ChunkCoord> keys);  // terrain nodes: their meshes go from the GPU
   void dropFadedNodes(double now);
   void dropFadingOut(std::vector<ChunkDraw>& mapDraws) const;
+  bool lodMapsDue() const;  // swapped levels the depth maps have waited long enough for
 };
 
 }  // namespace oe::render

@@ -23,6 +23,9 @@ struct RendererOptions {
   bool cheapSampling = false;   // one material sample per pixel (dominant axis), one shadow tap
   float lodDistance = 160.0f;   // chunks farther than this (voxels) draw their simplified mesh
   float lodFadeSeconds = 0.4f;  // a change of the terrain's levels cross-fades this long (0: swaps)
+  // While levels stream in, the depth maps take their swaps at most this often (seconds): drawing
+  // them costs a good part of a frame. They are redrawn at once for edits and a complete view.
+  float lodMapsIntervalSeconds = 15.0f;
   // A frame whose scene shows nothing new copies the last one's picture instead of drawing it
   // (Renderer::render): a still view costs a copy, not a frame, and leaves the CPU to streaming.
   bool reuseUnchangedFrames = true;

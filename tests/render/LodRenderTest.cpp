@@ -244,6 +244,7 @@ TEST_P(LodReuse, AStillViewReusesItsPictureUntilWhatItShowsChanges) {
   render::FrameParams& p = h.params;
   render::RendererOptions o = render::RendererOptions::forDevice(*ctx_);
   ASSERT_TRUE(o.reuseUnchangedFrames);
+  o.lodMapsIntervalSeconds = 1e6f;  // the depth maps take no swap on the clock in this test
   ASSERT_TRUE(!GetParam() || ctx_->computeRasterSupported());
   o.raster = GetParam() ? render::RasterPath::Compute : render::RasterPath::Pipeline;
   render::Renderer r(*ctx_, o);

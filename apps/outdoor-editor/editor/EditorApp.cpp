@@ -237,8 +237,8 @@ void App::run() {
     VkExtent2D e = target->extent();
     if (!editor->tasks().busy() && e.height > 0) editor->streamTerrain(float(e.width) / float(e.height));
     if (!drawFrame()) continue;
-    // A still scene was copied, not drawn: wait for input (or the next streamed meshes) a while
-    // instead of copying it again at once, leaving the cores to streaming.
+    // A still scene was copied, not drawn: wait for input for up to a 60th of a second instead of
+    // copying it again at once, leaving the cores to streaming.
     if (renderer->lastFrame().sceneReused) {
       double spent = std::chrono::duration<double>(Clock::now() - now).count();
       if (spent < render::Renderer::kIdleFrameSeconds)

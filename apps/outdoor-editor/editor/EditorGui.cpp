@@ -173,7 +173,7 @@ void sceneSettings(GuiFrame& f) {
   if (!ImGui::CollapsingHeader("Scene")) return;
   ImGui::BeginDisabled(f.task != nullptr);  // a save may be reading the settings
   float az = f.doc.settings().sunAzimuthDegrees, el = f.doc.settings().sunElevationDegrees;
-  // Clamped also when a value is typed (Ctrl+click): the scene file accepts only these ranges.
+  // Clamped also when a value is typed (Ctrl+click).
   if (ImGui::SliderFloat("Sun azimuth", &az, 0.0f, 360.0f, "%.0f deg", ImGuiSliderFlags_AlwaysClamp))
     f.doc.editSettings().sunAzimuthDegrees = az;
   if (ImGui::SliderFloat("Sun elevation", &el, 2.0f, 90.0f, "%.0f deg", ImGuiSliderFlags_AlwaysClamp))

@@ -454,6 +454,9 @@ void LodTerrain::waitForBackground() {
 LodTerrain::Update LodTerrain::updateInBackground(glm::vec3 camera, const BoxFilter& visible,
                                                   bool outOfView) {
   if (backgroundBusy() && !worker_->finished()) {
+    // A resting job (kRestingJobMs) ends after its batch once the camera moves off: the moving
+    // view's nodes come sooner.
+    if (restAt_ && glm::distance(camera, *restAt_) > kStill) hurry_ = true;
     Update still;  // nothing changes while the batch is made
     return still;
   }

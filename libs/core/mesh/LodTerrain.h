@@ -94,7 +94,7 @@ class LodTerrain {
   static constexpr double kBackgroundJobMs = 50.0;
   // The same while resting: the view stands still, so its frames may wait for the cores a while
   // longer and the refinement comes sooner (all round in 5.0 to 5.6 s against 5.5 to 6.0 s with
-  // 200 ms jobs, alternating runs). A camera that starts to move waits for the job running.
+  // 200 ms jobs, alternating runs). A camera that moves off ends the job after its batch.
   static constexpr double kRestingJobMs = 400.0;
   // How far skirts reach into the solid, in cells of their node's level.
   static constexpr float kSkirtCells = 1.0f;
@@ -187,7 +187,8 @@ class LodTerrain {
   ChunkMap chunks_;
   // The batches being made in the background: their nodes and meshes, while worker_'s job runs.
   std::unique_ptr<Worker> worker_;
-  std::atomic<bool> hurry_{false};  // waitForBackground is waiting: stop after this batch
+  std::atomic<bool> hurry_{
+      false};  // stop after this batch: waitForBackground waits, or the camera left a rest
   std::vector<LodNode> jobNodes_;
   std::vector<Made> jobMade_;
 };

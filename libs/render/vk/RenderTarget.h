@@ -17,8 +17,8 @@ class RenderTarget {
   virtual ~RenderTarget() = default;
   virtual VkExtent2D extent() const = 0;
   virtual VkFormat format() const = 0;
-  // Whether its images can be copied into (transfer destination): the compute rasteriser copies
-  // its frame in, and an unchanged frame is copied from the last one (Renderer::render).
+  // Whether its images can be copied into (transfer destination): an unchanged frame is copied
+  // from the last one (Renderer::render).
   virtual bool acceptsCopies() const { return true; }
   // Gets the image for frame slot `slot` (0 or 1). False when the target is out of date and must
   // be recreated (a resized window); nothing is drawn then.
