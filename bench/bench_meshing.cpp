@@ -36,14 +36,28 @@ oe::World& field() {
   return *world;
 }
 
+// Every chunk's solid counts forgotten, as after loading a world or editing all of it: meshing
+// with ambient occlusion counts them again (generating a chunk counts them with it).
+void forgetSolidCounts(oe::World& w) {
+  for (size_t i = 0; i < w.chunkCount(); ++i) w.chunk(w.chunkAt(i))->dropSolidCounts();
+}
+
+// Args: threads; ambient occlusion (0: none; 1: with it, the solid counts as the generator left
+// them; 2: with it, the solid counts made anew each time).
 void BM_MarchingCubes(benchmark::State& state) {
   tbb::global_control threads(tbb::global_control::max_allowed_parallelism, size_t(state.range(0)));
   oe::World& w = field();
   oe::TerrainMesh mesh(w);
-  oe::MarchingCubes mc;
+  bool occlusion = state.range(1) != 0, recount = state.range(1) == 2;
+  oe::MarchingCubes mc(occlusion);
   w.markAllDirty();
   mesh.update(w, mc);  // warm up: buffers reach their steady size
   for (auto _ : state) {
+    if (recount) {
+      state.PauseTiming();
+      forgetSolidCounts(w);
+      state.ResumeTiming();
+    }
     w.markAllDirty();
     mesh.update(w, mc);
     benchmark::DoNotOptimize(mesh.meshes().data());
@@ -53,7 +67,15 @@ void BM_MarchingCubes(benchmark::State& state) {
       benchmark::Counter(cells * 1e-6, benchmark::Counter::kIsIterationInvariantRate);
   state.counters["triangles"] = double(mesh.triangleCount());
 }
-BENCHMARK(BM_MarchingCubes)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
+BENCHMARK(BM_MarchingCubes)
+    ->Args({1, 0})
+    ->Args({2, 0})
+    ->Args({1, 1})
+    ->Args({2, 1})
+    ->Args({1, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(1.0);
 
 #ifdef OE_HAVE_VTK
 void BM_VtkFlyingEdges3D(benchmark::State& state) {
@@ -83,13 +105,16 @@ BENCHMARK(BM_VtkFlyingEdges3D)
 
 // The ratio again, one thread, measured in rounds that alternate ours and VTK's (each the best of
 // five meshings): the VM's speed changes between runs and within one, and the benchmarks above
-// run one after the other. Prints each round's ratio and their median.
+// run one after the other. Prints each round's ratio and their median. VTK makes the surface
+// alone, so it is compared with ours without ambient occlusion; the occlusion's cost is the
+// ratio of ours with it to ours without, in the same rounds: with the solid counts as the
+// generator left them, and made anew (forgotten before each meshing).
 void alternatingRatio(int rounds) {
   tbb::global_control threads(tbb::global_control::max_allowed_parallelism, 1);
   oe::bench::VtkFlyingEdgesPeer::setThreads(1);
   oe::World& w = field();
   oe::TerrainMesh mesh(w);
-  oe::MarchingCubes mc;
+  oe::MarchingCubes mc(false), withOcclusion;
   std::vector<int8_t> samples(size_t(w.bounds().volume()));
   w.readDensities(w.bounds(), samples.data());
   oe::bench::VtkFlyingEdgesPeer asInt8(samples.data(), kEdge, kEdge, kEdge, 0.5, false);
@@ -108,18 +133,40 @@ void alternatingRatio(int rounds) {
     w.markAllDirty();
     mesh.update(w, mc);
   };
-  ours(), asInt8.run(), asFloat.run();  // warm up
-  std::vector<double> ratios;
+  auto oursOccluded = [&] {
+    w.markAllDirty();
+    mesh.update(w, withOcclusion);
+  };
+  auto oursRecounted = [&] {
+    forgetSolidCounts(w);
+    w.markAllDirty();
+    mesh.update(w, withOcclusion);
+  };
+  ours(), oursRecounted(), asInt8.run(), asFloat.run();  // warm up
+  std::vector<double> ratios, costs, recounts;
   for (int r = 0; r < rounds; ++r) {
-    double o = best(ours), vi = best([&] { asInt8.run(); }), vf = best([&] { asFloat.run(); });
+    double o = best(ours), oo = best(oursOccluded), orc = best(oursRecounted),
+           vi = best([&] { asInt8.run(); }), vf = best([&] { asFloat.run(); });
     ratios.push_back(std::min(vi, vf) / o);
-    std::printf("round %d: ours %.1f ms, vtkFlyingEdges3D int8 %.1f ms, float %.1f ms: %.2fx\n", r + 1, o, vi,
-                vf, ratios.back());
+    costs.push_back(oo / o);
+    recounts.push_back(orc / o);
+    std::printf(
+        "round %d: ours %.1f ms (with ambient occlusion %.1f ms: %.3fx; counting anew %.1f ms: %.3fx), "
+        "vtkFlyingEdges3D int8 %.1f ms, float %.1f ms: %.2fx\n",
+        r + 1, o, oo, costs.back(), orc, recounts.back(), vi, vf, ratios.back());
   }
-  std::sort(ratios.begin(), ratios.end());
-  double median = ratios[ratios.size() / 2];
-  std::printf("ratio 1 thread, alternating, median of %d rounds: %.2fx (bar: >= 3.00x) -> %s\n", rounds,
-              median, median >= 3.0 ? "PASS" : "FAIL");
+  auto median = [](std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+  };
+  double m = median(ratios);
+  std::printf("ratio 1 thread, alternating, median of %d rounds: %.2fx (bar: >= 3.00x) -> %s\n", rounds, m,
+              m >= 3.0 ? "PASS" : "FAIL");
+  std::printf("ambient occlusion, with / without, median of %d rounds: %.3fx (counting anew: %.3fx)\n",
+              rounds, median(costs), median(recounts));
+  forgetSolidCounts(w);  // as the field was before
+  w.markAllDirty();
+  mesh.update(w, withOcclusion);
 }
 #endif
 
@@ -135,7 +182,7 @@ int main(int argc, char** argv) {
   oe::bench::RecordingReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
   for (int t : {1, 2}) {
-    double ours = reporter.find("BM_MarchingCubes/" + std::to_string(t));
+    double ours = reporter.find("BM_MarchingCubes/" + std::to_string(t) + "/0");
     double vtk = reporter.find("BM_VtkFlyingEdges3D/" + std::to_string(t) + "/0");
     double vtkFloat = reporter.find("BM_VtkFlyingEdges3D/" + std::to_string(t) + "/1");
     if (vtkFloat > 0 && vtkFloat < vtk) vtk = vtkFloat;  // compare with VTK's faster input type

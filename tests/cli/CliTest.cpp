@@ -3,11 +3,14 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <set>
 #include <sstream>
 #include <string>
@@ -671,6 +674,27 @@ TEST_F(Cli, GltfExportsPassTheKhronosValidator) {
   EXPECT_TRUE(gltf["materials"][0]["pbrMetallicRoughness"].contains("baseColorTexture"));
   EXPECT_TRUE(gltf["meshes"][0]["primitives"][0]["attributes"].contains("TEXCOORD_0"));
   EXPECT_GE(gltf["images"].size(), 16u);
+  // Its vertex colours carry the ambient occlusion (grey under the textures): open ground 1, the
+  // cave and the gully beneath the cliffs darker.
+  {
+    std::ifstream bin(path("g.bin"), std::ios::binary);
+    std::vector<char> bytes((std::istreambuf_iterator<char>(bin)), std::istreambuf_iterator<char>());
+    float lowest = 1.0f, highest = 0.0f;
+    for (auto& prim : gltf["meshes"][0]["primitives"]) {
+      ASSERT_TRUE(prim["attributes"].contains("COLOR_0"));
+      auto& acc = gltf["accessors"][prim["attributes"]["COLOR_0"].get<size_t>()];
+      auto& view = gltf["bufferViews"][acc["bufferView"].get<size_t>()];
+      size_t offset = view.value("byteOffset", size_t(0)), count = acc["count"];
+      ASSERT_LE(offset + count * 12, bytes.size());
+      for (size_t i = 0; i < count * 3; ++i) {
+        float c;
+        std::memcpy(&c, bytes.data() + offset + i * 4, 4);
+        lowest = std::min(lowest, c), highest = std::max(highest, c);
+      }
+    }
+    EXPECT_EQ(highest, 1.0f);
+    EXPECT_LT(lowest, 0.6f);
+  }
   size_t models = nlohmann::json::parse(run("info --json " + path("g.oescene")).out)["instances"];
   EXPECT_GT(models, 20u);
   Result n = run("export " + path("g.oescene") + " --out " + path("n.gltf") + " --no-instancing");

@@ -103,12 +103,13 @@ TEST_P(McShapes, AreaWithinOnePercentOfAnalytic) {
   double area = 0;
   for (size_t t = 0; t < ix.size(); t += 3)
     area += 0.5 * glm::length(glm::cross(P[ix[t + 1]] - P[ix[t]], P[ix[t + 2]] - P[ix[t]]));
-  EXPECT_NEAR(area / shape_.area, 1.0, 0.01) << shape_.name << " area " << area << " analytic " << shape_.area;
+  EXPECT_NEAR(area / shape_.area, 1.0, 0.01)
+      << shape_.name << " area " << area << " analytic " << shape_.area;
 }
 
 TEST_P(McShapes, BorderVerticesOfNeighbouringChunksAreIdentical) {
-  // For each chunk border plane, the vertices lying on it must be the same (position and normal,
-  // bit for bit) in the two chunks that share it.
+  // For each chunk border plane, the vertices lying on it must be the same (position, normal and
+  // ambient occlusion, bit for bit) in the two chunks that share it.
   World& w = *world_;
   size_t compared = 0;
   for (size_t i = 0; i < w.chunkCount(); ++i) {
@@ -119,10 +120,11 @@ TEST_P(McShapes, BorderVerticesOfNeighbouringChunksAreIdentical) {
       if (!w.containsChunk(n)) continue;
       float plane = float(n.origin()[axis]);
       auto onPlane = [&](const ChunkMesh& m) {
-        std::set<std::array<float, 6>> s;
+        std::set<std::array<float, 7>> s;
         for (const MeshVertex& v : m.vertices)
           if (v.position[axis] == plane)
-            s.insert({v.position.x, v.position.y, v.position.z, v.normal.x, v.normal.y, v.normal.z});
+            s.insert({v.position.x, v.position.y, v.position.z, v.normal.x, v.normal.y, v.normal.z,
+                      float(v.ambient)});
         return s;
       };
       auto a = onPlane(mesh_->mesh(w, c)), b = onPlane(mesh_->mesh(w, n));
@@ -136,17 +138,20 @@ TEST_P(McShapes, BorderVerticesOfNeighbouringChunksAreIdentical) {
 TEST_P(McShapes, OneVertexPerCrossedEdgeWithinAChunk) {
   for (const ChunkMesh& m : mesh_->meshes()) {
     std::set<std::array<float, 3>> seen;
-    for (const MeshVertex& v : m.vertices) EXPECT_TRUE(seen.insert({v.position.x, v.position.y, v.position.z}).second);
+    for (const MeshVertex& v : m.vertices)
+      EXPECT_TRUE(seen.insert({v.position.x, v.position.y, v.position.z}).second);
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Shapes, McShapes, ::testing::Values(0, 1), [](const ::testing::TestParamInfo<int>& p) {
-  return std::string(p.param == 0 ? "Sphere" : "Torus");
-});
+INSTANTIATE_TEST_SUITE_P(Shapes, McShapes, ::testing::Values(0, 1),
+                         [](const ::testing::TestParamInfo<int>& p) {
+                           return std::string(p.param == 0 ? "Sphere" : "Torus");
+                         });
 
 TEST(MarchingCubes, MaterialComesFromTheSolidSide) {
   World w({{0, 0, 0}, {32, 32, 32}});
-  test::fillFromDistance(w, {{1, 1, 1}, {31, 31, 31}}, [](glm::vec3 p) { return 8.0f - glm::length(p - glm::vec3(16)); }, 7);
+  test::fillFromDistance(
+      w, {{1, 1, 1}, {31, 31, 31}}, [](glm::vec3 p) { return 8.0f - glm::length(p - glm::vec3(16)); }, 7);
   ChunkMesh m;
   MarchingCubes().meshChunk(w, {0, 0, 0}, m);
   ASSERT_FALSE(m.empty());
@@ -165,7 +170,8 @@ TEST(MarchingCubes, UniformNeighbourhoodGivesNoTriangles) {
 
 TEST(MarchingCubes, RemeshingAllocatesNothingInSteadyState) {
   World w({{-32, -32, -32}, {32, 32, 32}});
-  test::fillFromDistance(w, {{-31, -31, -31}, {31, 31, 31}}, [](glm::vec3 p) { return 12.0f - glm::length(p); });
+  test::fillFromDistance(w, {{-31, -31, -31}, {31, 31, 31}},
+                         [](glm::vec3 p) { return 12.0f - glm::length(p); });
   ChunkMesh m;
   MarchingCubes mc;
   mc.meshChunk(w, {0, 0, 0}, m);  // warm up: scratch and output buffers reach their size

@@ -59,10 +59,18 @@ TEST(World, WritesDirtyTheChunkAndNeighboursWhoseApronSeesIt) {
   EXPECT_TRUE(std::find(d.begin(), d.end(), ChunkCoord{-1, -1, -1}) != d.end());
   EXPECT_EQ(d.size(), 8u);
   for (ChunkCoord c : d) w.clearDirty(c);
-  w.set({16, 16, 16}, {10, 0});  // the middle of a chunk touches only that chunk
+  w.set({15, 15, 15}, {10, 0});  // the middle of a chunk: those whose mesh reads it (kMeshReach)
   d = w.dirtyChunks();
-  ASSERT_EQ(d.size(), 1u);
-  EXPECT_EQ(d[0], (ChunkCoord{0, 0, 0}));
+  ASSERT_EQ(kMeshReach, 16);
+  EXPECT_EQ(d.size(), 8u);
+  EXPECT_TRUE(std::find(d.begin(), d.end(), ChunkCoord{-1, -1, -1}) != d.end()) << "reaches x = -1";
+  EXPECT_TRUE(std::find(d.begin(), d.end(), ChunkCoord{1, 1, 0}) == d.end()) << "x = 31 is less than 32";
+  for (ChunkCoord c : d) w.clearDirty(c);
+  w.set({16, 16, -16}, {10, 0});  // x and y: [0, 33), z: [-32, 1)
+  d = w.dirtyChunks();
+  EXPECT_EQ(d.size(), 8u);
+  EXPECT_TRUE(std::find(d.begin(), d.end(), ChunkCoord{1, 1, 0}) != d.end());
+  EXPECT_TRUE(std::find(d.begin(), d.end(), ChunkCoord{0, 0, -1}) != d.end());
 }
 
 TEST(World, DirtyChunksKnowWhichVoxelsWereWritten) {
@@ -72,9 +80,12 @@ TEST(World, DirtyChunksKnowWhichVoxelsWereWritten) {
   w.set({16, 16, 16}, {10, 0});
   w.set({20, 17, 16}, {10, 0});
   EXPECT_EQ(w.dirtyBox({0, 0, 0}), (Box{{16, 16, 16}, {21, 18, 17}})) << "the union of the writes";
-  w.set({33, 16, 16}, {10, 0});  // in the next chunk, within this one's apron
+  w.set({33, 16, 16}, {10, 0});  // in the next chunk, within this one's reach
   EXPECT_EQ(w.dirtyBox({0, 0, 0}), (Box{{16, 16, 16}, {34, 18, 17}}));
-  EXPECT_EQ(w.dirtyBox({1, 0, 0}), (Box{{33, 16, 16}, {34, 17, 17}}));
+  EXPECT_EQ(w.dirtyBox({1, 0, 0}), (Box{{16, 16, 16}, {34, 18, 17}})) << "all three within its reach";
+  w.set({50, 16, 16}, {10, 0});  // beyond the first chunk's reach (x < 48)
+  EXPECT_EQ(w.dirtyBox({0, 0, 0}), (Box{{16, 16, 16}, {34, 18, 17}}));
+  EXPECT_EQ(w.dirtyBox({1, 0, 0}), (Box{{16, 16, 16}, {51, 18, 17}}));
   w.clearDirty({0, 0, 0});
   w.set({1, 1, 1}, {10, 0});
   EXPECT_EQ(w.dirtyBox({0, 0, 0}), (Box{{1, 1, 1}, {2, 2, 2}})) << "cleared, only what came after";

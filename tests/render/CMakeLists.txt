@@ -1,6 +1,6 @@
 find_package(GTest REQUIRED)
 add_executable(oe_render_tests RenderTest.cpp ModelRenderTest.cpp ComputeRasterTest.cpp DefaultScene.cpp ImageChecks.cpp
-               RasterPathTest.cpp LodRenderTest.cpp LodFadesTest.cpp DaylightSkyTest.cpp RenderTestMain.cpp)
+               RasterPathTest.cpp LodRenderTest.cpp LodFadesTest.cpp DaylightSkyTest.cpp OcclusionTest.cpp RenderTestMain.cpp)
 target_link_libraries(oe_render_tests PRIVATE oe_render oe_core oe_warnings GTest::gtest)
 target_compile_definitions(oe_render_tests PRIVATE OE_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
 include(GoogleTest)

@@ -71,8 +71,12 @@ Status exportGltf(const std::string& path, const World& world, const TerrainMesh
     for (const MeshVertex& v : m.vertices) {
       positions.push_back(v.position);
       normals.push_back(v.normal);
-      colours.push_back(v.material < opt.materialColours.size() ? opt.materialColours[v.material]
-                                                                : glm::vec3(0.5f));
+      // glTF has no per-vertex occlusion: the vertex colour carries it (darkening direct light too).
+      float ambient = float(v.ambient) / 255.0f;
+      glm::vec3 albedo = textured                                  ? glm::vec3(1.0f)
+                         : v.material < opt.materialColours.size() ? opt.materialColours[v.material]
+                                                                   : glm::vec3(0.5f);
+      colours.push_back(albedo * ambient);
       if (textured) {
         // The projection the renderer's dominant-axis sampling uses, in texture repeats.
         glm::vec3 a = glm::abs(v.normal);
@@ -111,6 +115,8 @@ Status exportGltf(const std::string& path, const World& world, const TerrainMesh
     }
     size_t uv = addView(uvs.data(), n * 8, kArrayBuffer);
     accessors.push_back({{"bufferView", uv}, {"componentType", kFloat}, {"count", n}, {"type", "VEC2"}});
+    size_t cv = addView(colours.data(), n * 12, kArrayBuffer);
+    accessors.push_back({{"bufferView", cv}, {"componentType", kFloat}, {"count", n}, {"type", "VEC3"}});
     // One primitive per terrain material: each triangle goes to its first vertex's material.
     for (auto& list : byMaterial) list.clear();
     for (size_t t = 0; t + 2 < m.indices.size(); t += 3) {
@@ -125,10 +131,11 @@ Status exportGltf(const std::string& path, const World& world, const TerrainMesh
                            {"componentType", kUnsignedInt},
                            {"count", byMaterial[mat].size()},
                            {"type", "SCALAR"}});
-      primitives.push_back({{"attributes", {{"POSITION", a}, {"NORMAL", a + 1}, {"TEXCOORD_0", a + 2}}},
-                            {"indices", accessors.size() - 1},
-                            {"material", mat},
-                            {"mode", 4}});
+      primitives.push_back(
+          {{"attributes", {{"POSITION", a}, {"NORMAL", a + 1}, {"TEXCOORD_0", a + 2}, {"COLOR_0", a + 3}}},
+           {"indices", accessors.size() - 1},
+           {"material", mat},
+           {"mode", 4}});
     }
     (void)world;
   }

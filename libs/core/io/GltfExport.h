@@ -1,6 +1,7 @@
 #pragma once
 // glTF 2.0 export of the terrain: one mesh with a primitive per chunk (positions, unit normals,
-// vertex colours from each material's mean albedo), one rough, non-metallic material; and of the
+// vertex colours from each material's mean albedo times the vertex's ambient occlusion), one
+// rough, non-metallic material; and of the
 // placed models: a mesh per model type (a primitive per part, its texture embedded as PNG, leaf
 // cards alphaMode MASK and double-sided), instanced with EXT_mesh_gpu_instancing or as one plain
 // node per instance. Written as a single .glb, or as .gltf with a .bin beside it.
@@ -21,7 +22,8 @@ struct GltfOptions {
   std::vector<glm::vec3> materialColours;
   // Optional: each terrain material's texture (RGBA) and metres per repeat. When given, the
   // terrain has one glTF material per terrain material with its texture, and texture coordinates
-  // projected along each vertex's dominant normal axis (instead of vertex colours).
+  // projected along each vertex's dominant normal axis; the vertex colours are then grey, the
+  // ambient occlusion alone (glTF multiplies the base colour texture by them).
   std::vector<Image8> materialTextures;
   std::vector<float> materialTiling;
   // Models: set both to export the instances (types whose model fails to load are skipped and

@@ -10,9 +10,13 @@
 namespace oe {
 
 struct MeshVertex {
-  glm::vec3 position;  // world space, voxels
-  glm::vec3 normal;    // unit, pointing out of the solid
-  uint32_t material;   // material id of the solid side of the crossed edge
+  glm::vec3 position;   // world space, voxels
+  glm::vec3 normal;     // unit, pointing out of the solid
+  MaterialId material;  // material id of the solid side of the crossed edge
+  // Share of the ambient light that reaches the vertex, 0..255 (AmbientOcclusion). With material,
+  // the low 16 bits of one 32-bit word that the shaders read.
+  uint8_t ambient = 255;
+  uint16_t unused = 0;
 };
 static_assert(sizeof(MeshVertex) == 28);
 

@@ -560,11 +560,11 @@ void LodTerrain::invalidate(const Box& voxelBox) {
     if (!Box{lo, lo + IVec3(span)}.intersect(edited).empty())
       source_.refreshEdits(key.level, key.c, edited, chunk);
   }
-  // A node's mesh reads its column's samples and a few beyond: Marching Cubes' apron, at its
-  // level's spacing (the coarser level's samples its sides take lie within its column). Samples
-  // are points of the world's voxels, so only those in the box changed.
+  // A node's mesh reads its column's samples and some beyond: Marching Cubes' apron and the ambient
+  // occlusion's reach, at its level's spacing (the coarser level's samples its sides take lie
+  // within its column). Samples are points of the world's voxels, so only those in the box changed.
   auto reads = [&](const LodNode& n) {
-    int reach = (kMaxMeshPadding + 1) << n.level;
+    int reach = (kMeshReach + 1) << n.level;
     Box b{{n.minX() - reach, source_.bounds().min.y - reach, n.minZ() - reach},
           {n.minX() + n.width() + reach, source_.bounds().max.y + reach, n.minZ() + n.width() + reach}};
     return !b.intersect(grown).empty();
@@ -572,7 +572,7 @@ void LodTerrain::invalidate(const Box& voxelBox) {
   for (const auto& [n, mesh] : meshes_) {
     if (!reads(n)) continue;
     // The chunk rows whose cells read the changed samples (a row's cells read a few beyond it).
-    int span = kChunkEdge << n.level, reach = (kMaxMeshPadding + 1) << n.level;
+    int span = kChunkEdge << n.level, reach = (kMeshReach + 1) << n.level;
     int rowCount = source_.levelChunkBox(n.level).size().y;
     int base = source_.levelChunkBox(n.level).min.y * span;
     Rows r{std::max(0, floorDiv(grown.min.y - reach - base, span)),

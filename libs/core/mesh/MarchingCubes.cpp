@@ -4,7 +4,9 @@
 #include <cmath>
 #include <cstring>
 #include <memory>
+#include <optional>
 
+#include "core/mesh/AmbientOcclusion.h"
 #include "core/mesh/MarchingCubesTables.h"
 
 #if defined(__SSE2__)
@@ -111,6 +113,9 @@ void gatherDensities(const Neighbourhood& nb, int8_t* out) {
   }
 }
 
+// kOcclusion: whether vertices get their ambient occlusion (a parameter of the type, so that
+// meshing without it pays nothing).
+template <bool kOcclusion>
 class ChunkMesherRun {
  public:
   // origin: the sample coordinates of local (0, 0, 0); scale: world voxels per sample.
@@ -215,7 +220,12 @@ class ChunkMesherRun {
     MaterialId m = (solidEnd.x | solidEnd.y | solidEnd.z) < kChunkEdge && ownMaterials_
                        ? ownMaterials_[localIndex(solidEnd.x, solidEnd.y, solidEnd.z)]
                        : nb_.material(solidEnd.x, solidEnd.y, solidEnd.z);
-    out_.vertices.push_back({p, n, m});
+    uint8_t ambient = 255;
+    if constexpr (kOcclusion) {
+      if (!ao_) ao_.emplace(nb_.at);  // on the first vertex: a chunk without any needs none
+      ambient = ao_->ambientOnEdge(x, y, z, axis, t);
+    }
+    out_.vertices.push_back({p, n, m, ambient});
     return int32_t(out_.vertices.size() - 1);
   }
 
@@ -223,9 +233,18 @@ class ChunkMesherRun {
   const Neighbourhood& nb_;
   IVec3 origin_;
   float scale_;
+  std::optional<AmbientOcclusion> ao_;
   ChunkMesh& out_;
   const MaterialId* ownMaterials_;  // the chunk's own, unless it is uniform
 };
+
+void meshNeighbourhood(Scratch& s, const Neighbourhood& nb, IVec3 origin, float scale, bool occlusion,
+                       ChunkMesh& out) {
+  if (occlusion)
+    ChunkMesherRun<true>(s, nb, origin, scale, out).run();
+  else
+    ChunkMesherRun<false>(s, nb, origin, scale, out).run();
+}
 
 // True when the chunk and every neighbour its apron reads are uniform on the same side of the surface.
 bool provablyEmpty(const Neighbourhood& nb) {
@@ -250,16 +269,17 @@ void MarchingCubes::meshChunk(const World& world, ChunkCoord c, ChunkMesh& out) 
   if (provablyEmpty(nb)) return;
   Scratch& s = threadScratch();
   gatherDensities(nb, s.density);
-  ChunkMesherRun(s, nb, c.origin(), 1.0f, out).run();
+  meshNeighbourhood(s, nb, c.origin(), 1.0f, ambientOcclusion_, out);
 }
 
-void MarchingCubes::meshLevelChunk(const Block& block, ChunkCoord c, int level, ChunkMesh& out) {
+void MarchingCubes::meshLevelChunk(const Block& block, ChunkCoord c, int level, ChunkMesh& out,
+                                   bool ambientOcclusion) {
   out.clear();
   Neighbourhood nb(block);
   if (provablyEmpty(nb)) return;
   Scratch& s = threadScratch();
   gatherDensities(nb, s.density);
-  ChunkMesherRun(s, nb, c.origin(), float(1 << level), out).run();
+  meshNeighbourhood(s, nb, c.origin(), float(1 << level), ambientOcclusion, out);
 }
 
 }  // namespace oe

@@ -2,7 +2,8 @@
 // Marching Cubes over one chunk: one vertex per crossed edge shared by the chunk's triangles,
 // positions interpolated on the iso value, normals from the density gradient (central differences)
 // and the material of the edge's solid end. Chunks read an apron from their neighbours, so the
-// vertices and normals on a shared border are bit-identical in both chunks.
+// vertices and normals on a shared border are bit-identical in both chunks. Each vertex gets its
+// ambient occlusion from the 26 neighbours (AmbientOcclusion), unless turned off.
 #include "core/mesh/Mesher.h"
 
 namespace oe {
@@ -15,6 +16,8 @@ class MarchingCubes final : public Mesher {
   static constexpr int kPadHigh = 2;
   static_assert(kPadLow <= kMaxMeshPadding && kPadHigh <= kMaxMeshPadding);
 
+  // ambientOcclusion off: every vertex reads fully open (the surface alone, as other meshers make it).
+  explicit MarchingCubes(bool ambientOcclusion = true) : ambientOcclusion_(ambientOcclusion) {}
   const char* name() const override { return "marching-cubes"; }
   void meshChunk(const World& world, ChunkCoord c, ChunkMesh& out) const override;
 
@@ -23,7 +26,11 @@ class MarchingCubes final : public Mesher {
   // Meshes the middle chunk of a block of level chunks (Generator::generateLevelChunk): chunk c of
   // the field sampled every 2^level voxels. Vertices are in world voxels. Level 0 with a world's
   // chunks gives exactly meshChunk's mesh.
-  static void meshLevelChunk(const Block& block, ChunkCoord c, int level, ChunkMesh& out);
+  static void meshLevelChunk(const Block& block, ChunkCoord c, int level, ChunkMesh& out,
+                             bool ambientOcclusion = true);
+
+ private:
+  bool ambientOcclusion_;
 };
 
 }  // namespace oe

@@ -2,6 +2,10 @@
 
 #include <cstring>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace oe {
 
 Chunk::Chunk(const Chunk& o) : uniform_(o.uniform_) {
@@ -16,6 +20,74 @@ Chunk& Chunk::operator=(const Chunk& o) {
   return *this;
 }
 
+Chunk::Chunk(Chunk&& o) noexcept
+    : data_(std::move(o.data_)), counts_(o.counts_.exchange(nullptr)), uniform_(o.uniform_) {}
+
+Chunk& Chunk::operator=(Chunk&& o) noexcept {
+  if (this != &o) {
+    dropSolidCounts();
+    data_ = std::move(o.data_);
+    counts_.store(o.counts_.exchange(nullptr));
+    uniform_ = o.uniform_;
+  }
+  return *this;
+}
+
+namespace {
+
+// Solid voxels per 8^3 block of a dense chunk's densities.
+void countSolid(const int8_t* d, SolidCounts& out) {
+#if defined(__SSE2__)
+  static_assert(kSolidBlocks == 4 && kChunkEdge == 32);
+  // In memory order (the prefetcher follows it): per slab of 8 planes, each row's solid voxels
+  // counted per x in byte lanes (at most 64 a block), one pair of registers per block row; then
+  // each 8 lanes summed (psadbw) is one block's count.
+  const __m128i zero = _mm_setzero_si128(), iso = _mm_set1_epi8(int8_t(kIsoValue));
+  for (int bz = 0; bz < kSolidBlocks; ++bz) {
+    __m128i lo[kSolidBlocks], hi[kSolidBlocks];
+    for (int by = 0; by < kSolidBlocks; ++by) lo[by] = hi[by] = zero;
+    for (int z = bz * kSolidBlockEdge; z < (bz + 1) * kSolidBlockEdge; ++z)
+      for (int y = 0; y < kChunkEdge; ++y) {
+        const auto* row = reinterpret_cast<const __m128i*>(d + localIndex(0, y, z));
+        int by = y / kSolidBlockEdge;
+        // A solid voxel compares as -1: subtracting it counts one.
+        lo[by] = _mm_sub_epi8(lo[by], _mm_cmpgt_epi8(_mm_loadu_si128(row), iso));
+        hi[by] = _mm_sub_epi8(hi[by], _mm_cmpgt_epi8(_mm_loadu_si128(row + 1), iso));
+      }
+    for (int by = 0; by < kSolidBlocks; ++by) {
+      uint16_t* block = out.block + kSolidBlocks * (by + kSolidBlocks * bz);
+      __m128i sl = _mm_sad_epu8(lo[by], zero), sh = _mm_sad_epu8(hi[by], zero);
+      block[0] = uint16_t(_mm_cvtsi128_si32(sl));
+      block[1] = uint16_t(_mm_cvtsi128_si32(_mm_srli_si128(sl, 8)));
+      block[2] = uint16_t(_mm_cvtsi128_si32(sh));
+      block[3] = uint16_t(_mm_cvtsi128_si32(_mm_srli_si128(sh, 8)));
+    }
+  }
+#else
+  for (uint16_t& b : out.block) b = 0;
+  for (int z = 0; z < kChunkEdge; ++z)
+    for (int y = 0; y < kChunkEdge; ++y)
+      for (int x = 0; x < kChunkEdge; ++x) {
+        uint16_t& b = out.block[x / kSolidBlockEdge +
+                                kSolidBlocks * (y / kSolidBlockEdge + kSolidBlocks * (z / kSolidBlockEdge))];
+        b = uint16_t(b + (d[localIndex(x, y, z)] > kIsoValue));
+      }
+#endif
+}
+
+}  // namespace
+
+const SolidCounts* Chunk::solidCounts() const {
+  if (!data_) return nullptr;
+  if (const SolidCounts* c = counts_.load(std::memory_order_acquire)) return c;
+  auto made = std::make_unique<SolidCounts>();
+  countSolid(densities(), *made);
+  // Another reader may have counted at the same time: the first one's counts are kept.
+  SolidCounts* expected = nullptr;
+  if (counts_.compare_exchange_strong(expected, made.get(), std::memory_order_acq_rel)) return made.release();
+  return expected;
+}
+
 void Chunk::densify() {
   if (data_) return;
   data_ = std::make_unique_for_overwrite<uint8_t[]>(2 * kChunkVoxels);
@@ -28,6 +100,7 @@ void Chunk::set(int lx, int ly, int lz, Voxel v) {
     if (v == uniform_) return;
     densify();
   }
+  dropSolidCounts();
   int i = localIndex(lx, ly, lz);
   data_[i] = uint8_t(v.density);
   data_[kChunkVoxels + i] = v.material;
@@ -35,6 +108,7 @@ void Chunk::set(int lx, int ly, int lz, Voxel v) {
 
 int8_t* Chunk::mutableDensities() {
   densify();
+  dropSolidCounts();
   return reinterpret_cast<int8_t*>(data_.get());
 }
 
@@ -44,6 +118,7 @@ MaterialId* Chunk::mutableMaterials() {
 }
 
 void Chunk::fill(Voxel v) {
+  dropSolidCounts();
   data_.reset();
   uniform_ = v;
 }

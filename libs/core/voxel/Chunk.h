@@ -1,8 +1,11 @@
 #pragma once
 // A cube of kChunkEdge^3 voxels. Either uniform (one voxel value, a few bytes) or dense
 // (densities then materials, 2 bytes per voxel). Dense chunks that become uniform are compacted
-// by compact().
+// by compact(). A dense chunk also keeps, once asked, how many of its voxels are solid in each
+// 8^3 block (for ambient occlusion), dropped whenever its densities may change.
+#include <atomic>
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 
 #include "core/voxel/Coords.h"
@@ -10,13 +13,22 @@
 
 namespace oe {
 
+// Solid voxels per block of kSolidBlockEdge^3, kSolidBlocks^3 blocks a chunk (x fastest).
+inline constexpr int kSolidBlockEdge = 8;
+inline constexpr int kSolidBlocks = kChunkEdge / kSolidBlockEdge;
+inline constexpr int kSolidBlockVoxels = kSolidBlockEdge * kSolidBlockEdge * kSolidBlockEdge;
+struct SolidCounts {
+  uint16_t block[kSolidBlocks * kSolidBlocks * kSolidBlocks];
+};
+
 class Chunk {
  public:
   explicit Chunk(Voxel fill = kAirVoxel) : uniform_(fill) {}
   Chunk(const Chunk& o);
   Chunk& operator=(const Chunk& o);
-  Chunk(Chunk&&) noexcept = default;
-  Chunk& operator=(Chunk&&) noexcept = default;
+  Chunk(Chunk&& o) noexcept;
+  Chunk& operator=(Chunk&& o) noexcept;
+  ~Chunk() { dropSolidCounts(); }
 
   bool isUniform() const { return !data_; }
   // The single value of a uniform chunk (meaningless for a dense one).
@@ -29,6 +41,15 @@ class Chunk {
   }
   void set(int lx, int ly, int lz, Voxel v);
 
+  // A dense chunk's solid voxels per 8^3 block, counted on first use and kept until its densities
+  // may change (set, fill, the mutable arrays). Safe to call from several threads at once, not
+  // while the chunk is written. A uniform chunk has none: each block counts 0 or 512.
+  const SolidCounts* solidCounts() const;
+  // Frees the counts (the next solidCounts() counts again).
+  void dropSolidCounts() {
+    if (counts_.load(std::memory_order_relaxed)) delete counts_.exchange(nullptr);
+  }
+
   // Dense arrays in x-fastest order; nullptr while uniform.
   const int8_t* densities() const { return reinterpret_cast<const int8_t*>(data_.get()); }
   const MaterialId* materials() const { return data_ ? data_.get() + kChunkVoxels : nullptr; }
@@ -36,6 +57,7 @@ class Chunk {
   const uint8_t* rawBytes() const { return data_.get(); }
   uint8_t* mutableRawBytes() {
     densify();
+    dropSolidCounts();
     return data_.get();
   }
   // Makes the chunk dense (expanding a uniform value) and returns writable arrays.
@@ -49,11 +71,15 @@ class Chunk {
   bool allEqual(Voxel* value = nullptr) const;
 
   // Heap and object bytes this chunk holds.
-  size_t memoryBytes() const { return sizeof(Chunk) + (data_ ? 2 * size_t(kChunkVoxels) : 0); }
+  size_t memoryBytes() const {
+    return sizeof(Chunk) + (data_ ? 2 * size_t(kChunkVoxels) : 0) +
+           (counts_.load(std::memory_order_relaxed) ? sizeof(SolidCounts) : 0);
+  }
 
  private:
   void densify();
   std::unique_ptr<uint8_t[]> data_;
+  mutable std::atomic<SolidCounts*> counts_{nullptr};  // owned; made by the first reader
   Voxel uniform_;
 };
 

@@ -150,7 +150,7 @@ void World::writeVoxels(const Box& box, const Voxel* in) {
 }
 
 void World::markDirty(const Box& voxelBox) {
-  Box grown{voxelBox.min - IVec3(kMaxMeshPadding), voxelBox.max + IVec3(kMaxMeshPadding)};
+  Box grown{voxelBox.min - IVec3(kMeshReach), voxelBox.max + IVec3(kMeshReach)};
   Box clip = grown.intersect(bounds_);
   if (clip.empty()) return;
   ChunkCoord c0 = chunkOf(clip.min), c1 = chunkOf(clip.max - IVec3(1));

@@ -15,6 +15,11 @@ namespace oe {
 // Meshers may read at most this many voxels beyond a chunk on each side; writes mark the chunks
 // within this distance dirty so that their aprons are re-read.
 inline constexpr int kMaxMeshPadding = 2;
+// A mesh's ambient occlusion reads the solid share of the voxels up to this far beyond its chunk
+// (AmbientOcclusion): writes mark the chunks within this distance dirty too.
+inline constexpr int kOcclusionReach = 16;
+// How far beyond its chunk a chunk's mesh depends on the voxels.
+inline constexpr int kMeshReach = kOcclusionReach > kMaxMeshPadding ? kOcclusionReach : kMaxMeshPadding;
 
 // Largest world box accepted: x and z at most 16384 voxels, y at most 4096, and at most 2^38
 // voxels in all (16384 x 1024 x 16384). A World of it holds one small slot per chunk (about
@@ -56,7 +61,8 @@ class World {
   void readVoxels(const Box& box, Voxel* out) const;
   void writeVoxels(const Box& box, const Voxel* in);
 
-  // Dirty chunks need remeshing. markDirty marks every chunk whose voxels, or mesh apron, meet box.
+  // Dirty chunks need remeshing. markDirty marks every chunk whose mesh reads voxels of box (its
+  // own, its apron's, its occlusion's: kMeshReach).
   void markDirty(const Box& voxelBox);
   void markAllDirty();
   void clearAllDirty() {

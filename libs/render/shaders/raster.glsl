@@ -163,8 +163,11 @@ Tri setupTriangle(uint b, uint local) {
       uint i = ix.v[3u * tri + uint(k)] * 7u;
       t.world[k] = vec3(v.v[i], v.v[i + 1u], v.v[i + 2u]);
       t.normal[k] = vec3(v.v[i + 3u], v.v[i + 4u], v.v[i + 5u]);
-      t.material[k] = min(floatBitsToUint(v.v[i + 6u]), 15u);
-      t.uv[k] = vec2(0.0);
+      // The low byte is the material, the next its ambient occlusion (MeshVertex); the terrain has
+      // no texture coordinates, so uv.x carries the occlusion.
+      uint word = floatBitsToUint(v.v[i + 6u]);
+      t.material[k] = min(word & 0xFFu, 15u);
+      t.uv[k] = vec2(float((word >> 8u) & 0xFFu) / 255.0, 0.0);
     }
     t.fadeOut = d.draw.x, t.fadeIn = d.draw.y;  // the window of thresholds drawn
   } else if (t.kind == kMesh) {
@@ -431,7 +434,8 @@ vec3 shadePixel(Tri t, Edges e, ivec2 p) {
     float dist = length(toEye);
     float facing = max(abs(dot(n, toEye / max(dist, 1e-4))), 0.25);
     gMaterialLod = log2(max(dist * rp.params.x * float(textureSize(materials, 0).x) / facing, 1e-6));
-    return terrainColor(world, n, t.material[i1], wm[i1], t.material[i2], wm[i2]);
+    float ambient = dot(w, vec3(t.uv[0].x, t.uv[1].x, t.uv[2].x));
+    return terrainColor(world, n, t.material[i1], wm[i1], t.material[i2], wm[i2], ambient);
   }
   vec2 uv = w.x * t.uv[0] + w.y * t.uv[1] + w.z * t.uv[2];
   bool impostor = (t.flags & kImpostor) != 0u;

@@ -22,6 +22,7 @@ layout(location = 2) in vec4 inW0;
 layout(location = 3) in vec4 inW1;
 layout(location = 4) in vec4 inW2;
 layout(location = 5) in vec4 inW3;
+layout(location = 6) in float inAmbient;
 
 layout(location = 0) out vec4 outColor;
 
@@ -44,5 +45,5 @@ void main() {
         w2 = wi, m2 = idx;
       }
     }
-  outColor = vec4(terrainColor(inWorld, normalize(inNormal), m1, w1, m2, w2), 1.0);
+  outColor = vec4(terrainColor(inWorld, normalize(inNormal), m1, w1, m2, w2, inAmbient), 1.0);
 }

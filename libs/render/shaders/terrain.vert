@@ -13,12 +13,15 @@ layout(location = 2) out vec4 outW0;
 layout(location = 3) out vec4 outW1;
 layout(location = 4) out vec4 outW2;
 layout(location = 5) out vec4 outW3;
+layout(location = 6) out float outAmbient;  // MeshVertex::ambient, 0..1
 
 void main() {
   outWorld = inPosition;
   outNormal = inNormal;
   vec4 w[4] = vec4[4](vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0));
-  uint m = min(inMaterial, 15u);
+  // The low byte is the material, the next its ambient occlusion (MeshVertex).
+  uint m = min(inMaterial & 0xFFu, 15u);
+  outAmbient = float((inMaterial >> 8u) & 0xFFu) / 255.0;
   w[m >> 2u][m & 3u] = 1.0;
   outW0 = w[0];
   outW1 = w[1];

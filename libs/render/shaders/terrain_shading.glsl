@@ -23,8 +23,9 @@ vec4 triplanar(uint layer, vec3 p, vec3 blend) {
 }
 
 // The display colour (tone mapped, with the brush ring) of the terrain at `world` with unit normal
-// n, given its two strongest materials m1 and m2 and their weights.
-vec3 terrainColor(vec3 world, vec3 n, uint m1, float w1, uint m2, float w2) {
+// n, given its two strongest materials m1 and m2 and their weights, and the share of the ambient
+// light that reaches it (the mesh's ambient occlusion, 0..1).
+vec3 terrainColor(vec3 world, vec3 n, uint m1, float w1, uint m2, float w2, float occlusion) {
   vec3 blend = n * n;
   blend *= blend;  // |n|^4
   blend /= blend.x + blend.y + blend.z;
@@ -48,7 +49,7 @@ vec3 terrainColor(vec3 world, vec3 n, uint m1, float w1, uint m2, float w2) {
   float ndl = max(dot(n, l), 0.0);
   float shadow = ndl > 0.0 ? shadowFactor(world, n) : 0.0;
   vec3 ambient = mix(frame.groundColor.rgb, frame.skyZenith.rgb, n.y * 0.5 + 0.5) * 0.55;
-  ambient *= mix(0.3, 1.0, skyOpenness(world, n));
+  ambient *= mix(0.3, 1.0, skyOpenness(world, n)) * occlusion;
   vec3 color = fogAndTonemap(albedo * (frame.sunColor.rgb * ndl * shadow + ambient), world);
 
   // Brush footprint: a ring where the brush sphere meets the surface, in a fixed display colour.

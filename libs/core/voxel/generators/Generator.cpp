@@ -44,10 +44,11 @@ std::unique_ptr<Generator> makeGenerator(std::string_view preset, uint32_t seed,
   return g;
 }
 
-void generateWorldChunk(const Box& b, const Generator& generator, ChunkCoord c, Chunk& ch) {
-  generator.generateChunk(c, ch);
-  // The outermost voxel layer on the minimum side of each axis stays air, so the surface closes
-  // there as it does beyond the maximum side.
+namespace {
+
+// The outermost voxel layer on the minimum side of each axis stays air, so the surface closes
+// there as it does beyond the maximum side.
+void clearMinimumFaces(const Box& b, ChunkCoord c, Chunk& ch) {
   IVec3 o = c.origin();
   if (o.x != b.min.x && o.y != b.min.y && o.z != b.min.z) return;
   bool touched = false;
@@ -62,6 +63,14 @@ void generateWorldChunk(const Box& b, const Generator& generator, ChunkCoord c, 
         }
       }
   if (touched) ch.compact();
+}
+
+}  // namespace
+
+void generateWorldChunk(const Box& b, const Generator& generator, ChunkCoord c, Chunk& ch) {
+  generator.generateChunk(c, ch);
+  clearMinimumFaces(b, c, ch);
+  ch.solidCounts();  // while its voxels are in the cache: its and its neighbours' meshes read them
 }
 
 void generateWorld(World& world, const Generator& generator, Progress* progress,

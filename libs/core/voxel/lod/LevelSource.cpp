@@ -40,6 +40,7 @@ void LevelSource::levelChunk(int level, ChunkCoord c, Chunk& out) const {
     out.fill(kAirVoxel);
   clipToBounds(level, c, out);
   overlayEdits(level, c, out);  // after the clip: an edit may fill the minimum faces
+  out.solidCounts();            // while its samples are in the cache (the meshes' occlusion)
 }
 
 void LevelSource::refreshEdits(int level, ChunkCoord c, const Box& voxelBox, Chunk& chunk) const {
