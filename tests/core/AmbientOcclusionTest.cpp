@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <thread>
+#include <vector>
 
 #include <glm/geometric.hpp>
 
@@ -122,6 +124,46 @@ TEST(AmbientOcclusion, MeshingWithoutItLeavesEveryVertexOpen) {
   for (const MeshVertex& v : without.vertices) EXPECT_EQ(v.ambient, 255);
   for (size_t i = 0; i < with.vertices.size(); ++i)
     EXPECT_EQ(with.vertices[i].position, without.vertices[i].position) << "the surface is the same";
+}
+
+TEST(ChunkSolidCounts, MatchACountOfEveryVoxel) {
+  Chunk ch;
+  uint32_t r = 12345;
+  for (int z = 0; z < kChunkEdge; ++z)
+    for (int y = 0; y < kChunkEdge; ++y)
+      for (int x = 0; x < kChunkEdge; ++x) {
+        r = r * 1664525u + 1013904223u;
+        // Solid more often low in the chunk, and the iso value itself (air) now and then.
+        int d = int(r >> 24) - 128 + 4 * (16 - y);
+        ch.set(x, y, z, {int8_t(std::clamp(d, -127, 127)), 0});
+      }
+  const SolidCounts* c = ch.solidCounts();
+  ASSERT_NE(c, nullptr);
+  for (int bz = 0; bz < kSolidBlocks; ++bz)
+    for (int by = 0; by < kSolidBlocks; ++by)
+      for (int bx = 0; bx < kSolidBlocks; ++bx) {
+        int n = 0;
+        for (int z = 0; z < kSolidBlockEdge; ++z)
+          for (int y = 0; y < kSolidBlockEdge; ++y)
+            for (int x = 0; x < kSolidBlockEdge; ++x)
+              n += ch.get(bx * kSolidBlockEdge + x, by * kSolidBlockEdge + y, bz * kSolidBlockEdge + z)
+                       .solid();
+        EXPECT_EQ(c->block[bx + kSolidBlocks * (by + kSolidBlocks * bz)], n)
+            << bx << ", " << by << ", " << bz;
+      }
+}
+
+TEST(ChunkSolidCounts, ReadersAtOnceGetTheSameCounts) {
+  Chunk ch;
+  for (int i = 0; i < kChunkEdge; ++i) ch.set(i, i, i, {kDensitySolid, 0});
+  std::vector<const SolidCounts*> seen(4);
+  std::vector<std::thread> readers;
+  for (size_t t = 0; t < seen.size(); ++t) readers.emplace_back([&, t] { seen[t] = ch.solidCounts(); });
+  for (std::thread& t : readers) t.join();
+  for (const SolidCounts* s : seen) {
+    ASSERT_EQ(s, seen[0]);
+    EXPECT_EQ(s->block[0], kSolidBlockEdge) << "the diagonal's first 8 voxels";
+  }
 }
 
 TEST(ChunkSolidCounts, CountEachBlockAndFollowWrites) {

@@ -300,8 +300,10 @@ TEST(LodTerrain, MovingTheCameraRemakesOnlyTheNodesThatChange) {
     const ChunkMesh& want = all.meshes().at(n);
     ASSERT_EQ(m.indices, want.indices) << "node " << n.level << ":" << n.x << "," << n.z;
     ASSERT_EQ(m.vertices.size(), want.vertices.size());
-    for (size_t i = 0; i < m.vertices.size(); ++i)
+    for (size_t i = 0; i < m.vertices.size(); ++i) {
       ASSERT_EQ(m.vertices[i].position, want.vertices[i].position);
+      ASSERT_EQ(m.vertices[i].ambient, want.vertices[i].ambient);
+    }
   }
   auto rest = half.update({0, 80, 0});
   EXPECT_TRUE(rest.removed.empty());
@@ -396,7 +398,10 @@ void expectSameMeshes(const LodTerrain& got, const LodTerrain& want) {
     const ChunkMesh& g = got.meshes().at(n);
     EXPECT_EQ(g.indices, m.indices);
     ASSERT_EQ(g.vertices.size(), m.vertices.size());
-    for (size_t i = 0; i < g.vertices.size(); ++i) ASSERT_EQ(g.vertices[i].position, m.vertices[i].position);
+    for (size_t i = 0; i < g.vertices.size(); ++i) {
+      ASSERT_EQ(g.vertices[i].position, m.vertices[i].position);
+      ASSERT_EQ(g.vertices[i].ambient, m.vertices[i].ambient) << "the occlusion follows the edits too";
+    }
   }
 }
 

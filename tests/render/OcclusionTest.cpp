@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <iterator>
 
 #include <glm/geometric.hpp>
 
@@ -83,42 +84,50 @@ class TunnelOcclusion : public ::testing::TestWithParam<bool> {
 
 TEST_P(TunnelOcclusion, DeepInsideIsFarDarkerThanTheSunlitGround) {
   auto world = tunnelWorld();
-  TerrainMesh mesh(*world);
-  std::vector<ChunkCoord> changed = mesh.update(*world, MarchingCubes());
   render::RendererOptions o = render::RendererOptions::forDevice(*ctx_);
   o.raster = GetParam() ? render::RasterPath::Compute : render::RasterPath::Pipeline;
   if (GetParam()) o.msaa = VK_SAMPLE_COUNT_1_BIT;
-  Image8 im;
   render::FrameParams p;
   p.camera = Camera::lookAt({-62.0f, kGround + 7.0f, 0.0f}, {0.0f, kGround + 4.0f, 0.0f}, 50.0f,
                             float(kSize.width) / float(kSize.height));
   p.sunAzimuthDegrees = 270.0f;  // from the west: behind the camera, into the tunnel's mouth
   p.sunElevationDegrees = 35.0f;
-  {
+  // The terrain meshed with its occlusion, and without (every vertex open) for comparison.
+  auto draw = [&](bool occlusion) {
+    world->markAllDirty();
+    TerrainMesh mesh(*world);
+    std::vector<ChunkCoord> changed = mesh.update(*world, MarchingCubes(occlusion));
     render::Renderer r(*ctx_, o);
     r.updateChunks(*world, mesh, changed);
     render::OffscreenTarget target(*ctx_, kSize);
-    ASSERT_TRUE(r.render(p, target));
-    im = target.readPixels();
+    EXPECT_TRUE(r.render(p, target));
+    Image8 im = target.readPixels();
     r.waitIdle();
-  }
+    return im;
+  };
+  Image8 im = draw(true), open = draw(false);
   // Deep inside: the tunnel's end wall and its floor and walls over the last 10 m.
-  double deep = 0, sunlit = 0;
   const glm::vec3 deepPoints[] = {{4.5f, kGround + 4.5f, 0.0f},
                                   {-4.0f, kGround + 0.6f, 0.0f},
                                   {-6.0f, kGround + 4.5f, 4.2f},
                                   {-6.0f, kGround + 4.5f, -4.2f}};
-  for (glm::vec3 q : deepPoints) deep += luminanceAt(im, p.camera, q) / 4.0;
   const glm::vec3 groundPoints[] = {
       {-36.0f, kGround, 7.0f}, {-36.0f, kGround, -7.0f}, {-40.0f, kGround, 0.0f}};
-  for (glm::vec3 q : groundPoints) sunlit += luminanceAt(im, p.camera, q) / 3.0;
+  auto mean = [&](const Image8& picture, const auto& points) {
+    double sum = 0;
+    for (glm::vec3 q : points) sum += luminanceAt(picture, p.camera, q);
+    return sum / double(std::size(points));
+  };
+  double deep = mean(im, deepPoints), sunlit = mean(im, groundPoints), deepOpen = mean(open, deepPoints);
   RecordProperty("deep_over_sunlit", std::to_string(deep / sunlit));
-  std::printf("tunnel (%s): deep %.1f, sunlit ground %.1f, ratio %.3f\n", GetParam() ? "compute" : "pipeline",
-              deep, sunlit, deep / sunlit);
+  std::printf("tunnel (%s): deep %.1f (without occlusion %.1f), sunlit ground %.1f, ratio %.3f\n",
+              GetParam() ? "compute" : "pipeline", deep, deepOpen, sunlit, deep / sunlit);
   if (const char* dir = std::getenv("OE_TEST_IMAGES"))
     (void)writePng(std::string(dir) + (GetParam() ? "/tunnel-compute.png" : "/tunnel-pipeline.png"), im);
   EXPECT_GT(sunlit, 60.0) << "the meadow in front of the dome is in the sun";
   EXPECT_LT(deep, 0.25 * sunlit) << "deep inside the tunnel, ambient light must be occluded";
+  EXPECT_LT(deep, 0.75 * deepOpen) << "the occlusion, not the sky openness alone, darkens the depths";
+  EXPECT_NEAR(sunlit, mean(open, groundPoints), 2.0) << "the open meadow is unchanged";
 }
 
 INSTANTIATE_TEST_SUITE_P(BothRasterPaths, TunnelOcclusion, ::testing::Bool(),

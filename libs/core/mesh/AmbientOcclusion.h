@@ -11,7 +11,9 @@
 // interpolated to the vertices: about a microsecond a chunk and a few nanoseconds a vertex. The
 // boxes reach kOcclusionReach samples beyond the chunk, so they lie within its 26 neighbours.
 // Being centred, the boxes do not tell which side the surface faces: the ground under a thin
-// overhang reads open here (the renderer's sky openness darkens it).
+// overhang reads open here (the renderer's sky openness darkens it). A level of detail's mesh
+// measures in its own samples, so its boxes are 2^level times larger: far terrain darkens at the
+// scale of its valleys, and a node's occlusion changes a little when it changes level.
 #include <cstdint>
 
 #if defined(__SSE2__)

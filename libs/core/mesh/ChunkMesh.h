@@ -1,5 +1,6 @@
 #pragma once
 // The indexed triangle mesh of one chunk, in world coordinates.
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -19,6 +20,9 @@ struct MeshVertex {
   uint16_t unused = 0;
 };
 static_assert(sizeof(MeshVertex) == 28);
+// The shaders read material and ambient as the low two bytes of one 32-bit word.
+static_assert(offsetof(MeshVertex, ambient) == offsetof(MeshVertex, material) + 1);
+static_assert(offsetof(MeshVertex, material) % 4 == 0);
 
 struct ChunkMesh {
   std::vector<MeshVertex> vertices;

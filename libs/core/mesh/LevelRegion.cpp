@@ -4,6 +4,7 @@
 
 #include <tbb/parallel_for.h>
 
+#include "core/mesh/AmbientOcclusion.h"
 #include "core/mesh/MarchingCubes.h"
 #include "core/mesh/MeshCrop.h"
 
@@ -13,8 +14,10 @@ Box levelRegionSamples(const LevelSource& source, int level, const Box& voxelBox
   Box chunks = source.levelChunkBox(level);
   Box out;
   for (int i = 0; i < 3; ++i) {
-    // A sample of apron on each side (the mesher reads one beyond a cell), whole chunks.
-    int lo = floorDiv(voxelBox.min[i], step) - 1, hi = floorDiv(voxelBox.max[i] - 1, step) + 2;
+    // The samples the kept vertices' meshing reads on each side (the ambient occlusion's lattice
+    // point beyond a vertex and its boxes; beyond the mesher's apron), whole chunks.
+    constexpr int kApron = kOcclusionReach + AmbientOcclusion::kLatticeStep;
+    int lo = floorDiv(voxelBox.min[i], step) - kApron, hi = floorDiv(voxelBox.max[i] - 1, step) + 1 + kApron;
     out.min[i] = std::max(floorDiv(lo, kChunkEdge), chunks.min[i]) * kChunkEdge;
     out.max[i] = std::min(floorDiv(hi, kChunkEdge) + 1, chunks.max[i]) * kChunkEdge;
   }

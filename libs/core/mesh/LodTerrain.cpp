@@ -412,8 +412,9 @@ bool LodTerrain::awaitsRest() const {
 // edit's update (the camera still) skips choosing them again.
 void LodTerrain::select(glm::vec3 camera) {
   bool resting = restsAt(camera);
-  // Within kStill the selection stays (and so does selectedFrom_, so a creeping camera still
-  // counts as moving once it has crept that far).
+  // Within kStill of where it was chosen, the selection stays (selectedFrom_ too, so a creeping
+  // camera gets a new selection once it has crept that far). Whether the camera moves, for the
+  // background job's priority, is decided by updatedFrom_ instead, exactly.
   if (stillSinceSelection(camera) && resting == selectedResting_) return;
   LodSettings s = settings_;
   if (resting) s.fullDetailDistance = settings_.restFullDetailDistance;
@@ -560,11 +561,15 @@ void LodTerrain::invalidate(const Box& voxelBox) {
     if (!Box{lo, lo + IVec3(span)}.intersect(edited).empty())
       source_.refreshEdits(key.level, key.c, edited, chunk);
   }
-  // A node's mesh reads its column's samples and some beyond: Marching Cubes' apron and the ambient
-  // occlusion's reach, at its level's spacing (the coarser level's samples its sides take lie
-  // within its column). Samples are points of the world's voxels, so only those in the box changed.
+  // A node's mesh reads its column's samples and a few beyond: Marching Cubes' apron, at its
+  // level's spacing (the coarser level's samples its sides take lie within its column). Samples
+  // are points of the world's voxels, so only those in the box changed. The ambient occlusion
+  // reads further (kOcclusionReach samples): the rows remade here take the edit's occlusion, but
+  // rows and nodes beyond the apron keep theirs until they are next made. Remaking every row
+  // within the occlusion's reach made each streamed stroke about three times as slow.
+  auto reachOf = [](const LodNode& n) { return (kMaxMeshPadding + 1) << n.level; };
   auto reads = [&](const LodNode& n) {
-    int reach = (kMeshReach + 1) << n.level;
+    int reach = reachOf(n);
     Box b{{n.minX() - reach, source_.bounds().min.y - reach, n.minZ() - reach},
           {n.minX() + n.width() + reach, source_.bounds().max.y + reach, n.minZ() + n.width() + reach}};
     return !b.intersect(grown).empty();
@@ -572,7 +577,7 @@ void LodTerrain::invalidate(const Box& voxelBox) {
   for (const auto& [n, mesh] : meshes_) {
     if (!reads(n)) continue;
     // The chunk rows whose cells read the changed samples (a row's cells read a few beyond it).
-    int span = kChunkEdge << n.level, reach = (kMeshReach + 1) << n.level;
+    int span = kChunkEdge << n.level, reach = reachOf(n);
     int rowCount = source_.levelChunkBox(n.level).size().y;
     int base = source_.levelChunkBox(n.level).min.y * span;
     Rows r{std::max(0, floorDiv(grown.min.y - reach - base, span)),

@@ -10,7 +10,8 @@ class Mesher {
   virtual ~Mesher() = default;
   virtual const char* name() const = 0;
   // Meshes chunk c of world into out (cleared first; its capacity is reused). Reads up to
-  // kMaxMeshPadding voxels beyond the chunk. Safe to call concurrently for different outputs.
+  // kMeshReach voxels beyond the chunk (the surface itself at most kMaxMeshPadding). Safe to call
+  // concurrently for different outputs.
   virtual void meshChunk(const World& world, ChunkCoord c, ChunkMesh& out) const = 0;
 };
 

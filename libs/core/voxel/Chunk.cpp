@@ -1,6 +1,7 @@
 #include "core/voxel/Chunk.h"
 
 #include <cstring>
+#include <thread>
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -10,26 +11,13 @@ namespace oe {
 
 Chunk::Chunk(const Chunk& o) : uniform_(o.uniform_) {
   if (o.data_) {
-    data_ = std::make_unique_for_overwrite<uint8_t[]>(2 * kChunkVoxels);
-    std::memcpy(data_.get(), o.data_.get(), 2 * kChunkVoxels);
+    data_ = std::make_unique_for_overwrite<Dense>();  // the counts' state starts at none
+    std::memcpy(data_->bytes, o.data_->bytes, sizeof data_->bytes);
   }
 }
 
 Chunk& Chunk::operator=(const Chunk& o) {
   if (this != &o) *this = Chunk(o);
-  return *this;
-}
-
-Chunk::Chunk(Chunk&& o) noexcept
-    : data_(std::move(o.data_)), counts_(o.counts_.exchange(nullptr)), uniform_(o.uniform_) {}
-
-Chunk& Chunk::operator=(Chunk&& o) noexcept {
-  if (this != &o) {
-    dropSolidCounts();
-    data_ = std::move(o.data_);
-    counts_.store(o.counts_.exchange(nullptr));
-    uniform_ = o.uniform_;
-  }
   return *this;
 }
 
@@ -79,20 +67,24 @@ void countSolid(const int8_t* d, SolidCounts& out) {
 
 const SolidCounts* Chunk::solidCounts() const {
   if (!data_) return nullptr;
-  if (const SolidCounts* c = counts_.load(std::memory_order_acquire)) return c;
-  auto made = std::make_unique<SolidCounts>();
-  countSolid(densities(), *made);
-  // Another reader may have counted at the same time: the first one's counts are kept.
-  SolidCounts* expected = nullptr;
-  if (counts_.compare_exchange_strong(expected, made.get(), std::memory_order_acq_rel)) return made.release();
-  return expected;
+  std::atomic<uint8_t>& state = data_->countsState;
+  uint8_t seen = state.load(std::memory_order_acquire);
+  if (seen == kCounted) return &data_->counts;
+  if (seen == kNoCounts && state.compare_exchange_strong(seen, kCounting, std::memory_order_acquire)) {
+    countSolid(densities(), data_->counts);
+    state.store(kCounted, std::memory_order_release);
+    return &data_->counts;
+  }
+  // Another reader is counting: about a microsecond.
+  while (state.load(std::memory_order_acquire) != kCounted) std::this_thread::yield();
+  return &data_->counts;
 }
 
 void Chunk::densify() {
   if (data_) return;
-  data_ = std::make_unique_for_overwrite<uint8_t[]>(2 * kChunkVoxels);
-  std::memset(data_.get(), uint8_t(uniform_.density), kChunkVoxels);
-  std::memset(data_.get() + kChunkVoxels, uniform_.material, kChunkVoxels);
+  data_ = std::make_unique_for_overwrite<Dense>();
+  std::memset(data_->bytes, uint8_t(uniform_.density), kChunkVoxels);
+  std::memset(data_->bytes + kChunkVoxels, uniform_.material, kChunkVoxels);
 }
 
 void Chunk::set(int lx, int ly, int lz, Voxel v) {
@@ -102,19 +94,19 @@ void Chunk::set(int lx, int ly, int lz, Voxel v) {
   }
   dropSolidCounts();
   int i = localIndex(lx, ly, lz);
-  data_[i] = uint8_t(v.density);
-  data_[kChunkVoxels + i] = v.material;
+  data_->bytes[i] = uint8_t(v.density);
+  data_->bytes[kChunkVoxels + i] = v.material;
 }
 
 int8_t* Chunk::mutableDensities() {
   densify();
   dropSolidCounts();
-  return reinterpret_cast<int8_t*>(data_.get());
+  return reinterpret_cast<int8_t*>(data_->bytes);
 }
 
 MaterialId* Chunk::mutableMaterials() {
   densify();
-  return data_.get() + kChunkVoxels;
+  return data_->bytes + kChunkVoxels;
 }
 
 void Chunk::fill(Voxel v) {
@@ -128,7 +120,7 @@ bool Chunk::allEqual(Voxel* value) const {
     if (value) *value = uniform_;
     return true;
   }
-  const uint8_t* d = data_.get();
+  const uint8_t* d = data_->bytes;
   const uint8_t* m = d + kChunkVoxels;
   // Compare against the first byte 8 bytes at a time.
   uint64_t dw = 0x0101010101010101ull * d[0], mw = 0x0101010101010101ull * m[0];

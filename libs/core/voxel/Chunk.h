@@ -26,9 +26,8 @@ class Chunk {
   explicit Chunk(Voxel fill = kAirVoxel) : uniform_(fill) {}
   Chunk(const Chunk& o);
   Chunk& operator=(const Chunk& o);
-  Chunk(Chunk&& o) noexcept;
-  Chunk& operator=(Chunk&& o) noexcept;
-  ~Chunk() { dropSolidCounts(); }
+  Chunk(Chunk&&) noexcept = default;
+  Chunk& operator=(Chunk&&) noexcept = default;
 
   bool isUniform() const { return !data_; }
   // The single value of a uniform chunk (meaningless for a dense one).
@@ -37,7 +36,7 @@ class Chunk {
   Voxel get(int lx, int ly, int lz) const {
     if (!data_) return uniform_;
     int i = localIndex(lx, ly, lz);
-    return {int8_t(data_[i]), data_[kChunkVoxels + i]};
+    return {int8_t(data_->bytes[i]), data_->bytes[kChunkVoxels + i]};
   }
   void set(int lx, int ly, int lz, Voxel v);
 
@@ -45,20 +44,20 @@ class Chunk {
   // may change (set, fill, the mutable arrays). Safe to call from several threads at once, not
   // while the chunk is written. A uniform chunk has none: each block counts 0 or 512.
   const SolidCounts* solidCounts() const;
-  // Frees the counts (the next solidCounts() counts again).
+  // Forgets the counts (the next solidCounts() counts again).
   void dropSolidCounts() {
-    if (counts_.load(std::memory_order_relaxed)) delete counts_.exchange(nullptr);
+    if (data_) data_->countsState.store(kNoCounts, std::memory_order_relaxed);
   }
 
   // Dense arrays in x-fastest order; nullptr while uniform.
-  const int8_t* densities() const { return reinterpret_cast<const int8_t*>(data_.get()); }
-  const MaterialId* materials() const { return data_ ? data_.get() + kChunkVoxels : nullptr; }
+  const int8_t* densities() const { return data_ ? reinterpret_cast<const int8_t*>(data_->bytes) : nullptr; }
+  const MaterialId* materials() const { return data_ ? data_->bytes + kChunkVoxels : nullptr; }
   // The dense payload: kChunkVoxels densities followed by kChunkVoxels materials; nullptr while uniform.
-  const uint8_t* rawBytes() const { return data_.get(); }
+  const uint8_t* rawBytes() const { return data_ ? data_->bytes : nullptr; }
   uint8_t* mutableRawBytes() {
     densify();
     dropSolidCounts();
-    return data_.get();
+    return data_->bytes;
   }
   // Makes the chunk dense (expanding a uniform value) and returns writable arrays.
   int8_t* mutableDensities();
@@ -71,15 +70,19 @@ class Chunk {
   bool allEqual(Voxel* value = nullptr) const;
 
   // Heap and object bytes this chunk holds.
-  size_t memoryBytes() const {
-    return sizeof(Chunk) + (data_ ? 2 * size_t(kChunkVoxels) : 0) +
-           (counts_.load(std::memory_order_relaxed) ? sizeof(SolidCounts) : 0);
-  }
+  size_t memoryBytes() const { return sizeof(Chunk) + (data_ ? sizeof(Dense) : 0); }
 
  private:
+  enum : uint8_t { kNoCounts, kCounting, kCounted };
+  // A dense chunk's heap block: its voxels, then their solid counts once a reader made them (the
+  // chunk itself stays 16 bytes: a world holds one per chunk of its box, most of them uniform).
+  struct Dense {
+    uint8_t bytes[2 * kChunkVoxels];
+    SolidCounts counts;
+    std::atomic<uint8_t> countsState{kNoCounts};
+  };
   void densify();
-  std::unique_ptr<uint8_t[]> data_;
-  mutable std::atomic<SolidCounts*> counts_{nullptr};  // owned; made by the first reader
+  std::unique_ptr<Dense> data_;
   Voxel uniform_;
 };
 

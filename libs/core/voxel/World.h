@@ -12,13 +12,13 @@
 
 namespace oe {
 
-// Meshers may read at most this many voxels beyond a chunk on each side; writes mark the chunks
-// within this distance dirty so that their aprons are re-read.
+// A mesher's surface reads at most this many voxels beyond a chunk on each side (its apron).
 inline constexpr int kMaxMeshPadding = 2;
 // A mesh's ambient occlusion reads the solid share of the voxels up to this far beyond its chunk
-// (AmbientOcclusion): writes mark the chunks within this distance dirty too.
+// (AmbientOcclusion).
 inline constexpr int kOcclusionReach = 16;
-// How far beyond its chunk a chunk's mesh depends on the voxels.
+// How far beyond its chunk a chunk's mesh depends on the voxels: writes mark the chunks within
+// this distance dirty (World::markDirty).
 inline constexpr int kMeshReach = kOcclusionReach > kMaxMeshPadding ? kOcclusionReach : kMaxMeshPadding;
 
 // Largest world box accepted: x and z at most 16384 voxels, y at most 4096, and at most 2^38
