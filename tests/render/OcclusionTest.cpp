@@ -126,7 +126,7 @@ TEST_P(TunnelOcclusion, DeepInsideIsFarDarkerThanTheSunlitGround) {
     (void)writePng(std::string(dir) + (GetParam() ? "/tunnel-compute.png" : "/tunnel-pipeline.png"), im);
   EXPECT_GT(sunlit, 60.0) << "the meadow in front of the dome is in the sun";
   EXPECT_LT(deep, 0.25 * sunlit) << "deep inside the tunnel, ambient light must be occluded";
-  EXPECT_LT(deep, 0.75 * deepOpen) << "the occlusion, not the sky openness alone, darkens the depths";
+  EXPECT_LT(deep, 0.8 * deepOpen) << "the occlusion, not the sky openness alone, darkens the depths";
   EXPECT_NEAR(sunlit, mean(open, groundPoints), 2.0) << "the open meadow is unchanged";
 }
 

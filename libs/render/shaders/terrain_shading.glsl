@@ -49,7 +49,9 @@ vec3 terrainColor(vec3 world, vec3 n, uint m1, float w1, uint m2, float w2, floa
   float ndl = max(dot(n, l), 0.0);
   float shadow = ndl > 0.0 ? shadowFactor(world, n) : 0.0;
   vec3 ambient = mix(frame.groundColor.rgb, frame.skyZenith.rgb, n.y * 0.5 + 0.5) * 0.55;
-  ambient *= mix(0.3, 1.0, skyOpenness(world, n)) * occlusion;
+  // The occlusion takes at most three quarters: a chamber deep in the rock stays faintly visible
+  // to whoever edits it.
+  ambient *= mix(0.3, 1.0, skyOpenness(world, n)) * mix(0.25, 1.0, occlusion);
   vec3 color = fogAndTonemap(albedo * (frame.sunColor.rgb * ndl * shadow + ambient), world);
 
   // Brush footprint: a ring where the brush sphere meets the surface, in a fixed display colour.

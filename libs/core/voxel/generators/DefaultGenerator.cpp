@@ -7,6 +7,8 @@
 // Versions 1 and 2 place these features relative to the world size (they keep their size in
 // voxels). From version 3, a world larger than 256 x 128 x 256 keeps them in a middle of that size
 // and surrounds it with country kilometres across (see country()); smaller worlds are as before.
+// From version 4 the walk-in cave winds (its axis displaced by a slow noise) and, past its last
+// bend, opens into a chamber with a flat floor under a rough dome.
 #include <algorithm>
 #include <cmath>
 
@@ -59,10 +61,18 @@ class DefaultGenerator final : public ColumnGenerator {
     cave_[1] = {xc + 16, floorY, zc + 5};
     cave_[2] = {xc + 32, floorY - 2, zc - 3};
     cave_[3] = {xc + 46, floorY - 5, zc + 6};
+    chamber_ = version >= 4;
+    // The chamber: past the last bend, its floor a little below the tunnel's end.
+    glm::vec3 on = glm::normalize(cave_[3] - cave_[2]);
+    chamberCentre_ = cave_[3] + kChamberHalf.x * 0.8f * glm::vec3(on.x, 0.0f, on.z) + glm::vec3(0, 1, 0);
     featuresLo_ = glm::min(overhangCentre_ - overhangHalf_, cave_[0]);
     featuresHi_ = glm::max(overhangCentre_ + overhangHalf_, cave_[0]);
     for (const glm::vec3& p : cave_)
       featuresLo_ = glm::min(featuresLo_, p), featuresHi_ = glm::max(featuresHi_, p);
+    if (chamber_) {
+      featuresLo_ = glm::min(featuresLo_, chamberCentre_ - kChamberHalf);
+      featuresHi_ = glm::max(featuresHi_, chamberCentre_ + kChamberHalf);
+    }
     mountains_ = std::min(170.0f, 0.66f * float(s.y));
     middle_ = 0.47f * std::min(X_, Z_);
   }
@@ -75,6 +85,7 @@ class DefaultGenerator final : public ColumnGenerator {
             0.13f * X_,
             cave_[0] - glm::vec3(0, 5, 0),
             in,
+            chamber_ ? chamberCentre_ - glm::vec3(0, kChamberFloor, 0) : cave_[3],
             {px, height(px, pz), pz},
             {vx, height(vx, vz), vz},
             X_};
@@ -117,6 +128,7 @@ class DefaultGenerator final : public ColumnGenerator {
     glm::vec3 lo = cave_[0], hi = cave_[0];
     for (const glm::vec3& p : cave_) lo = glm::min(lo, p), hi = glm::max(hi, p);
     if (near(lo - m, hi + m)) return true;
+    if (chamber_ && near(chamberCentre_ - kChamberHalf - m, chamberCentre_ + kChamberHalf + m)) return true;
     if (!large_ || float(box.min.y) > ground_ + kCaveCeiling || box.max.y <= bounds_.min.y + 3) return false;
     // The country's caves: anywhere the box reaches beyond the middle.
     float fx = std::max(std::fabs(float(box.min.x) - x0_), std::fabs(float(box.max.x) - x0_));
@@ -163,17 +175,44 @@ class DefaultGenerator final : public ColumnGenerator {
     // Cave tunnel (subtraction) with a flattened floor.
     float tunnel = 1e9f;
     glm::vec3 off(0.0f);
+    glm::vec3 pp = chamber_ ? wound(p) : p;
     for (int i = 0; i + 1 < 4; ++i) {
       glm::vec3 d;
-      glm::vec3 pp = p;
       float len = distToSegment(pp, cave_[i], cave_[i + 1], &d);
       if (d.y < 0.0f) len = glm::length(glm::vec3(d.x, d.y * 1.7f, d.z));
       if (len < tunnel) tunnel = len, off = d;
     }
     float radius = 6.0f + 1.2f * noise::gradient3(p.x / 9.0f, p.y / 9.0f, p.z / 9.0f, seed_ + 4u);
     float inside = radius - tunnel;  // > 0 inside the tunnel
+    bool floor = off.y < -2.0f;
+    if (chamber_) {
+      float room = chamber(p);
+      if (room > inside) inside = room, floor = p.y < chamberCentre_.y - kChamberFloor + 2.0f;
+    }
     if (-inside < dist) dist = -inside;
-    if (inside > -3.0f && dist > -1.0f) m = off.y < -2.0f ? id(Material::Gravel) : id(Material::Rock);
+    if (inside > -3.0f && dist > -1.0f) m = floor ? id(Material::Gravel) : id(Material::Rock);
+  }
+
+  // Version 4's winding: p displaced by a slow noise (up to 3 voxels across, 1.2 up and down),
+  // fading in over the first 12 voxels so that the mouth stays where the landmarks say.
+  glm::vec3 wound(glm::vec3 p) const {
+    glm::vec3 in = glm::normalize(cave_[1] - cave_[0]);
+    float w = smoothstep(0.0f, 12.0f, glm::dot(p - cave_[0], in));
+    if (w <= 0.0f) return p;
+    glm::vec3 q = p / 17.0f;
+    return p + w * glm::vec3(3.0f * noise::gradient3(q.x, q.y, q.z, seed_ + 40u),
+                             1.2f * noise::gradient3(q.x, q.y, q.z, seed_ + 41u),
+                             3.0f * noise::gradient3(q.x, q.y, q.z, seed_ + 42u));
+  }
+
+  // How far inside the chamber p is (voxels, > 0 inside): an ellipsoid with rough walls, cut flat
+  // kChamberFloor below its middle.
+  float chamber(glm::vec3 p) const {
+    glm::vec3 q = (p - chamberCentre_) / kChamberHalf;
+    float r = glm::length(q);
+    float shell = (1.0f - r) * kChamberHalf.y +
+                  1.3f * noise::gradient3(p.x / 6.0f, p.y / 6.0f, p.z / 6.0f, seed_ + 43u);
+    return std::min(shell, p.y - (chamberCentre_.y - kChamberFloor));
   }
 
   // 0 in the middle (which is as versions 1 and 2 made it), 1 in the country around it, with a
@@ -241,6 +280,11 @@ class DefaultGenerator final : public ColumnGenerator {
   float meadow_[2];
   glm::vec3 overhangCentre_, overhangHalf_;
   glm::vec3 cave_[4];
+  // Version 4's chamber: its half extents, its floor's depth under its middle.
+  static constexpr glm::vec3 kChamberHalf{15.0f, 9.0f, 12.0f};
+  static constexpr float kChamberFloor = 4.0f;
+  bool chamber_ = false;
+  glm::vec3 chamberCentre_{0.0f};
 };
 
 }  // namespace

@@ -17,8 +17,8 @@ namespace oe {
 // this and keep the old output available to files written before: makeGenerator makes any version
 // from 1. Version 2: the hills' caves keep to a band under the surface. Version 3: the default
 // preset on a world wider than 256 keeps its features in a 256 m middle, in country kilometres
-// across.
-inline constexpr int kGeneratorVersion = 3;
+// across. Version 4: the default preset's walk-in cave winds and leads into a chamber.
+inline constexpr int kGeneratorVersion = 4;
 
 class Generator {
  public:

@@ -21,6 +21,7 @@ struct DefaultLandmarks {
   float meadowRadius;    // where it starts to rise
   glm::vec3 caveMouth;   // the tunnel's entrance at the foot of the cliff (its floor)
   glm::vec3 caveInward;  // unit, from the mouth into the plateau
+  glm::vec3 chamber;     // from version 4: the middle of the chamber the cave leads into (at its floor)
   glm::vec3 plateau;     // the middle of the plateau above the cliff
   glm::vec3 valley;      // the valley floor between the meadow and the cliff
   float width;           // of the middle they lie in (from version 3 at most 256; before, the world's)
